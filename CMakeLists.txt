@@ -1,0 +1,59 @@
+cmake_minimum_required(VERSION 3.25)
+project(VES VERSION 0.1.0 LANGUAGES CXX)
+
+# Release unless told otherwise: speed is part of the spec.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(VES_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(VES_TESTS "Build the tests" ON)
+option(VES_BENCHMARKS "Build the benchmarks" ON)
+
+add_compile_options(-Wall -Wextra)
+if(VES_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# The build tree mirrors an install prefix, so binaries find plugins and schemas
+# the same way in both: <prefix>/bin, <prefix>/lib/ves/plugins, <prefix>/share/ves.
+set(VES_PLUGIN_SUBDIR lib/ves/plugins)
+set(VES_SHARE_SUBDIR share/ves)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+set(VES_PLUGIN_OUTPUT_DIR ${CMAKE_BINARY_DIR}/${VES_PLUGIN_SUBDIR})
+set(CMAKE_BUILD_RPATH_USE_ORIGIN ON)
+set(CMAKE_BUILD_RPATH "$ORIGIN/../lib")
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../lib;$ORIGIN/../..")
+
+find_package(XercesC REQUIRED)
+find_package(Bullet REQUIRED)
+find_package(CLI11 CONFIG QUIET)
+find_package(nlohmann_json REQUIRED)
+find_package(Threads REQUIRED)
+
+include(cmake/VesPlugin.cmake)
+
+add_subdirectory(framework/open)
+add_subdirectory(framework/core)
+add_subdirectory(framework/plugin)
+add_subdirectory(plugins)
+add_subdirectory(servers)
+add_subdirectory(xml)
+add_subdirectory(share)
+
+if(VES_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(VES_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

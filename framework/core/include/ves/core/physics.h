@@ -1,0 +1,60 @@
+#pragma once
+// Bullet dynamics for planar worlds: boxes slide and spin on the floor, never
+// leave it. Bullet headers stay in physics.cpp so the core's users do not
+// parse them.
+#include <memory>
+
+namespace ves::core {
+
+struct BoxBody {
+  double x = 0, y = 0, z = 0.5, yaw = 0;
+  double hx = 0.5, hy = 0.5, hz = 0.5;
+  double mass = 0;  // 0 = static
+  double friction = 0.5;
+  double restitution = 0;
+  double linearDamping = 0;
+  double angularDamping = 0;
+  bool rotates = true;  // may spin about z when pushed
+};
+
+struct Pose {
+  double x = 0, y = 0, yaw = 0;
+};
+
+class Physics {
+ public:
+  explicit Physics(double timestep);
+  ~Physics();
+  Physics(const Physics&) = delete;
+  Physics& operator=(const Physics&) = delete;
+
+  int addBox(const BoxBody& spec);
+  void addGround(double z);
+  // Take a body out of the simulation (e.g. picked up); it keeps its handle.
+  void detach(int body);
+  // Put a body back as static at a pose (e.g. attached to a structure).
+  void attachStatic(int body, double x, double y, double yaw);
+  void setVelocity(int body, double vx, double vy);
+  void setPose(int body, double x, double y, double yaw);
+  Pose pose(int body) const;
+  bool awake(int body) const;
+  void step();
+
+  struct RayResult {
+    int body = -1;  // -1: no hit
+    double distance = 0;
+  };
+  // Bullet's own closest-hit ray test (btCollisionWorld::rayTest), horizontal
+  // at height z. The reference the ray grid is checked and measured against.
+  RayResult rayTest(double x, double y, double z, double dx, double dy, double maxDistance) const;
+
+  double timestep() const { return timestep_; }
+  int bodyCount() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  double timestep_;
+};
+
+}  // namespace ves::core

@@ -1,0 +1,68 @@
+#pragma once
+// A 2-D uniform grid over the arena. Each cell lists the entities whose bounds
+// overlap it; a ray walks the cells it crosses (Amanatides-Woo) and tests only
+// what is listed there, stopping at the first cell that cannot hold a nearer
+// hit. Rays are horizontal at a given height and hit a box only if that height
+// lies within the box's z range, so a block carried on top of an agent is
+// above every floor-level ray.
+#include <cstdint>
+#include <vector>
+
+#include "ves/core/entity.h"
+#include "ves/core/vec2.h"
+
+namespace ves::core {
+
+struct RayHit {
+  EntityId entity = kNoEntity;
+  double distance = 0;  // from the ray origin
+  Vec2 point;
+  explicit operator bool() const { return entity != kNoEntity; }
+};
+
+class RayGrid {
+ public:
+  RayGrid(double minX, double minY, double maxX, double maxY, double cellSize);
+
+  void insert(EntityId id, const Footprint& box);
+  void update(EntityId id, const Footprint& box);  // cheap when the covered cells did not change
+  void remove(EntityId id);
+
+  // First hit along origin + t*direction (direction of unit length), t in
+  // [0, maxDistance]. Up to two entities (e.g. the caster itself) are ignored.
+  RayHit cast(const EntityStore& store, Vec2 origin, Vec2 direction, double maxDistance, double height,
+              EntityId ignoreA = kNoEntity, EntityId ignoreB = kNoEntity) const;
+
+  // Calls f(id) for every entity listed in the cells overlapping the box; an
+  // entity spanning several cells may be reported more than once.
+  template <class F>
+  void forEachInBox(double minX, double minY, double maxX, double maxY, F&& f) const {
+    int x0, y0, x1, y1;
+    cellRange(minX, minY, maxX, maxY, x0, y0, x1, y1);
+    for (int cy = y0; cy <= y1; ++cy)
+      for (int cx = x0; cx <= x1; ++cx)
+        for (EntityId id : cells_[static_cast<std::size_t>(cy * nx_ + cx)]) f(id);
+  }
+
+  double cellSize() const { return cell_; }
+  int columns() const { return nx_; }
+  int rows() const { return ny_; }
+
+ private:
+  struct Span { int x0 = 0, y0 = 0, x1 = -1, y1 = -1; };
+  void cellRange(double minX, double minY, double maxX, double maxY, int& x0, int& y0, int& x1, int& y1) const;
+  Span spanOf(const Footprint& box) const;
+  void add(EntityId id, const Span& s);
+  void erase(EntityId id, const Span& s);
+
+  double minX_, minY_, cell_, inv_;
+  int nx_, ny_;
+  std::vector<std::vector<EntityId>> cells_;
+  std::vector<Span> spans_;  // by entity id
+};
+
+// Exact ray / upright-box test shared by the grid and tests. Returns the entry
+// distance, 0 when the origin is inside, or a negative value for a miss.
+double rayBoxDistance(const Footprint& box, Vec2 origin, Vec2 direction, double maxDistance, double height);
+
+}  // namespace ves::core

@@ -1,0 +1,90 @@
+#pragma once
+// The simulation kernel: entities, physics, the ray grid, seeded streams, the
+// event log and the fixed-phase frame loop. One frame is one physics step;
+// each frame runs the phases in order, each over all of its systems:
+//   sense -> control -> act -> physics -> post
+// The physics phase steps Bullet and copies moved bodies into the entity
+// store and grid before its own systems run.
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "ves/core/entity.h"
+#include "ves/core/event_log.h"
+#include "ves/core/physics.h"
+#include "ves/core/ray_grid.h"
+#include "ves/core/rng.h"
+
+namespace ves::core {
+
+enum class Phase : int { sense = 0, control, act, physics, post };
+inline constexpr int kPhaseCount = 5;
+const char* phaseName(Phase p);
+
+struct WorldConfig {
+  double minX = -25.5, minY = -25.5, maxX = 25.5, maxY = 25.5;  // region the grid covers
+  double cellSize = 1.0;
+  double timestep = 1.0 / 60.0;
+  std::uint64_t seed = 1;
+};
+
+struct BoxEntity {
+  BoxBody body;            // pose, size and physics properties; mass 0 = static
+  Colour colour;
+  std::uint32_t tag = 0;
+  bool inGrid = true;
+};
+
+class World {
+ public:
+  explicit World(const WorldConfig& config);
+
+  EntityId addBox(const BoxEntity& spec);
+  // Out of physics; its owner moves it with place() (e.g. a carried block).
+  void detach(EntityId id);
+  // Into physics as a static body at the pose (e.g. an attached block).
+  void makeStatic(EntityId id, double x, double y, double yaw);
+  // Teleport an entity; physics, store and grid agree afterwards.
+  void place(EntityId id, double x, double y, double yaw, double z0, double z1);
+  void setVelocity(EntityId id, Vec2 v);
+
+  using System = std::function<void(World&)>;
+  void addSystem(Phase phase, std::string name, System system);
+  void step();  // one frame
+
+  std::uint64_t frame() const { return frame_; }
+  double time() const { return static_cast<double>(frame_) * config_.timestep; }
+  double timestep() const { return config_.timestep; }
+  const WorldConfig& config() const { return config_; }
+
+  EntityStore& entities() { return entities_; }
+  const EntityStore& entities() const { return entities_; }
+  Physics& physics() { return physics_; }
+  const RayGrid& grid() const { return grid_; }
+  const SeedSequence& seeds() const { return seeds_; }
+  EventLog& log() { return log_; }
+  const EventLog& log() const { return log_; }
+
+  RayHit cast(Vec2 origin, Vec2 direction, double maxDistance, double height, EntityId ignoreA = kNoEntity,
+              EntityId ignoreB = kNoEntity) const {
+    return grid_.cast(entities_, origin, direction, maxDistance, height, ignoreA, ignoreB);
+  }
+
+ private:
+  void syncFromPhysics();
+
+  WorldConfig config_;
+  EntityStore entities_;
+  Physics physics_;
+  RayGrid grid_;
+  SeedSequence seeds_;
+  EventLog log_;
+  std::uint64_t frame_ = 0;
+  struct Named { std::string name; System run; };
+  std::array<std::vector<Named>, kPhaseCount> systems_;
+  std::vector<EntityId> dynamic_;  // entities physics may move
+};
+
+}  // namespace ves::core

@@ -1,0 +1,155 @@
+#include "ves/core/physics.h"
+
+#include <btBulletDynamicsCommon.h>
+
+#include <cmath>
+#include <vector>
+
+namespace ves::core {
+
+// Collision groups. Motion is planar (z locked by the linear factor), so floor
+// contacts would carry no information and cost a manifold per box; the floor is
+// a static body that boxes do not collide with, and floor friction acts as
+// linear damping on the boxes instead.
+enum : int { kGroupGround = 1 << 6, kGroupBox = 1 << 7, kGroupStatic = 1 << 8 };
+
+struct Physics::Impl {
+  btDefaultCollisionConfiguration config;
+  btCollisionDispatcher dispatcher{&config};
+  btDbvtBroadphase broadphase;
+  btSequentialImpulseConstraintSolver solver;
+  btDiscreteDynamicsWorld world{&dispatcher, &broadphase, &solver, &config};
+  std::vector<std::unique_ptr<btCollisionShape>> shapes;
+  std::vector<std::unique_ptr<btDefaultMotionState>> motions;
+  std::vector<std::unique_ptr<btRigidBody>> bodies;
+  std::vector<bool> inWorld;
+  std::vector<BoxBody> specs;
+};
+
+static btTransform transformOf(double x, double y, double z, double yaw) {
+  btTransform t;
+  t.setIdentity();
+  t.setOrigin(btVector3(btScalar(x), btScalar(y), btScalar(z)));
+  t.setRotation(btQuaternion(btVector3(0, 0, 1), btScalar(yaw)));
+  return t;
+}
+
+Physics::Physics(double timestep) : impl_(std::make_unique<Impl>()), timestep_(timestep) {
+  impl_->world.setGravity(btVector3(0, 0, 0));
+  impl_->world.getSolverInfo().m_numIterations = 10;
+}
+
+Physics::~Physics() {
+  for (std::size_t i = 0; i < impl_->bodies.size(); ++i)
+    if (impl_->inWorld[i]) impl_->world.removeRigidBody(impl_->bodies[i].get());
+}
+
+int Physics::addBox(const BoxBody& s) {
+  auto shape = std::make_unique<btBoxShape>(btVector3(btScalar(s.hx), btScalar(s.hy), btScalar(s.hz)));
+  btVector3 inertia(0, 0, 0);
+  if (s.mass > 0) shape->calculateLocalInertia(btScalar(s.mass), inertia);
+  auto motion = std::make_unique<btDefaultMotionState>(transformOf(s.x, s.y, s.z, s.yaw));
+  btRigidBody::btRigidBodyConstructionInfo info(btScalar(s.mass), motion.get(), shape.get(), inertia);
+  info.m_friction = btScalar(s.friction);
+  info.m_restitution = btScalar(s.restitution);
+  info.m_linearDamping = btScalar(s.linearDamping);
+  info.m_angularDamping = btScalar(s.angularDamping);
+  auto body = std::make_unique<btRigidBody>(info);
+  body->setUserIndex(static_cast<int>(impl_->bodies.size()));
+  if (s.mass > 0) {
+    body->setLinearFactor(btVector3(1, 1, 0));
+    body->setAngularFactor(s.rotates ? btVector3(0, 0, 1) : btVector3(0, 0, 0));
+    impl_->world.addRigidBody(body.get(), kGroupBox, kGroupBox | kGroupStatic);
+  } else {
+    impl_->world.addRigidBody(body.get(), kGroupStatic, kGroupBox);
+  }
+  impl_->shapes.push_back(std::move(shape));
+  impl_->motions.push_back(std::move(motion));
+  impl_->bodies.push_back(std::move(body));
+  impl_->inWorld.push_back(true);
+  impl_->specs.push_back(s);
+  return static_cast<int>(impl_->bodies.size() - 1);
+}
+
+void Physics::addGround(double z) {
+  auto shape = std::make_unique<btStaticPlaneShape>(btVector3(0, 0, 1), btScalar(z));
+  auto motion = std::make_unique<btDefaultMotionState>();
+  btRigidBody::btRigidBodyConstructionInfo info(0, motion.get(), shape.get());
+  auto body = std::make_unique<btRigidBody>(info);
+  impl_->world.addRigidBody(body.get(), kGroupGround, 0);
+  impl_->shapes.push_back(std::move(shape));
+  impl_->motions.push_back(std::move(motion));
+  impl_->bodies.push_back(std::move(body));
+  impl_->inWorld.push_back(true);
+  impl_->specs.push_back(BoxBody{});
+}
+
+void Physics::detach(int id) {
+  auto i = static_cast<std::size_t>(id);
+  if (!impl_->inWorld[i]) return;
+  impl_->world.removeRigidBody(impl_->bodies[i].get());
+  impl_->inWorld[i] = false;
+}
+
+void Physics::attachStatic(int id, double x, double y, double yaw) {
+  auto i = static_cast<std::size_t>(id);
+  btRigidBody* b = impl_->bodies[i].get();
+  if (impl_->inWorld[i]) impl_->world.removeRigidBody(b);
+  b->setMassProps(0, btVector3(0, 0, 0));
+  b->setCollisionFlags(b->getCollisionFlags() | btCollisionObject::CF_STATIC_OBJECT);
+  b->setLinearVelocity(btVector3(0, 0, 0));
+  b->setAngularVelocity(btVector3(0, 0, 0));
+  btTransform t = transformOf(x, y, impl_->specs[i].z, yaw);
+  b->setWorldTransform(t);
+  b->getMotionState()->setWorldTransform(t);
+  b->updateInertiaTensor();
+  impl_->world.addRigidBody(b, kGroupStatic, kGroupBox);
+  impl_->inWorld[i] = true;
+}
+
+void Physics::setVelocity(int id, double vx, double vy) {
+  btRigidBody* b = impl_->bodies[static_cast<std::size_t>(id)].get();
+  b->setLinearVelocity(btVector3(btScalar(vx), btScalar(vy), 0));
+  if (vx != 0 || vy != 0) b->activate(true);
+}
+
+void Physics::setPose(int id, double x, double y, double yaw) {
+  auto i = static_cast<std::size_t>(id);
+  btRigidBody* b = impl_->bodies[i].get();
+  btTransform t = transformOf(x, y, impl_->specs[i].z, yaw);
+  b->setWorldTransform(t);
+  b->getMotionState()->setWorldTransform(t);
+  b->activate(true);
+}
+
+Pose Physics::pose(int id) const {
+  const btRigidBody* b = impl_->bodies[static_cast<std::size_t>(id)].get();
+  const btTransform& t = b->getWorldTransform();
+  const btMatrix3x3& m = t.getBasis();
+  return {t.getOrigin().x(), t.getOrigin().y(), std::atan2(double(m[1][0]), double(m[0][0]))};
+}
+
+bool Physics::awake(int id) const {
+  auto i = static_cast<std::size_t>(id);
+  return impl_->inWorld[i] && impl_->bodies[i]->isActive() && !impl_->bodies[i]->isStaticObject();
+}
+
+void Physics::step() { impl_->world.stepSimulation(btScalar(timestep_), 0, btScalar(timestep_)); }
+
+Physics::RayResult Physics::rayTest(double x, double y, double z, double dx, double dy, double maxDistance) const {
+  const btVector3 from{btScalar(x), btScalar(y), btScalar(z)};
+  btVector3 to(btScalar(x + dx * maxDistance), btScalar(y + dy * maxDistance), btScalar(z));
+  btCollisionWorld::ClosestRayResultCallback cb(from, to);
+  cb.m_collisionFilterGroup = kGroupBox;
+  cb.m_collisionFilterMask = kGroupBox | kGroupStatic;
+  impl_->world.rayTest(from, to, cb);
+  RayResult r;
+  if (!cb.hasHit()) return r;
+  r.body = cb.m_collisionObject->getUserIndex();
+  r.distance = double(cb.m_closestHitFraction) * maxDistance;
+  return r;
+}
+
+int Physics::bodyCount() const { return static_cast<int>(impl_->bodies.size()); }
+
+}  // namespace ves::core

@@ -1,0 +1,43 @@
+#pragma once
+// Reads VE-Open documents with XSD validation always on. The schemas are VES's
+// own (xml/schema, loaded once from the build or install tree); a document's
+// schemaLocation, DOCTYPE, external entities and entity expansion are refused.
+#include <cstddef>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <string_view>
+
+#include "ves/open/element.h"
+
+namespace ves::open {
+
+class DocumentReader {
+ public:
+  static constexpr std::size_t kDefaultSizeLimit = 8u << 20;  // 8 MiB
+
+  // schemaFile is the root schema (ves.xsd) that includes all document types.
+  explicit DocumentReader(const std::filesystem::path& schemaFile,
+                          std::size_t sizeLimit = kDefaultSizeLimit);
+  ~DocumentReader();
+  DocumentReader(const DocumentReader&) = delete;
+  DocumentReader& operator=(const DocumentReader&) = delete;
+
+  // Throws DocumentError. expectedRoot, if not empty, must name the root element.
+  Element readFile(const std::filesystem::path& file, std::string_view expectedRoot = {}) const;
+  Element readString(std::string_view text, std::string_view sourceName,
+                     std::string_view expectedRoot = {}) const;
+
+  std::size_t sizeLimit() const { return sizeLimit_; }
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  std::size_t sizeLimit_;
+};
+
+// The schema file shipped with VES, found relative to the running executable
+// (<prefix>/share/ves/schema/ves.xsd), or VES_SCHEMA_DIR when set.
+std::filesystem::path defaultSchemaFile();
+
+}  // namespace ves::open

@@ -1,0 +1,159 @@
+#include "ves/open/scenario.h"
+
+#include "ves/open/document_error.h"
+#include "ves/open/value_text.h"
+#include "ves/open/xml_writer.h"
+
+namespace ves::open {
+namespace {
+
+Origin originOf(const Element& e) { return {e.source, e.line, e.column}; }
+
+// The schema has checked types already; these only convert.
+double realAttr(const Element& e, std::string_view key, double fallback) {
+  const std::string* v = e.attribute(key);
+  if (!v) return fallback;
+  auto d = toDouble(*v);
+  if (!d) throw DocumentError(e.source, e.line, e.column, "attribute '" + std::string(key) + "' of <" + e.name + "> is not a finite number: '" + *v + "'");
+  return *d;
+}
+
+std::int64_t intAttr(const Element& e, std::string_view key, std::int64_t fallback) {
+  const std::string* v = e.attribute(key);
+  if (!v) return fallback;
+  auto i = toInteger(*v);
+  if (!i) throw DocumentError(e.source, e.line, e.column, "attribute '" + std::string(key) + "' of <" + e.name + "> is not an integer: '" + *v + "'");
+  return *i;
+}
+
+PluginUse pluginUse(const Element& e) {
+  PluginUse use;
+  use.element = e.name;
+  use.origin = originOf(e);
+  for (const auto& [k, v] : e.attributes) {
+    if (k == "plugin") use.plugin = v;
+    else if (k == "label") use.label = v;
+    else use.parameters.emplace_back(k, v);
+  }
+  return use;
+}
+
+Element pluginElement(const PluginUse& use) {
+  Element e;
+  e.name = use.element;
+  if (!use.label.empty()) e.setAttribute("label", use.label);
+  e.setAttribute("plugin", use.plugin);
+  for (const auto& [k, v] : use.parameters) e.setAttribute(k, v);
+  return e;
+}
+
+}  // namespace
+
+const std::string* PluginUse::parameter(std::string_view key) const {
+  for (const auto& [k, v] : parameters)
+    if (k == key) return &v;
+  return nullptr;
+}
+
+Scenario Scenario::fromElement(const Element& root) {
+  if (root.name != "scenario")
+    throw DocumentError(root.source, root.line, root.column, "expected <scenario>, found <" + root.name + ">");
+  Scenario s;
+  s.name = root.attributeOr("name", "");
+  if (!root.source.empty() && root.source.front() != '<')
+    s.directory = std::filesystem::path(root.source).parent_path();
+  for (const Element& c : root.children) {
+    if (c.name == "description") {
+      s.description = c.text;
+    } else if (c.name == "run") {
+      s.run.seed = static_cast<std::uint64_t>(intAttr(c, "seed", 1));
+      s.run.timestep = realAttr(c, "timestep", 1.0 / 60.0);
+      s.run.framesMax = static_cast<std::uint64_t>(intAttr(c, "frames-max", 200000));
+    } else if (c.name == "world") {
+      s.world = pluginUse(c);
+    } else if (c.name == "blocks") {
+      s.blocks.count = static_cast<int>(intAttr(c, "count", 0));
+      s.blocks.size = realAttr(c, "size", 1.0);
+      s.blocks.mass = realAttr(c, "mass", 1.0);
+      s.blocks.friction = realAttr(c, "friction", 0.5);
+      s.blocks.restitution = realAttr(c, "restitution", 0.0);
+    } else if (c.name == "shape") {
+      s.shape.origin = originOf(c);
+      s.shape.file = c.attributeOr("file", "");
+      s.shape.seed = c.attributeOr("seed", "");
+      for (const Element* r : c.childrenNamed("row")) s.shape.rows.push_back(r->text);
+    } else if (c.name == "structure") {
+      s.structure = pluginUse(c);
+    } else if (c.name == "agents") {
+      s.agents.count = static_cast<int>(intAttr(c, "count", 1));
+      s.agents.size = realAttr(c, "size", 1.0);
+      s.agents.mass = realAttr(c, "mass", 1.0);
+      for (const Element& a : c.children) {
+        if (a.name == "controller") s.agents.controller = pluginUse(a);
+        else if (a.name == "avoidance") s.agents.avoidance = pluginUse(a);
+        else if (a.name == "sensor") s.agents.sensors.push_back(pluginUse(a));
+      }
+    } else if (c.name == "render") {
+      s.render = c;
+    }
+  }
+  return s;
+}
+
+Element Scenario::toElement() const {
+  Element root;
+  root.name = "scenario";
+  root.setAttribute("name", name);
+  if (!description.empty()) {
+    Element d;
+    d.name = "description";
+    d.text = description;
+    root.children.push_back(std::move(d));
+  }
+  Element r;
+  r.name = "run";
+  r.setAttribute("seed", std::to_string(run.seed));
+  r.setAttribute("timestep", formatDouble(run.timestep));
+  r.setAttribute("frames-max", std::to_string(run.framesMax));
+  root.children.push_back(std::move(r));
+  root.children.push_back(pluginElement(world));
+  Element b;
+  b.name = "blocks";
+  b.setAttribute("count", std::to_string(blocks.count));
+  b.setAttribute("size", formatDouble(blocks.size));
+  b.setAttribute("mass", formatDouble(blocks.mass));
+  b.setAttribute("friction", formatDouble(blocks.friction));
+  b.setAttribute("restitution", formatDouble(blocks.restitution));
+  root.children.push_back(std::move(b));
+  Element sh;
+  sh.name = "shape";
+  if (!shape.file.empty()) sh.setAttribute("file", shape.file);
+  if (!shape.seed.empty()) sh.setAttribute("seed", shape.seed);
+  for (const std::string& row : shape.rows) {
+    Element re;
+    re.name = "row";
+    re.text = row;
+    sh.children.push_back(std::move(re));
+  }
+  root.children.push_back(std::move(sh));
+  if (structure) root.children.push_back(pluginElement(*structure));
+  Element a;
+  a.name = "agents";
+  a.setAttribute("count", std::to_string(agents.count));
+  a.setAttribute("size", formatDouble(agents.size));
+  a.setAttribute("mass", formatDouble(agents.mass));
+  a.children.push_back(pluginElement(agents.controller));
+  if (agents.avoidance) a.children.push_back(pluginElement(*agents.avoidance));
+  for (const PluginUse& s : agents.sensors) a.children.push_back(pluginElement(s));
+  root.children.push_back(std::move(a));
+  if (render) root.children.push_back(*render);
+  return root;
+}
+
+bool Scenario::operator==(const Scenario& o) const {
+  return name == o.name && description == o.description && run == o.run && world == o.world &&
+         blocks == o.blocks && shape == o.shape && structure == o.structure && agents == o.agents &&
+         render.has_value() == o.render.has_value() && (!render || render->sameContent(*o.render));
+}
+
+}  // namespace ves::open

@@ -1,0 +1,63 @@
+#include "ves/open/scenario_loader.h"
+
+#include "ves/open/document_error.h"
+#include "ves/open/parameter_path.h"
+#include "ves/open/xml_writer.h"
+
+namespace ves::open {
+namespace {
+
+std::string siblingsHint(const Element& root, const ParameterPath& path) {
+  // Walk as far as the path matches and list what is there instead.
+  const Element* at = &root;
+  std::string prefix;
+  for (const PathStep& step : path.elements) {
+    const Element* next = nullptr;
+    for (const Element& c : at->children)
+      if (c.name == step.element && (step.label.empty() || c.attributeOr("label", "") == step.label)) {
+        next = &c;
+        break;
+      }
+    if (!next) {
+      std::string have;
+      for (const Element& c : at->children) {
+        std::string n = c.name;
+        if (const std::string* l = c.attribute("label")) n += "[" + *l + "]";
+        if (have.find(n) == std::string::npos) have += (have.empty() ? "" : ", ") + n;
+      }
+      return "no <" + step.element + (step.label.empty() ? "" : " label=\"" + step.label + "\"") + "> under " +
+             (prefix.empty() ? "<" + root.name + ">" : prefix) + "; there: " + (have.empty() ? "nothing" : have);
+    }
+    prefix += (prefix.empty() ? "" : ".") + step.element + (step.label.empty() ? "" : "[" + step.label + "]");
+    at = next;
+  }
+  return "the path is ambiguous: give the element's [label]";
+}
+
+}  // namespace
+
+void applyAssignment(const DocumentReader& reader, Element& root, const std::string& assignment) {
+  const std::string where = "--set " + assignment;
+  auto [path, value] = parseAssignment(assignment);
+  Element* target = findElement(root, path);
+  if (!target) throw DocumentError(where, siblingsHint(root, path));
+  if (path.attribute == "plugin" || path.attribute == "label")
+    throw DocumentError(where, "'" + path.attribute + "' cannot be changed with --set");
+  Element changed = root;
+  findElement(changed, path)->setAttribute(path.attribute, value);
+  try {
+    reader.readString(toXml(changed), where, root.name);
+  } catch (const DocumentError& e) {
+    throw DocumentError(where, e.message());
+  }
+  target->setAttribute(path.attribute, value);
+}
+
+Scenario loadScenario(const DocumentReader& reader, const std::filesystem::path& file,
+                      const std::vector<std::string>& assignments) {
+  Element root = reader.readFile(file, "scenario");
+  for (const std::string& a : assignments) applyAssignment(reader, root, a);
+  return Scenario::fromElement(root);
+}
+
+}  // namespace ves::open

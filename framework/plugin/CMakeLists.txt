@@ -1,0 +1,10 @@
+add_library(ves_plugin SHARED
+  src/kind.cpp src/plugin.cpp src/params.cpp src/registry.cpp src/loader.cpp src/agent.cpp src/simulation.cpp src/run.cpp)
+target_include_directories(ves_plugin PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
+target_link_libraries(ves_plugin PUBLIC ves_core ves_open PRIVATE ${CMAKE_DL_LIBS})
+
+# Linked into each plugin module by ves_add_plugin().
+add_library(ves_plugin_entry STATIC src/module_entry.cpp)
+target_link_libraries(ves_plugin_entry PUBLIC ves_plugin)
+set_target_properties(ves_plugin_entry PROPERTIES CXX_VISIBILITY_PRESET hidden)

@@ -1,0 +1,7 @@
+#pragma once
+// The plugin ABI version. A module records the value it was compiled with; the
+// loader refuses a module whose value differs from its own. Bump it whenever a
+// plugin interface or a type plugins exchange changes layout.
+#ifndef VES_PLUGIN_ABI
+#define VES_PLUGIN_ABI 1
+#endif

@@ -1,0 +1,72 @@
+#pragma once
+// An agent: one body in the world with its sensors (by label), controller and
+// optional avoidance. Controllers write `command` in the control phase; the
+// host applies the velocity in the act phase.
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <typeinfo>
+#include <utility>
+#include <vector>
+
+#include "ves/core/world.h"
+#include "ves/plugin/sensor.h"
+
+namespace ves::plugin {
+
+class Controller;
+class Avoidance;
+
+struct AgentCommand {
+  core::Vec2 velocity;  // ft/s, world frame
+};
+
+class Agent {
+ public:
+  Agent(int index, core::EntityId body);
+  ~Agent();
+  Agent(Agent&&) noexcept;
+  Agent& operator=(Agent&&) noexcept;
+
+  int index() const { return index_; }
+  core::EntityId body() const { return body_; }
+  core::Vec2 position(const core::World& w) const {
+    const auto& b = w.entities()[body_].box;
+    return {b.x, b.y};
+  }
+
+  // The sensor with this label if it implements S, else nullptr.
+  template <class S>
+  S* sensor(std::string_view label) const {
+    for (const auto& [l, s] : sensors_)
+      if (l == label) return dynamic_cast<S*>(s.get());
+    return nullptr;
+  }
+  // As sensor(), but a missing or mistyped sensor is a clear error at bind time.
+  template <class S>
+  S& requireSensor(std::string_view label, std::string_view who) const {
+    if (S* s = sensor<S>(label)) return *s;
+    throw std::runtime_error(std::string(who) + " needs a sensor labelled '" + std::string(label) +
+                             "' of the right kind; the agent has: " + sensorLabels());
+  }
+  std::string sensorLabels() const;
+
+  void addSensor(std::string label, std::unique_ptr<Sensor> s);
+  const std::vector<std::pair<std::string, std::unique_ptr<Sensor>>>& sensors() const { return sensors_; }
+  Controller* controller() const { return controller_.get(); }
+  Avoidance* avoidance() const { return avoidance_.get(); }
+  void setController(std::unique_ptr<Controller> c);
+  void setAvoidance(std::unique_ptr<Avoidance> a);
+
+  AgentCommand command;
+  std::string mode;  // what the controller says it is doing, for state and traces
+
+ private:
+  int index_;
+  core::EntityId body_;
+  std::vector<std::pair<std::string, std::unique_ptr<Sensor>>> sensors_;
+  std::unique_ptr<Controller> controller_;
+  std::unique_ptr<Avoidance> avoidance_;
+};
+
+}  // namespace ves::plugin

@@ -1,0 +1,58 @@
+#pragma once
+// Plugin parameters: declared once with the registration (name, type,
+// default, unit, limits, doc), read from a scenario element's attributes,
+// checked there with errors naming file:line:col and the parameter.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <variant>
+#include <vector>
+
+#include "ves/open/scenario.h"
+
+namespace ves::plugin {
+
+enum class ParamType { real, integer, boolean, text };
+std::string_view typeName(ParamType t);
+
+struct ParamSpec {
+  std::string name;
+  ParamType type = ParamType::real;
+  std::string defaultValue;  // as text, as it would appear in XML
+  std::string unit;
+  std::string doc;
+  std::optional<double> min, max;
+  std::vector<std::string> choices;  // for text parameters, when closed
+};
+
+class Params {
+ public:
+  using Value = std::variant<double, std::int64_t, bool, std::string>;
+
+  // Checks every attribute of `use` against `specs`; fills defaults. `what`
+  // names the element for messages, e.g. "sensor 'block' (colour-detector)".
+  static Params resolve(const std::vector<ParamSpec>& specs, const open::PluginUse& use, const std::string& what);
+
+  double real(std::string_view name) const;
+  std::int64_t integer(std::string_view name) const;
+  bool boolean(std::string_view name) const;
+  const std::string& text(std::string_view name) const;
+  bool has(std::string_view name) const;
+
+ private:
+  const Value& get(std::string_view name) const;
+  std::vector<std::pair<std::string, Value>> values_;
+};
+
+}  // namespace ves::plugin
+
+// Declaration helpers used inside VES_PLUGIN(...).
+namespace ves::param {
+plugin::ParamSpec real(std::string name, double def, std::string unit, std::string doc,
+                       std::optional<double> min = std::nullopt, std::optional<double> max = std::nullopt);
+plugin::ParamSpec integer(std::string name, std::int64_t def, std::string doc,
+                          std::optional<double> min = std::nullopt, std::optional<double> max = std::nullopt);
+plugin::ParamSpec boolean(std::string name, bool def, std::string doc);
+plugin::ParamSpec text(std::string name, std::string def, std::string doc, std::vector<std::string> choices = {});
+}  // namespace ves::param

@@ -1,0 +1,22 @@
+#pragma once
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "ves/plugin/kind.h"
+#include "ves/plugin/params.h"
+#include "ves/plugin/plugin.h"
+
+namespace ves::plugin {
+
+struct PluginInfo {
+  Kind kind = Kind::sensor;
+  std::string label;
+  std::string doc;
+  std::vector<ParamSpec> params;
+  std::function<std::unique_ptr<Plugin>(const Params&)> create;
+  std::string module;  // file it was loaded from
+};
+
+}  // namespace ves::plugin

@@ -1,0 +1,25 @@
+#pragma once
+// Label-keyed catalogue of plugins, per kind. An object, not a global: the
+// loader fills the one it is given.
+#include <string_view>
+#include <vector>
+
+#include "ves/open/origin.h"
+#include "ves/plugin/plugin_info.h"
+
+namespace ves::plugin {
+
+class Registry {
+ public:
+  void add(PluginInfo info);  // throws std::runtime_error on a duplicate label
+  const PluginInfo* find(Kind kind, std::string_view label) const;
+  // Throws open::DocumentError at `where`, listing the known labels.
+  const PluginInfo& require(Kind kind, std::string_view label, const open::Origin& where) const;
+  std::vector<const PluginInfo*> all() const;  // sorted by kind, then label
+  std::vector<std::string> labels(Kind kind) const;
+
+ private:
+  std::vector<PluginInfo> items_;
+};
+
+}  // namespace ves::plugin

@@ -1,0 +1,59 @@
+#pragma once
+// Sensors run in the sense phase and only read the world. Controllers read
+// them through one of the standard reading interfaces below, so a new sensor
+// that implements one can replace a built-in without touching controllers.
+#include <optional>
+#include <span>
+
+#include "ves/core/world.h"
+#include "ves/plugin/plugin.h"
+
+namespace ves::plugin {
+
+class Agent;
+
+struct SenseContext {
+  const core::World& world;
+  const Agent& agent;
+};
+
+class Sensor : public Plugin {
+ public:
+  virtual void sense(const SenseContext& ctx) = 0;
+};
+
+// One ray of a ray-set sensor, as last sensed.
+struct RayReading {
+  core::Vec2 origin;     // world frame
+  core::Vec2 direction;  // unit
+  double range = 0;
+  core::RayHit hit;      // entity == kNoEntity when nothing within range
+  int group = 0;         // sensor-defined (e.g. which face of the agent)
+};
+
+// Ray proximity, sonar rings, perimeter rays: a set of rays and first hits.
+class RaySetSensor : public Sensor {
+ public:
+  virtual std::span<const RayReading> rays() const = 0;
+};
+
+// Something found by a detector (e.g. a colour detector's current target).
+struct Detection {
+  core::EntityId entity = core::kNoEntity;
+  core::Vec2 position;
+  double distance = 0;
+};
+
+class DetectorSensor : public Sensor {
+ public:
+  virtual std::optional<Detection> detection() const = 0;
+  virtual void forget() = 0;  // drop a remembered target
+};
+
+// On/off sensors (holding a block, bumper pressed).
+class BinarySensor : public Sensor {
+ public:
+  virtual bool active() const = 0;
+};
+
+}  // namespace ves::plugin

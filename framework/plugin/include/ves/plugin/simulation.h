@@ -1,0 +1,46 @@
+#pragma once
+// The plugin host: turns a Scenario into a running World. Every plugin label
+// and parameter is checked before anything is built, so a bad scenario fails
+// with one clear error before the first frame.
+#include <memory>
+#include <span>
+#include <vector>
+
+#include "ves/core/world.h"
+#include "ves/open/scenario.h"
+#include "ves/open/state.h"
+#include "ves/plugin/agent.h"
+#include "ves/plugin/registry.h"
+#include "ves/plugin/world_plugin.h"
+
+namespace ves::plugin {
+
+class Simulation {
+ public:
+  Simulation(const open::Scenario& scenario, const Registry& registry);  // throws open::DocumentError
+  ~Simulation();
+  Simulation(const Simulation&) = delete;
+  Simulation& operator=(const Simulation&) = delete;
+
+  void step();
+  std::uint64_t frame() const { return world_->frame(); }
+  bool completed() const { return worldPlugin_->completed(); }
+
+  core::World& world() { return *world_; }
+  const core::World& world() const { return *world_; }
+  std::span<Agent> agents() { return agents_; }
+  std::span<const Agent> agents() const { return agents_; }
+  WorldPlugin& worldPlugin() { return *worldPlugin_; }
+  const WorldPlugin& worldPlugin() const { return *worldPlugin_; }
+  const open::Scenario& scenario() const { return scenario_; }
+
+  open::State state(bool running = false) const;
+
+ private:
+  open::Scenario scenario_;
+  std::unique_ptr<WorldPlugin> worldPlugin_;
+  std::unique_ptr<core::World> world_;
+  std::vector<Agent> agents_;
+};
+
+}  // namespace ves::plugin

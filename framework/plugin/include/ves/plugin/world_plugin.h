@@ -1,0 +1,40 @@
+#pragma once
+// A world plugin builds the arena and everything in it from the scenario, and
+// owns the world's rules (what an agent may do, when the run is complete).
+#include <span>
+#include <string>
+#include <vector>
+
+#include "ves/core/world.h"
+#include "ves/open/scenario.h"
+#include "ves/plugin/plugin.h"
+
+namespace ves::plugin {
+
+class Agent;
+class Registry;
+
+struct BuildContext {
+  core::World& world;
+  const open::Scenario& scenario;
+  const Registry& registry;
+};
+
+class WorldPlugin : public Plugin {
+ public:
+  // Extents and timing, known before the World exists. Throws
+  // open::DocumentError for a scenario this world cannot build.
+  virtual core::WorldConfig configure(const open::Scenario& scenario, const Registry& registry) = 0;
+  // Creates the world's entities and systems; returns the agents' bodies.
+  virtual std::vector<core::EntityId> build(BuildContext& ctx) = 0;
+  // Called once all agents exist, before the first frame.
+  virtual void bindAgents(std::span<Agent> agents) { (void)agents; }
+
+  virtual bool completed() const = 0;
+  virtual int progress() const = 0;  // units of work done (blocks placed)
+  virtual int total() const = 0;     // units of work in all
+  virtual int agentScore(int agentIndex) const { (void)agentIndex; return 0; }
+  virtual bool agentHolding(int agentIndex) const { (void)agentIndex; return false; }
+};
+
+}  // namespace ves::plugin

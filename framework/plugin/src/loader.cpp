@@ -1,0 +1,75 @@
+#include "ves/plugin/loader.h"
+
+#include <dlfcn.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <sstream>
+#include <stdexcept>
+
+#include "ves/open/install_layout.h"
+#include "ves/plugin/abi.h"
+
+namespace ves::plugin {
+
+Loader::Loader(std::vector<std::filesystem::path> directories) : directories_(std::move(directories)) {}
+
+std::vector<std::filesystem::path> Loader::defaultDirectories() {
+  std::vector<std::filesystem::path> dirs;
+  if (const char* env = std::getenv("VES_PLUGIN_PATH"); env && *env) {
+    std::stringstream ss(env);
+    std::string part;
+    while (std::getline(ss, part, ':'))
+      if (!part.empty()) dirs.emplace_back(part);
+  }
+  dirs.push_back(open::installPrefix() / "lib" / "ves" / "plugins");
+  return dirs;
+}
+
+void Loader::loadAll(Registry& registry) {
+  std::vector<std::filesystem::path> modules;
+  for (const auto& dir : directories_) {
+    std::error_code ec;
+    if (!std::filesystem::is_directory(dir, ec)) continue;
+    std::vector<std::filesystem::path> here;
+    for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) {
+      const auto name = entry.path().filename().string();
+      if (entry.is_regular_file() && name.rfind("ves-", 0) == 0 && entry.path().extension() == ".so")
+        here.push_back(entry.path());
+    }
+    std::sort(here.begin(), here.end());  // deterministic registration order
+    modules.insert(modules.end(), here.begin(), here.end());
+  }
+  for (const auto& m : modules) loadModule(m, registry);
+}
+
+void Loader::loadModule(const std::filesystem::path& module, Registry& registry) {
+  std::error_code ec;
+  auto canonical = std::filesystem::weakly_canonical(module, ec);
+  bool inside = false;
+  for (const auto& dir : directories_) {
+    auto d = std::filesystem::weakly_canonical(dir, ec);
+    if (canonical.parent_path() == d) inside = true;
+  }
+  if (!inside) throw std::runtime_error(module.string() + ": not in a plugin directory; refused");
+
+  void* handle = dlopen(canonical.c_str(), RTLD_NOW | RTLD_LOCAL);
+  if (!handle) throw std::runtime_error(module.string() + ": cannot load: " + dlerror());
+  using AbiFn = int (*)();
+  using RegisterFn = void (*)(Registry&, const char*);
+  auto abi = reinterpret_cast<AbiFn>(dlsym(handle, "ves_plugin_abi"));
+  auto reg = reinterpret_cast<RegisterFn>(dlsym(handle, "ves_plugin_register"));
+  if (!abi || !reg) {
+    dlclose(handle);
+    throw std::runtime_error(module.string() + ": not a VES plugin module (no ves_plugin_abi / ves_plugin_register)");
+  }
+  if (int v = abi(); v != VES_PLUGIN_ABI) {
+    dlclose(handle);
+    throw std::runtime_error(module.string() + ": built for plugin ABI " + std::to_string(v) + ", but this VES uses ABI " +
+                             std::to_string(VES_PLUGIN_ABI) + "; rebuild the plugin against this SDK");
+  }
+  // Kept open for the life of the process: factories and vtables live there.
+  reg(registry, canonical.c_str());
+}
+
+}  // namespace ves::plugin

@@ -1,0 +1,43 @@
+#include "ves/plugin/run.h"
+
+#include <chrono>
+
+namespace ves::plugin {
+
+open::Result runToEnd(Simulation& sim, const RunOptions& o) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::size_t n = sim.agents().size();
+  std::vector<core::Vec2> checkpoint(n), previous(n);
+  auto snapshot = [&](std::vector<core::Vec2>& into) {
+    for (std::size_t i = 0; i < n; ++i) into[i] = sim.agents()[i].position(sim.world());
+  };
+  snapshot(checkpoint);
+  previous = checkpoint;
+  while (!sim.completed() && sim.frame() < o.framesMax) {
+    sim.step();
+    if (o.afterFrame) o.afterFrame(sim);
+    if (o.stuckWindow && sim.frame() % o.stuckWindow == 0) {
+      previous = checkpoint;
+      snapshot(checkpoint);
+    }
+  }
+  open::Result r;
+  r.scenario = sim.scenario().name;
+  r.seed = sim.scenario().run.seed;
+  r.frames = sim.frame();
+  r.completed = sim.completed();
+  r.blocksPlaced = sim.worldPlugin().progress();
+  r.blocksTotal = sim.worldPlugin().total();
+  if (!r.completed)
+    r.reason = "frame limit " + std::to_string(o.framesMax) + " reached with " + std::to_string(r.blocksPlaced) + " of " +
+               std::to_string(r.blocksTotal) + " blocks placed";
+  for (std::size_t i = 0; i < n; ++i) {
+    r.blocksPerAgent.push_back(sim.worldPlugin().agentScore(static_cast<int>(i)));
+    if ((sim.agents()[i].position(sim.world()) - previous[i]).length() < o.stuckDistance && sim.frame() >= o.stuckWindow)
+      ++r.stuckAgents;
+  }
+  r.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return r;
+}
+
+}  // namespace ves::plugin

@@ -1,0 +1,148 @@
+#include "ves/plugin/simulation.h"
+
+#include <set>
+#include <stdexcept>
+
+#include "ves/open/document_error.h"
+#include "ves/plugin/avoidance.h"
+#include "ves/plugin/controller.h"
+
+namespace ves::plugin {
+namespace {
+
+std::string describe(const open::PluginUse& use) {
+  std::string s = use.element;
+  if (!use.label.empty()) s += " '" + use.label + "'";
+  return s + " (" + use.plugin + ")";
+}
+
+// A checked, ready-to-instantiate plugin use.
+struct Prepared {
+  const PluginInfo* info = nullptr;
+  Params params;
+  const open::PluginUse* use = nullptr;
+
+  template <class T>
+  std::unique_ptr<T> make() const {
+    std::unique_ptr<Plugin> p = info->create(params);
+    T* t = dynamic_cast<T*>(p.get());
+    if (!t)
+      throw open::DocumentError(use->origin.source, use->origin.line, use->origin.column,
+                                describe(*use) + ": plugin does not implement the " + use->element + " interface");
+    p.release();
+    return std::unique_ptr<T>(t);
+  }
+};
+
+Prepared prepare(const Registry& r, Kind kind, const open::PluginUse& use) {
+  Prepared p;
+  p.info = &r.require(kind, use.plugin, use.origin);
+  p.params = Params::resolve(p.info->params, use, describe(use));
+  p.use = &use;
+  return p;
+}
+
+[[noreturn]] void rethrowAt(const open::PluginUse& use, const std::exception& e) {
+  throw open::DocumentError(use.origin.source, use.origin.line, use.origin.column, describe(use) + ": " + e.what());
+}
+
+}  // namespace
+
+Simulation::Simulation(const open::Scenario& scenario, const Registry& registry) : scenario_(scenario) {
+  // Check every label and parameter first: nothing is built for a bad scenario.
+  Prepared world = prepare(registry, Kind::world, scenario_.world);
+  std::vector<Prepared> sensors;
+  std::set<std::string> seen;
+  for (const open::PluginUse& s : scenario_.agents.sensors) {
+    if (s.label.empty())
+      throw open::DocumentError(s.origin.source, s.origin.line, s.origin.column,
+                                "sensor (" + s.plugin + ") needs a label so controllers can find it");
+    if (!seen.insert(s.label).second)
+      throw open::DocumentError(s.origin.source, s.origin.line, s.origin.column, "duplicate sensor label '" + s.label + "'");
+    sensors.push_back(prepare(registry, Kind::sensor, s));
+  }
+  Prepared controller = prepare(registry, Kind::controller, scenario_.agents.controller);
+  std::optional<Prepared> avoidance;
+  if (scenario_.agents.avoidance) avoidance = prepare(registry, Kind::avoidance, *scenario_.agents.avoidance);
+
+  worldPlugin_ = world.make<WorldPlugin>();
+  core::WorldConfig config = worldPlugin_->configure(scenario_, registry);
+  config.seed = scenario_.run.seed;
+  config.timestep = scenario_.run.timestep;
+  world_ = std::make_unique<core::World>(config);
+
+  BuildContext ctx{*world_, scenario_, registry};
+  std::vector<core::EntityId> bodies = worldPlugin_->build(ctx);
+  agents_.reserve(bodies.size());
+  for (std::size_t i = 0; i < bodies.size(); ++i) {
+    Agent a(static_cast<int>(i), bodies[i]);
+    for (const Prepared& s : sensors) a.addSensor(s.use->label, s.make<Sensor>());
+    a.setController(controller.make<Controller>());
+    if (avoidance) a.setAvoidance(avoidance->make<Avoidance>());
+    agents_.push_back(std::move(a));
+  }
+  worldPlugin_->bindAgents(agents_);
+  for (Agent& a : agents_) {
+    try {
+      if (a.avoidance()) a.avoidance()->bind(a);
+    } catch (const open::DocumentError&) {
+      throw;
+    } catch (const std::exception& e) {
+      rethrowAt(*scenario_.agents.avoidance, e);
+    }
+    try {
+      ControlContext cc{*world_, a, *worldPlugin_};
+      a.controller()->bind(cc);
+    } catch (const open::DocumentError&) {
+      throw;
+    } catch (const std::exception& e) {
+      rethrowAt(scenario_.agents.controller, e);
+    }
+  }
+
+  world_->addSystem(core::Phase::sense, "sensors", [this](core::World& w) {
+    for (Agent& a : agents_) {
+      SenseContext sc{w, a};
+      for (const auto& [label, s] : a.sensors()) s->sense(sc);
+    }
+  });
+  world_->addSystem(core::Phase::control, "controllers", [this](core::World& w) {
+    for (Agent& a : agents_) {
+      ControlContext cc{w, a, *worldPlugin_};
+      a.controller()->control(cc);
+    }
+  });
+  world_->addSystem(core::Phase::act, "velocities", [this](core::World& w) {
+    for (Agent& a : agents_) w.setVelocity(a.body(), a.command.velocity);
+  });
+}
+
+Simulation::~Simulation() {
+  agents_.clear();  // plugins before the world they point into
+}
+
+void Simulation::step() { world_->step(); }
+
+open::State Simulation::state(bool running) const {
+  open::State s;
+  s.scenario = scenario_.name;
+  s.frame = world_->frame();
+  s.running = running;
+  s.completed = worldPlugin_->completed();
+  s.blocksPlaced = worldPlugin_->progress();
+  s.blocksTotal = worldPlugin_->total();
+  for (const Agent& a : agents_) {
+    open::AgentState as;
+    as.index = a.index();
+    auto p = a.position(*world_);
+    as.x = p.x;
+    as.y = p.y;
+    as.mode = a.mode;
+    as.holding = worldPlugin_->agentHolding(a.index());
+    as.blocksPlaced = worldPlugin_->agentScore(a.index());
+    s.agents.push_back(as);
+  }
+  return s;
+}
+
+}  // namespace ves::plugin

@@ -1,0 +1,3 @@
+add_subdirectory(construction)
+add_subdirectory(sensors)
+add_subdirectory(algorithms)

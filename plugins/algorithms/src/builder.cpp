@@ -1,0 +1,206 @@
+// The builder of thesis Figures 13-14. Empty-handed it finds a free block and
+// picks it up; holding one it finds the structure, docks, and follows the
+// perimeter counter-clockwise (structure on its left), asking each attached
+// block it lines up with whether the face it is beside may take a block.
+// Outside build mode VFF/WFM steers it around obstacles.
+#include <cmath>
+
+#include "ves/construction/site.h"
+#include "ves/plugin/register.h"
+
+namespace ves::plugins::algorithms {
+namespace vc = ves::construction;
+using core::EntityId;
+using core::kNoEntity;
+using core::Vec2;
+
+class Builder final : public plugin::Controller {
+ public:
+  explicit Builder(const plugin::Params& p)
+      : speed_(p.real("speed")), followSpeed_(p.real("follow-speed")), slowSpeed_(p.real("slow-speed")),
+        slowRadius_(p.real("slow-radius")), closeBlock_(p.real("close-block")), closeSite_(p.real("close-site")),
+        siteGain_(p.real("site-gain")), lostFrames_(static_cast<int>(p.integer("lost-frames"))),
+        cooldownFrames_(static_cast<int>(p.integer("cooldown-frames"))),
+        labels_{p.text("block-sensor"), p.text("site-sensor"), p.text("hold-sensor"), p.text("perimeter-sensor")} {}
+
+  void bind(plugin::ControlContext& ctx) override {
+    site_ = dynamic_cast<vc::Site*>(&ctx.worldPlugin);
+    if (!site_) throw std::runtime_error("needs a construction world");
+    const plugin::Agent& a = ctx.agent;
+    blocks_ = &a.requireSensor<plugin::DetectorSensor>(labels_[0], "controller 'builder'");
+    sites_ = &a.requireSensor<plugin::DetectorSensor>(labels_[1], "controller 'builder'");
+    hold_ = &a.requireSensor<plugin::BinarySensor>(labels_[2], "controller 'builder'");
+    perimeter_ = &a.requireSensor<plugin::RaySetSensor>(labels_[3], "controller 'builder'");
+    if (!a.avoidance()) throw std::runtime_error("needs an <avoidance> plugin");
+    core::Rng rng = ctx.world.seeds().stream("builder.heading", static_cast<std::uint64_t>(a.index()));
+    heading_ = core::fromAngle(rng.uniform(0, 2 * 3.14159265358979323846));
+  }
+
+  void control(plugin::ControlContext& ctx) override {
+    plugin::Agent& a = ctx.agent;
+    const Vec2 pos = a.position(ctx.world);
+    if (cooldown_ > 0) --cooldown_;
+    if (!hold_->active()) {
+      building_ = false;
+      auto det = blocks_->detection();
+      if (det && det->distance <= closeBlock_ && touching(det->entity)) site_->requestPickUp(a.index(), det->entity);
+      a.mode = det ? "fetch" : "search";
+      navigate(ctx, pos, det, 1.0, speed_);
+      return;
+    }
+    auto det = sites_->detection();
+    if (!building_ && det && det->distance <= closeSite_ && cooldown_ == 0) startBuilding(*det);
+    if (building_) {
+      a.mode = "build";
+      build(ctx, pos);
+      return;
+    }
+    a.mode = "carry";
+    double gain = det ? 1.0 + siteGain_ / std::max(det->distance * det->distance, 1e-6) : 1.0;
+    navigate(ctx, pos, det, gain, det && det->distance <= slowRadius_ ? slowSpeed_ : speed_);
+  }
+
+ private:
+  void navigate(plugin::ControlContext& ctx, Vec2 pos, const std::optional<plugin::Detection>& det, double attraction,
+                double speed) {
+    plugin::SteerRequest q;
+    q.origin = pos;
+    q.heading = heading_;
+    q.attraction = attraction;
+    if (det) {
+      q.target = det->position;
+      q.targetEntity = det->entity;
+    }
+    heading_ = ctx.agent.avoidance()->steer(ctx.world, ctx.agent, q);
+    ctx.agent.command.velocity = heading_ * speed;
+  }
+
+  bool touching(EntityId e) const {
+    for (const plugin::RayReading& r : perimeter_->rays())
+      if (r.hit.entity == e) return true;
+    return false;
+  }
+
+  void startBuilding(const plugin::Detection& target) {
+    building_ = true;
+    dockTarget_ = target.entity;
+    hadContact_ = false;
+    lost_ = 0;
+    asked_ = {kNoEntity, vc::Face::east};
+  }
+
+  void stopBuilding(int cooldown) {
+    building_ = false;
+    cooldown_ = cooldown;
+  }
+
+  void build(plugin::ControlContext& ctx, Vec2 pos) {
+    const core::World& w = ctx.world;
+    bool contact[4] = {false, false, false, false};
+    EntityId touched[4][2] = {{kNoEntity, kNoEntity}, {kNoEntity, kNoEntity}, {kNoEntity, kNoEntity}, {kNoEntity, kNoEntity}};
+    double gap[4] = {1e9, 1e9, 1e9, 1e9};
+    int slot[4] = {0, 0, 0, 0};
+    for (const plugin::RayReading& r : perimeter_->rays()) {
+      if (!r.hit) continue;
+      if (!site_->isStructure(r.hit.entity)) {
+        stopBuilding(cooldownFrames_);  // another agent or a loose block: avoid it first
+        navigate(ctx, pos, std::nullopt, 1.0, speed_);
+        return;
+      }
+      contact[r.group] = true;
+      touched[r.group][slot[r.group]++ & 1] = r.hit.entity;
+      gap[r.group] = std::min(gap[r.group], r.hit.distance);
+    }
+    const bool any = contact[0] || contact[1] || contact[2] || contact[3];
+    if (!any) {
+      if (hadContact_) {
+        if (++lost_ > lostFrames_) return stopBuilding(0);
+        // Convex corner: turn left around it; the structure will be on the
+        // face opposite the old direction of travel.
+        face_ = vc::opposite(vc::clockwise(face_));
+        move(ctx, face_, -1);
+        return;
+      }
+      // Docking: go to the nearest open face of the block the site sensor found.
+      if (dockTarget_ == kNoEntity || !site_->isStructure(dockTarget_)) return stopBuilding(0);
+      if (++lost_ > 4 * lostFrames_) return stopBuilding(cooldownFrames_);
+      const auto& b = w.entities()[dockTarget_].box;
+      Vec2 best{};
+      double bestD = 1e18;
+      for (vc::Face f : vc::kFaces) {
+        if (site_->hasNeighbour(dockTarget_, f)) continue;
+        Vec2 p = Vec2{b.x, b.y} + Vec2{double(vc::offset(f).x), double(vc::offset(f).y)} * (2 * b.hx);
+        double d = (p - pos).lengthSquared();
+        if (d < bestD) bestD = d, best = p;
+      }
+      if (bestD == 1e18) return stopBuilding(cooldownFrames_);
+      ctx.agent.command.velocity = (best - pos).normalized() * followSpeed_;
+      return;
+    }
+    hadContact_ = true;
+    lost_ = 0;
+    if (!contact[static_cast<int>(face_)])
+      for (vc::Face f : vc::kFaces)
+        if (contact[static_cast<int>(f)]) { face_ = f; break; }
+    // Concave corner: the way ahead is blocked by structure, so turn right.
+    for (int i = 0; i < 3 && contact[static_cast<int>(vc::clockwise(face_))]; ++i) face_ = vc::clockwise(face_);
+    move(ctx, face_, gap[static_cast<int>(face_)]);
+
+    // Lined up with a block on the contact face? Ask it about the face we are beside.
+    const Vec2 along = dirOf(vc::clockwise(face_));
+    const double tol = 0.5 * followSpeed_ * w.timestep() + 1e-3;
+    for (EntityId b : touched[static_cast<int>(face_)]) {
+      if (b == kNoEntity) continue;
+      const auto& bb = w.entities()[b].box;
+      if (std::fabs((pos - Vec2{bb.x, bb.y}).dot(along)) > tol) continue;
+      vc::Face toward = vc::opposite(face_);
+      if (asked_.first == b && asked_.second == toward) continue;
+      asked_ = {b, toward};
+      if (site_->side(b, toward) == vc::SideState::attachable) site_->requestAttach(ctx.agent.index(), b, toward);
+    }
+  }
+
+  static Vec2 dirOf(vc::Face f) { return {double(vc::offset(f).x), double(vc::offset(f).y)}; }
+
+  // Travel with the structure on face f (on the left); keep a small gap to it.
+  void move(plugin::ControlContext& ctx, vc::Face f, double gap) {
+    Vec2 v = dirOf(vc::clockwise(f)) * followSpeed_;
+    if (gap >= 0) v += dirOf(f) * std::clamp((gap - 0.02) * 5.0, -0.5, 0.5);
+    else v += dirOf(f) * 0.3;  // rounding a corner: drift toward where the structure will be
+    heading_ = v.normalized();
+    ctx.agent.command.velocity = v;
+  }
+
+  double speed_, followSpeed_, slowSpeed_, slowRadius_, closeBlock_, closeSite_, siteGain_;
+  int lostFrames_, cooldownFrames_;
+  std::string labels_[4];
+  vc::Site* site_ = nullptr;
+  const plugin::DetectorSensor* blocks_ = nullptr;
+  const plugin::DetectorSensor* sites_ = nullptr;
+  const plugin::BinarySensor* hold_ = nullptr;
+  const plugin::RaySetSensor* perimeter_ = nullptr;
+  Vec2 heading_{1, 0};
+  bool building_ = false, hadContact_ = false;
+  EntityId dockTarget_ = kNoEntity;
+  int lost_ = 0, cooldown_ = 0;
+  vc::Face face_ = vc::Face::south;
+  std::pair<EntityId, vc::Face> asked_{kNoEntity, vc::Face::east};
+};
+
+VES_PLUGIN(controller, Builder, "builder",
+           "Communicating Blocks builder (thesis Fig. 13-14): fetch a block, find the site, follow the perimeter, attach.",
+           ves::param::real("speed", 4.0, "ft/s", "travel speed", 0.0),
+           ves::param::real("follow-speed", 2.0, "ft/s", "speed while following the perimeter", 0.0),
+           ves::param::real("slow-speed", 1.0, "ft/s", "speed when holding a block near the site", 0.0),
+           ves::param::real("slow-radius", 3.0, "ft", "distance to the site below which slow-speed applies", 0.0),
+           ves::param::real("close-block", 1.5, "ft", "centre distance at which a touched block can be picked up", 0.0),
+           ves::param::real("close-site", 1.614, "ft", "distance to the site at which build mode starts", 0.0),
+           ves::param::real("site-gain", 8.0, "ft^2", "extra site attraction: F_ct = 1 + gain/d^2", 0.0),
+           ves::param::integer("lost-frames", 45, "frames without structure contact before leaving build mode", 1),
+           ves::param::integer("cooldown-frames", 30, "frames before build mode may start again after an obstacle", 0),
+           ves::param::text("block-sensor", "block", "label of the free-block detector"),
+           ves::param::text("site-sensor", "site", "label of the structure detector"),
+           ves::param::text("hold-sensor", "hold", "label of the hold sensor"),
+           ves::param::text("perimeter-sensor", "perimeter", "label of the perimeter sensor"))
+
+}  // namespace ves::plugins::algorithms

@@ -1,0 +1,138 @@
+// Communicating Blocks (Werfel & Nagpal 2006): every attached block keeps the
+// shape, its own cell, what it has heard about which cells are filled, and a
+// state for each face. A new block copies its neighbour's knowledge and tells
+// its neighbours; they pass news on to theirs. Side states follow from what a
+// block knows, with the separation rule: no block may join a row (or column)
+// in which it would leave an empty shape cell between itself and a block
+// further along, since that gap could only be filled by sliding a block into a
+// one-wide slot.
+#include <deque>
+#include <optional>
+#include <stdexcept>
+#include <vector>
+
+#include "ves/construction/structure.h"
+#include "ves/plugin/register.h"
+
+namespace ves::plugins::algorithms {
+namespace vc = ves::construction;
+
+class CommunicatingBlocks final : public vc::Structure {
+ public:
+  explicit CommunicatingBlocks(const plugin::Params& p) : latency_(static_cast<std::uint64_t>(p.integer("hop-latency"))) {}
+
+  void start(const vc::Shape& shape) override {
+    shape_ = shape;
+    blockAt_.assign(static_cast<std::size_t>(shape_.boxCells()), -1);
+    blocks_.clear();
+    messages_.clear();
+    Block seed;
+    seed.cell = {0, 0};
+    seed.known.assign(static_cast<std::size_t>(shape_.boxCells()), 0);
+    seed.known[static_cast<std::size_t>(shape_.index(seed.cell))] = 1;
+    add(std::move(seed));
+  }
+
+  void attached(vc::Cell cell, std::uint64_t frame) override {
+    // Learn the shape and the structure from an attached neighbour.
+    std::optional<int> from;
+    for (vc::Face f : vc::kFaces)
+      if (int n = blockIndex(cell + vc::offset(f)); n >= 0) {
+        from = n;
+        break;
+      }
+    if (!from) throw std::logic_error("a block joined at " + vc::cellText(cell) + " with no attached neighbour");
+    Block b;
+    b.cell = cell;
+    b.known = blocks_[static_cast<std::size_t>(*from)].known;
+    b.known[static_cast<std::size_t>(shape_.index(cell))] = 1;
+    int me = add(std::move(b));
+    for (vc::Face f : vc::kFaces)
+      if (int n = blockIndex(cell + vc::offset(f)); n >= 0) send(n, me, shape_.index(cell), frame + latency_);
+  }
+
+  void deliver(std::uint64_t frame) override {
+    // With zero latency news floods the whole structure within this call.
+    while (!messages_.empty() && messages_.front().due <= frame) {
+      Message m = messages_.front();
+      messages_.pop_front();
+      Block& b = blocks_[static_cast<std::size_t>(m.to)];
+      if (b.known[static_cast<std::size_t>(m.cell)]) continue;
+      b.known[static_cast<std::size_t>(m.cell)] = 1;
+      updateSides(b);
+      for (vc::Face f : vc::kFaces)
+        if (int n = blockIndex(b.cell + vc::offset(f)); n >= 0 && n != m.from) send(n, m.to, m.cell, frame + latency_);
+    }
+  }
+
+  vc::SideState side(vc::Cell block, vc::Face face) const override {
+    int i = blockIndex(block);
+    if (i < 0) return vc::SideState::notAttachable;
+    return blocks_[static_cast<std::size_t>(i)].sides[static_cast<int>(face)];
+  }
+
+ private:
+  struct Block {
+    vc::Cell cell;
+    std::vector<char> known;  // by shape index: filled as far as this block knows
+    vc::SideState sides[4] = {};
+  };
+  struct Message {
+    int to, from, cell;
+    std::uint64_t due;
+  };
+
+  int blockIndex(vc::Cell c) const {
+    int i = shape_.index(c);
+    return i < 0 ? -1 : blockAt_[static_cast<std::size_t>(i)];
+  }
+
+  int add(Block b) {
+    updateSides(b);
+    int id = static_cast<int>(blocks_.size());
+    blockAt_[static_cast<std::size_t>(shape_.index(b.cell))] = id;
+    blocks_.push_back(std::move(b));
+    return id;
+  }
+
+  void send(int to, int from, int cell, std::uint64_t due) {
+    // Keep the queue ordered by due frame; equal dues stay in send order.
+    auto it = messages_.end();
+    while (it != messages_.begin() && std::prev(it)->due > due) --it;
+    messages_.insert(it, Message{to, from, cell, due});
+  }
+
+  bool known(const Block& b, vc::Cell c) const {
+    int i = shape_.index(c);
+    return i >= 0 && b.known[static_cast<std::size_t>(i)];
+  }
+
+  void updateSides(Block& b) const {
+    for (vc::Face f : vc::kFaces) b.sides[static_cast<int>(f)] = sideFor(b, b.cell + vc::offset(f));
+  }
+
+  vc::SideState sideFor(const Block& b, vc::Cell c) const {
+    if (!shape_.contains(c) || known(b, c)) return vc::SideState::notAttachable;
+    // Separation rule along the row and the column through c.
+    for (vc::Face t : vc::kFaces) {
+      vc::Cell step = vc::offset(t);
+      vc::Cell n = c + step;
+      if (known(b, n)) continue;  // adjacent: joins, does not separate
+      for (; shape_.contains(n); n = n + step)
+        if (known(b, n)) return vc::SideState::forbidden;
+    }
+    return vc::SideState::attachable;
+  }
+
+  std::uint64_t latency_;
+  vc::Shape shape_;
+  std::vector<Block> blocks_;
+  std::vector<int> blockAt_;  // by shape index
+  std::deque<Message> messages_;
+};
+
+VES_PLUGIN(structure, CommunicatingBlocks, "communicating-blocks",
+           "Blocks that share the shape and news of attachments with attached neighbours; separation rule.",
+           ves::param::integer("hop-latency", 0, "frames a message takes from one block to its neighbour", 0))
+
+}  // namespace ves::plugins::algorithms

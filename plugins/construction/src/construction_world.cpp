@@ -1,0 +1,318 @@
+// The construction world of the thesis: a walled arena, unit blocks, agents,
+// a seed block and a target shape. It owns the rules of the world: what a
+// pick-up or an attach needs, how a carried block rides, when the run is done.
+#include <cmath>
+#include <fstream>
+#include <optional>
+#include <sstream>
+#include <unordered_map>
+#include <filesystem>
+#include <stdexcept>
+
+#include "placement.h"
+#include "ves/construction/site.h"
+#include "ves/construction/structure.h"
+#include "ves/open/document_error.h"
+#include "ves/open/install_layout.h"
+#include "ves/plugin/register.h"
+#include "ves/plugin/registry.h"
+
+namespace ves::plugins::construction {
+namespace vc = ves::construction;
+using core::EntityId;
+using core::kNoEntity;
+using core::Vec2;
+
+namespace {
+const core::Colour kFree{1, 1, 1, 1};
+const core::Colour kAttached{0.2f, 0.2f, 0.2f, 1};
+const core::Colour kAgent{1, 0, 0, 1};
+const core::Colour kWall{0.55f, 0.55f, 0.6f, 0.35f};
+
+enum class Role : std::uint8_t { none, wall, freeBlock, carried, attached, agent };
+
+std::vector<std::string> readShapeFile(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  std::vector<std::string> rows;
+  std::string line;
+  while (std::getline(in, line)) {
+    while (!line.empty() && (line.back() == '\r' || line.back() == ' ')) line.pop_back();
+    if (line.empty() || line[0] == ';') continue;  // ';' starts a comment line
+    rows.push_back(line);
+  }
+  return rows;
+}
+}  // namespace
+
+class ConstructionWorld final : public plugin::WorldPlugin, public vc::Site {
+ public:
+  explicit ConstructionWorld(const plugin::Params& p)
+      : width_(p.real("arena-width")),
+        depth_(p.real("arena-depth")),
+        wallHeight_(p.real("wall-height")),
+        wallFriction_(p.real("friction")),
+        clearance_(p.real("clearance")),
+        spacing_(p.real("spacing")),
+        wallMargin_(p.real("wall-margin")),
+        floorDamping_(p.real("floor-damping")),
+        reach_(p.real("reach")),
+        cellSize_(p.real("grid-cell")) {}
+
+  core::WorldConfig configure(const open::Scenario& s, const plugin::Registry& registry) override {
+    const open::Origin& at = s.shape.origin;
+    auto fail = [&](const std::string& why) { return open::DocumentError(at.source, at.line, at.column, why); };
+    std::vector<std::string> rows = s.shape.rows;
+    if (!s.shape.file.empty()) {
+      if (!rows.empty()) throw fail("<shape> takes either a file or rows, not both");
+      std::filesystem::path f = s.directory / s.shape.file;
+      if (!std::filesystem::exists(f)) f = open::shareDir() / "shapes" / s.shape.file;
+      if (!std::filesystem::exists(f))
+        throw fail("shape file '" + s.shape.file + "' not found next to the scenario or in share/ves/shapes");
+      rows = readShapeFile(f);
+    }
+    std::optional<std::pair<int, int>> seed;
+    if (!s.shape.seed.empty()) {
+      auto comma = s.shape.seed.find(',');
+      seed = {std::stoi(s.shape.seed.substr(0, comma)), std::stoi(s.shape.seed.substr(comma + 1))};
+    }
+    try {
+      shape_ = vc::Shape::fromRows(rows, seed);
+    } catch (const std::invalid_argument& e) {
+      throw fail(std::string("shape: ") + e.what());
+    }
+    if (auto why = shape_.problem()) throw fail("shape cannot be built: " + *why);
+    if (s.blocks.count < shape_.size() - 1)
+      throw fail("the shape needs " + std::to_string(shape_.size() - 1) + " free blocks besides the seed; <blocks count> is " +
+                 std::to_string(s.blocks.count));
+    blockSize_ = s.blocks.size;
+    for (vc::Cell c : shape_.cells()) {
+      Vec2 p = cellCentre(c);
+      if (std::fabs(p.x) + blockSize_ / 2 > width_ / 2 - blockSize_ || std::fabs(p.y) + blockSize_ / 2 > depth_ / 2 - blockSize_)
+        throw fail("shape cell " + vc::cellText(c) + " lies outside the arena or against its wall");
+    }
+    if (!s.structure)
+      throw open::DocumentError(s.world.origin.source, s.world.origin.line, s.world.origin.column,
+                                "the construction world needs a <structure> element (e.g. plugin=\"communicating-blocks\")");
+    const open::PluginUse& su = *s.structure;
+    const plugin::PluginInfo& info = registry.require(plugin::Kind::structure, su.plugin, su.origin);
+    auto params = plugin::Params::resolve(info.params, su, "structure (" + su.plugin + ")");
+    std::unique_ptr<plugin::Plugin> made = info.create(params);
+    auto* st = dynamic_cast<vc::Structure*>(made.get());
+    if (!st) throw open::DocumentError(su.origin.source, su.origin.line, su.origin.column, "structure (" + su.plugin + ") is not a structure plugin");
+    made.release();
+    structure_.reset(st);
+
+    core::WorldConfig c;
+    const double t = 1.0;  // wall thickness
+    c.minX = -width_ / 2 - t;
+    c.maxX = width_ / 2 + t;
+    c.minY = -depth_ / 2 - t;
+    c.maxY = depth_ / 2 + t;
+    c.cellSize = cellSize_;
+    return c;
+  }
+
+  std::vector<EntityId> build(plugin::BuildContext& ctx) override {
+    core::World& w = ctx.world;
+    const open::Scenario& s = ctx.scenario;
+    world_ = &w;
+    // Walls: inner faces on the arena edge.
+    const double t = 1.0, hw = width_ / 2, hd = depth_ / 2, hz = wallHeight_ / 2;
+    auto wall = [&](double x, double y, double hx, double hy) {
+      core::BoxEntity b;
+      b.body = {x, y, hz, 0, hx, hy, hz, 0, wallFriction_, 0, 0, 0, false};
+      b.colour = kWall;
+      remember(w.addBox(b), Role::wall);
+    };
+    wall(hw + t / 2, 0, t / 2, hd + t);
+    wall(-hw - t / 2, 0, t / 2, hd + t);
+    wall(0, hd + t / 2, hw + t, t / 2);
+    wall(0, -hd - t / 2, hw + t, t / 2);
+
+    const double hb = blockSize_ / 2;
+    auto blockBody = [&](Vec2 p, double mass) {
+      core::BoxEntity b;
+      b.body = {p.x, p.y, hb, 0, hb, hb, hb, mass, s.blocks.friction, s.blocks.restitution, floorDamping_, floorDamping_, true};
+      return b;
+    };
+    // The seed block: attached from the start.
+    core::BoxEntity seed = blockBody(cellCentre({0, 0}), 0);
+    seed.colour = kAttached;
+    EntityId seedId = w.addBox(seed);
+    remember(seedId, Role::attached);
+    cellOfEntity_[seedId] = {0, 0};
+    filled_.assign(static_cast<std::size_t>(shape_.boxCells()), kNoEntity);
+    filled_[static_cast<std::size_t>(shape_.index({0, 0}))] = seedId;
+    filledCount_ = 1;
+    structure_->start(shape_);
+
+    vc::Cell lo = shape_.min(), hi = shape_.max();
+    Keepout keep{cellCentre(lo).x - hb - clearance_, cellCentre(lo).y - hb - clearance_,
+                 cellCentre(hi).x + hb + clearance_, cellCentre(hi).y + hb + clearance_};
+    Placement place(-hw + wallMargin_, -hd + wallMargin_, hw - wallMargin_, hd - wallMargin_, keep, spacing_);
+    core::Rng blockRng = w.seeds().stream("placement.blocks");
+    core::Rng agentRng = w.seeds().stream("placement.agents");
+    try {
+      for (int i = 0; i < s.blocks.count; ++i) {
+        core::BoxEntity b = blockBody(place.next(blockRng, "block", i), s.blocks.mass);
+        b.colour = kFree;
+        remember(w.addBox(b), Role::freeBlock);
+      }
+      std::vector<EntityId> agents;
+      const double ha = s.agents.size / 2;
+      for (int i = 0; i < s.agents.count; ++i) {
+        Vec2 p = place.next(agentRng, "agent", i);
+        core::BoxEntity a;
+        // Agents never rotate: their sensors are fixed to world axes.
+        a.body = {p.x, p.y, ha, 0, ha, ha, ha, s.agents.mass, s.blocks.friction, 0, 0, 0, false};
+        a.colour = kAgent;
+        EntityId id = w.addBox(a);
+        remember(id, Role::agent);
+        agents.push_back(id);
+      }
+      agentBodies_ = agents;
+      carrying_.assign(agents.size(), kNoEntity);
+      score_.assign(agents.size(), 0);
+      agentTop_ = 2 * ha;
+      w.addSystem(core::Phase::act, "construction.pick-up", [this](core::World&) { pickUps(); });
+      w.addSystem(core::Phase::post, "construction.attach", [this](core::World&) { post(); });
+      return agents;
+    } catch (const std::runtime_error& e) {
+      throw open::DocumentError(s.world.origin.source, s.world.origin.line, s.world.origin.column, e.what());
+    }
+  }
+
+  bool completed() const override { return filledCount_ == shape_.size(); }
+  int progress() const override { return filledCount_ - 1; }
+  int total() const override { return shape_.size() - 1; }
+  int agentScore(int a) const override { return score_[static_cast<std::size_t>(a)]; }
+  bool agentHolding(int a) const override { return carrying_[static_cast<std::size_t>(a)] != kNoEntity; }
+
+  // Site
+  bool isFreeBlock(EntityId e) const override { return role(e) == Role::freeBlock; }
+  bool isStructure(EntityId e) const override { return role(e) == Role::attached; }
+  vc::SideState side(EntityId block, vc::Face f) const override {
+    if (!isStructure(block)) return vc::SideState::notAttachable;
+    return structure_->side(cellOfEntity_.at(block), f);
+  }
+  bool hasNeighbour(EntityId block, vc::Face f) const override {
+    if (!isStructure(block)) return false;
+    int i = shape_.index(cellOfEntity_.at(block) + vc::offset(f));
+    return i >= 0 && filled_[static_cast<std::size_t>(i)] != kNoEntity;
+  }
+  EntityId carriedBy(int agent) const override { return carrying_[static_cast<std::size_t>(agent)]; }
+  void requestPickUp(int agent, EntityId block) override { pickUpRequests_.push_back({agent, block}); }
+  void requestAttach(int agent, EntityId neighbour, vc::Face f) override { attachRequests_.push_back({agent, neighbour, f}); }
+
+  Vec2 cellCentre(vc::Cell c) const { return {c.x * blockSize_, c.y * blockSize_}; }
+
+ private:
+  struct PickUp { int agent; EntityId block; };
+  struct Attach { int agent; EntityId neighbour; vc::Face face; };
+
+  Role role(EntityId e) const { return e < roles_.size() ? roles_[e] : Role::none; }
+  void remember(EntityId e, Role r) {
+    if (roles_.size() <= e) roles_.resize(e + 1, Role::none);
+    roles_[e] = r;
+  }
+  Vec2 centre(EntityId e) const { return {world_->entities()[e].box.x, world_->entities()[e].box.y}; }
+
+  void pickUps() {
+    for (const PickUp& r : pickUpRequests_) {
+      auto a = static_cast<std::size_t>(r.agent);
+      if (carrying_[a] != kNoEntity || !isFreeBlock(r.block)) continue;
+      if ((centre(r.block) - centre(agentBodies_[a])).length() > reach_) continue;
+      world_->detach(r.block);
+      remember(r.block, Role::carried);
+      carrying_[a] = r.block;
+      ride(r.agent);
+      world_->log().add({world_->frame(), "pick-up", r.agent, r.block, 0, 0, {}});
+    }
+    pickUpRequests_.clear();
+  }
+
+  // A carried block sits on its agent, above every floor-level ray.
+  void ride(int agent) {
+    EntityId b = carrying_[static_cast<std::size_t>(agent)];
+    Vec2 p = centre(agentBodies_[static_cast<std::size_t>(agent)]);
+    world_->place(b, p.x, p.y, 0, agentTop_, agentTop_ + blockSize_);
+  }
+
+  bool cellClear(vc::Cell c, int agent) const {
+    Vec2 p = cellCentre(c);
+    const double h = blockSize_ / 2 - 0.05;
+    EntityId self = agentBodies_[static_cast<std::size_t>(agent)];
+    EntityId carried = carrying_[static_cast<std::size_t>(agent)];
+    bool clear = true;
+    world_->grid().forEachInBox(p.x - h, p.y - h, p.x + h, p.y + h, [&](EntityId id) {
+      if (id == self || id == carried || !clear) return;
+      const core::Footprint& b = world_->entities()[id].box;
+      if (b.z0 > 0.5 * blockSize_) return;  // above the floor layer
+      double x0, y0, x1, y1;
+      b.bounds(x0, y0, x1, y1);
+      if (x1 > p.x - h && x0 < p.x + h && y1 > p.y - h && y0 < p.y + h) clear = false;
+    });
+    return clear;
+  }
+
+  void post() {
+    for (const Attach& r : attachRequests_) {
+      auto a = static_cast<std::size_t>(r.agent);
+      EntityId block = carrying_[a];
+      if (block == kNoEntity || !isStructure(r.neighbour)) continue;
+      vc::Cell cell = cellOfEntity_.at(r.neighbour) + vc::offset(r.face);
+      if (!shape_.contains(cell) || filled_[static_cast<std::size_t>(shape_.index(cell))] != kNoEntity) continue;
+      if (structure_->side(cellOfEntity_.at(r.neighbour), r.face) != vc::SideState::attachable) continue;
+      if (!cellClear(cell, r.agent)) continue;
+      Vec2 p = cellCentre(cell);
+      world_->makeStatic(block, p.x, p.y, 0);
+      world_->entities()[block].colour = kAttached;
+      remember(block, Role::attached);
+      cellOfEntity_[block] = cell;
+      filled_[static_cast<std::size_t>(shape_.index(cell))] = block;
+      ++filledCount_;
+      carrying_[a] = kNoEntity;
+      ++score_[a];
+      // The agent was standing in the cell; it steps back out of it.
+      Vec2 back = cellCentre(cell + vc::offset(r.face));
+      world_->place(agentBodies_[a], back.x, back.y, 0, 0, agentTop_);
+      structure_->attached(cell, world_->frame());
+      world_->log().add({world_->frame(), "attach", r.agent, block, cell.x, cell.y, {}});
+      if (completed()) world_->log().add({world_->frame(), "completed", -1, kNoEntity, 0, 0, {}});
+    }
+    attachRequests_.clear();
+    structure_->deliver(world_->frame());
+    for (std::size_t a = 0; a < carrying_.size(); ++a)
+      if (carrying_[a] != kNoEntity) ride(static_cast<int>(a));
+  }
+
+  double width_, depth_, wallHeight_, wallFriction_, clearance_, spacing_, wallMargin_, floorDamping_, reach_, cellSize_;
+  double blockSize_ = 1, agentTop_ = 1;
+  vc::Shape shape_;
+  std::unique_ptr<vc::Structure> structure_;
+  core::World* world_ = nullptr;
+  std::vector<Role> roles_;
+  std::unordered_map<EntityId, vc::Cell> cellOfEntity_;
+  std::vector<EntityId> filled_;  // by shape index
+  int filledCount_ = 0;
+  std::vector<EntityId> agentBodies_;
+  std::vector<EntityId> carrying_;
+  std::vector<int> score_;
+  std::vector<PickUp> pickUpRequests_;
+  std::vector<Attach> attachRequests_;
+};
+
+VES_PLUGIN(world, ConstructionWorld, "construction",
+           "Walled arena with unit blocks, agents and a seed block; agents build the target shape.",
+           ves::param::real("arena-width", 51, "ft", "inner width of the arena (x)", 4.0),
+           ves::param::real("arena-depth", 51, "ft", "inner depth of the arena (y)", 4.0),
+           ves::param::real("wall-height", 51, "ft", "height of the walls", 0.1),
+           ves::param::real("friction", 0.5, "", "friction of walls", 0.0),
+           ves::param::real("clearance", 1.6, "ft", "free margin around the shape's bounding box at placement", 0.0),
+           ves::param::real("spacing", 1.1, "ft", "least centre gap between placed blocks and agents (per axis)", 1.0),
+           ves::param::real("wall-margin", 1.5, "ft", "least distance from a wall to a placed centre", 0.5),
+           ves::param::real("floor-damping", 0.9, "1/s", "floor friction on free blocks, as linear damping", 0.0, 1.0),
+           ves::param::real("reach", 1.5, "ft", "largest centre distance at which an agent can pick up a block", 0.5),
+           ves::param::real("grid-cell", 1.0, "ft", "cell size of the ray grid", 0.25, 8.0))
+
+}  // namespace ves::plugins::construction

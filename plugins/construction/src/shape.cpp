@@ -1,0 +1,135 @@
+#include "ves/construction/shape.h"
+
+#include <deque>
+#include <stdexcept>
+
+#include "ves/construction/site.h"
+
+namespace ves::construction {
+
+const char* faceName(Face f) {
+  static const char* n[] = {"east", "north", "west", "south"};
+  return n[static_cast<int>(f)];
+}
+
+const char* sideStateName(SideState s) {
+  static const char* n[] = {"not-attachable", "attachable", "forbidden"};
+  return n[static_cast<int>(s)];
+}
+
+Site::~Site() = default;
+
+std::string cellText(Cell c) { return "(" + std::to_string(c.x) + ", " + std::to_string(c.y) + ")"; }
+
+Shape Shape::fromRows(const std::vector<std::string>& rows, std::optional<std::pair<int, int>> seedOverride) {
+  if (rows.empty()) throw std::invalid_argument("the shape has no rows");
+  std::optional<std::pair<int, int>> seed = seedOverride;
+  int seeds = 0;
+  for (int r = 0; r < static_cast<int>(rows.size()); ++r)
+    for (int c = 0; c < static_cast<int>(rows[static_cast<std::size_t>(r)].size()); ++c) {
+      char ch = rows[static_cast<std::size_t>(r)][static_cast<std::size_t>(c)];
+      if (ch != '#' && ch != 'S' && ch != '.')
+        throw std::invalid_argument("row " + std::to_string(r + 1) + ", column " + std::to_string(c + 1) +
+                                    ": unexpected '" + std::string(1, ch) + "' (use '#', 'S' or '.')");
+      if (ch == 'S') {
+        ++seeds;
+        if (!seedOverride) seed = {c, r};
+      }
+    }
+  if (!seedOverride && seeds == 0) throw std::invalid_argument("the shape has no seed cell: mark it 'S'");
+  if (!seedOverride && seeds > 1) throw std::invalid_argument("the shape has " + std::to_string(seeds) + " seed cells; it needs exactly one 'S'");
+  auto [sc, sr] = *seed;
+  auto at = [&](int c, int r) -> char {
+    if (r < 0 || r >= static_cast<int>(rows.size())) return '.';
+    const std::string& row = rows[static_cast<std::size_t>(r)];
+    return c >= 0 && c < static_cast<int>(row.size()) ? row[static_cast<std::size_t>(c)] : '.';
+  };
+  if (at(sc, sr) == '.')
+    throw std::invalid_argument("the seed cell (column " + std::to_string(sc + 1) + ", row " + std::to_string(sr + 1) +
+                                ") is outside the shape");
+  Shape s;
+  bool any = false;
+  for (int r = 0; r < static_cast<int>(rows.size()); ++r)
+    for (int c = 0; c < static_cast<int>(rows[static_cast<std::size_t>(r)].size()); ++c) {
+      if (at(c, r) == '.') continue;
+      Cell cell{c - sc, sr - r};
+      if (!any) s.min_ = s.max_ = cell;
+      any = true;
+      s.min_ = {std::min(s.min_.x, cell.x), std::min(s.min_.y, cell.y)};
+      s.max_ = {std::max(s.max_.x, cell.x), std::max(s.max_.y, cell.y)};
+      s.cells_.push_back(cell);
+    }
+  s.width_ = s.max_.x - s.min_.x + 1;
+  s.height_ = s.max_.y - s.min_.y + 1;
+  s.mask_.assign(static_cast<std::size_t>(s.width_ * s.height_), 0);
+  for (Cell c : s.cells_) s.mask_[static_cast<std::size_t>(s.index(c))] = 1;
+  return s;
+}
+
+int Shape::index(Cell c) const {
+  if (c.x < min_.x || c.y < min_.y || c.x > max_.x || c.y > max_.y) return -1;
+  return (c.y - min_.y) * width_ + (c.x - min_.x);
+}
+
+Cell Shape::cellAt(int i) const { return {min_.x + i % width_, min_.y + i / width_}; }
+
+std::optional<std::string> Shape::problem() const {
+  // 4-connected from the seed.
+  std::vector<char> seen(mask_.size(), 0);
+  std::deque<Cell> q{Cell{0, 0}};
+  seen[static_cast<std::size_t>(index({0, 0}))] = 1;
+  while (!q.empty()) {
+    Cell c = q.front();
+    q.pop_front();
+    for (Face f : kFaces) {
+      Cell n = c + offset(f);
+      int i = index(n);
+      if (i >= 0 && mask_[static_cast<std::size_t>(i)] && !seen[static_cast<std::size_t>(i)]) {
+        seen[static_cast<std::size_t>(i)] = 1;
+        q.push_back(n);
+      }
+    }
+  }
+  for (Cell c : cells_)
+    if (!seen[static_cast<std::size_t>(index(c))]) return "cell " + cellText(c) + " is not 4-connected to the seed";
+
+  // No holes: every empty cell of the bounding box reaches the outside.
+  std::vector<char> outside(mask_.size(), 0);
+  std::deque<Cell> e;
+  for (int i = 0; i < static_cast<int>(mask_.size()); ++i) {
+    Cell c = cellAt(i);
+    bool border = c.x == min_.x || c.x == max_.x || c.y == min_.y || c.y == max_.y;
+    if (border && !mask_[static_cast<std::size_t>(i)]) {
+      outside[static_cast<std::size_t>(i)] = 1;
+      e.push_back(c);
+    }
+  }
+  while (!e.empty()) {
+    Cell c = e.front();
+    e.pop_front();
+    for (Face f : kFaces) {
+      Cell n = c + offset(f);
+      int i = index(n);
+      if (i >= 0 && !mask_[static_cast<std::size_t>(i)] && !outside[static_cast<std::size_t>(i)]) {
+        outside[static_cast<std::size_t>(i)] = 1;
+        e.push_back(n);
+      }
+    }
+  }
+  for (int i = 0; i < static_cast<int>(mask_.size()); ++i)
+    if (!mask_[static_cast<std::size_t>(i)] && !outside[static_cast<std::size_t>(i)])
+      return "the shape has a hole at cell " + cellText(cellAt(i));
+
+  // Concavities at least two cells wide: no single empty cell between two
+  // shape cells in a row or a column (an agent could not slot a block there).
+  for (int i = 0; i < static_cast<int>(mask_.size()); ++i) {
+    if (mask_[static_cast<std::size_t>(i)]) continue;
+    Cell c = cellAt(i);
+    if ((contains(c + Cell{1, 0}) && contains(c + Cell{-1, 0})) ||
+        (contains(c + Cell{0, 1}) && contains(c + Cell{0, -1})))
+      return "one-cell-wide gap at cell " + cellText(c) + "; concavities must be at least two cells wide";
+  }
+  return std::nullopt;
+}
+
+}  // namespace ves::construction

@@ -1,0 +1,81 @@
+// A colour detector: one ray sweeping counter-clockwise in small steps, a few
+// steps a frame, stopping at the first hit whose object has the wanted colour;
+// the next frame goes on from that angle. A target seen recently is kept for a
+// while (hold-frames), then forgotten, so no target sticks for ever.
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+#include "colour.h"
+#include "ves/plugin/agent.h"
+#include "ves/plugin/register.h"
+
+namespace ves::plugins::sensors {
+
+class ColourDetector final : public plugin::DetectorSensor {
+ public:
+  explicit ColourDetector(const plugin::Params& p)
+      : colour_(parseColour(p.text("colour"))),
+        tolerance_(static_cast<float>(p.real("tolerance"))),
+        range_(p.real("range")),
+        sweep_(p.real("rate")),
+        step_(p.real("step") * std::numbers::pi / 180),
+        height_(p.real("height")),
+        holdFrames_(p.integer("hold-frames")) {}
+
+  void sense(const plugin::SenseContext& ctx) override {
+    const core::World& w = ctx.world;
+    const core::Vec2 o = ctx.agent.position(w);
+    // A remembered target must still be what we look for and within reach.
+    if (target_ && (!matches(w, target_->entity) || distanceTo(w, o, target_->entity) > range_)) target_.reset();
+    const int steps = std::max(1, static_cast<int>(std::lround(sweep_ / step_)));
+    for (int i = 0; i < steps; ++i) {
+      core::RayHit hit = w.cast(o, core::fromAngle(angle_), range_, height_, ctx.agent.body());
+      if (hit && matches(w, hit.entity)) {
+        target_ = plugin::Detection{hit.entity, {}, 0};
+        lastSeen_ = w.frame();
+        break;  // stay on this angle for the next frame
+      }
+      angle_ = std::fmod(angle_ + step_, 2 * std::numbers::pi);
+    }
+    if (target_ && holdFrames_ >= 0 && w.frame() - lastSeen_ > static_cast<std::uint64_t>(holdFrames_)) target_.reset();
+    if (target_) {
+      const auto& b = w.entities()[target_->entity].box;
+      target_->position = {b.x, b.y};
+      target_->distance = (target_->position - o).length();
+    }
+  }
+
+  std::optional<plugin::Detection> detection() const override { return target_; }
+  void forget() override { target_.reset(); }
+
+ private:
+  bool matches(const core::World& w, core::EntityId e) const {
+    const core::Entity& en = w.entities()[e];
+    return en.colour.near(colour_, tolerance_) && en.inGrid && height_ >= en.box.z0 && height_ <= en.box.z1;
+  }
+  static double distanceTo(const core::World& w, core::Vec2 o, core::EntityId e) {
+    const auto& b = w.entities()[e].box;
+    return (core::Vec2{b.x, b.y} - o).length();
+  }
+
+  core::Colour colour_;
+  float tolerance_;
+  double range_, sweep_, step_, height_;
+  std::int64_t holdFrames_;
+  double angle_ = 0;
+  std::optional<plugin::Detection> target_;
+  std::uint64_t lastSeen_ = 0;
+};
+
+VES_PLUGIN(sensor, ColourDetector, "colour-detector",
+           "Sweeping ray that reports the first object of a given colour (e.g. free blocks, the structure).",
+           ves::param::text("colour", "white", "colour to detect: white, dark-grey, grey, red or r,g,b"),
+           ves::param::real("tolerance", 0.05, "", "largest difference per colour component", 0.0, 1.0),
+           ves::param::real("range", 70, "ft", "length of the ray", 0.0),
+           ves::param::real("rate", 0.2, "rad/frame", "angle swept per frame", 0.0),
+           ves::param::real("step", 1.12, "deg", "angle between successive rays of the sweep", 0.01, 360.0),
+           ves::param::real("height", 0.5, "ft", "height of the ray above the floor", 0.0),
+           ves::param::integer("hold-frames", 30, "frames a target is kept after it was last seen (-1: until lost)", -1))
+
+}  // namespace ves::plugins::sensors

@@ -1,0 +1,7 @@
+add_executable(ves main.cpp cli_context.cpp run_command.cpp validate_command.cpp plugins_command.cpp bench_command.cpp)
+target_link_libraries(ves PRIVATE ves_plugin ves_open ves_core nlohmann_json::nlohmann_json)
+if(TARGET CLI11::CLI11)
+  target_link_libraries(ves PRIVATE CLI11::CLI11)
+endif()
+# Plugins and data are found relative to the binary; build them with it.
+add_dependencies(ves construction sensors algorithms ves_xml ves_shapes)

@@ -1,0 +1,108 @@
+// ves bench rays | frames: performance figures, printed (never asserted).
+//   rays   — ns per ray: the core's grid against Bullet's rayTest, same rays
+//   frames — frames per second of the thesis case at several agent counts
+#include <chrono>
+#include <iomanip>
+#include <iostream>
+#include <numbers>
+
+#include "commands.h"
+#include "ves/open/install_layout.h"
+#include "ves/open/scenario_loader.h"
+#include "ves/plugin/simulation.h"
+
+namespace ves::cli {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+std::string defaultScenario() { return (open::shareDir() / "scenarios" / "thesis-testcase.xml").string(); }
+
+int benchRays(CliContext& ctx, const std::string& file, int rays, double range) {
+  open::Scenario s = open::loadScenario(ctx.reader(), file, {"agents.count=24", "blocks.count=24"});
+  plugin::Simulation sim(s, ctx.registry());
+  for (int i = 0; i < 120; ++i) sim.step();  // let things move off their placements
+  core::World& w = sim.world();
+  core::Rng rng(12345);
+  struct Ray { core::Vec2 o, d; core::EntityId self; };
+  std::vector<Ray> set;
+  for (int i = 0; i < rays; ++i) {
+    const plugin::Agent& a = sim.agents()[rng.below(sim.agents().size())];
+    set.push_back({a.position(w), core::fromAngle(rng.uniform(0, 2 * std::numbers::pi)), a.body()});
+  }
+  // Bullet's ray starts at the agent's centre, inside the agent; start both
+  // just outside it so they see the same world.
+  for (Ray& r : set) r.o = r.o + r.d * 0.75;
+  double sink = 0;
+  int agree = 0;
+  auto t0 = Clock::now();
+  for (const Ray& r : set) sink += w.cast(r.o, r.d, range, 0.5).distance;
+  auto t1 = Clock::now();
+  for (const Ray& r : set) sink += w.physics().rayTest(r.o.x, r.o.y, 0.5, r.d.x, r.d.y, range).distance;
+  auto t2 = Clock::now();
+  for (const Ray& r : set) {
+    auto g = w.cast(r.o, r.d, range, 0.5);
+    auto b = w.physics().rayTest(r.o.x, r.o.y, 0.5, r.d.x, r.d.y, range);
+    int gb = g ? w.entities()[g.entity].body : -1;
+    if (gb == b.body && (!g || std::fabs(g.distance - b.distance) < 1e-4)) ++agree;
+  }
+  const double grid = std::chrono::duration<double, std::nano>(t1 - t0).count() / rays;
+  const double bullet = std::chrono::duration<double, std::nano>(t2 - t1).count() / rays;
+  std::cout << std::fixed << std::setprecision(1) << "rays: " << rays << " random rays of " << range
+            << " ft from 24 agents among 24 blocks, 51 x 51 ft arena\n"
+            << "  grid   " << grid << " ns/ray\n  bullet " << bullet << " ns/ray (btCollisionWorld::rayTest)\n"
+            << "  speedup " << std::setprecision(1) << bullet / grid << "x; same first hit on " << agree << "/" << rays
+            << (sink == -1 ? "" : "") << "\n";
+  return kOk;
+}
+
+int benchFrames(CliContext& ctx, const std::string& file, const std::vector<int>& counts, std::uint64_t frames) {
+  std::cout << "frames: thesis case, one core, no rendering, " << frames << " frames per count\n";
+  for (int n : counts) {
+    open::Scenario s = open::loadScenario(ctx.reader(), file, {"agents.count=" + std::to_string(n)});
+    std::uint64_t done = 0, seed = 1;
+    double seconds = 0;
+    while (done < frames) {
+      s.run.seed = seed++;
+      plugin::Simulation sim(s, ctx.registry());
+      auto t0 = Clock::now();
+      while (!sim.completed() && done < frames) {
+        sim.step();
+        ++done;
+      }
+      seconds += std::chrono::duration<double>(Clock::now() - t0).count();
+    }
+    std::cout << "  " << std::setw(2) << n << " agents: " << std::fixed << std::setprecision(0)
+              << static_cast<double>(done) / seconds << " frames/s (" << std::setprecision(1)
+              << static_cast<double>(done) / seconds / 60.0 << "x real time)\n";
+  }
+  return kOk;
+}
+
+}  // namespace
+
+void addBenchCommand(CLI::App& app, CliContext& ctx, int& result) {
+  auto* cmd = app.add_subcommand("bench", "Print performance figures (build Release to measure)");
+  cmd->require_subcommand(1);
+  auto file = std::make_shared<std::string>();
+  auto* rays = cmd->add_subcommand("rays", "ns per ray: grid vs Bullet rayTest");
+  auto n = std::make_shared<int>(200000);
+  auto range = std::make_shared<double>(72.12);
+  rays->add_option("--scenario", *file, "scenario (default: thesis-testcase)");
+  rays->add_option("--rays", *n, "rays to cast")->check(CLI::PositiveNumber);
+  rays->add_option("--range", *range, "ray length, ft");
+  rays->callback([&ctx, &result, file, n, range] {
+    result = guarded([&] { return benchRays(ctx, file->empty() ? defaultScenario() : *file, *n, *range); });
+  });
+  auto* fr = cmd->add_subcommand("frames", "frames per second of the thesis case");
+  auto counts = std::make_shared<std::vector<int>>(std::vector<int>{1, 12, 24});
+  auto frames = std::make_shared<std::uint64_t>(20000);
+  fr->add_option("--scenario", *file, "scenario (default: thesis-testcase)");
+  fr->add_option("--agents", *counts, "agent counts")->delimiter(',');
+  fr->add_option("--frames", *frames, "frames per agent count")->check(CLI::PositiveNumber);
+  fr->callback([&ctx, &result, file, counts, frames] {
+    result = guarded([&] { return benchFrames(ctx, file->empty() ? defaultScenario() : *file, *counts, *frames); });
+  });
+}
+
+}  // namespace ves::cli

@@ -1,0 +1,18 @@
+#pragma once
+#include <CLI/CLI.hpp>
+#include <functional>
+
+#include "cli_context.h"
+
+namespace ves::cli {
+
+// Each adds its subcommand; `result` receives the exit code when it runs.
+void addRunCommand(CLI::App& app, CliContext& ctx, int& result);
+void addValidateCommand(CLI::App& app, CliContext& ctx, int& result);
+void addPluginsCommand(CLI::App& app, CliContext& ctx, int& result);
+void addBenchCommand(CLI::App& app, CliContext& ctx, int& result);
+
+// Runs f, turning the errors users can cause into one line and an exit code.
+int guarded(const std::function<int()>& f);
+
+}  // namespace ves::cli

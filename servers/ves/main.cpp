@@ -1,0 +1,43 @@
+#include <iostream>
+
+#include "commands.h"
+#include "ves/open/document_error.h"
+
+namespace ves::cli {
+
+int guarded(const std::function<int()>& f) {
+  try {
+    return f();
+  } catch (const open::DocumentError& e) {
+    std::cerr << "ves: " << e.what() << "\n";
+    return kBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "ves: " << e.what() << "\n";
+    return kFailure;
+  }
+}
+
+}  // namespace ves::cli
+
+int main(int argc, char** argv) {
+  using namespace ves::cli;
+  CLI::App app{"VES: virtual engineering for self-organising swarms"};
+  app.require_subcommand(1);
+  CliContext ctx;
+  int result = kOk;
+  addRunCommand(app, ctx, result);
+  addValidateCommand(app, ctx, result);
+  addPluginsCommand(app, ctx, result);
+  addBenchCommand(app, ctx, result);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "ves: " << e.what() << " (ves --help)\n";
+    return kBadInput;
+  }
+  return result;
+}

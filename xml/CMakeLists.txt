@@ -1,0 +1,17 @@
+# Schemas and scenarios are copied into the build tree's share/ves so binaries
+# find them exactly as they would in an install prefix.
+file(GLOB VES_SCHEMAS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/schema/*.xsd)
+file(GLOB VES_SCENARIOS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/*.xml)
+set(out ${CMAKE_BINARY_DIR}/${VES_SHARE_SUBDIR})
+set(copied)
+foreach(f ${VES_SCHEMAS})
+  get_filename_component(n ${f} NAME)
+  add_custom_command(OUTPUT ${out}/schema/${n} COMMAND ${CMAKE_COMMAND} -E copy ${f} ${out}/schema/${n} DEPENDS ${f})
+  list(APPEND copied ${out}/schema/${n})
+endforeach()
+foreach(f ${VES_SCENARIOS})
+  get_filename_component(n ${f} NAME)
+  add_custom_command(OUTPUT ${out}/scenarios/${n} COMMAND ${CMAKE_COMMAND} -E copy ${f} ${out}/scenarios/${n} DEPENDS ${f})
+  list(APPEND copied ${out}/scenarios/${n})
+endforeach()
+add_custom_target(ves_xml ALL DEPENDS ${copied})
