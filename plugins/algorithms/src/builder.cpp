@@ -19,7 +19,8 @@ class Builder final : public plugin::Controller {
   explicit Builder(const plugin::Params& p)
       : speed_(p.real("speed")), followSpeed_(p.real("follow-speed")), slowSpeed_(p.real("slow-speed")),
         slowRadius_(p.real("slow-radius")), closeBlock_(p.real("close-block")), closeSite_(p.real("close-site")),
-        siteGain_(p.real("site-gain")), lostFrames_(static_cast<int>(p.integer("lost-frames"))),
+        siteGain_(p.real("site-gain")), overshoot_(p.real("overshoot")),
+        alignTolerance_(p.real("align-tolerance")), lostFrames_(static_cast<int>(p.integer("lost-frames"))),
         cooldownFrames_(static_cast<int>(p.integer("cooldown-frames"))),
         labels_{p.text("block-sensor"), p.text("site-sensor"), p.text("hold-sensor"), p.text("perimeter-sensor")} {}
 
@@ -115,9 +116,15 @@ class Builder final : public plugin::Controller {
     if (!any) {
       if (hadContact_) {
         if (++lost_ > lostFrames_) return stopBuilding(0);
-        // Convex corner: turn left around it; the structure will be on the
-        // face opposite the old direction of travel.
-        face_ = vc::opposite(vc::clockwise(face_));
+        // Convex corner: go on a little until clear of the block (the rays
+        // start inside the corners), then turn left around it; the structure
+        // will be on the face opposite the old direction of travel.
+        const int overshoot = static_cast<int>(std::ceil(overshoot_ / (followSpeed_ * w.timestep())));
+        if (lost_ <= overshoot) {
+          ctx.agent.command.velocity = dirOf(vc::clockwise(face_)) * followSpeed_;
+          return;
+        }
+        if (lost_ == overshoot + 1) face_ = vc::opposite(vc::clockwise(face_));
         move(ctx, face_, -1);
         return;
       }
@@ -148,16 +155,19 @@ class Builder final : public plugin::Controller {
 
     // Lined up with a block on the contact face? Ask it about the face we are beside.
     const Vec2 along = dirOf(vc::clockwise(face_));
-    const double tol = 0.5 * followSpeed_ * w.timestep() + 1e-3;
+    const double tol = alignTolerance_;
+    bool aligned = false;
     for (EntityId b : touched[static_cast<int>(face_)]) {
       if (b == kNoEntity) continue;
       const auto& bb = w.entities()[b].box;
       if (std::fabs((pos - Vec2{bb.x, bb.y}).dot(along)) > tol) continue;
+      aligned = true;
       vc::Face toward = vc::opposite(face_);
-      if (asked_.first == b && asked_.second == toward) continue;
+      if (asked_.first == b && asked_.second == toward) continue;  // once per pass
       asked_ = {b, toward};
       if (site_->side(b, toward) == vc::SideState::attachable) site_->requestAttach(ctx.agent.index(), b, toward);
     }
+    if (!aligned) asked_ = {kNoEntity, vc::Face::east};
   }
 
   static Vec2 dirOf(vc::Face f) { return {double(vc::offset(f).x), double(vc::offset(f).y)}; }
@@ -171,7 +181,7 @@ class Builder final : public plugin::Controller {
     ctx.agent.command.velocity = v;
   }
 
-  double speed_, followSpeed_, slowSpeed_, slowRadius_, closeBlock_, closeSite_, siteGain_;
+  double speed_, followSpeed_, slowSpeed_, slowRadius_, closeBlock_, closeSite_, siteGain_, overshoot_, alignTolerance_;
   int lostFrames_, cooldownFrames_;
   std::string labels_[4];
   vc::Site* site_ = nullptr;
@@ -196,6 +206,8 @@ VES_PLUGIN(controller, Builder, "builder",
            ves::param::real("close-block", 1.5, "ft", "centre distance at which a touched block can be picked up", 0.0),
            ves::param::real("close-site", 1.614, "ft", "distance to the site at which build mode starts", 0.0),
            ves::param::real("site-gain", 8.0, "ft^2", "extra site attraction: F_ct = 1 + gain/d^2", 0.0),
+           ves::param::real("overshoot", 0.12, "ft", "distance travelled past a convex corner before turning", 0.0),
+           ves::param::real("align-tolerance", 0.25, "ft", "how far off a block's axis still counts as lined up with it", 0.0, 0.5),
            ves::param::integer("lost-frames", 45, "frames without structure contact before leaving build mode", 1),
            ves::param::integer("cooldown-frames", 30, "frames before build mode may start again after an obstacle", 0),
            ves::param::text("block-sensor", "block", "label of the free-block detector"),
