@@ -22,6 +22,7 @@ class Builder final : public plugin::Controller {
         siteGain_(p.real("site-gain")), overshoot_(p.real("overshoot")),
         alignTolerance_(p.real("align-tolerance")), lostFrames_(static_cast<int>(p.integer("lost-frames"))),
         cooldownFrames_(static_cast<int>(p.integer("cooldown-frames"))),
+        giveUpFrames_(static_cast<int>(p.integer("give-up-frames"))),
         labels_{p.text("block-sensor"), p.text("site-sensor"), p.text("hold-sensor"), p.text("perimeter-sensor")} {}
 
   void bind(plugin::ControlContext& ctx) override {
@@ -44,8 +45,22 @@ class Builder final : public plugin::Controller {
     if (!hold_->active()) {
       building_ = false;
       auto det = blocks_->detection();
-      if (det && det->distance <= closeBlock_ && touching(det->entity)) site_->requestPickUp(a.index(), det->entity);
+      // No target sticks for ever: one not reached in time is passed over.
+      if (det && det->entity != fetching_) fetching_ = det->entity, fetchSince_ = ctx.world.frame();
+      if (det && ctx.world.frame() - fetchSince_ > static_cast<std::uint64_t>(giveUpFrames_)) {
+        blocks_->forget(static_cast<std::uint64_t>(giveUpFrames_));
+        fetching_ = kNoEntity;
+        det.reset();
+      }
       a.mode = det ? "fetch" : "search";
+      if (det && det->distance <= closeBlock_ && touching(det->entity)) site_->requestPickUp(a.index(), det->entity);
+      if (det && det->distance <= slowRadius_) {
+        // Final approach: straight at the block. Obstacles beside it (the
+        // structure, a wall) would otherwise hold the agent off.
+        heading_ = (det->position - pos).normalized();
+        a.command.velocity = heading_ * slowSpeed_;
+        return;
+      }
       navigate(ctx, pos, det, 1.0, speed_);
       return;
     }
@@ -182,10 +197,12 @@ class Builder final : public plugin::Controller {
   }
 
   double speed_, followSpeed_, slowSpeed_, slowRadius_, closeBlock_, closeSite_, siteGain_, overshoot_, alignTolerance_;
-  int lostFrames_, cooldownFrames_;
+  int lostFrames_, cooldownFrames_, giveUpFrames_;
+  EntityId fetching_ = kNoEntity;
+  std::uint64_t fetchSince_ = 0;
   std::string labels_[4];
   vc::Site* site_ = nullptr;
-  const plugin::DetectorSensor* blocks_ = nullptr;
+  plugin::DetectorSensor* blocks_ = nullptr;
   const plugin::DetectorSensor* sites_ = nullptr;
   const plugin::BinarySensor* hold_ = nullptr;
   const plugin::RaySetSensor* perimeter_ = nullptr;
@@ -210,6 +227,7 @@ VES_PLUGIN(controller, Builder, "builder",
            ves::param::real("align-tolerance", 0.25, "ft", "how far off a block's axis still counts as lined up with it", 0.0, 0.5),
            ves::param::integer("lost-frames", 45, "frames without structure contact before leaving build mode", 1),
            ves::param::integer("cooldown-frames", 30, "frames before build mode may start again after an obstacle", 0),
+           ves::param::integer("give-up-frames", 1800, "frames to reach a target block before passing it over", 1),
            ves::param::text("block-sensor", "block", "label of the free-block detector"),
            ves::param::text("site-sensor", "site", "label of the structure detector"),
            ves::param::text("hold-sensor", "hold", "label of the hold sensor"),

@@ -1,7 +1,8 @@
 // A colour detector: one ray sweeping counter-clockwise in small steps, a few
 // steps a frame, stopping at the first hit whose object has the wanted colour;
-// the next frame goes on from that angle. A target seen recently is kept for a
-// while (hold-frames), then forgotten, so no target sticks for ever.
+// the next frame goes on from that angle. Once it has a target it stays on it
+// while it can see it; a target hidden for longer than hold-frames is dropped
+// and the sweep resumes, so no target sticks for ever.
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -26,19 +27,8 @@ class ColourDetector final : public plugin::DetectorSensor {
   void sense(const plugin::SenseContext& ctx) override {
     const core::World& w = ctx.world;
     const core::Vec2 o = ctx.agent.position(w);
-    // A remembered target must still be what we look for and within reach.
-    if (target_ && (!matches(w, target_->entity) || distanceTo(w, o, target_->entity) > range_)) target_.reset();
-    const int steps = std::max(1, static_cast<int>(std::lround(sweep_ / step_)));
-    for (int i = 0; i < steps; ++i) {
-      core::RayHit hit = w.cast(o, core::fromAngle(angle_), range_, height_, ctx.agent.body());
-      if (hit && matches(w, hit.entity)) {
-        target_ = plugin::Detection{hit.entity, {}, 0};
-        lastSeen_ = w.frame();
-        break;  // stay on this angle for the next frame
-      }
-      angle_ = std::fmod(angle_ + step_, 2 * std::numbers::pi);
-    }
-    if (target_ && holdFrames_ >= 0 && w.frame() - lastSeen_ > static_cast<std::uint64_t>(holdFrames_)) target_.reset();
+    if (target_) track(w, o, ctx.agent.body());
+    if (!target_) sweep(w, o, ctx.agent.body());
     if (target_) {
       const auto& b = w.entities()[target_->entity].box;
       target_->position = {b.x, b.y};
@@ -47,9 +37,48 @@ class ColourDetector final : public plugin::DetectorSensor {
   }
 
   std::optional<plugin::Detection> detection() const override { return target_; }
-  void forget() override { target_.reset(); }
+  void forget(std::uint64_t ignoreFrames) override {
+    if (target_ && ignoreFrames) {
+      ignored_ = target_->entity;
+      ignoreUntil_ = lastSeen_ + ignoreFrames;
+    }
+    target_.reset();
+  }
 
  private:
+  // Locked on: one ray at the target each frame keeps the ray pointing at it.
+  // Hidden, it is remembered for hold-frames; gone or changed, it is dropped.
+  void track(const core::World& w, core::Vec2 o, core::EntityId self) {
+    const core::EntityId e = target_->entity;
+    if (!matches(w, e) || distanceTo(w, o, e) > range_) {
+      target_.reset();
+      return;
+    }
+    const auto& b = w.entities()[e].box;
+    const core::Vec2 to = core::Vec2{b.x, b.y} - o;
+    core::RayHit hit = w.cast(o, to.normalized(), range_, height_, self);
+    if (hit.entity == e) {
+      lastSeen_ = w.frame();
+      angle_ = std::atan2(to.y, to.x);
+    } else if (holdFrames_ >= 0 && w.frame() - lastSeen_ > static_cast<std::uint64_t>(holdFrames_)) {
+      target_.reset();
+    }
+  }
+
+  // Searching: a few steps counter-clockwise a frame; stop at the first match.
+  void sweep(const core::World& w, core::Vec2 o, core::EntityId self) {
+    const int steps = std::max(1, static_cast<int>(std::lround(sweep_ / step_)));
+    for (int i = 0; i < steps; ++i) {
+      core::RayHit hit = w.cast(o, core::fromAngle(angle_), range_, height_, self);
+      if (hit && matches(w, hit.entity) && !(hit.entity == ignored_ && w.frame() < ignoreUntil_)) {
+        target_ = plugin::Detection{hit.entity, {}, 0};
+        lastSeen_ = w.frame();
+        return;  // the next frame goes on from this angle
+      }
+      angle_ = std::fmod(angle_ + step_, 2 * std::numbers::pi);
+    }
+  }
+
   bool matches(const core::World& w, core::EntityId e) const {
     const core::Entity& en = w.entities()[e];
     return en.colour.near(colour_, tolerance_) && en.inGrid && height_ >= en.box.z0 && height_ <= en.box.z1;
@@ -66,6 +95,8 @@ class ColourDetector final : public plugin::DetectorSensor {
   double angle_ = 0;
   std::optional<plugin::Detection> target_;
   std::uint64_t lastSeen_ = 0;
+  core::EntityId ignored_ = core::kNoEntity;
+  std::uint64_t ignoreUntil_ = 0;
 };
 
 VES_PLUGIN(sensor, ColourDetector, "colour-detector",
@@ -76,6 +107,6 @@ VES_PLUGIN(sensor, ColourDetector, "colour-detector",
            ves::param::real("rate", 0.2, "rad/frame", "angle swept per frame", 0.0),
            ves::param::real("step", 1.12, "deg", "angle between successive rays of the sweep", 0.01, 360.0),
            ves::param::real("height", 0.5, "ft", "height of the ray above the floor", 0.0),
-           ves::param::integer("hold-frames", 30, "frames a target is kept after it was last seen (-1: until lost)", -1))
+           ves::param::integer("hold-frames", 300, "frames a hidden target is remembered (-1: until it is gone)", -1))
 
 }  // namespace ves::plugins::sensors

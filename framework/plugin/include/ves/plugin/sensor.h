@@ -47,7 +47,8 @@ struct Detection {
 class DetectorSensor : public Sensor {
  public:
   virtual std::optional<Detection> detection() const = 0;
-  virtual void forget() = 0;  // drop a remembered target
+  // Drop the current target and pass over that entity for `ignoreFrames`.
+  virtual void forget(std::uint64_t ignoreFrames = 0) = 0;
 };
 
 // On/off sensors (holding a block, bumper pressed).
