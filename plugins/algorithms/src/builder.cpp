@@ -23,6 +23,7 @@ class Builder final : public plugin::Controller {
         alignTolerance_(p.real("align-tolerance")), lostFrames_(static_cast<int>(p.integer("lost-frames"))),
         cooldownFrames_(static_cast<int>(p.integer("cooldown-frames"))),
         giveUpFrames_(static_cast<int>(p.integer("give-up-frames"))),
+        stallFrames_(static_cast<int>(p.integer("stall-frames"))),
         labels_{p.text("block-sensor"), p.text("site-sensor"), p.text("hold-sensor"), p.text("perimeter-sensor")} {}
 
   void bind(plugin::ControlContext& ctx) override {
@@ -36,12 +37,15 @@ class Builder final : public plugin::Controller {
     if (!a.avoidance()) throw std::runtime_error("needs an <avoidance> plugin");
     core::Rng rng = ctx.world.seeds().stream("builder.heading", static_cast<std::uint64_t>(a.index()));
     heading_ = core::fromAngle(rng.uniform(0, 2 * 3.14159265358979323846));
+    escapeRng_ = ctx.world.seeds().stream("builder.escape", static_cast<std::uint64_t>(a.index()));
+    stallCheck_ = a.position(ctx.world);
   }
 
   void control(plugin::ControlContext& ctx) override {
     plugin::Agent& a = ctx.agent;
     const Vec2 pos = a.position(ctx.world);
     if (cooldown_ > 0) --cooldown_;
+    if (escaping(ctx, pos)) return;
     if (!hold_->active()) {
       building_ = false;
       auto det = blocks_->detection();
@@ -89,6 +93,31 @@ class Builder final : public plugin::Controller {
     }
     heading_ = ctx.agent.avoidance()->steer(ctx.world, ctx.agent, q);
     ctx.agent.command.velocity = heading_ * speed;
+  }
+
+  // Agents can jam one another (three loaded agents in one notch, each an
+  // obstacle to the others). One that has hardly moved for stall-frames
+  // leaves build mode and wanders off in a random direction for a while.
+  bool escaping(plugin::ControlContext& ctx, Vec2 pos) {
+    const std::uint64_t f = ctx.world.frame();
+    if (escape_ > 0) {
+      --escape_;
+      ctx.agent.mode = "escape";
+      plugin::SteerRequest q;
+      q.origin = pos;
+      q.heading = escapeHeading_;
+      heading_ = ctx.agent.avoidance()->steer(ctx.world, ctx.agent, q);
+      ctx.agent.command.velocity = heading_ * speed_;
+      return true;
+    }
+    if (f % static_cast<std::uint64_t>(stallFrames_) != 0) return false;
+    const bool stalled = f > 0 && (pos - stallCheck_).length() < 0.2;
+    stallCheck_ = pos;
+    if (!stalled) return false;
+    stopBuilding(0);
+    escape_ = stallFrames_ / 2;
+    escapeHeading_ = core::fromAngle(escapeRng_.uniform(0, 2 * 3.14159265358979323846));
+    return false;
   }
 
   bool touching(EntityId e) const {
@@ -197,7 +226,10 @@ class Builder final : public plugin::Controller {
   }
 
   double speed_, followSpeed_, slowSpeed_, slowRadius_, closeBlock_, closeSite_, siteGain_, overshoot_, alignTolerance_;
-  int lostFrames_, cooldownFrames_, giveUpFrames_;
+  int lostFrames_, cooldownFrames_, giveUpFrames_, stallFrames_;
+  int escape_ = 0;
+  Vec2 escapeHeading_{1, 0}, stallCheck_;
+  core::Rng escapeRng_{0};
   EntityId fetching_ = kNoEntity;
   std::uint64_t fetchSince_ = 0;
   std::string labels_[4];
@@ -228,6 +260,7 @@ VES_PLUGIN(controller, Builder, "builder",
            ves::param::integer("lost-frames", 45, "frames without structure contact before leaving build mode", 1),
            ves::param::integer("cooldown-frames", 30, "frames before build mode may start again after an obstacle", 0),
            ves::param::integer("give-up-frames", 1800, "frames to reach a target block before passing it over", 1),
+           ves::param::integer("stall-frames", 240, "frames with hardly any movement after which the agent backs off", 2),
            ves::param::text("block-sensor", "block", "label of the free-block detector"),
            ves::param::text("site-sensor", "site", "label of the structure detector"),
            ves::param::text("hold-sensor", "hold", "label of the hold sensor"),
