@@ -1,1 +1,39 @@
-# placeholder
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Unit tests run from build/bin, so they find schemas and plugins the way ves does.
+function(ves_unit_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE GTest::gtest_main ves_plugin ves_core ves_open ves_construction)
+  target_compile_definitions(${name} PRIVATE VES_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+                                             VES_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_dependencies(${name} ves)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+ves_unit_test(open_test unit/open_test.cpp)
+ves_unit_test(core_test unit/core_test.cpp)
+target_include_directories(core_test PRIVATE ${BULLET_INCLUDE_DIRS})
+ves_unit_test(plugin_test unit/plugin_test.cpp)
+ves_unit_test(construction_test unit/construction_test.cpp)
+
+# Modules made only for the loader tests, in their own plugin directories.
+add_library(test_wrong_abi MODULE unit/fixtures/wrong_abi_plugin.cpp)
+target_link_libraries(test_wrong_abi PRIVATE ves_plugin_entry ves_plugin)
+target_compile_definitions(test_wrong_abi PRIVATE VES_PLUGIN_ABI=999)
+set_target_properties(test_wrong_abi PROPERTIES PREFIX "" OUTPUT_NAME "ves-wrong-abi"
+  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/test-plugins/wrong-abi CXX_VISIBILITY_PRESET hidden)
+add_library(test_duplicate MODULE unit/fixtures/duplicate_plugin.cpp)
+target_link_libraries(test_duplicate PRIVATE ves_plugin_entry ves_plugin)
+set_target_properties(test_duplicate PROPERTIES PREFIX "" OUTPUT_NAME "ves-duplicate"
+  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/test-plugins/duplicate CXX_VISIBILITY_PRESET hidden)
+add_dependencies(plugin_test test_wrong_abi test_duplicate)
+target_compile_definitions(plugin_test PRIVATE VES_TEST_PLUGINS="${CMAKE_BINARY_DIR}/test-plugins")
+
+# Whole-command tests: the ves binary on real scenarios.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+foreach(t cli_bad_input thesis_matrix determinism second_scenario bad_scenarios)
+  add_test(NAME ${t} COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/integration/${t}.py
+           --ves $<TARGET_FILE:ves> --source ${PROJECT_SOURCE_DIR} --data ${CMAKE_CURRENT_SOURCE_DIR}/data)
+endforeach()
+set_tests_properties(thesis_matrix PROPERTIES TIMEOUT 900)

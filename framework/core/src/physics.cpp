@@ -46,6 +46,9 @@ Physics::~Physics() {
 
 int Physics::addBox(const BoxBody& s) {
   auto shape = std::make_unique<btBoxShape>(btVector3(btScalar(s.hx), btScalar(s.hy), btScalar(s.hz)));
+  // Sharp corners: a margin would round them, and box-box contacts (Bullet's
+  // dedicated box-box detector) do not need one.
+  shape->setMargin(0);
   btVector3 inertia(0, 0, 0);
   if (s.mass > 0) shape->calculateLocalInertia(btScalar(s.mass), inertia);
   auto motion = std::make_unique<btDefaultMotionState>(transformOf(s.x, s.y, s.z, s.yaw));

@@ -83,6 +83,7 @@ void World::syncFromPhysics() {
 }
 
 void World::step() {
+  ++frame_;  // systems see the number of the frame being run, 1-based
   for (int p = 0; p < kPhaseCount; ++p) {
     if (static_cast<Phase>(p) == Phase::physics) {
       physics_.step();
@@ -90,7 +91,6 @@ void World::step() {
     }
     for (Named& s : systems_[static_cast<std::size_t>(p)]) s.run(*this);
   }
-  ++frame_;
 }
 
 }  // namespace ves::core

@@ -63,13 +63,20 @@ void Loader::loadModule(const std::filesystem::path& module, Registry& registry)
     dlclose(handle);
     throw std::runtime_error(module.string() + ": not a VES plugin module (no ves_plugin_abi / ves_plugin_register)");
   }
+  auto mismatch = [&](int v) {
+    return std::runtime_error(module.string() + ": built for plugin ABI " + std::to_string(v) + ", but this VES uses ABI " +
+                              std::to_string(VES_PLUGIN_ABI) + "; rebuild the plugin against this SDK");
+  };
   if (int v = abi(); v != VES_PLUGIN_ABI) {
     dlclose(handle);
-    throw std::runtime_error(module.string() + ": built for plugin ABI " + std::to_string(v) + ", but this VES uses ABI " +
-                             std::to_string(VES_PLUGIN_ABI) + "; rebuild the plugin against this SDK");
+    throw mismatch(v);
   }
   // Kept open for the life of the process: factories and vtables live there.
-  reg(registry, canonical.c_str());
+  Registry found;
+  reg(found, canonical.c_str());
+  for (const PluginInfo* p : found.all())
+    if (p->abi != VES_PLUGIN_ABI) throw mismatch(p->abi);
+  for (const PluginInfo* p : found.all()) registry.add(*p);
 }
 
 }  // namespace ves::plugin

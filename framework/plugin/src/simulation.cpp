@@ -24,7 +24,14 @@ struct Prepared {
 
   template <class T>
   std::unique_ptr<T> make() const {
-    std::unique_ptr<Plugin> p = info->create(params);
+    std::unique_ptr<Plugin> p;
+    try {
+      p = info->create(params);
+    } catch (const open::DocumentError&) {
+      throw;
+    } catch (const std::exception& e) {
+      throw open::DocumentError(use->origin.source, use->origin.line, use->origin.column, describe(*use) + ": " + e.what());
+    }
     T* t = dynamic_cast<T*>(p.get());
     if (!t)
       throw open::DocumentError(use->origin.source, use->origin.line, use->origin.column,
@@ -39,6 +46,15 @@ Prepared prepare(const Registry& r, Kind kind, const open::PluginUse& use) {
   p.info = &r.require(kind, use.plugin, use.origin);
   p.params = Params::resolve(p.info->params, use, describe(use));
   p.use = &use;
+  return p;
+}
+
+// Constructing one instance checks what the parameter types cannot (a colour
+// name, an angle's range) before anything is built.
+template <class T>
+Prepared checked(const Registry& r, Kind kind, const open::PluginUse& use) {
+  Prepared p = prepare(r, kind, use);
+  p.make<T>();
   return p;
 }
 
@@ -59,11 +75,11 @@ Simulation::Simulation(const open::Scenario& scenario, const Registry& registry)
                                 "sensor (" + s.plugin + ") needs a label so controllers can find it");
     if (!seen.insert(s.label).second)
       throw open::DocumentError(s.origin.source, s.origin.line, s.origin.column, "duplicate sensor label '" + s.label + "'");
-    sensors.push_back(prepare(registry, Kind::sensor, s));
+    sensors.push_back(checked<Sensor>(registry, Kind::sensor, s));
   }
-  Prepared controller = prepare(registry, Kind::controller, scenario_.agents.controller);
+  Prepared controller = checked<Controller>(registry, Kind::controller, scenario_.agents.controller);
   std::optional<Prepared> avoidance;
-  if (scenario_.agents.avoidance) avoidance = prepare(registry, Kind::avoidance, *scenario_.agents.avoidance);
+  if (scenario_.agents.avoidance) avoidance = checked<Avoidance>(registry, Kind::avoidance, *scenario_.agents.avoidance);
 
   worldPlugin_ = world.make<WorldPlugin>();
   core::WorldConfig config = worldPlugin_->configure(scenario_, registry);

@@ -45,7 +45,10 @@ class Physics {
     double distance = 0;
   };
   // Bullet's own closest-hit ray test (btCollisionWorld::rayTest), horizontal
-  // at height z. The reference the ray grid is checked and measured against.
+  // at height z: the reference the ray grid is checked and measured against.
+  // Bullet's default cast against convex shapes (subsimplex) is accurate to
+  // about 0.01 ft; its GJK cast was seen to miss clear hits and to be off by
+  // half a foot, so it is not offered.
   RayResult rayTest(double x, double y, double z, double dx, double dy, double maxDistance) const;
 
   double timestep() const { return timestep_; }

@@ -54,6 +54,8 @@ class World {
   void addSystem(Phase phase, std::string name, System system);
   void step();  // one frame
 
+  // Between steps: frames run so far. During a step: the number of the frame
+  // being run (1-based), so an event stamped "frame N" happened in the Nth frame.
   std::uint64_t frame() const { return frame_; }
   double time() const { return static_cast<double>(frame_) * config_.timestep; }
   double timestep() const { return config_.timestep; }

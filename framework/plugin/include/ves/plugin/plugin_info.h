@@ -17,6 +17,7 @@ struct PluginInfo {
   std::vector<ParamSpec> params;
   std::function<std::unique_ptr<Plugin>(const Params&)> create;
   std::string module;  // file it was loaded from
+  int abi = 0;         // VES_PLUGIN_ABI the plugin's own code was compiled with
 };
 
 }  // namespace ves::plugin

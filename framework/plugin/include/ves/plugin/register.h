@@ -41,6 +41,7 @@ struct Registration {
     info.label = label;
     info.doc = doc;
     info.params = std::move(params);
+    info.abi = VES_PLUGIN_ABI;  // expanded in the plugin's own translation unit
     info.create = [](const Params& p) -> std::unique_ptr<Plugin> { return std::make_unique<T>(p); };
     moduleRegistrations().push_back(std::move(info));
   }

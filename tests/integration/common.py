@@ -1,0 +1,90 @@
+"""Helpers shared by the integration tests: run the real ves binary."""
+import argparse
+import os
+import subprocess
+import sys
+
+
+def args():
+    p = argparse.ArgumentParser()
+    p.add_argument("--ves", required=True)
+    p.add_argument("--source", required=True)
+    p.add_argument("--data", required=True)
+    return p.parse_args()
+
+
+def run(ves, *argv, timeout=600):
+    env = dict(os.environ)
+    env.pop("DISPLAY", None)
+    return subprocess.run([ves, *argv], capture_output=True, text=True, timeout=timeout, env=env)
+
+
+class Checks:
+    """Counts checks; prints 'N passed, M failed' and exits non-zero on failure."""
+
+    def __init__(self, name):
+        self.name, self.passed, self.failed = name, 0, 0
+
+    def check(self, ok, what):
+        if ok:
+            self.passed += 1
+        else:
+            self.failed += 1
+            print(f"FAIL: {what}", flush=True)
+
+    def done(self):
+        print(f"{self.name}: {self.passed} passed, {self.failed} failed")
+        sys.exit(1 if self.failed else 0)
+
+
+def read_shape(path):
+    """Independent reader of a .shape file or inline rows: set of (x, y) cells, seed at (0, 0)."""
+    rows = [l.rstrip() for l in open(path) if l.strip() and not l.startswith(";")]
+    return shape_from_rows(rows)
+
+
+def shape_from_rows(rows, seed=None):
+    cells = set()
+    if seed is None:
+        for r, row in enumerate(rows):
+            if "S" in row:
+                seed = (row.index("S"), r)
+    sc, sr = seed
+    for r, row in enumerate(rows):
+        for c, ch in enumerate(row):
+            if ch in "#S":
+                cells.add((c - sc, sr - r))
+    return cells
+
+
+def read_placements(path):
+    import csv
+    with open(path) as f:
+        return [(int(r["frame"]), int(r["agent"]), int(r["block"]), int(r["cell_x"]), int(r["cell_y"]))
+                for r in csv.DictReader(f)]
+
+
+def check_build_order(shape, placements):
+    """Independent of the plugin: every placement is a shape cell placed once, next to
+    the structure, keeps it connected, and never breaks the separation rule."""
+    problems = []
+    filled = {(0, 0)}
+    for (frame, agent, block, x, y) in placements:
+        c = (x, y)
+        if c not in shape:
+            problems.append(f"frame {frame}: {c} is not in the shape")
+        if c in filled:
+            problems.append(f"frame {frame}: {c} filled twice")
+        if not any((x + dx, y + dy) in filled for dx, dy in ((1, 0), (-1, 0), (0, 1), (0, -1))):
+            problems.append(f"frame {frame}: {c} has no attached neighbour (structure not connected)")
+        for dx, dy in ((1, 0), (-1, 0), (0, 1), (0, -1)):
+            n = (x + dx, y + dy)
+            if n in filled:
+                continue
+            while n in shape:
+                if n in filled:
+                    problems.append(f"frame {frame}: {c} separated from {n} by empty shape cells (separation rule)")
+                    break
+                n = (n[0] + dx, n[1] + dy)
+        filled.add(c)
+    return filled, problems

@@ -1,0 +1,199 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include <LinearMath/btAabbUtil2.h>
+
+#include "ves/core/world.h"
+
+using namespace ves::core;
+
+TEST(FrameLoop, PhasesRunInOrderEveryFrame) {
+  World w(WorldConfig{});
+  std::vector<std::string> seen;
+  for (Phase p : {Phase::post, Phase::sense, Phase::physics, Phase::act, Phase::control})  // registered out of order
+    w.addSystem(p, phaseName(p), [&seen, p](World& world) { seen.push_back(std::to_string(world.frame()) + phaseName(p)); });
+  w.step();
+  w.step();
+  std::vector<std::string> want = {"1sense", "1control", "1act", "1physics", "1post",
+                                   "2sense", "2control", "2act", "2physics", "2post"};
+  EXPECT_EQ(seen, want);
+  EXPECT_EQ(w.frame(), 2u);
+}
+
+TEST(FrameLoop, PhysicsResultsAreVisibleInPost) {
+  World w(WorldConfig{});
+  BoxEntity b;
+  b.body.mass = 1;
+  EntityId id = w.addBox(b);
+  double xInAct = -1, xInPost = -1;
+  w.addSystem(Phase::act, "push", [&](World& world) {
+    world.setVelocity(id, {6, 0});
+    xInAct = world.entities()[id].box.x;
+  });
+  w.addSystem(Phase::post, "look", [&](World& world) { xInPost = world.entities()[id].box.x; });
+  w.step();
+  EXPECT_DOUBLE_EQ(xInAct, 0.0);
+  EXPECT_NEAR(xInPost, 0.1, 1e-3);  // 6 ft/s for 1/60 s
+}
+
+TEST(Rng, SameSeedSameNumbers) {
+  SeedSequence a(42), b(42), c(43);
+  Rng x = a.stream("placement.blocks"), y = b.stream("placement.blocks"), z = c.stream("placement.blocks");
+  bool differs = false;
+  for (int i = 0; i < 1000; ++i) {
+    auto v = x.next();
+    EXPECT_EQ(v, y.next());
+    differs = differs || v != z.next();
+  }
+  EXPECT_TRUE(differs);
+}
+
+TEST(Rng, StreamsAreIndependent) {
+  SeedSequence s(7);
+  Rng blocks1 = s.stream("placement.blocks");
+  std::vector<std::uint64_t> first;
+  for (int i = 0; i < 100; ++i) first.push_back(blocks1.next());
+  // Drawing from other streams in between changes nothing for this one.
+  Rng other = s.stream("placement.agents");
+  Rng agent3 = s.stream("builder.heading", 3);
+  for (int i = 0; i < 500; ++i) other.next(), agent3.next();
+  Rng blocks2 = s.stream("placement.blocks");
+  for (int i = 0; i < 100; ++i) EXPECT_EQ(first[static_cast<std::size_t>(i)], blocks2.next());
+  EXPECT_NE(s.stream("builder.heading", 3).next(), s.stream("builder.heading", 4).next());
+}
+
+TEST(Rng, UniformAndBelowStayInRange) {
+  Rng r(1);
+  double lo = 1, hi = 0;
+  for (int i = 0; i < 100000; ++i) {
+    double u = r.uniform();
+    lo = std::min(lo, u);
+    hi = std::max(hi, u);
+    EXPECT_LT(r.below(7), 7u);
+  }
+  EXPECT_GE(lo, 0.0);
+  EXPECT_LT(hi, 1.0);
+  EXPECT_LT(lo, 0.001);
+  EXPECT_GT(hi, 0.999);
+}
+
+TEST(RayGrid, HitsTheNearestBoxAndIgnoresWhatItIsTold) {
+  World w(WorldConfig{});
+  BoxEntity a, b;
+  a.body.x = 5;
+  b.body.x = 9;
+  EntityId ia = w.addBox(a), ib = w.addBox(b);
+  RayHit h = w.cast({0, 0}, {1, 0}, 20, 0.5);
+  EXPECT_EQ(h.entity, ia);
+  EXPECT_NEAR(h.distance, 4.5, 1e-12);
+  EXPECT_EQ(w.cast({0, 0}, {1, 0}, 20, 0.5, ia).entity, ib);
+  EXPECT_FALSE(w.cast({0, 0}, {1, 0}, 4.4, 0.5));  // out of range
+  EXPECT_FALSE(w.cast({0, 0}, {1, 0}, 20, 1.5));   // above both boxes
+  EXPECT_FALSE(w.cast({0, 0}, {-1, 0}, 20, 0.5));
+}
+
+// Bullet's exact ray/box distance: btRayAabb in the box's own frame (found
+// with Bullet's btTransform); negative for a miss.
+double exactDistance(const Footprint& f, Vec2 o, Vec2 d, double range, double grow = 0) {
+  const btTransform toLocal =
+      btTransform(btQuaternion(btVector3(0, 0, 1), btScalar(f.yaw)), btVector3(btScalar(f.x), btScalar(f.y), 0.5f)).inverse();
+  const btVector3 from = toLocal(btVector3(btScalar(o.x), btScalar(o.y), 0.5f));
+  const btVector3 to = toLocal(btVector3(btScalar(o.x + range * d.x), btScalar(o.y + range * d.y), 0.5f));
+  btScalar param = 1;
+  btVector3 normal;
+  const btVector3 half(btScalar(f.hx + grow), btScalar(f.hy + grow), 0.5f);
+  if (!btRayAabb(from, to, -half, half, param, normal))
+    return -1;
+  return double(param) * range;
+}
+
+// Random scenes of upright and rotated boxes, two cell sizes. Three checks:
+//  - the grid's walk finds exactly the first hit a brute-force test of every
+//    box finds (same box, same distance);
+//  - that distance is Bullet's exact ray/box distance (btRayAabb in the box's
+//    own frame, via Bullet's btTransform) to 1e-4 ft;
+//  - Bullet's btCollisionWorld::rayTest names the same first box. Its convex
+//    ray cast is approximate (distances off by up to ~0.1 ft, rays that pass
+//    a corner by a few hundredths counted as hits), so it must agree on at
+//    least 98% of rays and, where it does, to within 0.15 ft.
+TEST(RayGrid, AgreesWithBulletRayTestOnRandomScenes) {
+  int compared = 0, hits = 0, sameAsBullet = 0;
+  for (std::uint64_t scene = 1; scene <= 20; ++scene) {
+    WorldConfig cfg;
+    cfg.seed = scene;
+    cfg.cellSize = scene % 2 ? 1.0 : 2.5;
+    World w(cfg);
+    Rng rng(scene * 977);
+    for (int i = 0; i < 48; ++i) {
+      BoxEntity b;
+      b.body.x = rng.uniform(-24, 24);
+      b.body.y = rng.uniform(-24, 24);
+      b.body.yaw = i % 3 == 0 ? rng.uniform(0, std::numbers::pi) : 0;
+      b.body.hx = rng.uniform(0.2, 1.0);
+      b.body.hy = rng.uniform(0.2, 1.0);
+      b.body.mass = 0;
+      w.addBox(b);
+    }
+    for (int r = 0; r < 200; ++r) {
+      Vec2 o{rng.uniform(-25, 25), rng.uniform(-25, 25)};
+      Vec2 d = fromAngle(rng.uniform(0, 2 * std::numbers::pi));
+      // Rays starting inside a box mean different things to the two; skip them.
+      bool inside = false;
+      for (const Entity& e : w.entities()) inside = inside || (e.body >= 0 && e.box.contains(o.x, o.y));
+      if (inside) continue;
+      ++compared;
+      RayHit g = w.cast(o, d, 72, 0.5);
+      double best = 1e300;
+      EntityId bruteId = kNoEntity;
+      for (EntityId i = 0; i < w.entities().size(); ++i) {
+        double t = rayBoxDistance(w.entities()[i].box, o, d, 72, 0.5);
+        if (t >= 0 && t < best) best = t, bruteId = i;
+      }
+      ASSERT_EQ(g.entity, bruteId) << "scene " << scene << " ray " << r;
+      if (g) {
+        ++hits;
+        EXPECT_DOUBLE_EQ(g.distance, best);
+        EXPECT_NEAR(g.distance, exactDistance(w.entities()[g.entity].box, o, d, 72), 1e-4) << "scene " << scene << " ray " << r;
+      }
+      Physics::RayResult b = w.physics().rayTest(o.x, o.y, 0.5, d.x, d.y, 72);
+      if (b.body == (g ? w.entities()[g.entity].body : -1)) {
+        ++sameAsBullet;
+        if (g) EXPECT_NEAR(g.distance, b.distance, 0.15) << "scene " << scene << " ray " << r;
+      }
+    }
+  }
+  EXPECT_GT(compared, 3000);
+  EXPECT_GT(hits, 1000);
+  EXPECT_GE(sameAsBullet, compared * 98 / 100) << sameAsBullet << " of " << compared;
+}
+
+TEST(RayGrid, FollowsMovingBodies) {
+  World w(WorldConfig{});
+  BoxEntity b;
+  b.body.mass = 1;
+  b.body.x = -5;
+  EntityId id = w.addBox(b);
+  w.addSystem(Phase::act, "push", [id](World& world) { world.setVelocity(id, {30, 0}); });
+  for (int i = 0; i < 30; ++i) w.step();  // 15 ft east
+  const double x = w.entities()[id].box.x;
+  EXPECT_NEAR(x, 10, 0.05);
+  RayHit h = w.cast({x, -10}, {0, 1}, 20, 0.5);
+  EXPECT_EQ(h.entity, id);
+  EXPECT_FALSE(w.cast({-5, -10}, {0, 1}, 20, 0.5));
+}
+
+TEST(World, DetachedAndStaticBodies) {
+  World w(WorldConfig{});
+  BoxEntity b;
+  b.body.mass = 1;
+  EntityId id = w.addBox(b);
+  w.detach(id);
+  w.place(id, 3, 3, 0, 1, 2);  // riding on something, above floor-level rays
+  EXPECT_FALSE(w.cast({0, 3}, {1, 0}, 10, 0.5));
+  EXPECT_EQ(w.cast({0, 3}, {1, 0}, 10, 1.5).entity, id);
+  w.makeStatic(id, -4, 0, 0);
+  EXPECT_EQ(w.entities()[id].motion, Motion::Static);
+  EXPECT_EQ(w.cast({0, 0}, {-1, 0}, 10, 0.5).entity, id);
+}

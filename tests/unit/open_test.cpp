@@ -1,0 +1,250 @@
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <fstream>
+
+#include "ves/open/command.h"
+#include "ves/open/document_error.h"
+#include "ves/open/document_reader.h"
+#include "ves/open/parameter_path.h"
+#include "ves/open/result.h"
+#include "ves/open/scenario.h"
+#include "ves/open/scenario_loader.h"
+#include "ves/open/state.h"
+#include "ves/open/xml_writer.h"
+
+using namespace ves::open;
+
+namespace {
+
+const DocumentReader& reader() {
+  static DocumentReader r(defaultSchemaFile());
+  return r;
+}
+
+std::string scenarioPath() { return std::string(VES_SOURCE_DIR) + "/xml/scenarios/thesis-testcase.xml"; }
+
+// The error a document gets, or "" if it is accepted.
+std::string errorOf(const std::string& text) {
+  try {
+    reader().readString(text, "doc.xml");
+  } catch (const DocumentError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+const char* kMinimal = R"(<scenario name="s">
+  <run seed="3"/>
+  <world plugin="construction"/>
+  <blocks count="4"/>
+  <shape><row>S#</row></shape>
+  <agents count="1"><controller plugin="builder"/></agents>
+</scenario>)";
+
+}  // namespace
+
+TEST(Scenario, RoundTripsThroughXml) {
+  Scenario s = loadScenario(reader(), scenarioPath());
+  EXPECT_EQ(s.name, "thesis-testcase");
+  EXPECT_EQ(s.agents.count, 24);
+  ASSERT_EQ(s.agents.sensors.size(), 5u);
+  Scenario back = Scenario::fromElement(reader().readString(toXml(s.toElement()), "round-trip"));
+  EXPECT_EQ(s, back);
+  back.agents.count = 3;
+  EXPECT_FALSE(s == back);
+}
+
+TEST(Scenario, SetPathsChangeAttributes) {
+  Scenario s = loadScenario(reader(), scenarioPath(), {"agents.count=7", "agents.sensor[block].range=12.5", "run.seed=9"});
+  EXPECT_EQ(s.agents.count, 7);
+  EXPECT_EQ(s.run.seed, 9u);
+  EXPECT_EQ(*s.agents.sensors[1].parameter("range"), "12.5");
+}
+
+TEST(Scenario, UnknownSetPathNamesWhatIsThere) {
+  try {
+    loadScenario(reader(), scenarioPath(), {"agents.sensor[blok].range=5"});
+    FAIL();
+  } catch (const DocumentError& e) {
+    std::string m = e.what();
+    EXPECT_NE(m.find("--set agents.sensor[blok].range=5"), std::string::npos) << m;
+    EXPECT_NE(m.find("sensor[block]"), std::string::npos) << m;
+  }
+}
+
+TEST(Scenario, SetValuesAreSchemaChecked) {
+  EXPECT_THROW(loadScenario(reader(), scenarioPath(), {"agents.count=-2"}), DocumentError);
+  EXPECT_THROW(loadScenario(reader(), scenarioPath(), {"run.frames-max=lots"}), DocumentError);
+  EXPECT_THROW(loadScenario(reader(), scenarioPath(), {"agents.colour=red"}), DocumentError);
+  EXPECT_THROW(loadScenario(reader(), scenarioPath(), {"nonsense"}), DocumentError);
+}
+
+TEST(Command, RoundTripsEveryValueType) {
+  Command c;
+  c.name = "load";
+  c.add("frames", std::int64_t{-42}).add("range", 12.25).add("path", std::string("a <&> b")).add("on", true);
+  c.add("scenario", reader().readString(kMinimal, "inline"));
+  Element e = c.toElement();
+  Command back = Command::fromElement(reader().readString(toXml(e), "cmd", "command"));
+  EXPECT_EQ(c, back);
+  EXPECT_EQ(std::get<std::int64_t>(*back.find("frames")), -42);
+  EXPECT_EQ(std::get<double>(*back.find("range")), 12.25);
+  EXPECT_EQ(std::get<std::string>(*back.find("path")), "a <&> b");
+}
+
+TEST(Command, NestedDocumentMustBeValid) {
+  std::string bad = R"(<command name="load"><data name="s"><document><scenario name="x"/></document></data></command>)";
+  EXPECT_NE(errorOf(bad), "");
+  std::string foreign = R"(<command name="load"><data name="s"><document><html/></document></data></command>)";
+  EXPECT_NE(errorOf(foreign), "");
+}
+
+TEST(State, RoundTrips) {
+  State s;
+  s.scenario = "x";
+  s.frame = 1234;
+  s.running = true;
+  s.blocksPlaced = 3;
+  s.blocksTotal = 24;
+  s.agents.push_back({0, 1.5, -2.25, "build", true, 2});
+  State back = State::fromElement(reader().readString(toXml(s.toElement()), "state", "state"));
+  EXPECT_EQ(s, back);
+}
+
+TEST(Result, RoundTrips) {
+  Result r;
+  r.scenario = "x";
+  r.seed = 77;
+  r.frames = 2108;
+  r.completed = false;
+  r.reason = "frame limit";
+  r.wallSeconds = 0.375;
+  r.blocksPerAgent = {1, 0, 3};
+  Result back = Result::fromElement(reader().readString(toXml(r.toElement()), "result", "result"));
+  EXPECT_EQ(r, back);
+}
+
+// One test per class of schema error: each names file:line:col.
+TEST(SchemaErrors, Malformed) {
+  std::string e = errorOf("<scenario name=\"s\">\n  <run>\n</scenario>");
+  EXPECT_EQ(e.rfind("doc.xml:3:", 0), 0u) << e;
+}
+
+TEST(SchemaErrors, UnknownElement) {
+  std::string doc = kMinimal;
+  doc.insert(doc.find("<blocks"), "<gravity value=\"1\"/>\n  ");
+  std::string e = errorOf(doc);
+  EXPECT_EQ(e.rfind("doc.xml:4:", 0), 0u) << e;
+  EXPECT_NE(e.find("gravity"), std::string::npos) << e;
+}
+
+TEST(SchemaErrors, MissingRequiredAttribute) {
+  std::string doc = kMinimal;
+  doc.replace(doc.find(" count=\"4\""), 10, "");
+  std::string e = errorOf(doc);
+  EXPECT_EQ(e.rfind("doc.xml:4:", 0), 0u) << e;
+  EXPECT_NE(e.find("count"), std::string::npos) << e;
+}
+
+TEST(SchemaErrors, ValueOutOfRangeNamesTheAttribute) {
+  std::string doc = kMinimal;
+  doc.replace(doc.find("count=\"4\""), 9, "count=\"-4\"");
+  std::string e = errorOf(doc);
+  EXPECT_EQ(e.rfind("doc.xml:4:", 0), 0u) << e;
+  EXPECT_NE(e.find("attribute 'count' of <blocks>"), std::string::npos) << e;
+}
+
+TEST(SchemaErrors, WrongType) {
+  std::string doc = kMinimal;
+  doc.replace(doc.find("seed=\"3\""), 8, "seed=\"three\"");
+  std::string e = errorOf(doc);
+  EXPECT_EQ(e.rfind("doc.xml:2:", 0), 0u) << e;
+  EXPECT_NE(e.find("attribute 'seed' of <run>"), std::string::npos) << e;
+}
+
+TEST(SchemaErrors, NotANumberRefused) {
+  std::string doc = kMinimal;
+  doc.replace(doc.find("<blocks count=\"4\"/>"), 19, "<blocks count=\"4\" mass=\"NaN\"/>");
+  EXPECT_NE(errorOf(doc), "");
+}
+
+TEST(SchemaErrors, PluginGivenAsPathRefused) {
+  std::string doc = kMinimal;
+  doc.replace(doc.find("plugin=\"builder\""), 16, "plugin=\"/tmp/evil.so\"");
+  std::string e = errorOf(doc);
+  EXPECT_NE(e.find("attribute 'plugin' of <controller>"), std::string::npos) << e;
+}
+
+TEST(SchemaErrors, WrongRootForExpectedType) {
+  EXPECT_THROW(reader().readString(kMinimal, "doc.xml", "command"), DocumentError);
+}
+
+TEST(Attacks, ExternalEntityRefusedWithoutReadingIt) {
+  std::string doc = "<?xml version=\"1.0\"?>\n<!DOCTYPE scenario [<!ENTITY x SYSTEM \"file:///etc/passwd\">]>\n<scenario name=\"&x;\"/>";
+  std::string e = errorOf(doc);
+  EXPECT_EQ(e.rfind("doc.xml:2:", 0), 0u) << e;
+  EXPECT_NE(e.find("DOCTYPE"), std::string::npos) << e;
+  EXPECT_EQ(e.find("root:"), std::string::npos) << e;  // nothing of the file leaked into the message
+}
+
+TEST(Attacks, EntityExpansionBombRefusedFast) {
+  std::string doc = "<?xml version=\"1.0\"?>\n<!DOCTYPE lolz [<!ENTITY a \"aaaaaaaaaa\">";
+  for (int i = 1; i < 10; ++i)
+    doc += "<!ENTITY " + std::string(1, char('a' + i)) + " \"" + std::string(10, '&') + "\">";
+  doc += "]>\n<scenario name=\"&j;\"/>";
+  auto t0 = std::chrono::steady_clock::now();
+  EXPECT_NE(errorOf(doc).find("DOCTYPE"), std::string::npos);
+  EXPECT_LT(std::chrono::steady_clock::now() - t0, std::chrono::seconds(5));  // a hang guard, not a timing test
+}
+
+TEST(Attacks, SchemaLocationIsIgnored) {
+  std::string doc = kMinimal;
+  doc.replace(doc.find("<scenario name=\"s\">"), 19,
+              "<scenario xmlns:xsi=\"http://www.w3.org/2001/XMLSchema-instance\" xsi:noNamespaceSchemaLocation=\"http://example.invalid/x.xsd\" name=\"s\">");
+  EXPECT_EQ(errorOf(doc), "");  // validated against VES's own schema, nothing fetched
+}
+
+TEST(Attacks, OversizeRefusedBeforeParsing) {
+  DocumentReader small(defaultSchemaFile(), 100);
+  std::string doc = kMinimal;
+  try {
+    small.readString(doc, "big.xml");
+    FAIL();
+  } catch (const DocumentError& e) {
+    EXPECT_NE(std::string(e.what()).find("over the limit"), std::string::npos);
+  }
+}
+
+TEST(Attacks, EmptyAndBinary) {
+  EXPECT_NE(errorOf("").find("empty"), std::string::npos);
+  EXPECT_NE(errorOf("   \n").find("empty"), std::string::npos);
+  std::string bin("\x7f" "ELF\x02\x01\x01\0\0\0", 10);
+  EXPECT_NE(errorOf(bin).find("NUL"), std::string::npos);
+}
+
+TEST(Attacks, FileErrorsNameTheFile) {
+  try {
+    reader().readFile("/nonexistent/x.xml");
+    FAIL();
+  } catch (const DocumentError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("/nonexistent/x.xml:", 0), 0u);
+  }
+}
+
+TEST(ParameterPath, Parses) {
+  ParameterPath p = ParameterPath::parse("agents.sensor[block].range");
+  ASSERT_EQ(p.elements.size(), 2u);
+  EXPECT_EQ(p.elements[1].element, "sensor");
+  EXPECT_EQ(p.elements[1].label, "block");
+  EXPECT_EQ(p.attribute, "range");
+  EXPECT_THROW(ParameterPath::parse("count"), DocumentError);
+  EXPECT_THROW(ParameterPath::parse("agents..count"), DocumentError);
+  EXPECT_THROW(ParameterPath::parse("agents.sensor[block"), DocumentError);
+}
+
+TEST(ParameterPath, AmbiguousWithoutLabel) {
+  Element root = reader().readFile(scenarioPath());
+  EXPECT_EQ(findElement(root, ParameterPath::parse("agents.sensor.range")), nullptr);
+  EXPECT_NE(findElement(root, ParameterPath::parse("agents.sensor[site].range")), nullptr);
+}

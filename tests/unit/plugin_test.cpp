@@ -1,0 +1,174 @@
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "ves/open/document_error.h"
+#include "ves/plugin/abi.h"
+#include "ves/open/document_reader.h"
+#include "ves/open/scenario_loader.h"
+#include "ves/plugin/loader.h"
+#include "ves/plugin/registry.h"
+#include "ves/plugin/simulation.h"
+
+using namespace ves;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::vector<fs::path> builtIn() { return plugin::Loader::defaultDirectories(); }
+
+const plugin::Registry& registry() {
+  static plugin::Registry r = [] {
+    plugin::Registry reg;
+    plugin::Loader(builtIn()).loadAll(reg);
+    return reg;
+  }();
+  return r;
+}
+
+std::string loadError(const std::vector<fs::path>& dirs) {
+  plugin::Registry r;
+  try {
+    plugin::Loader(dirs).loadAll(r);
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  return "";
+}
+
+open::Scenario thesis(const std::vector<std::string>& sets = {}) {
+  static open::DocumentReader reader(open::defaultSchemaFile());
+  return open::loadScenario(reader, std::string(VES_SOURCE_DIR) + "/xml/scenarios/thesis-testcase.xml", sets);
+}
+
+}  // namespace
+
+TEST(Loader, FindsEveryBuiltInPlugin) {
+  for (auto [kind, label] : std::vector<std::pair<plugin::Kind, std::string>>{
+           {plugin::Kind::world, "construction"},
+           {plugin::Kind::sensor, "sonar-ring"},
+           {plugin::Kind::sensor, "ray-proximity"},
+           {plugin::Kind::sensor, "colour-detector"},
+           {plugin::Kind::sensor, "hold"},
+           {plugin::Kind::sensor, "perimeter"},
+           {plugin::Kind::structure, "communicating-blocks"},
+           {plugin::Kind::avoidance, "vff"},
+           {plugin::Kind::controller, "builder"}}) {
+    const plugin::PluginInfo* p = registry().find(kind, label);
+    ASSERT_NE(p, nullptr) << label;
+    EXPECT_FALSE(p->doc.empty()) << label;
+    EXPECT_NE(p->module.find("ves-"), std::string::npos) << label;
+  }
+}
+
+TEST(Loader, UnknownLabelListsTheKnownOnes) {
+  try {
+    registry().require(plugin::Kind::sensor, "lidar", {"s.xml", 4, 7});
+    FAIL();
+  } catch (const open::DocumentError& e) {
+    std::string m = e.what();
+    EXPECT_EQ(m.rfind("s.xml:4:7: unknown sensor plugin 'lidar'; known: ", 0), 0u) << m;
+    EXPECT_NE(m.find("sonar-ring"), std::string::npos) << m;
+  }
+}
+
+TEST(Loader, DuplicateLabelNamesBothModules) {
+  auto dirs = builtIn();
+  dirs.push_back(fs::path(VES_TEST_PLUGINS) / "duplicate");
+  std::string e = loadError(dirs);
+  EXPECT_NE(e.find("duplicate sensor plugin label 'hold'"), std::string::npos) << e;
+  EXPECT_NE(e.find("ves-sensors.so"), std::string::npos) << e;
+  EXPECT_NE(e.find("ves-duplicate.so"), std::string::npos) << e;
+}
+
+TEST(Loader, WrongAbiRefusedNamingBothVersions) {
+  std::string e = loadError({fs::path(VES_TEST_PLUGINS) / "wrong-abi"});
+  EXPECT_NE(e.find("ves-wrong-abi.so: built for plugin ABI 999, but this VES uses ABI " + std::to_string(VES_PLUGIN_ABI)),
+            std::string::npos)
+      << e;
+}
+
+TEST(Loader, BrokenModuleReportsDlerror) {
+  fs::path dir = fs::temp_directory_path() / ("ves-broken-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  std::ofstream(dir / "ves-broken.so") << std::string(4096, 'x');
+  std::string e = loadError({dir});
+  fs::remove_all(dir);
+  EXPECT_NE(e.find("ves-broken.so: cannot load: "), std::string::npos) << e;
+  EXPECT_NE(e.find("header"), std::string::npos) << e;  // dlerror's own words
+}
+
+TEST(Loader, ModuleOutsidePluginDirectoriesRefused) {
+  plugin::Registry r;
+  plugin::Loader l({fs::path(VES_TEST_PLUGINS) / "duplicate"});
+  EXPECT_THROW(l.loadModule(fs::path(VES_TEST_PLUGINS) / "wrong-abi" / "ves-wrong-abi.so", r), std::runtime_error);
+}
+
+TEST(Params, DefaultsTypesAndLimits) {
+  const plugin::PluginInfo& sonar = *registry().find(plugin::Kind::sensor, "sonar-ring");
+  open::PluginUse use;
+  use.element = "sensor";
+  use.label = "obstacle";
+  use.plugin = "sonar-ring";
+  use.origin = {"s.xml", 9, 3};
+  plugin::Params p = plugin::Params::resolve(sonar.params, use, "sensor 'obstacle' (sonar-ring)");
+  EXPECT_EQ(p.integer("rays"), 18);
+  EXPECT_DOUBLE_EQ(p.real("range"), 72.12);
+
+  auto error = [&](std::vector<std::pair<std::string, std::string>> params) {
+    use.parameters = std::move(params);
+    try {
+      plugin::Params::resolve(sonar.params, use, "sensor 'obstacle' (sonar-ring)");
+    } catch (const open::DocumentError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_EQ(error({{"range", "-1"}}), "s.xml:9:3: sensor 'obstacle' (sonar-ring): parameter 'range' must be >= 0, got -1");
+  EXPECT_NE(error({{"rays", "2.5"}}).find("parameter 'rays' must be an integer"), std::string::npos);
+  EXPECT_NE(error({{"rayz", "3"}}).find("has no parameter 'rayz'; its parameters are: rays, range"), std::string::npos);
+}
+
+TEST(Simulation, BuildsTheThesisCase) {
+  plugin::Simulation sim(thesis({"agents.count=3"}), registry());
+  EXPECT_EQ(sim.agents().size(), 3u);
+  EXPECT_EQ(sim.worldPlugin().total(), 24);
+  EXPECT_EQ(sim.worldPlugin().progress(), 0);
+  for (int i = 0; i < 10; ++i) sim.step();
+  EXPECT_EQ(sim.state().frame, 10u);
+}
+
+TEST(Simulation, ControllerMissingASensorIsAClearError) {
+  open::Scenario s = thesis();
+  s.agents.sensors.erase(s.agents.sensors.begin() + 4);  // perimeter
+  try {
+    plugin::Simulation sim(s, registry());
+    FAIL();
+  } catch (const open::DocumentError& e) {
+    std::string m = e.what();
+    EXPECT_NE(m.find("controller (builder): controller 'builder' needs a sensor labelled 'perimeter'"), std::string::npos) << m;
+  }
+}
+
+TEST(Simulation, BadPluginParameterFailsBeforeBuilding) {
+  open::Scenario s = thesis({"agents.sensor[block].range=-5"});
+  try {
+    plugin::Simulation sim(s, registry());
+    FAIL();
+  } catch (const open::DocumentError& e) {
+    EXPECT_NE(std::string(e.what()).find("sensor 'block' (colour-detector): parameter 'range' must be >= 0, got -5"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+TEST(Simulation, BadColourNamesTheSensor) {
+  open::Scenario s = thesis({"agents.sensor[block].colour=octarine"});
+  try {
+    plugin::Simulation sim(s, registry());
+    FAIL();
+  } catch (const open::DocumentError& e) {
+    EXPECT_NE(std::string(e.what()).find("sensor 'block' (colour-detector): colour 'octarine'"), std::string::npos) << e.what();
+  }
+}
