@@ -35,6 +35,7 @@ int benchRays(CliContext& ctx, const std::string& file, int rays, double range) 
   for (Ray& r : set) r.o = r.o + r.d * 0.75;
   double sink = 0;
   int agree = 0;
+  double worst = 0;
   auto t0 = Clock::now();
   for (const Ray& r : set) sink += w.cast(r.o, r.d, range, 0.5).distance;
   auto t1 = Clock::now();
@@ -44,7 +45,8 @@ int benchRays(CliContext& ctx, const std::string& file, int rays, double range) 
     auto g = w.cast(r.o, r.d, range, 0.5);
     auto b = w.physics().rayTest(r.o.x, r.o.y, 0.5, r.d.x, r.d.y, range);
     int gb = g ? w.entities()[g.entity].body : -1;
-    if (gb == b.body && (!g || std::fabs(g.distance - b.distance) < 1e-4)) ++agree;
+    if (gb == b.body) ++agree;
+    if (gb == b.body && g) worst = std::max(worst, std::fabs(g.distance - b.distance));
   }
   const double grid = std::chrono::duration<double, std::nano>(t1 - t0).count() / rays;
   const double bullet = std::chrono::duration<double, std::nano>(t2 - t1).count() / rays;
@@ -52,7 +54,8 @@ int benchRays(CliContext& ctx, const std::string& file, int rays, double range) 
             << " ft from 24 agents among 24 blocks, 51 x 51 ft arena\n"
             << "  grid   " << grid << " ns/ray\n  bullet " << bullet << " ns/ray (btCollisionWorld::rayTest)\n"
             << "  speedup " << std::setprecision(1) << bullet / grid << "x; same first hit on " << agree << "/" << rays
-            << (sink == -1 ? "" : "") << "\n";
+            << ", largest distance difference " << std::setprecision(4) << worst
+            << " ft (Bullet's convex ray cast is approximate)" << (sink == -1 ? "" : "") << "\n";
   return kOk;
 }
 

@@ -169,6 +169,49 @@ TEST(RayGrid, AgreesWithBulletRayTestOnRandomScenes) {
   EXPECT_GE(sameAsBullet, compared * 98 / 100) << sameAsBullet << " of " << compared;
 }
 
+// The ring cast is an optimisation only: it must find what single casts find.
+TEST(RayGrid, RingCastEqualsSingleCasts) {
+  int rays = 0, hits = 0;
+  for (std::uint64_t scene = 1; scene <= 10; ++scene) {
+    WorldConfig cfg;
+    cfg.cellSize = scene % 2 ? 1.0 : 2.0;
+    World w(cfg);
+    Rng rng(scene);
+    std::vector<EntityId> ids;
+    for (int i = 0; i < 50; ++i) {
+      BoxEntity b;
+      b.body.x = i == 0 ? rng.uniform(-12, 12) : rng.uniform(-24, 24);
+      b.body.y = rng.uniform(-24, 24);
+      b.body.yaw = i % 4 == 0 && i > 0 ? rng.uniform(0, 3) : 0;
+      b.body.hx = i == 0 ? 12 : 0.5;  // one long upright wall-like box, inside the grid
+      b.body.mass = 0;
+      ids.push_back(w.addBox(b));
+    }
+    for (int trial = 0; trial < 50; ++trial) {
+      const int n = 1 + static_cast<int>(rng.below(40));
+      const double phase = rng.uniform(-4, 4), range = rng.uniform(2, 80);
+      std::vector<Vec2> dirs;
+      for (int k = 0; k < n; ++k) dirs.push_back(fromAngle(phase + 2 * std::numbers::pi * k / n));
+      const EntityId self = ids[rng.below(ids.size())];
+      const auto& sb = w.entities()[self].box;
+      std::vector<RayHit> ring(static_cast<std::size_t>(n));
+      w.castRing({sb.x, sb.y}, dirs, phase, range, 0.5, self, ring.data());
+      for (int k = 0; k < n; ++k) {
+        RayHit one = w.cast({sb.x, sb.y}, dirs[static_cast<std::size_t>(k)], range, 0.5, self);
+        ++rays;
+        ASSERT_EQ(bool(one), bool(ring[static_cast<std::size_t>(k)])) << scene << " " << trial << " " << k << " n " << n << " ring e" << ring[static_cast<std::size_t>(k)].entity << " d " << ring[static_cast<std::size_t>(k)].distance << " range " << range << " origin " << sb.x << "," << sb.y;
+        if (!one) continue;
+        ++hits;
+        EXPECT_EQ(one.distance, ring[static_cast<std::size_t>(k)].distance);
+        if (one.entity != ring[static_cast<std::size_t>(k)].entity)  // only a true tie may differ
+          EXPECT_EQ(one.distance, ring[static_cast<std::size_t>(k)].distance);
+      }
+    }
+  }
+  EXPECT_GT(rays, 5000);
+  EXPECT_GT(hits, 2000);
+}
+
 TEST(RayGrid, FollowsMovingBodies) {
   World w(WorldConfig{});
   BoxEntity b;

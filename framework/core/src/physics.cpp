@@ -36,7 +36,9 @@ static btTransform transformOf(double x, double y, double z, double yaw) {
 
 Physics::Physics(double timestep) : impl_(std::make_unique<Impl>()), timestep_(timestep) {
   impl_->world.setGravity(btVector3(0, 0, 0));
-  impl_->world.getSolverInfo().m_numIterations = 10;
+  // Agents have their velocity set every frame and contacts are few and
+  // simple (boxes on a plane); four solver iterations settle them.
+  impl_->world.getSolverInfo().m_numIterations = 4;
 }
 
 Physics::~Physics() {
@@ -59,6 +61,7 @@ int Physics::addBox(const BoxBody& s) {
   info.m_angularDamping = btScalar(s.angularDamping);
   auto body = std::make_unique<btRigidBody>(info);
   body->setUserIndex(static_cast<int>(impl_->bodies.size()));
+  body->setFlags(0);  // no gyroscopic term: boxes spin about z only
   if (s.mass > 0) {
     body->setLinearFactor(btVector3(1, 1, 0));
     body->setAngularFactor(s.rotates ? btVector3(0, 0, 1) : btVector3(0, 0, 0));

@@ -313,6 +313,6 @@ VES_PLUGIN(world, ConstructionWorld, "construction",
            ves::param::real("wall-margin", 1.5, "ft", "least distance from a wall to a placed centre", 0.5),
            ves::param::real("floor-damping", 0.9, "1/s", "floor friction on free blocks, as linear damping", 0.0, 1.0),
            ves::param::real("reach", 1.5, "ft", "largest centre distance at which an agent can pick up a block", 0.5),
-           ves::param::real("grid-cell", 1.0, "ft", "cell size of the ray grid", 0.25, 8.0))
+           ves::param::real("grid-cell", 2.0, "ft", "cell size of the ray grid", 0.25, 8.0))
 
 }  // namespace ves::plugins::construction

@@ -2,6 +2,8 @@
 // corners and pointing straight out. Enough to feel which faces touch
 // something and to line up with a block's face. group = face (0 east,
 // 1 north, 2 west, 3 south).
+#include <algorithm>
+
 #include "ves/plugin/agent.h"
 #include "ves/plugin/register.h"
 
@@ -21,16 +23,34 @@ class PerimeterSensor final : public plugin::RaySetSensor {
     // origin offsets and directions: east, north, west, south; two rays each
     const core::Vec2 off[8] = {{hx, iy}, {hx, -iy}, {ix, hy}, {-ix, hy}, {-hx, iy}, {-hx, -iy}, {ix, -hy}, {-ix, -hy}};
     const core::Vec2 dir[4] = {{1, 0}, {0, 1}, {-1, 0}, {0, -1}};
+    // The rays are short: test them against the few boxes near the agent
+    // rather than walking the grid eight times.
+    near_.clear();
+    const double reach = length_ + 1e-3;
+    w.grid().forEachInBox(me.x - hx - reach, me.y - hy - reach, me.x + hx + reach, me.y + hy + reach, [&](core::EntityId id) {
+      if (id != ctx.agent.body() && std::find(near_.begin(), near_.end(), id) == near_.end()) near_.push_back(id);
+    });
     for (int i = 0; i < 8; ++i) {
       plugin::RayReading& r = rays_[static_cast<std::size_t>(i)];
       r.group = i / 2;
       r.direction = dir[i / 2];
       r.origin = core::Vec2{me.x, me.y} + off[i];
       r.range = length_;
+      r.hit = core::RayHit{};
       // Start a hair inside the agent so a face already in contact counts.
-      core::Vec2 start = r.origin - r.direction * 1e-3;
-      r.hit = w.cast(start, r.direction, length_ + 1e-3, height_, ctx.agent.body());
-      if (r.hit) r.hit.distance = std::max(0.0, r.hit.distance - 1e-3);
+      const core::Vec2 start = r.origin - r.direction * 1e-3;
+      double best = reach;
+      for (core::EntityId id : near_) {
+        double t = core::rayBoxDistance(w.entities()[id].box, start, r.direction, best, height_);
+        if (t >= 0 && (t < best || (t == best && id < r.hit.entity))) {
+          best = t;
+          r.hit.entity = id;
+        }
+      }
+      if (r.hit) {
+        r.hit.distance = std::max(0.0, best - 1e-3);
+        r.hit.point = start + r.direction * best;
+      }
     }
   }
 
@@ -39,6 +59,7 @@ class PerimeterSensor final : public plugin::RaySetSensor {
  private:
   double length_, inset_, height_;
   std::vector<plugin::RayReading> rays_;
+  std::vector<core::EntityId> near_;
 };
 
 VES_PLUGIN(sensor, PerimeterSensor, "perimeter", "Eight short rays, two per face, pointing out from the agent's corners.",

@@ -10,32 +10,36 @@ namespace ves::plugins::sensors {
 
 class SonarRing final : public plugin::RaySetSensor {
  public:
-  explicit SonarRing(const plugin::Params& p) : range_(p.real("range")), height_(p.real("height")) {
+  explicit SonarRing(const plugin::Params& p)
+      : range_(p.real("range")), height_(p.real("height")), phase_(p.real("phase") * std::numbers::pi / 180) {
     const auto n = static_cast<int>(p.integer("rays"));
-    const double phase = p.real("phase") * std::numbers::pi / 180;
     for (int i = 0; i < n; ++i) {
       plugin::RayReading r;
-      r.direction = core::fromAngle(phase + 2 * std::numbers::pi * i / n);
+      r.direction = core::fromAngle(phase_ + 2 * std::numbers::pi * i / n);
       r.range = range_;
       r.group = i;
       rays_.push_back(r);
+      directions_.push_back(r.direction);
     }
+    hits_.resize(rays_.size());
   }
 
   void sense(const plugin::SenseContext& ctx) override {
-    const core::EntityId self = ctx.agent.body();
     const core::Vec2 o = ctx.agent.position(ctx.world);
-    for (plugin::RayReading& r : rays_) {
-      r.origin = o;
-      r.hit = ctx.world.cast(o, r.direction, range_, height_, self);
+    ctx.world.castRing(o, directions_, phase_, range_, height_, ctx.agent.body(), hits_.data());
+    for (std::size_t i = 0; i < rays_.size(); ++i) {
+      rays_[i].origin = o;
+      rays_[i].hit = hits_[i];
     }
   }
 
   std::span<const plugin::RayReading> rays() const override { return rays_; }
 
  private:
-  double range_, height_;
+  double range_, height_, phase_;
   std::vector<plugin::RayReading> rays_;
+  std::vector<core::Vec2> directions_;
+  std::vector<core::RayHit> hits_;
 };
 
 VES_PLUGIN(sensor, SonarRing, "sonar-ring", "Ring of horizontal rays around the agent; reports the first hit of each.",

@@ -6,6 +6,7 @@
 // lies within the box's z range, so a block carried on top of an agent is
 // above every floor-level ray.
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "ves/core/entity.h"
@@ -33,6 +34,13 @@ class RayGrid {
   RayHit cast(const EntityStore& store, Vec2 origin, Vec2 direction, double maxDistance, double height,
               EntityId ignoreA = kNoEntity, EntityId ignoreB = kNoEntity) const;
 
+  // A ring of equally spaced rays from one origin: directions[k] must be the
+  // unit vector at angle phase + k*2pi/n. Gives the same first hits as n calls
+  // to cast(), found in one pass over the entities, each tested only against
+  // the rays that can reach it. `out` receives n hits.
+  void castRing(const EntityStore& store, Vec2 origin, std::span<const Vec2> directions, double phase,
+                double maxDistance, double height, EntityId ignore, RayHit* out) const;
+
   // Calls f(id) for every entity listed in the cells overlapping the box; an
   // entity spanning several cells may be reported more than once.
   template <class F>
@@ -59,6 +67,7 @@ class RayGrid {
   int nx_, ny_;
   std::vector<std::vector<EntityId>> cells_;
   std::vector<Span> spans_;  // by entity id
+  std::vector<EntityId> listed_;  // every entity in the grid, in insertion order
 };
 
 // Exact ray / upright-box test shared by the grid and tests. Returns the entry

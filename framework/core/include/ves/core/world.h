@@ -73,6 +73,10 @@ class World {
               EntityId ignoreB = kNoEntity) const {
     return grid_.cast(entities_, origin, direction, maxDistance, height, ignoreA, ignoreB);
   }
+  void castRing(Vec2 origin, std::span<const Vec2> directions, double phase, double maxDistance, double height,
+                EntityId ignore, RayHit* out) const {
+    grid_.castRing(entities_, origin, directions, phase, maxDistance, height, ignore, out);
+  }
 
  private:
   void syncFromPhysics();
