@@ -42,9 +42,15 @@ find_package(Threads REQUIRED)
 
 include(cmake/VesPlugin.cmake)
 
+# $<LINK_LIBRARY:VES_KEEP,lib>: link lib even if nothing references it yet, in
+# place. Used to put libOSMesa ahead of GLVND's libGL (framework/render/README.md).
+set(CMAKE_LINK_LIBRARY_USING_VES_KEEP "LINKER:--push-state,--no-as-needed" "<LINK_ITEM>" "LINKER:--pop-state")
+set(CMAKE_LINK_LIBRARY_USING_VES_KEEP_SUPPORTED TRUE)
+
 add_subdirectory(framework/open)
 add_subdirectory(framework/core)
 add_subdirectory(framework/plugin)
+add_subdirectory(framework/render)
 add_subdirectory(plugins)
 add_subdirectory(servers)
 add_subdirectory(xml)

@@ -16,6 +16,8 @@ ves_unit_test(core_test unit/core_test.cpp)
 target_include_directories(core_test PRIVATE ${BULLET_INCLUDE_DIRS})
 ves_unit_test(plugin_test unit/plugin_test.cpp)
 ves_unit_test(construction_test unit/construction_test.cpp)
+ves_unit_test(render_test unit/render_test.cpp)
+target_link_libraries(render_test PRIVATE "$<LINK_LIBRARY:VES_KEEP,${VES_OSMESA_LIBRARY}>" ves_render)
 
 # Modules made only for the loader tests, in their own plugin directories.
 add_library(test_wrong_abi MODULE unit/fixtures/wrong_abi_plugin.cpp)
@@ -32,7 +34,7 @@ target_compile_definitions(plugin_test PRIVATE VES_TEST_PLUGINS="${CMAKE_BINARY_
 
 # Whole-command tests: the ves binary on real scenarios.
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
-foreach(t cli_bad_input thesis_matrix determinism second_scenario bad_scenarios)
+foreach(t cli_bad_input thesis_matrix determinism second_scenario bad_scenarios render_outputs)
   add_test(NAME ${t} COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/integration/${t}.py
            --ves $<TARGET_FILE:ves> --source ${PROJECT_SOURCE_DIR} --data ${CMAKE_CURRENT_SOURCE_DIR}/data)
 endforeach()

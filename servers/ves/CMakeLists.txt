@@ -1,5 +1,6 @@
 add_executable(ves main.cpp cli_context.cpp run_command.cpp validate_command.cpp plugins_command.cpp bench_command.cpp)
-target_link_libraries(ves PRIVATE ves_plugin ves_open ves_core nlohmann_json::nlohmann_json)
+# libOSMesa ahead of everything: see framework/render/README.md.
+target_link_libraries(ves PRIVATE "$<LINK_LIBRARY:VES_KEEP,${VES_OSMESA_LIBRARY}>" ves_render ves_plugin ves_open ves_core nlohmann_json::nlohmann_json)
 if(TARGET CLI11::CLI11)
   target_link_libraries(ves PRIVATE CLI11::CLI11)
 endif()

@@ -5,11 +5,14 @@
 #include <iomanip>
 #include <iostream>
 #include <numbers>
+#include <unistd.h>
 
 #include "commands.h"
 #include "ves/open/install_layout.h"
 #include "ves/open/scenario_loader.h"
 #include "ves/plugin/simulation.h"
+#include "ves/render/renderer.h"
+#include "ves/render/video_encoder.h"
 
 namespace ves::cli {
 namespace {
@@ -82,6 +85,42 @@ int benchFrames(CliContext& ctx, const std::string& file, const std::vector<int>
   return kOk;
 }
 
+// The thesis scene with 24 agents at work; only rendering (and encoding) is timed.
+int benchRender(CliContext& ctx, const std::string& file, int frames) {
+  open::Scenario s = open::loadScenario(ctx.reader(), file, {"agents.count=24"});
+  std::cout << "render: thesis scene, 24 agents, llvmpipe via OSMesa, " << frames << " frames each\n";
+  auto measure = [&](int w, int h, bool record) {
+    plugin::Simulation sim(s, ctx.registry());
+    render::RenderOptions o;
+    o.width = w;
+    o.height = h;
+    render::Renderer r(o);
+    r.render(sim);  // the first frame compiles shaders; not counted
+    std::unique_ptr<render::VideoEncoder> video;
+    const std::filesystem::path out = std::filesystem::temp_directory_path() / ("ves-bench-" + std::to_string(::getpid()) + ".mp4");
+    if (record) video = std::make_unique<render::VideoEncoder>(out, w, h, 60);
+    double seconds = 0;
+    for (int i = 0; i < frames; ++i) {
+      if (!sim.completed()) sim.step();
+      auto t0 = Clock::now();
+      const render::Image& img = r.render(sim);
+      if (video) video->add(img);
+      seconds += std::chrono::duration<double>(Clock::now() - t0).count();
+    }
+    if (video) {
+      auto t0 = Clock::now();
+      video->finish();  // the encoder's backlog counts too
+      seconds += std::chrono::duration<double>(Clock::now() - t0).count();
+      std::filesystem::remove(out);
+    }
+    return frames / seconds;
+  };
+  std::cout << std::fixed << std::setprecision(0) << "  rendering  640x480:  " << measure(640, 480, false) << " frames/s\n"
+            << "  rendering 1280x720:  " << measure(1280, 720, false) << " frames/s\n"
+            << "  recording  640x480:  " << measure(640, 480, true) << " frames/s (rendered + H.264 encoded)\n";
+  return kOk;
+}
+
 }  // namespace
 
 void addBenchCommand(CLI::App& app, CliContext& ctx, int& result) {
@@ -103,6 +142,13 @@ void addBenchCommand(CLI::App& app, CliContext& ctx, int& result) {
   fr->add_option("--scenario", *file, "scenario (default: thesis-testcase)");
   fr->add_option("--agents", *counts, "agent counts")->delimiter(',');
   fr->add_option("--frames", *frames, "frames per agent count")->check(CLI::PositiveNumber);
+  auto* rd = cmd->add_subcommand("render", "rendered and recorded frames per second");
+  auto rframes = std::make_shared<int>(600);
+  rd->add_option("--scenario", *file, "scenario (default: thesis-testcase)");
+  rd->add_option("--frames", *rframes, "frames per measurement")->check(CLI::PositiveNumber);
+  rd->callback([&ctx, &result, file, rframes] {
+    result = guarded([&] { return benchRender(ctx, file->empty() ? defaultScenario() : *file, *rframes); });
+  });
   fr->callback([&ctx, &result, file, counts, frames] {
     result = guarded([&] { return benchFrames(ctx, file->empty() ? defaultScenario() : *file, *counts, *frames); });
   });

@@ -3,12 +3,17 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <sstream>
+#include <cstdio>
+#include "ves/open/document_error.h"
 
 #include "commands.h"
 #include "output_file.h"
 #include "ves/open/scenario_loader.h"
 #include "ves/plugin/run.h"
 #include "ves/plugin/simulation.h"
+#include "ves/render/renderer.h"
+#include "ves/render/video_encoder.h"
 
 namespace ves::cli {
 namespace {
@@ -20,7 +25,30 @@ struct RunArgs {
   bool json = false;
   std::string placements, trace;
   std::uint64_t traceEvery = 1;
+  // rendering
+  std::string snapshot, framesDir, record, camera = "top", size = "640x480", overlay;
+  std::uint64_t every = 1;
+  int fps = 30;
+  bool rendering() const { return !snapshot.empty() || !framesDir.empty() || !record.empty(); }
 };
+
+render::RenderOptions renderOptions(const RunArgs& a) {
+  render::RenderOptions o;
+  try {
+    o.camera = render::CameraSpec::parse(a.camera);
+    o.parseOverlays(a.overlay);
+  } catch (const std::invalid_argument& e) {
+    throw open::DocumentError("--camera/--overlay", e.what());
+  }
+  int w = 0, h = 0;
+  char x = 0;
+  std::stringstream ss(a.size);
+  if (!(ss >> w >> x >> h) || x != 'x' || !ss.eof() || w < 16 || h < 16 || w > 8192 || h > 8192)
+    throw open::DocumentError("--size " + a.size, "expected WxH between 16x16 and 8192x8192, e.g. 640x480");
+  o.width = w;
+  o.height = h;
+  return o;
+}
 
 void writePlacements(std::ostream& out, const core::EventLog& log) {
   out << "frame,agent,block,cell_x,cell_y\n";
@@ -33,7 +61,12 @@ int run(CliContext& ctx, const RunArgs& a) {
   if (a.seed) sets.push_back("run.seed=" + std::to_string(*a.seed));
   if (a.framesMax) sets.push_back("run.frames-max=" + std::to_string(*a.framesMax));
   open::Scenario scenario = open::loadScenario(ctx.reader(), a.scenario, sets);
+  std::optional<render::RenderOptions> look;
+  if (a.rendering()) look = renderOptions(a);  // bad options fail before the run
   plugin::Simulation sim(scenario, ctx.registry());
+  if (look && look->camera.kind == render::CameraSpec::Kind::follow &&
+      look->camera.agent >= static_cast<int>(sim.agents().size()))
+    throw open::DocumentError("--camera " + a.camera, "there are only " + std::to_string(sim.agents().size()) + " agents");
 
   std::optional<OutputFile> placements, trace;
   if (!a.placements.empty()) placements.emplace(a.placements);
@@ -51,7 +84,40 @@ int run(CliContext& ctx, const RunArgs& a) {
       }
     };
   }
+  // Rendering only reads the world, so it never changes what happens in it.
+  std::unique_ptr<render::Renderer> renderer;
+  std::unique_ptr<render::VideoEncoder> video;
+  std::filesystem::path framesTmp;
+  if (look) {
+    renderer = std::make_unique<render::Renderer>(*look);
+    if (!a.record.empty()) video = std::make_unique<render::VideoEncoder>(a.record, look->width, look->height, a.fps);
+    if (!a.framesDir.empty()) {
+      framesTmp = a.framesDir + ".partial";
+      std::filesystem::remove_all(framesTmp);
+      std::filesystem::create_directories(framesTmp);
+    }
+    auto before = opt.afterFrame;
+    opt.afterFrame = [&, before](const plugin::Simulation& s) {
+      if (before) before(s);
+      if (s.frame() % a.every != 0 || (!video && framesTmp.empty())) return;
+      const render::Image& img = renderer->render(s);
+      if (video) video->add(img);
+      if (!framesTmp.empty()) {
+        char name[32];
+        std::snprintf(name, sizeof name, "frame-%08llu.png", static_cast<unsigned long long>(s.frame()));
+        render::writePng(img, framesTmp / name);
+      }
+    };
+  }
   open::Result r = plugin::runToEnd(sim, opt);
+  if (renderer) {
+    if (!a.snapshot.empty()) render::writePng(renderer->render(sim), a.snapshot);
+    if (video) video->finish();
+    if (!framesTmp.empty()) {
+      std::filesystem::remove_all(a.framesDir);
+      std::filesystem::rename(framesTmp, a.framesDir);
+    }
+  }
   if (placements) {
     writePlacements(placements->stream(), sim.world().log());
     placements->commit();
@@ -100,6 +166,14 @@ void addRunCommand(CLI::App& app, CliContext& ctx, int& result) {
   cmd->add_option("--placements", a->placements, "write frame,agent,block,cell_x,cell_y CSV");
   cmd->add_option("--trace", a->trace, "write per-frame agent poses and modes (CSV)");
   cmd->add_option("--trace-every", a->traceEvery, "trace every K frames")->check(CLI::PositiveNumber);
+  cmd->add_option("--snapshot", a->snapshot, "write the final frame as a PNG (off-screen, no display needed)");
+  cmd->add_option("--frames", a->framesDir, "write a PNG every K frames into this folder");
+  cmd->add_option("--record", a->record, "write an H.264 video (MP4) of every K-th frame");
+  cmd->add_option("--every", a->every, "render every K frames for --frames/--record")->check(CLI::PositiveNumber);
+  cmd->add_option("--fps", a->fps, "frame rate of the video")->check(CLI::Range(1, 240));
+  cmd->add_option("--camera", a->camera, "top | perspective | follow[:AGENT]");
+  cmd->add_option("--size", a->size, "image size WxH (default 640x480)");
+  cmd->add_option("--overlay", a->overlay, "comma list: dataline,rays,forces");
   cmd->callback([&ctx, &result, a] { result = guarded([&] { return run(ctx, *a); }); });
 }
 

@@ -188,6 +188,29 @@ class ConstructionWorld final : public plugin::WorldPlugin, public vc::Site {
   int agentScore(int a) const override { return score_[static_cast<std::size_t>(a)]; }
   bool agentHolding(int a) const override { return carrying_[static_cast<std::size_t>(a)] != kNoEntity; }
 
+  // Shape cells shaded on the floor (thesis Figure 15), a mark on the seed,
+  // and on request the data line: each attached block's faces coloured by
+  // side state (Figure 10) along its top edges.
+  void visuals(const plugin::VisualRequest& request, plugin::Visuals& out) const override {
+    const float h = static_cast<float>(blockSize_ / 2);
+    for (vc::Cell c : shape_.cells())
+      out.quads.push_back({cellCentre(c), {h * 0.96, h * 0.96}, 0.002, {0.82f, 0.82f, 0.86f, 1}});
+    out.quads.push_back({cellCentre({0, 0}), {h * 0.4, h * 0.4}, blockSize_ + 0.004, {0, 0, 0, 1}});
+    if (!request.dataline) return;
+    const double z = blockSize_ + 0.01, e = blockSize_ / 2 * 0.9;
+    for (const auto& [entity, cell] : cellOfEntity_) {
+      const Vec2 p = cellCentre(cell);
+      for (vc::Face f : vc::kFaces) {
+        const vc::SideState st = structure_->side(cell, f);
+        const core::Colour colour = st == vc::SideState::attachable ? core::Colour{0.1f, 0.85f, 0.1f, 1}
+                                  : st == vc::SideState::forbidden  ? core::Colour{0.9f, 0.1f, 0.1f, 1}
+                                                                    : core::Colour{0.6f, 0.6f, 0.6f, 1};
+        const Vec2 n{double(vc::offset(f).x), double(vc::offset(f).y)}, t{-n.y, n.x};
+        out.segments.push_back({p + n * e + t * e, p + n * e - t * e, z, colour});
+      }
+    }
+  }
+
   // Site
   bool isFreeBlock(EntityId e) const override { return role(e) == Role::freeBlock; }
   bool isStructure(EntityId e) const override { return role(e) == Role::attached; }

@@ -8,6 +8,7 @@
 #include "ves/core/world.h"
 #include "ves/open/scenario.h"
 #include "ves/plugin/plugin.h"
+#include "ves/plugin/visuals.h"
 
 namespace ves::plugin {
 
@@ -35,6 +36,8 @@ class WorldPlugin : public Plugin {
   virtual int total() const = 0;     // units of work in all
   virtual int agentScore(int agentIndex) const { (void)agentIndex; return 0; }
   virtual bool agentHolding(int agentIndex) const { (void)agentIndex; return false; }
+  // Extra things to draw (floor shading, markers, overlays); entities are drawn anyway.
+  virtual void visuals(const VisualRequest& request, Visuals& out) const { (void)request; (void)out; }
 };
 
 }  // namespace ves::plugin

@@ -1,0 +1,33 @@
+#pragma once
+// What a world wants drawn besides its entities, as plain data: floor tiles,
+// markers, line overlays. framework/render draws it; nothing here knows OSG.
+#include <string>
+#include <vector>
+
+#include "ves/core/entity.h"
+#include "ves/core/vec2.h"
+
+namespace ves::plugin {
+
+struct VisualQuad {  // a flat rectangle at height z (floor shading, markers)
+  core::Vec2 centre, half;
+  double z = 0;
+  core::Colour colour;
+};
+
+struct VisualSegment {  // a line from a to b at height z
+  core::Vec2 a, b;
+  double z = 0;
+  core::Colour colour;
+};
+
+struct VisualRequest {
+  bool dataline = false;  // block-side states (thesis Figure 10)
+};
+
+struct Visuals {
+  std::vector<VisualQuad> quads;
+  std::vector<VisualSegment> segments;
+};
+
+}  // namespace ves::plugin

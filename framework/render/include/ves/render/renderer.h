@@ -1,0 +1,51 @@
+#pragma once
+// Off-screen pictures of a running simulation: OpenSceneGraph drawing into an
+// OSMesa buffer, so no X server and no GPU are needed. OSG stays behind this
+// interface; users of the header do not parse OSG.
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "ves/core/vec2.h"
+#include "ves/plugin/simulation.h"
+#include "ves/render/image.h"
+
+namespace ves::render {
+
+struct CameraSpec {
+  enum class Kind { top, perspective, follow } kind = Kind::top;
+  int agent = 0;  // for follow
+  // "top", "perspective", "follow" or "follow:N"; throws std::invalid_argument.
+  static CameraSpec parse(const std::string& text);
+};
+
+struct RenderOptions {
+  int width = 640, height = 480;
+  CameraSpec camera;
+  bool dataline = false, rays = false, forces = false, hud = true;
+  // "dataline,rays,forces" (any subset); throws std::invalid_argument.
+  void parseOverlays(const std::string& list);
+};
+
+class Renderer {
+ public:
+  explicit Renderer(const RenderOptions& options);
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  // Draws the simulation as it is now. The image stays valid until the next call.
+  const Image& render(const plugin::Simulation& sim);
+
+  // Where a world point appeared in the last image (pixels, y from the bottom).
+  std::optional<core::Vec2> project(double x, double y, double z) const;
+
+  const RenderOptions& options() const { return options_; }
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  RenderOptions options_;
+};
+
+}  // namespace ves::render
