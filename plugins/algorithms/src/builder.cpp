@@ -5,6 +5,7 @@
 // Outside build mode VFF/WFM steers it around obstacles.
 #include <cmath>
 
+#include "ves/construction/perimeter_follower.h"
 #include "ves/construction/site.h"
 #include "ves/plugin/register.h"
 
@@ -19,8 +20,8 @@ class Builder final : public plugin::Controller {
   explicit Builder(const plugin::Params& p)
       : speed_(p.real("speed")), followSpeed_(p.real("follow-speed")), slowSpeed_(p.real("slow-speed")),
         slowRadius_(p.real("slow-radius")), closeBlock_(p.real("close-block")), closeSite_(p.real("close-site")),
-        siteGain_(p.real("site-gain")), overshoot_(p.real("overshoot")),
-        alignTolerance_(p.real("align-tolerance")), lostFrames_(static_cast<int>(p.integer("lost-frames"))),
+        siteGain_(p.real("site-gain")),
+        follower_({p.real("follow-speed"), p.real("overshoot"), p.real("align-tolerance"), static_cast<int>(p.integer("lost-frames"))}),
         cooldownFrames_(static_cast<int>(p.integer("cooldown-frames"))),
         giveUpFrames_(static_cast<int>(p.integer("give-up-frames"))),
         stallFrames_(static_cast<int>(p.integer("stall-frames"))),
@@ -128,10 +129,7 @@ class Builder final : public plugin::Controller {
 
   void startBuilding(const plugin::Detection& target) {
     building_ = true;
-    dockTarget_ = target.entity;
-    hadContact_ = false;
-    lost_ = 0;
-    asked_ = {kNoEntity, vc::Face::east};
+    follower_.start(target.entity);
   }
 
   void stopBuilding(int cooldown) {
@@ -140,93 +138,25 @@ class Builder final : public plugin::Controller {
   }
 
   void build(plugin::ControlContext& ctx, Vec2 pos) {
-    const core::World& w = ctx.world;
-    bool contact[4] = {false, false, false, false};
-    EntityId touched[4][2] = {{kNoEntity, kNoEntity}, {kNoEntity, kNoEntity}, {kNoEntity, kNoEntity}, {kNoEntity, kNoEntity}};
-    double gap[4] = {1e9, 1e9, 1e9, 1e9};
-    int slot[4] = {0, 0, 0, 0};
-    for (const plugin::RayReading& r : perimeter_->rays()) {
-      if (!r.hit) continue;
-      if (!site_->isStructure(r.hit.entity)) {
-        stopBuilding(cooldownFrames_);  // another agent or a loose block: avoid it first
+    using Outcome = vc::PerimeterFollower::Outcome;
+    const vc::PerimeterFollower::Step s = follower_.step(ctx.world, *site_, ctx.agent.index(), pos, perimeter_->rays());
+    switch (s.outcome) {
+      case Outcome::following:
+        ctx.agent.command.velocity = s.velocity;
+        if (s.steering) heading_ = s.velocity.normalized();
+        return;
+      case Outcome::obstacle:  // avoid it first, come back later
+        stopBuilding(cooldownFrames_);
         navigate(ctx, pos, std::nullopt, 1.0, speed_);
         return;
-      }
-      contact[r.group] = true;
-      touched[r.group][slot[r.group]++ & 1] = r.hit.entity;
-      gap[r.group] = std::min(gap[r.group], r.hit.distance);
+      case Outcome::lost: return stopBuilding(0);
+      case Outcome::gaveUp: return stopBuilding(cooldownFrames_);
     }
-    const bool any = contact[0] || contact[1] || contact[2] || contact[3];
-    if (!any) {
-      if (hadContact_) {
-        if (++lost_ > lostFrames_) return stopBuilding(0);
-        // Convex corner: go on a little until clear of the block (the rays
-        // start inside the corners), then turn left around it; the structure
-        // will be on the face opposite the old direction of travel.
-        const int overshoot = static_cast<int>(std::ceil(overshoot_ / (followSpeed_ * w.timestep())));
-        if (lost_ <= overshoot) {
-          ctx.agent.command.velocity = dirOf(vc::clockwise(face_)) * followSpeed_;
-          return;
-        }
-        if (lost_ == overshoot + 1) face_ = vc::opposite(vc::clockwise(face_));
-        move(ctx, face_, -1);
-        return;
-      }
-      // Docking: go to the nearest open face of the block the site sensor found.
-      if (dockTarget_ == kNoEntity || !site_->isStructure(dockTarget_)) return stopBuilding(0);
-      if (++lost_ > 4 * lostFrames_) return stopBuilding(cooldownFrames_);
-      const auto& b = w.entities()[dockTarget_].box;
-      Vec2 best{};
-      double bestD = 1e18;
-      for (vc::Face f : vc::kFaces) {
-        if (site_->hasNeighbour(dockTarget_, f)) continue;
-        Vec2 p = Vec2{b.x, b.y} + Vec2{double(vc::offset(f).x), double(vc::offset(f).y)} * (2 * b.hx);
-        double d = (p - pos).lengthSquared();
-        if (d < bestD) bestD = d, best = p;
-      }
-      if (bestD == 1e18) return stopBuilding(cooldownFrames_);
-      ctx.agent.command.velocity = (best - pos).normalized() * followSpeed_;
-      return;
-    }
-    hadContact_ = true;
-    lost_ = 0;
-    if (!contact[static_cast<int>(face_)])
-      for (vc::Face f : vc::kFaces)
-        if (contact[static_cast<int>(f)]) { face_ = f; break; }
-    // Concave corner: the way ahead is blocked by structure, so turn right.
-    for (int i = 0; i < 3 && contact[static_cast<int>(vc::clockwise(face_))]; ++i) face_ = vc::clockwise(face_);
-    move(ctx, face_, gap[static_cast<int>(face_)]);
-
-    // Lined up with a block on the contact face? Ask it about the face we are beside.
-    const Vec2 along = dirOf(vc::clockwise(face_));
-    const double tol = alignTolerance_;
-    bool aligned = false;
-    for (EntityId b : touched[static_cast<int>(face_)]) {
-      if (b == kNoEntity) continue;
-      const auto& bb = w.entities()[b].box;
-      if (std::fabs((pos - Vec2{bb.x, bb.y}).dot(along)) > tol) continue;
-      aligned = true;
-      vc::Face toward = vc::opposite(face_);
-      if (asked_.first == b && asked_.second == toward) continue;  // once per pass
-      asked_ = {b, toward};
-      if (site_->side(b, toward) == vc::SideState::attachable) site_->requestAttach(ctx.agent.index(), b, toward);
-    }
-    if (!aligned) asked_ = {kNoEntity, vc::Face::east};
   }
 
-  static Vec2 dirOf(vc::Face f) { return {double(vc::offset(f).x), double(vc::offset(f).y)}; }
-
-  // Travel with the structure on face f (on the left); keep a small gap to it.
-  void move(plugin::ControlContext& ctx, vc::Face f, double gap) {
-    Vec2 v = dirOf(vc::clockwise(f)) * followSpeed_;
-    if (gap >= 0) v += dirOf(f) * std::clamp((gap - 0.02) * 5.0, -0.5, 0.5);
-    else v += dirOf(f) * 0.3;  // rounding a corner: drift toward where the structure will be
-    heading_ = v.normalized();
-    ctx.agent.command.velocity = v;
-  }
-
-  double speed_, followSpeed_, slowSpeed_, slowRadius_, closeBlock_, closeSite_, siteGain_, overshoot_, alignTolerance_;
-  int lostFrames_, cooldownFrames_, giveUpFrames_, stallFrames_;
+  double speed_, followSpeed_, slowSpeed_, slowRadius_, closeBlock_, closeSite_, siteGain_;
+  vc::PerimeterFollower follower_;
+  int cooldownFrames_, giveUpFrames_, stallFrames_;
   int escape_ = 0;
   Vec2 escapeHeading_{1, 0}, stallCheck_;
   core::Rng escapeRng_{0};
@@ -239,11 +169,8 @@ class Builder final : public plugin::Controller {
   const plugin::BinarySensor* hold_ = nullptr;
   const plugin::RaySetSensor* perimeter_ = nullptr;
   Vec2 heading_{1, 0};
-  bool building_ = false, hadContact_ = false;
-  EntityId dockTarget_ = kNoEntity;
-  int lost_ = 0, cooldown_ = 0;
-  vc::Face face_ = vc::Face::south;
-  std::pair<EntityId, vc::Face> asked_{kNoEntity, vc::Face::east};
+  bool building_ = false;
+  int cooldown_ = 0;
 };
 
 VES_PLUGIN(controller, Builder, "builder",

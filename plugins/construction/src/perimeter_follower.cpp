@@ -1,0 +1,99 @@
+#include "ves/construction/perimeter_follower.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace ves::construction {
+using core::EntityId;
+using core::kNoEntity;
+using core::Vec2;
+
+namespace {
+Vec2 dirOf(Face f) { return {double(offset(f).x), double(offset(f).y)}; }
+}  // namespace
+
+void PerimeterFollower::start(EntityId dockTarget) {
+  dockTarget_ = dockTarget;
+  hadContact_ = false;
+  lost_ = 0;
+  asked_ = {kNoEntity, Face::east};
+}
+
+// Travel with the structure on face f (on the left); keep a small gap to it.
+PerimeterFollower::Step PerimeterFollower::move(Face f, double gap) const {
+  Vec2 v = dirOf(clockwise(f)) * s_.speed;
+  if (gap >= 0) v += dirOf(f) * std::clamp((gap - 0.02) * 5.0, -0.5, 0.5);
+  else v += dirOf(f) * 0.3;  // rounding a corner: drift toward where the structure will be
+  return {Outcome::following, v, true};
+}
+
+PerimeterFollower::Step PerimeterFollower::step(const core::World& w, Site& site, int agent, Vec2 pos,
+                                                std::span<const plugin::RayReading> perimeter) {
+  bool contact[4] = {false, false, false, false};
+  EntityId touched[4][2] = {{kNoEntity, kNoEntity}, {kNoEntity, kNoEntity}, {kNoEntity, kNoEntity}, {kNoEntity, kNoEntity}};
+  double gap[4] = {1e9, 1e9, 1e9, 1e9};
+  int slot[4] = {0, 0, 0, 0};
+  for (const plugin::RayReading& r : perimeter) {
+    if (!r.hit) continue;
+    if (!site.isStructure(r.hit.entity)) return {Outcome::obstacle, {}, false};  // another agent or a loose block
+    contact[r.group] = true;
+    touched[r.group][slot[r.group]++ & 1] = r.hit.entity;
+    gap[r.group] = std::min(gap[r.group], r.hit.distance);
+  }
+  const bool any = contact[0] || contact[1] || contact[2] || contact[3];
+  if (!any) {
+    if (hadContact_) {
+      if (++lost_ > s_.lostFrames) return {Outcome::lost, {}, false};
+      // Convex corner: go on a little until clear of the block (the rays
+      // start inside the corners), then turn left around it; the structure
+      // will be on the face opposite the old direction of travel.
+      const int overshoot = static_cast<int>(std::ceil(s_.overshoot / (s_.speed * w.timestep())));
+      if (lost_ <= overshoot) return {Outcome::following, dirOf(clockwise(face_)) * s_.speed, false};
+      if (lost_ == overshoot + 1) face_ = opposite(clockwise(face_));
+      return move(face_, -1);
+    }
+    // Docking: go to the nearest open face of the block we were sent to.
+    if (dockTarget_ == kNoEntity || !site.isStructure(dockTarget_)) return {Outcome::lost, {}, false};
+    if (++lost_ > 4 * s_.lostFrames) return {Outcome::gaveUp, {}, false};
+    const auto& b = w.entities()[dockTarget_].box;
+    Vec2 best{};
+    double bestD = 1e18;
+    for (Face f : kFaces) {
+      if (site.hasNeighbour(dockTarget_, f)) continue;
+      Vec2 p = Vec2{b.x, b.y} + dirOf(f) * (2 * b.hx);
+      double d = (p - pos).lengthSquared();
+      if (d < bestD) bestD = d, best = p;
+    }
+    if (bestD == 1e18) return {Outcome::gaveUp, {}, false};
+    return {Outcome::following, (best - pos).normalized() * s_.speed, false};
+  }
+  hadContact_ = true;
+  lost_ = 0;
+  if (!contact[static_cast<int>(face_)])
+    for (Face f : kFaces)
+      if (contact[static_cast<int>(f)]) {
+        face_ = f;
+        break;
+      }
+  // Concave corner: the way ahead is blocked by structure, so turn right.
+  for (int i = 0; i < 3 && contact[static_cast<int>(clockwise(face_))]; ++i) face_ = clockwise(face_);
+  const Step out = move(face_, gap[static_cast<int>(face_)]);
+
+  // Lined up with a block on the contact face? Ask it about the face we are beside.
+  const Vec2 along = dirOf(clockwise(face_));
+  bool aligned = false;
+  for (EntityId b : touched[static_cast<int>(face_)]) {
+    if (b == kNoEntity) continue;
+    const auto& bb = w.entities()[b].box;
+    if (std::fabs((pos - Vec2{bb.x, bb.y}).dot(along)) > s_.alignTolerance) continue;
+    aligned = true;
+    const Face toward = opposite(face_);
+    if (asked_.first == b && asked_.second == toward) continue;  // once per pass
+    asked_ = {b, toward};
+    if (site.side(b, toward) == SideState::attachable) site.requestAttach(agent, b, toward);
+  }
+  if (!aligned) asked_ = {kNoEntity, Face::east};
+  return out;
+}
+
+}  // namespace ves::construction
