@@ -56,6 +56,8 @@ add_subdirectory(servers)
 add_subdirectory(xml)
 add_subdirectory(share)
 
+include(cmake/VesInstall.cmake)
+
 if(VES_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -39,3 +39,6 @@ foreach(t cli_bad_input thesis_matrix determinism second_scenario bad_scenarios 
            --ves $<TARGET_FILE:ves> --source ${PROJECT_SOURCE_DIR} --data ${CMAKE_CURRENT_SOURCE_DIR}/data)
 endforeach()
 set_tests_properties(thesis_matrix PROPERTIES TIMEOUT 900)
+add_test(NAME sdk COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/integration/sdk.py
+         --ves $<TARGET_FILE:ves> --source ${PROJECT_SOURCE_DIR} --data ${CMAKE_CURRENT_SOURCE_DIR}/data --build ${CMAKE_BINARY_DIR})
+set_tests_properties(sdk PROPERTIES TIMEOUT 900)

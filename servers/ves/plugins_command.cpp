@@ -1,31 +1,75 @@
-// ves plugins [LABEL]: the catalogue, with docs and parameters.
+// ves plugins [LABEL] [--xml]: the catalogue, with docs and parameters.
 #include <iostream>
 
 #include "commands.h"
+#include "ves/open/xml_writer.h"
+#include "ves/plugin/abi.h"
 
 namespace ves::cli {
+namespace {
+
+void printText(const plugin::PluginInfo& p) {
+  std::cout << plugin::kindName(p.kind) << " " << p.label << " — " << p.doc << "\n";
+  for (const plugin::ParamSpec& s : p.params) {
+    std::cout << "    " << s.name << " (" << plugin::typeName(s.type) << ", default " << s.defaultValue;
+    if (!s.unit.empty()) std::cout << " " << s.unit;
+    std::cout << ") " << s.doc << "\n";
+  }
+}
+
+open::Element asElement(const plugin::PluginInfo& p) {
+  open::Element e;
+  e.name = "plugin";
+  e.setAttribute("kind", std::string(plugin::kindName(p.kind)));
+  e.setAttribute("label", p.label);
+  e.setAttribute("module", p.module);
+  open::Element doc;
+  doc.name = "doc";
+  doc.text = p.doc;
+  e.children.push_back(doc);
+  for (const plugin::ParamSpec& s : p.params) {
+    open::Element q;
+    q.name = "param";
+    q.text = s.doc;
+    q.setAttribute("name", s.name);
+    q.setAttribute("type", std::string(plugin::typeName(s.type)));
+    q.setAttribute("default", s.defaultValue);
+    if (!s.unit.empty()) q.setAttribute("unit", s.unit);
+    if (s.min) q.setAttribute("min", open::formatDouble(*s.min));
+    if (s.max) q.setAttribute("max", open::formatDouble(*s.max));
+    std::string choices;
+    for (const std::string& c : s.choices) choices += (choices.empty() ? "" : " ") + c;
+    if (!choices.empty()) q.setAttribute("choices", choices);
+    e.children.push_back(q);
+  }
+  return e;
+}
+
+}  // namespace
 
 void addPluginsCommand(CLI::App& app, CliContext& ctx, int& result) {
   auto* cmd = app.add_subcommand("plugins", "List plugins with their docs and parameters");
   auto label = std::make_shared<std::string>();
+  auto xml = std::make_shared<bool>(false);
   cmd->add_option("label", *label, "show only this plugin");
-  cmd->callback([&ctx, &result, label] {
+  cmd->add_flag("--xml", *xml, "print the catalogue as a <plugins> document (xml/schema/plugins.xsd)");
+  cmd->callback([&ctx, &result, label, xml] {
     result = guarded([&] {
+      open::Element doc;
+      doc.name = "plugins";
+      doc.setAttribute("abi", std::to_string(VES_PLUGIN_ABI));
       int shown = 0;
       for (const plugin::PluginInfo* p : ctx.registry().all()) {
         if (!label->empty() && p->label != *label) continue;
         ++shown;
-        std::cout << plugin::kindName(p->kind) << " " << p->label << " — " << p->doc << "\n";
-        for (const plugin::ParamSpec& s : p->params) {
-          std::cout << "    " << s.name << " (" << plugin::typeName(s.type) << ", default " << s.defaultValue;
-          if (!s.unit.empty()) std::cout << " " << s.unit;
-          std::cout << ") " << s.doc << "\n";
-        }
+        if (*xml) doc.children.push_back(asElement(*p));
+        else printText(*p);
       }
       if (!label->empty() && shown == 0) {
         std::cerr << "ves: no plugin labelled '" << *label << "' (ves plugins lists them)\n";
         return kBadInput;
       }
+      if (*xml) std::cout << open::toXml(doc);
       return kOk;
     });
   });

@@ -10,6 +10,7 @@ def args():
     p.add_argument("--ves", required=True)
     p.add_argument("--source", required=True)
     p.add_argument("--data", required=True)
+    p.add_argument("--build", default="")
     return p.parse_args()
 
 

@@ -59,6 +59,7 @@ std::string trim(const std::string& s) {
 struct StopParse {
   int line, column;
   std::string message;
+  std::string systemId;  // the file at fault when it is not the document (an included schema)
 };
 
 // Refuses every external resource a document might name.
@@ -119,8 +120,8 @@ class TreeBuilder : public x::DefaultHandler {
 
  private:
   [[noreturn]] void stop(const x::SAXParseException& e) {
-    throw StopParse{static_cast<int>(e.getLineNumber()), static_cast<int>(e.getColumnNumber()),
-                    utf8(e.getMessage())};
+    throw StopParse{static_cast<int>(e.getLineNumber()), static_cast<int>(e.getColumnNumber()), utf8(e.getMessage()),
+                    utf8(e.getSystemId())};
   }
 
   std::string source_;
@@ -195,7 +196,9 @@ DocumentReader::DocumentReader(const std::filesystem::path& schemaFile, std::siz
     loader.reset();
     impl_.reset();
     x::XMLPlatformUtils::Terminate();
-    throw DocumentError(schemaFile.string(), s.line, s.column, "schema: " + s.message);
+    std::string file = s.systemId.empty() ? schemaFile.string() : s.systemId;
+    if (file.rfind("file://", 0) == 0) file = file.substr(7);
+    throw DocumentError(file, s.line, s.column, "schema: " + s.message);
   }
   loader.reset();
   impl_->pool->lockPool();  // read-only from here on, so readers may share it across threads
