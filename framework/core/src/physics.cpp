@@ -36,6 +36,8 @@ static btTransform transformOf(double x, double y, double z, double yaw) {
 
 Physics::Physics(double timestep) : impl_(std::make_unique<Impl>()), timestep_(timestep) {
   impl_->world.setGravity(btVector3(0, 0, 0));
+  // Static bodies never move; Bullet would otherwise refresh their bounds every step.
+  impl_->world.setForceUpdateAllAabbs(false);
   // Agents have their velocity set every frame and contacts are few and
   // simple (boxes on a plane); four solver iterations settle them.
   impl_->world.getSolverInfo().m_numIterations = 4;

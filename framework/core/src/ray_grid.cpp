@@ -62,26 +62,27 @@ inline double slabDistance(double lox, double loy, double ldx, double ldy, doubl
 }
 
 // Precomputed per ray: most boxes are upright (walls, the structure, agents),
-// and for them the test needs no rotation and no division.
+// and for them the test needs no rotation and no division. Plain doubles, so
+// an array of them costs nothing to declare.
 struct Ray {
-  Vec2 o, d, inv;
-  Ray() = default;
-  Ray(Vec2 origin, Vec2 dir) : o(origin), d(dir), inv{dir.x != 0 ? 1 / dir.x : 0, dir.y != 0 ? 1 / dir.y : 0} {}
+  double ox, oy, dx, dy, ix, iy;
 };
+
+inline Ray makeRay(Vec2 o, Vec2 d) { return {o.x, o.y, d.x, d.y, d.x != 0 ? 1 / d.x : 0, d.y != 0 ? 1 / d.y : 0}; }
 
 inline double distanceTo(const Footprint& b, const Ray& r, double maxDistance, double height) {
   if (height < b.z0 || height > b.z1) return -1;
-  const double px = r.o.x - b.x, py = r.o.y - b.y;
-  if (b.sinYaw == 0 && b.cosYaw == 1) return slabDistance(px, py, r.d.x, r.d.y, r.inv.x, r.inv.y, b.hx, b.hy, maxDistance);
+  const double px = r.ox - b.x, py = r.oy - b.y;
+  if (b.sinYaw == 0 && b.cosYaw == 1) return slabDistance(px, py, r.dx, r.dy, r.ix, r.iy, b.hx, b.hy, maxDistance);
   const double lox = b.cosYaw * px + b.sinYaw * py, loy = -b.sinYaw * px + b.cosYaw * py;
-  const double ldx = b.cosYaw * r.d.x + b.sinYaw * r.d.y, ldy = -b.sinYaw * r.d.x + b.cosYaw * r.d.y;
+  const double ldx = b.cosYaw * r.dx + b.sinYaw * r.dy, ldy = -b.sinYaw * r.dx + b.cosYaw * r.dy;
   return slabDistance(lox, loy, ldx, ldy, ldx != 0 ? 1 / ldx : 0, ldy != 0 ? 1 / ldy : 0, b.hx, b.hy, maxDistance);
 }
 
 }  // namespace
 
 double rayBoxDistance(const Footprint& b, Vec2 o, Vec2 d, double maxDistance, double height) {
-  return distanceTo(b, Ray(o, d), maxDistance, height);
+  return distanceTo(b, makeRay(o, d), maxDistance, height);
 }
 
 RayGrid::RayGrid(double minX, double minY, double maxX, double maxY, double cellSize)
@@ -176,7 +177,7 @@ RayHit RayGrid::cast(const EntityStore& store, Vec2 o, Vec2 d, double maxDistanc
   const double tDeltaY = stepY ? cell_ / std::fabs(d.y) : inf;
   double tMaxX = stepX > 0 ? tIn + (cx + 1 - gx) * cell_ / d.x : (stepX < 0 ? tIn + (gx - cx) * cell_ / -d.x : inf);
   double tMaxY = stepY > 0 ? tIn + (cy + 1 - gy) * cell_ / d.y : (stepY < 0 ? tIn + (gy - cy) * cell_ / -d.y : inf);
-  const Ray ray(o, d);
+  const Ray ray = makeRay(o, d);
   while (true) {
     for (EntityId id : cells_[static_cast<std::size_t>(cy * nx_ + cx)]) {
       if (id == ignoreA || id == ignoreB) continue;
@@ -209,15 +210,18 @@ void RayGrid::castRing(const EntityStore& store, Vec2 o, std::span<const Vec2> d
                        double height, EntityId ignore, RayHit* out) const {
   constexpr double twoPi = 6.283185307179586;
   const int n = static_cast<int>(dirs.size());
-  const double step = twoPi / n;
+  const double invStep = n / twoPi;
   for (int k = 0; k < n; ++k) {
     out[k] = RayHit{};
     out[k].distance = std::numeric_limits<double>::infinity();
   }
-  Ray rays[720];
-  for (int k = 0; k < n && k < 720; ++k) rays[k] = Ray(o, dirs[static_cast<std::size_t>(k)]);
+  Ray local[64];
+  std::vector<Ray> many(n > 64 ? static_cast<std::size_t>(n) : 0);
+  Ray* rays = n > 64 ? many.data() : local;
+  for (int k = 0; k < n; ++k) rays[k] = makeRay(o, dirs[static_cast<std::size_t>(k)]);
   auto test = [&](EntityId id, int k) {
-    k = ((k % n) + n) % n;
+    if (k < 0) k += n;  // ranges come within one turn of [0, n)
+    else if (k >= n) k -= n;
     const double t = distanceTo(store[id].box, rays[k], std::min(maxDistance, out[k].distance), height);
     if (t >= 0 && t < out[k].distance) {
       out[k].distance = t;
@@ -225,8 +229,8 @@ void RayGrid::castRing(const EntityStore& store, Vec2 o, std::span<const Vec2> d
     }
   };
   auto testRange = [&](EntityId id, double from, double to) {  // angles relative to phase
-    const int k0 = ceilInt(from / step);
-    const int k1 = floorInt(to / step);
+    const int k0 = ceilInt(from * invStep);
+    const int k1 = floorInt(to * invStep);
     for (int k = k0; k <= k1 && k - k0 < n; ++k) test(id, k);
   };
   constexpr double kSlack = 2e-3;  // covers fastAtan2's error with room to spare
@@ -247,7 +251,9 @@ void RayGrid::castRing(const EntityStore& store, Vec2 o, std::span<const Vec2> d
       for (int k = 0; k < n; ++k) test(id, k);
       continue;
     }
-    const double centre = fastAtan2(v.y, v.x) - phase;
+    double centre = fastAtan2(v.y, v.x) - phase;  // into [0, 2pi): ranges then stay within a turn of [0, n)
+    while (centre < 0) centre += twoPi;
+    while (centre >= twoPi) centre -= twoPi;
     if (r2 < 0.25 * d2) {
       // Small and far: the rays within the circle's angular half-width;
       // asin(x) <= 1.05 x for x <= 0.5.
