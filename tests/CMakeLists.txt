@@ -30,6 +30,13 @@ target_link_libraries(test_duplicate PRIVATE ves_plugin_entry ves_plugin)
 set_target_properties(test_duplicate PROPERTIES PREFIX "" OUTPUT_NAME "ves-duplicate"
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/test-plugins/duplicate CXX_VISIBILITY_PRESET hidden)
 add_dependencies(plugin_test test_wrong_abi test_duplicate)
+add_library(test_visual_hook MODULE unit/fixtures/visual_hook_plugin.cpp)
+target_link_libraries(test_visual_hook PRIVATE ves_plugin_entry ves_plugin ves_render ${OPENSCENEGRAPH_LIBRARIES})
+target_include_directories(test_visual_hook PRIVATE ${OPENSCENEGRAPH_INCLUDE_DIRS})
+set_target_properties(test_visual_hook PROPERTIES PREFIX "" OUTPUT_NAME "ves-visual-hook"
+  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/test-plugins/visual-hook CXX_VISIBILITY_PRESET hidden)
+add_dependencies(render_test test_visual_hook)
+target_compile_definitions(render_test PRIVATE VES_TEST_PLUGINS="${CMAKE_BINARY_DIR}/test-plugins")
 target_compile_definitions(plugin_test PRIVATE VES_TEST_PLUGINS="${CMAKE_BINARY_DIR}/test-plugins")
 
 # Whole-command tests: the ves binary on real scenarios.

@@ -23,6 +23,12 @@ const plugin::Registry& registry() {
   return r;
 }
 
+open::Scenario thesisScenario(int agents = 2) {
+  static open::DocumentReader reader(open::defaultSchemaFile());
+  return open::loadScenario(reader, std::string(VES_SOURCE_DIR) + "/xml/scenarios/thesis-testcase.xml",
+                            {"agents.count=" + std::to_string(agents)});
+}
+
 std::unique_ptr<plugin::Simulation> thesis(int agents) {
   static open::DocumentReader reader(open::defaultSchemaFile());
   open::Scenario s = open::loadScenario(reader, std::string(VES_SOURCE_DIR) + "/xml/scenarios/thesis-testcase.xml",
@@ -113,6 +119,38 @@ TEST_F(RenderTest, AttachedBlocksAreDarkAndTheDataLineColoursFaces) {
     }
   EXPECT_GT(green, 20);
   EXPECT_GT(dark, 500);
+}
+
+// A plugin may draw with OSG itself through the optional VisualHook.
+TEST_F(RenderTest, PluginsCanAddTheirOwnNodes) {
+  plugin::Registry reg;
+  auto dirs = plugin::Loader::defaultDirectories();
+  dirs.push_back(std::string(VES_TEST_PLUGINS) + "/visual-hook");
+  plugin::Loader(dirs).loadAll(reg);
+  static open::DocumentReader reader(open::defaultSchemaFile());
+  open::Scenario s = open::loadScenario(reader, std::string(VES_SOURCE_DIR) + "/xml/scenarios/thesis-testcase.xml",
+                                        {"agents.count=2"});
+  open::PluginUse marker;
+  marker.element = "sensor";
+  marker.label = "marker";
+  marker.plugin = "test-marker";
+  s.agents.sensors.push_back(marker);
+  plugin::Simulation sim(s, reg);
+  sim.step();
+  render::RenderOptions o;
+  render::Renderer r(o);
+  const render::Image& img = r.render(sim);
+  Rgb c = at(img, *r.project(0.5, 0.5, 1.5));
+  EXPECT_GT(c.r, 0.9);
+  EXPECT_LT(c.g, 0.1);
+  EXPECT_GT(c.b, 0.9);
+  // And without the plugin, the seed there is dark.
+  plugin::Simulation plain(thesisScenario(), registry());
+  plain.step();
+  render::Renderer r2(o);
+  const render::Image& img2 = r2.render(plain);
+  Rgb d = at(img2, *r2.project(0.35, 0.35, 1.0));
+  EXPECT_LT(d.r, 0.35);
 }
 
 TEST_F(RenderTest, OtherCamerasAndSizes) {

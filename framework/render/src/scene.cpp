@@ -7,6 +7,8 @@
 #include <osg/Projection>
 
 #include "ves/plugin/agent.h"
+#include "ves/plugin/avoidance.h"
+#include "ves/plugin/controller.h"
 #include "ves/plugin/sensor.h"
 
 namespace ves::render {
@@ -108,7 +110,28 @@ void Scene::addBox(const core::Entity&) {
   items_.push_back(b);
 }
 
+VisualHook::~VisualHook() = default;
+
+// Every plugin object of the simulation that opted in to drawing with OSG.
+void Scene::findHooks(const plugin::Simulation& sim) {
+  hooksFound_ = true;
+  auto consider = [&](const plugin::Plugin* p) {
+    if (auto* h = dynamic_cast<VisualHook*>(const_cast<plugin::Plugin*>(p))) {
+      hooks_.push_back(h);
+      h->attach(*root_);
+    }
+  };
+  consider(&sim.worldPlugin());
+  for (const plugin::Agent& a : sim.agents()) {
+    consider(a.controller());
+    consider(a.avoidance());
+    for (const auto& [label, s] : a.sensors()) consider(s.get());
+  }
+}
+
 void Scene::update(const plugin::Simulation& sim) {
+  if (!hooksFound_) findHooks(sim);
+  for (VisualHook* h : hooks_) h->update(sim);
   const core::EntityStore& store = sim.world().entities();
   while (items_.size() < store.size()) addBox(store[static_cast<core::EntityId>(items_.size())]);
   for (std::size_t i = 0; i < store.size(); ++i) {

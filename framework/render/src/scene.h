@@ -12,6 +12,7 @@
 
 #include "ves/plugin/simulation.h"
 #include "ves/render/renderer.h"
+#include "ves/render/visual_hook.h"
 
 namespace ves::render {
 
@@ -29,6 +30,7 @@ class Scene {
   };
   void addBox(const core::Entity& e);
   void updateLines(const plugin::Simulation& sim, const plugin::Visuals& v);
+  void findHooks(const plugin::Simulation& sim);
 
   RenderOptions options_;
   osg::ref_ptr<osg::Group> root_, boxes_;
@@ -38,6 +40,8 @@ class Scene {
   osg::ref_ptr<osgText::Text> hud_;
   std::vector<Box> items_;
   bool flatBuilt_ = false;
+  bool hooksFound_ = false;
+  std::vector<VisualHook*> hooks_;
 };
 
 }  // namespace ves::render
