@@ -1,1 +1,3 @@
 add_subdirectory(ves)
+add_subdirectory(explorer)
+add_subdirectory(conductor)

@@ -29,6 +29,8 @@ int main(int argc, char** argv) {
   addValidateCommand(app, ctx, result);
   addPluginsCommand(app, ctx, result);
   addBenchCommand(app, ctx, result);
+  addCtlCommand(app, ctx, result);
+  addSessionCommand(app, ctx, result);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -17,5 +17,7 @@ struct Image {
 
 // Writes a PNG; throws std::runtime_error naming the file on failure.
 void writePng(const Image& image, const std::filesystem::path& file);
+// The same PNG, in memory.
+std::vector<std::uint8_t> encodePng(const Image& image);
 
 }  // namespace ves::render

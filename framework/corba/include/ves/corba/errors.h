@@ -1,0 +1,17 @@
+#pragma once
+// Error codes carried by ves::Error, and the conversions every servant uses so
+// no server repeats them.
+#include <functional>
+#include <string>
+
+namespace ves::corba {
+
+enum class ErrorCode : int {
+  badDocument = 1,  // schema or syntax fault in a request document (line/column set)
+  badRequest = 2,   // a parameter or command the server cannot act on
+  notLoaded = 3,    // no scenario loaded yet
+  unavailable = 4,  // a server this one needs is not answering
+  internal = 5,
+};
+
+}  // namespace ves::corba

@@ -1,0 +1,40 @@
+#pragma once
+// The ORB bootstrap every VES server and client shares: one ORB per process,
+// an endpoint on a fixed address and port, objects under fixed keys in the
+// omniINSPOA so they are reachable as corbaloc::HOST:PORT/KEY without a
+// naming service. CORBA headers stay in framework/corba and servers/.
+#include <omniORB4/CORBA.h>
+
+#include <string>
+
+namespace ves::corba {
+
+struct OrbOptions {
+  std::string listen = "127.0.0.1";  // address to listen on (servers only)
+  int port = 0;                      // 0: client only, no endpoint
+  unsigned callTimeoutMs = 10000;    // client calls give up after this long
+};
+
+class Orb {
+ public:
+  explicit Orb(const OrbOptions& options);
+  ~Orb();
+  Orb(const Orb&) = delete;
+  Orb& operator=(const Orb&) = delete;
+
+  CORBA::ORB_ptr orb() const { return orb_.in(); }
+  // Makes servant reachable at corbaloc::listen:port/key.
+  void activate(PortableServer::Servant servant, const std::string& key);
+  std::string address(const std::string& key) const;
+  // Resolve "corbaloc::host:port/key" (or any stringified reference).
+  CORBA::Object_ptr resolve(const std::string& reference) const;
+  void run();       // serve until shutdown()
+  void shutdown();  // from any thread, including inside a request
+
+ private:
+  OrbOptions options_;
+  CORBA::ORB_var orb_;
+  PortableServer::POA_var poa_;
+};
+
+}  // namespace ves::corba

@@ -1,0 +1,59 @@
+#include "ves/corba/orb.h"
+
+#include <omniORB4/omniURI.h>
+
+#include <stdexcept>
+#include <vector>
+
+namespace ves::corba {
+
+Orb::Orb(const OrbOptions& options) : options_(options) {
+  std::vector<std::string> args = {"ves"};
+  if (options.port > 0) {
+    args.push_back("-ORBendPoint");
+    args.push_back("giop:tcp:" + options.listen + ":" + std::to_string(options.port));
+  }
+  args.push_back("-ORBclientCallTimeOutPeriod");
+  args.push_back(std::to_string(options.callTimeoutMs));
+  // A dead peer should fail fast, not hang a client.
+  args.push_back("-ORBclientConnectTimeOutPeriod");
+  args.push_back("2000");
+  // Above VES's own 8 MiB document limit, so an oversize document gets VES's
+  // clear refusal rather than a marshalling error.
+  args.push_back("-ORBgiopMaxMsgSize");
+  args.push_back("33554432");
+  std::vector<char*> argv;
+  for (std::string& a : args) argv.push_back(a.data());
+  int argc = static_cast<int>(argv.size());
+  orb_ = CORBA::ORB_init(argc, argv.data());
+  if (options.port > 0) {
+    CORBA::Object_var obj = orb_->resolve_initial_references("omniINSPOA");
+    poa_ = PortableServer::POA::_narrow(obj);
+    poa_->the_POAManager()->activate();
+  }
+}
+
+Orb::~Orb() {
+  try {
+    orb_->destroy();
+  } catch (...) {
+  }
+}
+
+void Orb::activate(PortableServer::Servant servant, const std::string& key) {
+  if (CORBA::is_nil(poa_)) throw std::logic_error("this ORB has no endpoint; give it a port");
+  PortableServer::ObjectId_var id = PortableServer::string_to_ObjectId(key.c_str());
+  poa_->activate_object_with_id(id, servant);
+}
+
+std::string Orb::address(const std::string& key) const {
+  return "corbaloc::" + options_.listen + ":" + std::to_string(options_.port) + "/" + key;
+}
+
+CORBA::Object_ptr Orb::resolve(const std::string& reference) const { return orb_->string_to_object(reference.c_str()); }
+
+void Orb::run() { orb_->run(); }
+
+void Orb::shutdown() { orb_->shutdown(false); }
+
+}  // namespace ves::corba

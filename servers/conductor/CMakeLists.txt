@@ -1,0 +1,5 @@
+add_executable(ves-conductor main.cpp)
+target_link_libraries(ves-conductor PRIVATE ves_corba ves_open)
+if(TARGET CLI11::CLI11)
+  target_link_libraries(ves-conductor PRIVATE CLI11::CLI11)
+endif()

@@ -1,0 +1,172 @@
+// ves-conductor: the one door clients use. Forwards to the explorer; keeps what
+// was loaded so a restarted explorer picks the session up again; relays the
+// explorer's events to subscribed clients with oneway calls.
+#include <CLI/CLI.hpp>
+#include <iostream>
+#include <mutex>
+
+#include "ves/corba/notifier.h"
+#include "ves/corba/orb.h"
+#include "ves/corba/servant_support.h"
+#include "ves/corba/signals.h"
+#include "ves/corba/world_commands.h"
+#include "ves/open/document_reader.h"
+
+namespace ves::servers {
+using corba::ErrorCode;
+using corba::guarded;
+
+// Receives the explorer's events and hands them on.
+class Relay final : public POA_ves::Listener {
+ public:
+  explicit Relay(corba::Notifier& clients) : clients_(clients) {}
+  void notify(const char* eventXml) override { clients_.publish(eventXml); }
+
+ private:
+  corba::Notifier& clients_;
+};
+
+class ConductorServant final : public POA_ves::Conductor {
+ public:
+  ConductorServant(corba::Orb& orb, std::string explorer, corba::Notifier& clients, const open::DocumentReader& reader)
+      : orb_(orb), explorerAddress_(std::move(explorer)), clients_(clients), reader_(reader), relay_(clients) {}
+
+  void activate() {
+    orb_.activate(this, "Conductor");
+    orb_.activate(&relay_, "Relay");
+    relayRef_ = relay_._this();
+  }
+
+  void load(const char* xml) override {
+    // Checked here too, so a bad document is refused without bothering the explorer.
+    guarded([&] { reader_.readString(xml, "load request", "scenario"); });
+    forward([&](::ves::Explorer_ptr e) { e->load(xml); });
+    std::lock_guard<std::mutex> l(m_);
+    scenario_ = xml;
+    sets_.clear();
+  }
+  void start() override { forward([](::ves::Explorer_ptr e) { e->start(); }); }
+  void pause() override { forward([](::ves::Explorer_ptr e) { e->pause(); }); }
+  CORBA::ULongLong step(CORBA::ULong n) override {
+    return forward([n](::ves::Explorer_ptr e) { return e->step(n); });
+  }
+  void reset() override { forward([](::ves::Explorer_ptr e) { e->reset(); }); }
+  void set(const char* path, const char* value) override {
+    forward([&](::ves::Explorer_ptr e) { e->set(path, value); });
+    std::lock_guard<std::mutex> l(m_);
+    sets_.emplace_back(path, value);
+  }
+  char* state() override {
+    return forward([](::ves::Explorer_ptr e) { return e->state(); });
+  }
+  ::ves::Bytes* frame(const char* camera, CORBA::Long w, CORBA::Long h) override {
+    return forward([&](::ves::Explorer_ptr e) { return e->frame(camera, w, h); });
+  }
+  char* command(const char* xml) override {
+    return guarded([&] {
+      open::Command c = open::Command::fromElement(reader_.readString(xml, "command request", "command"));
+      return CORBA::string_dup(corba::runCommand(*this, c).c_str());
+    });
+  }
+  void subscribe(::ves::Listener_ptr client) override { clients_.subscribe(client); }
+  void shutdown() override {
+    try {
+      explorer()->shutdown();
+    } catch (const CORBA::Exception&) {
+    }
+    orb_.shutdown();
+  }
+
+ private:
+  ::ves::Explorer_ptr explorer() {
+    std::lock_guard<std::mutex> l(m_);
+    if (CORBA::is_nil(explorer_)) {
+      CORBA::Object_var obj = orb_.resolve(explorerAddress_);
+      explorer_ = ::ves::Explorer::_unchecked_narrow(obj);
+    }
+    return explorer_.in();
+  }
+
+  // A restarted explorer knows nothing: give it the scenario, the changes made
+  // since, and our relay before anything else.
+  void catchUp(::ves::Explorer_ptr e) {
+    std::string scenario;
+    std::vector<std::pair<std::string, std::string>> sets;
+    {
+      std::lock_guard<std::mutex> l(m_);
+      if (!stale_) return;
+      scenario = scenario_;
+      sets = sets_;
+    }
+    e->subscribe(relayRef_);
+    if (!scenario.empty()) e->load(scenario.c_str());
+    for (const auto& [p, v] : sets) e->set(p.c_str(), v.c_str());
+    std::lock_guard<std::mutex> l(m_);
+    stale_ = false;
+  }
+
+  template <class F>
+  auto forward(F f) -> decltype(f(::ves::Explorer_ptr{})) {
+    try {
+      ::ves::Explorer_ptr e = explorer();
+      catchUp(e);
+      return f(e);
+    } catch (const ::ves::Error&) {
+      throw;
+    } catch (const CORBA::SystemException& x) {
+      {
+        std::lock_guard<std::mutex> l(m_);
+        stale_ = true;
+      }
+      corba::raise(ErrorCode::unavailable,
+                   "the explorer at " + explorerAddress_ + " is not answering (" + corba::describe(x) + ")");
+    }
+  }
+
+  corba::Orb& orb_;
+  std::string explorerAddress_;
+  corba::Notifier& clients_;
+  const open::DocumentReader& reader_;
+  Relay relay_;
+  ::ves::Listener_var relayRef_;
+  std::mutex m_;
+  ::ves::Explorer_var explorer_;
+  bool stale_ = true;  // the explorer has not heard from us yet
+  std::string scenario_;
+  std::vector<std::pair<std::string, std::string>> sets_;
+};
+
+}  // namespace ves::servers
+
+int main(int argc, char** argv) {
+  using namespace ves;
+  CLI::App app{"ves-conductor: the control API of a VES session"};
+  corba::OrbOptions o;
+  o.port = 17400;
+  std::string explorer = "corbaloc::127.0.0.1:17401/Explorer";
+  app.add_option("--port", o.port, "TCP port (corbaloc::HOST:PORT/Conductor)");
+  app.add_option("--listen", o.listen, "address to listen on");
+  app.add_option("--explorer", explorer, "the explorer's address");
+  CLI11_PARSE(app, argc, argv);
+  try {
+    corba::Orb* orbPtr = nullptr;
+    corba::handleTerminationSignals([&orbPtr] {
+      if (orbPtr) orbPtr->shutdown();
+    });
+    open::DocumentReader reader(open::defaultSchemaFile());
+    corba::Orb orb(o);
+    corba::Notifier clients;
+    servers::ConductorServant servant(orb, explorer, clients, reader);
+    servant.activate();
+    orbPtr = &orb;
+    std::cout << "conductor " << orb.address("Conductor") << std::endl;  // the line ves session waits for
+    orb.run();
+  } catch (const CORBA::Exception& e) {
+    std::cerr << "ves-conductor: " << e._name() << "\n";
+    return 1;
+  } catch (const std::exception& e) {
+    std::cerr << "ves-conductor: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

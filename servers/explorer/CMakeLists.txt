@@ -1,0 +1,6 @@
+add_executable(ves-explorer main.cpp world_host.cpp)
+target_link_libraries(ves-explorer PRIVATE "$<LINK_LIBRARY:VES_KEEP,${VES_OSMESA_LIBRARY}>" ves_render ves_corba ves_plugin ves_open ves_core)
+if(TARGET CLI11::CLI11)
+  target_link_libraries(ves-explorer PRIVATE CLI11::CLI11)
+endif()
+add_dependencies(ves-explorer construction sensors algorithms ves_xml ves_shapes)

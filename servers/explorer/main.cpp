@@ -1,0 +1,92 @@
+// ves-explorer: hosts one live World and renders it off-screen, for the
+// conductor. Requests become work on the world's thread, between frames.
+#include <CLI/CLI.hpp>
+#include <cstring>
+#include <iostream>
+
+#include "world_host.h"
+#include "ves/corba/notifier.h"
+#include "ves/corba/orb.h"
+#include "ves/corba/servant_support.h"
+#include "ves/corba/signals.h"
+#include "ves/corba/world_commands.h"
+#include "ves/open/xml_writer.h"
+#include "ves/plugin/loader.h"
+
+namespace ves::servers {
+using corba::guarded;
+
+class ExplorerServant final : public POA_ves::Explorer {
+ public:
+  ExplorerServant(WorldHost& host, corba::Notifier& notifier, const open::DocumentReader& reader, corba::Orb& orb)
+      : host_(host), notifier_(notifier), reader_(reader), orb_(orb) {}
+
+  void load(const char* xml) override { guarded([&] { host_.load(xml); }); }
+  void start() override { guarded([&] { host_.start(); }); }
+  void pause() override { guarded([&] { host_.pause(); }); }
+  CORBA::ULongLong step(CORBA::ULong n) override { return guarded([&] { return host_.step(n); }); }
+  void reset() override { guarded([&] { host_.reset(); }); }
+  void set(const char* path, const char* value) override { guarded([&] { host_.set(path, value); }); }
+  char* state() override {
+    return guarded([&] { return CORBA::string_dup(open::toXml(host_.state().toElement()).c_str()); });
+  }
+  ::ves::Bytes* frame(const char* camera, CORBA::Long w, CORBA::Long h) override {
+    return guarded([&] {
+      std::vector<std::uint8_t> png = host_.framePng(camera, w, h);
+      auto* bytes = new ::ves::Bytes(static_cast<CORBA::ULong>(png.size()));
+      bytes->length(static_cast<CORBA::ULong>(png.size()));
+      std::memcpy(bytes->get_buffer(), png.data(), png.size());
+      return bytes;
+    });
+  }
+  char* command(const char* xml) override {
+    return guarded([&] {
+      open::Command c = open::Command::fromElement(reader_.readString(xml, "command request", "command"));
+      return CORBA::string_dup(corba::runCommand(*this, c).c_str());
+    });
+  }
+  void subscribe(::ves::Listener_ptr client) override { notifier_.subscribe(client); }
+  void shutdown() override { orb_.shutdown(); }
+
+ private:
+  WorldHost& host_;
+  corba::Notifier& notifier_;
+  const open::DocumentReader& reader_;
+  corba::Orb& orb_;
+};
+
+}  // namespace ves::servers
+
+int main(int argc, char** argv) {
+  using namespace ves;
+  CLI::App app{"ves-explorer: one live, rendered World, driven over CORBA"};
+  corba::OrbOptions o;
+  o.port = 17401;
+  app.add_option("--port", o.port, "TCP port (corbaloc::HOST:PORT/Explorer)");
+  app.add_option("--listen", o.listen, "address to listen on");
+  CLI11_PARSE(app, argc, argv);
+  try {
+    corba::Orb* orbPtr = nullptr;
+    corba::handleTerminationSignals([&orbPtr] {
+      if (orbPtr) orbPtr->shutdown();
+    });
+    open::DocumentReader reader(open::defaultSchemaFile());
+    plugin::Registry registry;
+    plugin::Loader(plugin::Loader::defaultDirectories()).loadAll(registry);
+    corba::Orb orb(o);
+    corba::Notifier notifier;
+    servers::WorldHost host(reader, registry, [&notifier](std::string e) { notifier.publish(std::move(e)); });
+    servers::ExplorerServant servant(host, notifier, reader, orb);
+    orb.activate(&servant, "Explorer");
+    orbPtr = &orb;
+    std::cout << "explorer " << orb.address("Explorer") << std::endl;  // the line ves session waits for
+    orb.run();
+  } catch (const CORBA::Exception& e) {
+    std::cerr << "ves-explorer: " << e._name() << "\n";
+    return 1;
+  } catch (const std::exception& e) {
+    std::cerr << "ves-explorer: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,166 @@
+#include "world_host.h"
+
+#include <stdexcept>
+
+#include "ves/open/document_error.h"
+#include "ves/open/scenario.h"
+#include "ves/open/scenario_loader.h"
+#include "ves/open/xml_writer.h"
+
+namespace ves::servers {
+namespace {
+
+std::string event(const std::string& kind, std::uint64_t frame, std::initializer_list<std::pair<const char*, std::string>> extra = {}) {
+  open::Element e;
+  e.name = "event";
+  e.setAttribute("kind", kind);
+  e.setAttribute("frame", std::to_string(frame));
+  for (const auto& [k, v] : extra) e.setAttribute(k, v);
+  return open::toXml(e);
+}
+
+}  // namespace
+
+WorldHost::WorldHost(const open::DocumentReader& reader, const plugin::Registry& registry, Publish publish)
+    : reader_(reader), registry_(registry), publish_(std::move(publish)), thread_([this] { loop(); }) {}
+
+WorldHost::~WorldHost() {
+  {
+    std::lock_guard<std::mutex> l(m_);
+    stop_ = true;
+  }
+  cv_.notify_all();
+  thread_.join();
+}
+
+// Runs f on the world thread between frames and hands back its result or exception.
+template <class F>
+auto WorldHost::onWorld(F f) -> decltype(f()) {
+  using R = decltype(f());
+  auto task = std::make_shared<std::packaged_task<R()>>(std::move(f));
+  std::future<R> done = task->get_future();
+  {
+    std::lock_guard<std::mutex> l(m_);
+    tasks_.push_back([task] { (*task)(); });
+  }
+  cv_.notify_all();
+  return done.get();
+}
+
+void WorldHost::loop() {
+  std::unique_lock<std::mutex> l(m_);
+  while (true) {
+    cv_.wait(l, [&] { return stop_ || !tasks_.empty() || (running_ && sim_ && !sim_->completed()); });
+    if (stop_) return;
+    if (!tasks_.empty()) {
+      auto task = std::move(tasks_.front());
+      tasks_.pop_front();
+      l.unlock();
+      task();
+      l.lock();
+      continue;  // requests first; the next frame waits for them
+    }
+    l.unlock();
+    advance();
+    l.lock();
+  }
+}
+
+void WorldHost::advance() {
+  sim_->step();
+  const std::uint64_t f = sim_->frame();
+  if (f % 600 == 0)
+    publish_(event("progress", f, {{"blocks-placed", std::to_string(sim_->worldPlugin().progress())}}));
+  if (sim_->completed() && !completedSent_) {
+    completedSent_ = true;
+    running_ = false;
+    publish_(event("completed", f));
+  }
+}
+
+void WorldHost::build(const open::Element& tree) {
+  auto sim = std::make_unique<plugin::Simulation>(open::Scenario::fromElement(tree), registry_);
+  sim->world().log().listen([this](const core::Event& e) {
+    if (e.kind == "attach")
+      publish_(event("attach", e.frame, {{"agent", std::to_string(e.agent)}, {"cell-x", std::to_string(e.cellX)},
+                                          {"cell-y", std::to_string(e.cellY)}}));
+  });
+  sim_ = std::move(sim);
+  tree_ = tree;
+  running_ = false;
+  completedSent_ = false;
+}
+
+plugin::Simulation& WorldHost::loaded() {
+  if (!sim_) throw std::invalid_argument("no scenario is loaded (load one first)");
+  return *sim_;
+}
+
+void WorldHost::load(const std::string& xml) {
+  // Validated on the caller's thread: a bad document never reaches the world.
+  open::Element tree = reader_.readString(xml, "load request", "scenario");
+  onWorld([&] { build(tree); });
+  publish_(event("loaded", 0));
+}
+
+void WorldHost::start() {
+  onWorld([&] {
+    loaded();
+    running_ = true;
+  });
+  cv_.notify_all();
+}
+
+void WorldHost::pause() {
+  onWorld([&] { running_ = false; });
+}
+
+std::uint64_t WorldHost::step(std::uint64_t frames) {
+  return onWorld([&] {
+    plugin::Simulation& s = loaded();
+    running_ = false;
+    for (std::uint64_t i = 0; i < frames && !s.completed(); ++i) advance();
+    return s.frame();
+  });
+}
+
+void WorldHost::reset() {
+  onWorld([&] {
+    loaded();
+    build(open::Element(tree_));
+  });
+}
+
+void WorldHost::set(const std::string& path, const std::string& value) {
+  onWorld([&] {
+    loaded();
+    open::Element tree = tree_;
+    open::applyAssignment(reader_, tree, path + "=" + value);
+    build(tree);  // checks plugins and parameters; on failure the old world stays
+  });
+}
+
+open::State WorldHost::state() {
+  return onWorld([&] {
+    if (!sim_) return open::State{};
+    return sim_->state(running_);
+  });
+}
+
+std::vector<std::uint8_t> WorldHost::framePng(const std::string& camera, int width, int height) {
+  render::RenderOptions o;
+  o.camera = render::CameraSpec::parse(camera);
+  o.width = width;
+  o.height = height;
+  if (width < 16 || height < 16 || width > 4096 || height > 4096)
+    throw std::invalid_argument("frame size must be between 16x16 and 4096x4096");
+  return onWorld([&] {
+    plugin::Simulation& s = loaded();
+    const std::string key = camera + "/" + std::to_string(width) + "x" + std::to_string(height);
+    auto& r = renderers_[key];
+    if (!r) r = std::make_unique<render::Renderer>(o);
+    return render::encodePng(r->render(s));
+  });
+}
+
+}  // namespace ves::servers

@@ -1,0 +1,68 @@
+#pragma once
+// One live world for a server: a Simulation on its own thread, and every
+// operation on it (load, step, state, render...) run on that thread between
+// frames, so requests never see or touch a half-done frame and the off-screen
+// GL context stays on one thread. Knows nothing of CORBA.
+#include <condition_variable>
+#include <deque>
+#include <functional>
+#include <future>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "ves/open/document_reader.h"
+#include "ves/open/element.h"
+#include "ves/open/state.h"
+#include "ves/plugin/registry.h"
+#include "ves/plugin/simulation.h"
+#include "ves/render/renderer.h"
+
+namespace ves::servers {
+
+class WorldHost {
+ public:
+  using Publish = std::function<void(std::string eventXml)>;
+  WorldHost(const open::DocumentReader& reader, const plugin::Registry& registry, Publish publish);
+  ~WorldHost();
+  WorldHost(const WorldHost&) = delete;
+  WorldHost& operator=(const WorldHost&) = delete;
+
+  // All throw open::DocumentError or std::invalid_argument for bad requests.
+  void load(const std::string& scenarioXml);
+  void start();
+  void pause();
+  std::uint64_t step(std::uint64_t frames);
+  void reset();
+  void set(const std::string& path, const std::string& value);
+  open::State state();
+  std::vector<std::uint8_t> framePng(const std::string& camera, int width, int height);
+
+ private:
+  template <class F>
+  auto onWorld(F f) -> decltype(f());
+  void loop();
+  void build(const open::Element& tree);  // world thread
+  plugin::Simulation& loaded();           // world thread; throws when nothing is loaded
+  void advance();                         // one frame, with events
+
+  const open::DocumentReader& reader_;
+  const plugin::Registry& registry_;
+  Publish publish_;
+  open::Element tree_;
+  std::unique_ptr<plugin::Simulation> sim_;
+  std::map<std::string, std::unique_ptr<render::Renderer>> renderers_;
+  bool running_ = false;
+  bool completedSent_ = false;
+
+  std::mutex m_;
+  std::condition_variable cv_;
+  std::deque<std::function<void()>> tasks_;
+  bool stop_ = false;
+  std::thread thread_;
+};
+
+}  // namespace ves::servers

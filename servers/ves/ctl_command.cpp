@@ -1,0 +1,143 @@
+// ves ctl: talks to a session's conductor.
+#include <chrono>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <thread>
+
+#include "commands.h"
+#include "ves/corba/orb.h"
+#include "ves/corba/servant_support.h"
+#include "ves/open/document_error.h"
+#include "ves/open/state.h"
+
+namespace ves::cli {
+namespace {
+
+std::string defaultConductor() {
+  const char* env = std::getenv("VES_CONDUCTOR");
+  return env && *env ? env : "corbaloc::127.0.0.1:17400/Conductor";
+}
+
+std::string readText(const std::string& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw open::DocumentError(file, "cannot open for reading");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+struct CtlArgs {
+  std::string conductor = defaultConductor();
+  std::string file, path, value, camera = "top", size = "640x480";
+  unsigned long frames = 1;
+  double timeout = 600;
+};
+
+// Runs one call against the conductor; maps failures to a line and an exit code.
+int withConductor(const CtlArgs& a, const std::function<int(::ves::Conductor_ptr)>& f) {
+  corba::OrbOptions o;
+  o.callTimeoutMs = static_cast<unsigned>(std::max(1.0, a.timeout) * 1000) + 5000;
+  corba::Orb orb(o);
+  try {
+    CORBA::Object_var obj = orb.resolve(a.conductor);
+    ::ves::Conductor_var c = ::ves::Conductor::_unchecked_narrow(obj);
+    return f(c.in());
+  } catch (const ::ves::Error& e) {
+    std::cerr << "ves: " << e.message.in() << "\n";
+    const auto code = static_cast<corba::ErrorCode>(e.code);
+    return code == corba::ErrorCode::badDocument || code == corba::ErrorCode::badRequest ? kBadInput : kFailure;
+  } catch (const CORBA::SystemException& e) {
+    std::cerr << "ves: no conductor answering at " << a.conductor << " (" << corba::describe(e) << ")\n";
+    return kFailure;
+  }
+}
+
+}  // namespace
+
+void addCtlCommand(CLI::App& app, CliContext& ctx, int& result) {
+  auto a = std::make_shared<CtlArgs>();
+  auto* cmd = app.add_subcommand("ctl", "Drive a running session through its conductor");
+  cmd->add_option("--conductor", a->conductor, "conductor address (default $VES_CONDUCTOR or corbaloc::127.0.0.1:17400/Conductor)");
+  cmd->require_subcommand(1);
+  auto run = [&result, a](std::function<int(::ves::Conductor_ptr)> f) {
+    return [&result, a, f] { result = guarded([&] { return withConductor(*a, f); }); };
+  };
+  auto* load = cmd->add_subcommand("load", "load a scenario document");
+  load->add_option("file", a->file)->required();
+  load->callback([&ctx, &result, a, run] {
+    result = guarded([&] {
+      ctx.reader().readFile(a->file, "scenario");  // file:line:col for local mistakes
+      const std::string text = readText(a->file);
+      return withConductor(*a, [&](::ves::Conductor_ptr c) { c->load(text.c_str()); return kOk; });
+    });
+  });
+  cmd->add_subcommand("start", "run frames continuously")->callback(run([](auto c) { c->start(); return kOk; }));
+  cmd->add_subcommand("pause", "stop running")->callback(run([](auto c) { c->pause(); return kOk; }));
+  auto* step = cmd->add_subcommand("step", "advance exactly N frames");
+  step->add_option("frames", a->frames)->required();
+  step->callback(run([a](auto c) {
+    std::cout << "frame " << c->step(static_cast<CORBA::ULong>(a->frames)) << "\n";
+    return kOk;
+  }));
+  cmd->add_subcommand("reset", "back to frame 0 of the loaded scenario")->callback(run([](auto c) { c->reset(); return kOk; }));
+  auto* set = cmd->add_subcommand("set", "change one parameter (a --set path) and reset");
+  set->add_option("path", a->path)->required();
+  set->add_option("value", a->value)->required();
+  set->callback(run([a](auto c) { c->set(a->path.c_str(), a->value.c_str()); return kOk; }));
+  cmd->add_subcommand("state", "print the <state> document")->callback(run([](auto c) {
+    CORBA::String_var s = c->state();
+    std::cout << s.in();
+    return kOk;
+  }));
+  auto* frame = cmd->add_subcommand("frame", "write a PNG of the world now");
+  frame->add_option("out", a->file)->required();
+  frame->add_option("--camera", a->camera, "top | perspective | follow[:N]");
+  frame->add_option("--size", a->size, "WxH");
+  frame->callback(run([a](auto c) {
+    int w = 0, h = 0;
+    char x = 0;
+    std::stringstream ss(a->size);
+    if (!(ss >> w >> x >> h) || x != 'x') throw open::DocumentError("--size " + a->size, "expected WxH, e.g. 640x480");
+    ::ves::Bytes_var png = c->frame(a->camera.c_str(), w, h);
+    const std::string tmp = a->file + ".partial";
+    std::ofstream(tmp, std::ios::binary).write(reinterpret_cast<const char*>(png->get_buffer()), png->length());
+    std::filesystem::rename(tmp, a->file);
+    return kOk;
+  }));
+  auto* wait = cmd->add_subcommand("wait-complete", "wait until the run completes");
+  wait->add_option("--timeout", a->timeout, "seconds");
+  wait->callback(run([a](auto c) {
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(a->timeout);
+    while (true) {
+      CORBA::String_var s = c->state();
+      static open::DocumentReader reader(open::defaultSchemaFile());
+      open::State st = open::State::fromElement(reader.readString(s.in(), "state", "state"));
+      if (st.completed) {
+        std::cout << "completed at frame " << st.frame << "\n";
+        return kOk;
+      }
+      if (std::chrono::steady_clock::now() > deadline) {
+        std::cerr << "ves: not completed after " << a->timeout << " s (frame " << st.frame << ", " << st.blocksPlaced << "/"
+                  << st.blocksTotal << " blocks)\n";
+        return kFailure;
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));  // polling the world's state, not standing in for it
+    }
+  }));
+  auto* raw = cmd->add_subcommand("raw", "send a <command> document as is; prints the answer");
+  raw->add_option("file", a->file)->required();
+  raw->callback([&result, a] {
+    result = guarded([&] {
+      const std::string text = readText(a->file);
+      return withConductor(*a, [&](::ves::Conductor_ptr c) {
+        CORBA::String_var s = c->command(text.c_str());
+        std::cout << s.in();
+        return kOk;
+      });
+    });
+  });
+  cmd->add_subcommand("shutdown", "stop the session's servers")->callback(run([](auto c) { c->shutdown(); return kOk; }));
+}
+
+}  // namespace ves::cli
