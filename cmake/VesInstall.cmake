@@ -6,7 +6,8 @@ include(CMakePackageConfigHelpers)
 install(TARGETS ves_open ves_core ves_plugin ves_construction ves_render ves_plugin_entry
         EXPORT VESTargets
         LIBRARY DESTINATION lib ARCHIVE DESTINATION lib RUNTIME DESTINATION bin INCLUDES DESTINATION include)
-install(TARGETS ves RUNTIME DESTINATION bin)
+install(TARGETS ves ves-explorer ves-conductor RUNTIME DESTINATION bin)
+install(TARGETS ves_corba LIBRARY DESTINATION lib)  # used by the servers, not part of the plugin SDK
 install(TARGETS construction sensors algorithms LIBRARY DESTINATION ${VES_PLUGIN_SUBDIR})
 foreach(dir framework/open framework/core framework/plugin framework/render plugins/construction)
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/${dir}/include/ DESTINATION include)

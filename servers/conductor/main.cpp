@@ -34,7 +34,9 @@ class ConductorServant final : public POA_ves::Conductor {
   void activate() {
     orb_.activate(this, "Conductor");
     orb_.activate(&relay_, "Relay");
-    relayRef_ = relay_._this();
+    // Not _this(): that would activate it again in the RootPOA, which never serves.
+    CORBA::Object_var obj = orb_.reference("Relay");
+    relayRef_ = ::ves::Listener::_narrow(obj);
   }
 
   void load(const char* xml) override {
@@ -105,21 +107,28 @@ class ConductorServant final : public POA_ves::Conductor {
     stale_ = false;
   }
 
+  // Retries after a broken connection: a restarted explorer is then reached
+  // afresh (and brought up to date) instead of failing on the old one.
   template <class F>
   auto forward(F f) -> decltype(f(::ves::Explorer_ptr{})) {
-    try {
-      ::ves::Explorer_ptr e = explorer();
-      catchUp(e);
-      return f(e);
-    } catch (const ::ves::Error&) {
-      throw;
-    } catch (const CORBA::SystemException& x) {
-      {
-        std::lock_guard<std::mutex> l(m_);
-        stale_ = true;
+    for (int attempt = 0;; ++attempt) {
+      try {
+        ::ves::Explorer_ptr e = explorer();
+        catchUp(e);
+        return f(e);
+      } catch (const ::ves::Error&) {
+        throw;
+      } catch (const CORBA::SystemException& x) {
+        {
+          std::lock_guard<std::mutex> l(m_);
+          stale_ = true;
+          explorer_ = ::ves::Explorer::_nil();
+        }
+        const bool broken = dynamic_cast<const CORBA::COMM_FAILURE*>(&x) || dynamic_cast<const CORBA::TRANSIENT*>(&x);
+        if (broken && attempt < 2) continue;
+        corba::raise(ErrorCode::unavailable,
+                     "the explorer at " + explorerAddress_ + " is not answering (" + corba::describe(x) + ")");
       }
-      corba::raise(ErrorCode::unavailable,
-                   "the explorer at " + explorerAddress_ + " is not answering (" + corba::describe(x) + ")");
     }
   }
 

@@ -142,6 +142,7 @@ void addBenchCommand(CLI::App& app, CliContext& ctx, int& result) {
   fr->add_option("--scenario", *file, "scenario (default: thesis-testcase)");
   fr->add_option("--agents", *counts, "agent counts")->delimiter(',');
   fr->add_option("--frames", *frames, "frames per agent count")->check(CLI::PositiveNumber);
+  addBenchCtl(*cmd, result);
   auto* rd = cmd->add_subcommand("render", "rendered and recorded frames per second");
   auto rframes = std::make_shared<int>(600);
   rd->add_option("--scenario", *file, "scenario (default: thesis-testcase)");

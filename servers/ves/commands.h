@@ -13,6 +13,7 @@ void addPluginsCommand(CLI::App& app, CliContext& ctx, int& result);
 void addBenchCommand(CLI::App& app, CliContext& ctx, int& result);
 void addCtlCommand(CLI::App& app, CliContext& ctx, int& result);
 void addSessionCommand(CLI::App& app, CliContext& ctx, int& result);
+void addBenchCtl(CLI::App& bench, int& result);
 
 // Runs f, turning the errors users can cause into one line and an exit code.
 int guarded(const std::function<int()>& f);

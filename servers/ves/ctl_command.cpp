@@ -10,6 +10,7 @@
 #include "ves/corba/servant_support.h"
 #include "ves/open/document_error.h"
 #include "ves/open/state.h"
+#include "ves/open/document_reader.h"
 
 namespace ves::cli {
 namespace {
@@ -29,9 +30,34 @@ std::string readText(const std::string& file) {
 
 struct CtlArgs {
   std::string conductor = defaultConductor();
-  std::string file, path, value, camera = "top", size = "640x480";
+  std::string file, path, value, camera = "top", size = "640x480", until;
   unsigned long frames = 1;
   double timeout = 600;
+  bool noCheck = false;
+};
+
+// Prints each event as one line: KIND FRAME [name=value ...].
+class EventPrinter final : public POA_ves::Listener {
+ public:
+  EventPrinter(const open::DocumentReader& reader, std::string until, std::function<void()> done)
+      : reader_(reader), until_(std::move(until)), done_(std::move(done)) {}
+  void notify(const char* xml) override {
+    try {
+      open::Element e = reader_.readString(xml, "event");
+      std::string line = e.attributeOr("kind", "?") + " " + e.attributeOr("frame", "?");
+      for (const auto& [k, v] : e.attributes)
+        if (k != "kind" && k != "frame") line += " " + k + "=" + v;
+      std::cout << line << std::endl;
+      if (!until_.empty() && e.attributeOr("kind", "") == until_) done_();
+    } catch (const std::exception& x) {
+      std::cerr << "ves: bad event: " << x.what() << "\n";
+    }
+  }
+
+ private:
+  const open::DocumentReader& reader_;
+  std::string until_;
+  std::function<void()> done_;
 };
 
 // Runs one call against the conductor; maps failures to a line and an exit code.
@@ -65,9 +91,10 @@ void addCtlCommand(CLI::App& app, CliContext& ctx, int& result) {
   };
   auto* load = cmd->add_subcommand("load", "load a scenario document");
   load->add_option("file", a->file)->required();
+  load->add_flag("--no-check", a->noCheck, "send the file unchecked (the server still validates it)");
   load->callback([&ctx, &result, a, run] {
     result = guarded([&] {
-      ctx.reader().readFile(a->file, "scenario");  // file:line:col for local mistakes
+      if (!a->noCheck) ctx.reader().readFile(a->file, "scenario");  // file:line:col for local mistakes
       const std::string text = readText(a->file);
       return withConductor(*a, [&](::ves::Conductor_ptr c) { c->load(text.c_str()); return kOk; });
     });
@@ -135,6 +162,30 @@ void addCtlCommand(CLI::App& app, CliContext& ctx, int& result) {
         std::cout << s.in();
         return kOk;
       });
+    });
+  });
+  auto* watch = cmd->add_subcommand("watch", "print the session's events, one a line");
+  watch->add_option("--until", a->until, "stop after an event of this kind (e.g. completed)");
+  watch->callback([&ctx, &result, a] {
+    result = guarded([&] {
+      corba::OrbOptions o;
+      o.ephemeral = true;  // the conductor calls us back
+      corba::Orb orb(o);
+      EventPrinter printer(ctx.reader(), a->until, [&orb] { orb.shutdown(); });
+      orb.activate(&printer, "Watcher");
+      try {
+        CORBA::Object_var obj = orb.resolve(a->conductor);
+        ::ves::Conductor_var c = ::ves::Conductor::_unchecked_narrow(obj);
+        CORBA::Object_var self = orb.reference("Watcher");
+        ::ves::Listener_var me = ::ves::Listener::_narrow(self);
+        c->subscribe(me);
+      } catch (const CORBA::SystemException& e) {
+        std::cerr << "ves: no conductor answering at " << a->conductor << " (" << corba::describe(e) << ")\n";
+        return kFailure;
+      }
+      std::cout << "watching" << std::endl;
+      orb.run();
+      return kOk;
     });
   });
   cmd->add_subcommand("shutdown", "stop the session's servers")->callback(run([](auto c) { c->shutdown(); return kOk; }));

@@ -105,7 +105,8 @@ void addSessionCommand(CLI::App& app, CliContext& ctx, int& result) {
         stop(explorer);
         throw;
       }
-      std::cout << "conductor " << conductor.address << "\nexplorer " << explorer.address << "\nsession ready" << std::endl;
+      std::cout << "conductor " << conductor.address << "\nexplorer " << explorer.address << "\nconductor-pid "
+                << conductor.pid << "\nexplorer-pid " << explorer.pid << "\nsession ready" << std::endl;
       int sig = 0;
       while (sigwait(&set, &sig) == 0) {
         if (sig != SIGCHLD) break;

@@ -9,9 +9,10 @@ namespace ves::corba {
 
 Orb::Orb(const OrbOptions& options) : options_(options) {
   std::vector<std::string> args = {"ves"};
-  if (options.port > 0) {
+  const bool serving = options.port > 0 || options.ephemeral;
+  if (serving) {
     args.push_back("-ORBendPoint");
-    args.push_back("giop:tcp:" + options.listen + ":" + std::to_string(options.port));
+    args.push_back("giop:tcp:" + options.listen + ":" + (options.port > 0 ? std::to_string(options.port) : ""));
   }
   args.push_back("-ORBclientCallTimeOutPeriod");
   args.push_back(std::to_string(options.callTimeoutMs));
@@ -26,7 +27,7 @@ Orb::Orb(const OrbOptions& options) : options_(options) {
   for (std::string& a : args) argv.push_back(a.data());
   int argc = static_cast<int>(argv.size());
   orb_ = CORBA::ORB_init(argc, argv.data());
-  if (options.port > 0) {
+  if (serving) {
     CORBA::Object_var obj = orb_->resolve_initial_references("omniINSPOA");
     poa_ = PortableServer::POA::_narrow(obj);
     poa_->the_POAManager()->activate();
@@ -48,6 +49,11 @@ void Orb::activate(PortableServer::Servant servant, const std::string& key) {
 
 std::string Orb::address(const std::string& key) const {
   return "corbaloc::" + options_.listen + ":" + std::to_string(options_.port) + "/" + key;
+}
+
+CORBA::Object_ptr Orb::reference(const std::string& key) const {
+  PortableServer::ObjectId_var id = PortableServer::string_to_ObjectId(key.c_str());
+  return poa_->id_to_reference(id);
 }
 
 CORBA::Object_ptr Orb::resolve(const std::string& reference) const { return orb_->string_to_object(reference.c_str()); }

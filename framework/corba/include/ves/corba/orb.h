@@ -11,7 +11,8 @@ namespace ves::corba {
 
 struct OrbOptions {
   std::string listen = "127.0.0.1";  // address to listen on (servers only)
-  int port = 0;                      // 0: client only, no endpoint
+  int port = 0;                      // 0: client only, no endpoint...
+  bool ephemeral = false;            // ...unless set: serve on a port the system picks (callbacks)
   unsigned callTimeoutMs = 10000;    // client calls give up after this long
 };
 
@@ -26,6 +27,8 @@ class Orb {
   // Makes servant reachable at corbaloc::listen:port/key.
   void activate(PortableServer::Servant servant, const std::string& key);
   std::string address(const std::string& key) const;
+  // A reference to the object activated under key (for callbacks: pass it on).
+  CORBA::Object_ptr reference(const std::string& key) const;
   // Resolve "corbaloc::host:port/key" (or any stringified reference).
   CORBA::Object_ptr resolve(const std::string& reference) const;
   void run();       // serve until shutdown()

@@ -1,0 +1,215 @@
+"""A live session: real ves-explorer and ves-conductor processes on free loopback
+ports, driven with ves ctl. The full control cycle; step N advances exactly N
+frames; a session's placements equal an in-process ves run; frame returns a PNG of
+the requested size showing the world; hostile requests are refused while the
+servers keep serving; a SIGKILLed listener does not disturb the session; a killed
+explorer gives a clear error, and a restarted one lets the session continue;
+8 clients x 1,000 mixed calls without an error."""
+import csv
+import os
+import random
+import signal
+import socket
+import struct
+import subprocess
+import tempfile
+import time
+import zlib
+
+from common import Checks, args, run
+
+a = args()
+checks = Checks("session_control")
+scenario = os.path.join(a.source, "xml/scenarios/thesis-testcase.xml")
+bindir = os.path.dirname(a.ves)
+tmp = tempfile.mkdtemp(prefix="ves-session-")
+
+
+def free_base():
+    for _ in range(100):
+        base = random.randrange(20000, 50000)
+        try:
+            for port in (base, base + 1):
+                s = socket.socket()
+                s.bind(("127.0.0.1", port))
+                s.close()
+            return base
+        except OSError:
+            continue
+    raise RuntimeError("no free ports")
+
+
+def read_until(proc, marker, timeout=60):
+    """Lines a child prints until one starts with marker (its own readiness signal)."""
+    lines, deadline = [], time.monotonic() + timeout
+    while time.monotonic() < deadline:
+        line = proc.stdout.readline()
+        if not line:
+            break
+        lines.append(line.strip())
+        if line.startswith(marker):
+            return lines
+    raise RuntimeError(f"no '{marker}' from child: {lines}")
+
+
+def png_pixels(data):
+    """Width, height and RGBA rows of an 8-bit RGBA PNG (the format VES writes)."""
+    assert data[:8] == b"\x89PNG\r\n\x1a\n"
+    pos, idat, w, h = 8, b"", 0, 0
+    while pos < len(data):
+        n, kind = struct.unpack(">I4s", data[pos:pos + 8])
+        chunk = data[pos + 8:pos + 8 + n]
+        if kind == b"IHDR":
+            w, h, depth, colour = struct.unpack(">IIBB", chunk[:10])
+            assert depth == 8 and colour == 6
+        elif kind == b"IDAT":
+            idat += chunk
+        pos += 12 + n
+    raw, rows, prev, stride = zlib.decompress(idat), [], bytearray(w * 4), w * 4
+    for y in range(h):
+        f, line = raw[y * (stride + 1)], bytearray(raw[y * (stride + 1) + 1:(y + 1) * (stride + 1)])
+        for i in range(stride):
+            left = line[i - 4] if i >= 4 else 0
+            up, ul = prev[i], prev[i - 4] if i >= 4 else 0
+            if f == 1: line[i] = (line[i] + left) & 255
+            elif f == 2: line[i] = (line[i] + up) & 255
+            elif f == 3: line[i] = (line[i] + (left + up) // 2) & 255
+            elif f == 4:
+                p = left + up - ul
+                pa, pb, pc = abs(p - left), abs(p - up), abs(p - ul)
+                line[i] = (line[i] + (left if pa <= pb and pa <= pc else up if pb <= pc else ul)) & 255
+        rows.append(line)
+        prev = line
+    return w, h, rows
+
+
+base = free_base()
+conductor = f"corbaloc::127.0.0.1:{base}/Conductor"
+env = dict(os.environ, VES_CONDUCTOR=conductor)
+env.pop("DISPLAY", None)
+session = subprocess.Popen([a.ves, "session", scenario, "--port-base", str(base)], stdout=subprocess.PIPE, text=True, env=env)
+lines = read_until(session, "session ready")
+info = dict(l.split(" ", 1) for l in lines if " " in l)
+checks.check(info.get("conductor") == conductor and info.get("explorer") == f"corbaloc::127.0.0.1:{base + 1}/Explorer",
+             f"addresses on 127.0.0.1: {lines}")
+
+
+def ctl(*argv, timeout=120):
+    return subprocess.run([a.ves, "ctl", *argv], capture_output=True, text=True, timeout=timeout, env=env)
+
+
+def state_frame():
+    r = ctl("state")
+    return int(r.stdout.split('frame="')[1].split('"')[0]) if r.returncode == 0 else None
+
+
+try:
+    # The full cycle, and exact steps.
+    checks.check(ctl("load", scenario).returncode == 0, "load")
+    checks.check(ctl("step", "37").stdout.strip() == "frame 37", "step 37 -> frame 37")
+    checks.check(ctl("step", "37").stdout.strip() == "frame 74", "step 37 again -> frame 74")
+    checks.check(state_frame() == 74, "state says frame 74")
+    png = os.path.join(tmp, "f.png")
+    r = ctl("frame", png, "--camera", "top", "--size", "320x200")
+    checks.check(r.returncode == 0 and os.path.exists(png), f"frame: {r.stderr}")
+    if os.path.exists(png):
+        w, h, rows = png_pixels(open(png, "rb").read())
+        checks.check((w, h) == (320, 200), f"PNG is 320x200: {w}x{h}")
+        reds = sum(1 for row in rows for i in range(0, len(row), 4) if row[i] > 180 and row[i + 1] < 80 and row[i + 2] < 80)
+        darks = sum(1 for row in rows for i in range(0, len(row), 4) if max(row[i:i + 3]) < 70)
+        checks.check(reds > 24 and darks > 4, f"the picture shows agents ({reds} red px) and the seed ({darks} dark px)")
+
+    # Placements of the session equal an in-process run with the same seed.
+    checks.check(ctl("reset").returncode == 0 and state_frame() == 0, "reset to frame 0")
+    watcher = subprocess.Popen([a.ves, "ctl", "watch", "--until", "completed"], stdout=subprocess.PIPE, text=True, env=env)
+    read_until(watcher, "watching")
+    checks.check(ctl("start").returncode == 0, "start")
+    r = ctl("wait-complete", "--timeout", "120")
+    checks.check(r.returncode == 0, f"wait-complete: {r.stdout} {r.stderr}")
+    events = watcher.communicate(timeout=60)[0].strip().splitlines()
+    attached = []
+    for e in events:
+        if e.startswith("attach "):
+            parts = dict(p.split("=") for p in e.split()[2:])
+            attached.append((int(e.split()[1]), int(parts["agent"]), int(parts["cell-x"]), int(parts["cell-y"])))
+    local = os.path.join(tmp, "local.csv")
+    rr = run(a.ves, "run", scenario, "--placements", local)
+    with open(local) as f:
+        expected = [(int(x["frame"]), int(x["agent"]), int(x["cell_x"]), int(x["cell_y"])) for x in csv.DictReader(f)]
+    checks.check(len(expected) == 24 and attached == expected, f"session placements equal ves run: {attached[:3]} vs {expected[:3]}")
+    checks.check(r.stdout.strip() == f"completed at frame {expected[-1][0]}", f"same completion frame: {r.stdout}")
+    checks.check(events and events[-1].startswith("completed "), "the watcher saw the completion event")
+
+    # A subscribed client killed with SIGKILL does not disturb the session.
+    dead = subprocess.Popen([a.ves, "ctl", "watch"], stdout=subprocess.PIPE, text=True, env=env)
+    read_until(dead, "watching")
+    dead.send_signal(signal.SIGKILL)
+    dead.wait()
+    ctl("reset")
+    t0 = time.monotonic()
+    for _ in range(3):
+        checks.check(ctl("step", "600").returncode == 0, "stepping past progress events with a dead listener")
+    checks.check(state_frame() == 1800, "frame 1800 after three steps of 600")
+    checks.check(time.monotonic() - t0 < 60, "no stall")
+
+    # Hostile requests are refused; the servers keep serving.
+    bad = os.path.join(tmp, "bad.xml")
+    hostile = [
+        ("malformed", "<scenario name='x'><run>\n</scenario>", r"load request:2:"),
+        ("oversize", "<scenario name='x'>" + " " * (9 << 20) + "</scenario>", "over the limit"),
+        ("entity bomb", '<?xml version="1.0"?>\n<!DOCTYPE s [<!ENTITY a "aaaa"><!ENTITY b "&a;&a;&a;&a;">]>\n<scenario name="&b;"/>', "DOCTYPE"),
+        ("plugin as path", open(scenario).read().replace('plugin="builder"', 'plugin="/tmp/evil.so"'), "attribute 'plugin' of <controller>"),
+    ]
+    import re
+    for what, text, pattern in hostile:
+        with open(bad, "w") as f:
+            f.write(text)
+        r = ctl("load", "--no-check", bad)
+        checks.check(r.returncode == 2 and re.search(pattern, r.stderr) is not None, f"{what} refused: {r.returncode} {r.stderr[:200]}")
+        checks.check(state_frame() == 1800, f"{what}: the world is untouched and the servers serve")
+    cmd = os.path.join(tmp, "cmd.xml")
+    with open(cmd, "w") as f:
+        f.write('<command name="teleport"/>')
+    r = ctl("raw", cmd)
+    checks.check(r.returncode == 2 and "unknown command 'teleport'; known: load, pause, reset, set, start, state, step" in r.stderr, f"unknown command: {r.stderr}")
+    with open(cmd, "w") as f:
+        f.write('<command name="step"><data name="frames"><integer>5</integer></data></command>')
+    r = ctl("raw", cmd)
+    checks.check(r.returncode == 0 and 'frame="1805"' in r.stdout, "a valid raw command answers a state document")
+    with open(cmd, "w") as f:
+        f.write('<command name="step"><data name="frames"><integer>five</integer></data></command>')
+    r = ctl("raw", cmd)
+    checks.check(r.returncode == 2 and "command request:1:" in r.stderr, f"a schema-invalid command names line and column: {r.stderr}")
+
+    # 8 clients x 1000 mixed calls, zero errors (and the figures).
+    r = subprocess.run([a.ves, "bench", "ctl", "--clients", "8", "--calls", "1000"], capture_output=True, text=True, timeout=600, env=env)
+    print(r.stdout.strip())
+    checks.check(r.returncode == 0 and "errors 0" in r.stdout, f"8 x 1000 calls without an error: {r.stdout} {r.stderr}")
+
+    # Killing the explorer: a clear error; restarting it lets the session continue.
+    os.kill(int(info["explorer-pid"]), signal.SIGKILL)
+    r = ctl("state", timeout=60)
+    checks.check(r.returncode == 1 and f"the explorer at corbaloc::127.0.0.1:{base + 1}/Explorer is not answering" in r.stderr,
+                 f"explorer down is reported: {r.returncode} {r.stderr}")
+    explorer = subprocess.Popen([os.path.join(bindir, "ves-explorer"), "--port", str(base + 1)], stdout=subprocess.PIPE, text=True, env=env)
+    read_until(explorer, "explorer ")
+    r = ctl("state")
+    checks.check(r.returncode == 0 and 'scenario="thesis-testcase"' in r.stdout and 'frame="0"' in r.stdout,
+                 f"the restarted explorer has the session's scenario: {r.stdout[:200]} {r.stderr}")
+    checks.check(ctl("step", "10").stdout.strip() == "frame 10", "and steps on")
+
+    checks.check(ctl("shutdown").returncode == 0, "shutdown")
+    out = session.communicate(timeout=60)[0]
+    checks.check(session.returncode == 0 and "session stopped" in out, f"the session stops: {session.returncode} {out}")
+    explorer.wait(timeout=30)
+    checks.check(explorer.returncode is not None, "the restarted explorer was shut down too")
+finally:
+    for p in [session] + [x for x in [locals().get("explorer"), locals().get("watcher")] if x]:
+        if p.poll() is None:
+            p.kill()
+    for key in ("conductor-pid", "explorer-pid"):  # never leave servers behind, whatever failed
+        try:
+            os.kill(int(info[key]), signal.SIGKILL)
+        except (KeyError, ProcessLookupError, ValueError):
+            pass
+checks.done()
