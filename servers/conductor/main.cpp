@@ -8,7 +8,7 @@
 #include "ves/corba/notifier.h"
 #include "ves/corba/orb.h"
 #include "ves/corba/servant_support.h"
-#include "ves/corba/signals.h"
+#include "ves/corba/serve.h"
 #include "ves/corba/world_commands.h"
 #include "ves/open/document_reader.h"
 
@@ -157,25 +157,12 @@ int main(int argc, char** argv) {
   app.add_option("--listen", o.listen, "address to listen on");
   app.add_option("--explorer", explorer, "the explorer's address");
   CLI11_PARSE(app, argc, argv);
-  try {
-    corba::Orb* orbPtr = nullptr;
-    corba::handleTerminationSignals([&orbPtr] {
-      if (orbPtr) orbPtr->shutdown();
-    });
+  return corba::serve("conductor", o, [&explorer](corba::Orb& orb, const corba::Announce& announce) {
     open::DocumentReader reader(open::defaultSchemaFile());
-    corba::Orb orb(o);
     corba::Notifier clients;
     servers::ConductorServant servant(orb, explorer, clients, reader);
     servant.activate();
-    orbPtr = &orb;
-    std::cout << "conductor " << orb.address("Conductor") << std::endl;  // the line ves session waits for
+    announce("Conductor");
     orb.run();
-  } catch (const CORBA::Exception& e) {
-    std::cerr << "ves-conductor: " << e._name() << "\n";
-    return 1;
-  } catch (const std::exception& e) {
-    std::cerr << "ves-conductor: " << e.what() << "\n";
-    return 1;
-  }
-  return 0;
+  });
 }

@@ -8,7 +8,7 @@
 #include "ves/corba/notifier.h"
 #include "ves/corba/orb.h"
 #include "ves/corba/servant_support.h"
-#include "ves/corba/signals.h"
+#include "ves/corba/serve.h"
 #include "ves/corba/world_commands.h"
 #include "ves/open/xml_writer.h"
 #include "ves/plugin/loader.h"
@@ -65,28 +65,15 @@ int main(int argc, char** argv) {
   app.add_option("--port", o.port, "TCP port (corbaloc::HOST:PORT/Explorer)");
   app.add_option("--listen", o.listen, "address to listen on");
   CLI11_PARSE(app, argc, argv);
-  try {
-    corba::Orb* orbPtr = nullptr;
-    corba::handleTerminationSignals([&orbPtr] {
-      if (orbPtr) orbPtr->shutdown();
-    });
+  return corba::serve("explorer", o, [](corba::Orb& orb, const corba::Announce& announce) {
     open::DocumentReader reader(open::defaultSchemaFile());
     plugin::Registry registry;
     plugin::Loader(plugin::Loader::defaultDirectories()).loadAll(registry);
-    corba::Orb orb(o);
     corba::Notifier notifier;
     servers::WorldHost host(reader, registry, [&notifier](std::string e) { notifier.publish(std::move(e)); });
     servers::ExplorerServant servant(host, notifier, reader, orb);
     orb.activate(&servant, "Explorer");
-    orbPtr = &orb;
-    std::cout << "explorer " << orb.address("Explorer") << std::endl;  // the line ves session waits for
+    announce("Explorer");
     orb.run();
-  } catch (const CORBA::Exception& e) {
-    std::cerr << "ves-explorer: " << e._name() << "\n";
-    return 1;
-  } catch (const std::exception& e) {
-    std::cerr << "ves-explorer: " << e.what() << "\n";
-    return 1;
-  }
-  return 0;
+  });
 }
