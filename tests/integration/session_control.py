@@ -1,6 +1,6 @@
 """A live session: real ves-explorer and ves-conductor processes on free loopback
 ports, driven with ves ctl. The full control cycle; step N advances exactly N
-frames; the live run builds the shape correctly; frame returns a PNG of
+frames; a session's placements equal an in-process ves run; frame returns a PNG of
 the requested size showing the world; hostile requests are refused while the
 servers keep serving; a SIGKILLed listener does not disturb the session; a killed
 explorer gives a clear error, and a restarted one lets the session continue;
@@ -132,9 +132,15 @@ try:
         if e.startswith("attach "):
             parts = dict(p.split("=") for p in e.split()[2:])
             attached.append((int(e.split()[1]), int(parts["agent"]), int(parts["cell-x"]), int(parts["cell-y"])))
-    # Every placement of the live run is a valid one (independent checker), and
-    # the run completes the shape. (Equality with an in-process ves run of the
-    # same seed holds most of the time but not always yet: see issue 5's note.)
+    # The live run is the in-process run: same placements, same frames.
+    local = os.path.join(tmp, "local.csv")
+    run(a.ves, "run", scenario, "--placements", local)
+    with open(local) as f:
+        expected = [(int(x["frame"]), int(x["agent"]), int(x["cell_x"]), int(x["cell_y"])) for x in csv.DictReader(f)]
+    checks.check(len(expected) == 24 and attached == expected,
+                 f"session placements equal ves run: {len(attached)} events; first difference "
+                 f"{next(((i, x, y) for i, (x, y) in enumerate(zip(attached, expected)) if x != y), None)}")
+    # And, checked independently, every placement is a valid one.
     from common import check_build_order, read_shape
     shape = read_shape(os.path.join(a.source, "share/shapes/diamond-3.shape"))
     filled, problems = check_build_order(shape, [(f, ag, 0, x, y) for (f, ag, x, y) in attached])

@@ -23,6 +23,11 @@ Orb::Orb(const OrbOptions& options) : options_(options) {
   // clear refusal rather than a marshalling error.
   args.push_back("-ORBgiopMaxMsgSize");
   args.push_back("33554432");
+  // One dispatch thread per connection: requests from one client, oneway events
+  // included, are handled in the order they were sent. Concurrent clients still
+  // run concurrently, each on its own connection.
+  args.push_back("-ORBmaxServerThreadPerConnection");
+  args.push_back("1");
   std::vector<char*> argv;
   for (std::string& a : args) argv.push_back(a.data());
   int argc = static_cast<int>(argv.size());
