@@ -15,7 +15,7 @@ Notifier::~Notifier() {
 
 void Notifier::subscribe(::ves::Listener_ptr listener) {
   std::lock_guard<std::mutex> l(m_);
-  listeners_.push_back({::ves::Listener::_duplicate(listener), 0});
+  listeners_.push_back({::ves::Listener::_duplicate(listener), 0, nextId_++});
 }
 
 void Notifier::publish(std::string eventXml) {
@@ -53,7 +53,7 @@ void Notifier::loop() {
     l.lock();
     for (std::size_t i = 0; i < targets.size(); ++i)
       for (auto it = listeners_.begin(); it != listeners_.end(); ++it)
-        if (it->ref->_is_equivalent(targets[i].ref)) {
+        if (it->id == targets[i].id) {
           it->failures = failed[i] ? it->failures + 1 : 0;
           if (it->failures >= dropAfter_) listeners_.erase(it);
           break;

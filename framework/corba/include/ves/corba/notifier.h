@@ -26,6 +26,7 @@ class Notifier {
   struct Entry {
     ::ves::Listener_var ref;
     int failures = 0;
+    std::uint64_t id = 0;  // matched by id, not by a CORBA call, after a round of sends
   };
   mutable std::mutex m_;
   std::condition_variable cv_;
@@ -34,6 +35,7 @@ class Notifier {
   int dropAfter_;
   std::size_t backlog_;
   bool stop_ = false;
+  std::uint64_t nextId_ = 1;
   std::thread thread_;
 };
 
