@@ -41,8 +41,7 @@ class ExplorerServant final : public POA_ves::Explorer {
   }
   char* command(const char* xml) override {
     return guarded([&] {
-      open::Command c = open::Command::fromElement(reader_.readString(xml, "command request", "command"));
-      return CORBA::string_dup(corba::runCommand(*this, c).c_str());
+      return CORBA::string_dup(corba::runCommand(*this, reader_, xml).c_str());
     });
   }
   void subscribe(::ves::Listener_ptr client) override { notifier_.subscribe(client); }

@@ -58,7 +58,9 @@ int benchRays(CliContext& ctx, const std::string& file, int rays, double range) 
             << "  grid   " << grid << " ns/ray\n  bullet " << bullet << " ns/ray (btCollisionWorld::rayTest)\n"
             << "  speedup " << std::setprecision(1) << bullet / grid << "x; same first hit on " << agree << "/" << rays
             << ", largest distance difference " << std::setprecision(4) << worst
-            << " ft (Bullet's convex ray cast is approximate)" << (sink == -1 ? "" : "") << "\n";
+            << " ft (Bullet's convex ray cast is approximate)\n";
+  static volatile double keep;  // the timed loops' results must not be optimised away
+  keep = sink;
   return kOk;
 }
 

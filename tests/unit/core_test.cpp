@@ -96,14 +96,14 @@ TEST(RayGrid, HitsTheNearestBoxAndIgnoresWhatItIsTold) {
 
 // Bullet's exact ray/box distance: btRayAabb in the box's own frame (found
 // with Bullet's btTransform); negative for a miss.
-double exactDistance(const Footprint& f, Vec2 o, Vec2 d, double range, double grow = 0) {
+double exactDistance(const Footprint& f, Vec2 o, Vec2 d, double range) {
   const btTransform toLocal =
       btTransform(btQuaternion(btVector3(0, 0, 1), btScalar(f.yaw)), btVector3(btScalar(f.x), btScalar(f.y), 0.5f)).inverse();
   const btVector3 from = toLocal(btVector3(btScalar(o.x), btScalar(o.y), 0.5f));
   const btVector3 to = toLocal(btVector3(btScalar(o.x + range * d.x), btScalar(o.y + range * d.y), 0.5f));
   btScalar param = 1;
   btVector3 normal;
-  const btVector3 half(btScalar(f.hx + grow), btScalar(f.hy + grow), 0.5f);
+  const btVector3 half(btScalar(f.hx), btScalar(f.hy), 0.5f);
   if (!btRayAabb(from, to, -half, half, param, normal))
     return -1;
   return double(param) * range;

@@ -49,7 +49,9 @@ std::string knownCommands() {
   return s;
 }
 
-std::string runCommand(POA_ves::World& world, const open::Command& command) {
+std::string runCommand(POA_ves::World& world, const open::DocumentReader& reader, const char* commandXml) {
+  const open::Command command =
+      open::Command::fromElement(reader.readString(commandXml, "command request", "command"));
   auto it = table().find(command.name);
   if (it == table().end())
     raise(ErrorCode::badRequest, "unknown command '" + command.name + "'; known: " + knownCommands());

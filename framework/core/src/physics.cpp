@@ -158,6 +158,5 @@ Physics::RayResult Physics::rayTest(double x, double y, double z, double dx, dou
   return r;
 }
 
-int Physics::bodyCount() const { return static_cast<int>(impl_->bodies.size()); }
 
 }  // namespace ves::core

@@ -62,9 +62,6 @@ struct StopParse {
   std::string systemId;  // the file at fault when it is not the document (an included schema)
 };
 
-// Refuses every external resource a document might name.
-class RefuseEntities : public x::DefaultHandler {};
-
 class TreeBuilder : public x::DefaultHandler {
  public:
   explicit TreeBuilder(std::string source) : source_(std::move(source)) {}
@@ -103,13 +100,13 @@ class TreeBuilder : public x::DefaultHandler {
   void startDTD(const XMLCh* const, const XMLCh* const, const XMLCh* const) override {
     int line = locator_ ? static_cast<int>(locator_->getLineNumber()) : 1;
     int col = locator_ ? static_cast<int>(locator_->getColumnNumber()) : 1;
-    throw StopParse{line, col, "DOCTYPE declarations are not allowed (no DTDs or entities in VES documents)"};
+    throw StopParse{line, col, "DOCTYPE declarations are not allowed (no DTDs or entities in VES documents)", {}};
   }
 
   x::InputSource* resolveEntity(const XMLCh* const, const XMLCh* const systemId) override {
     int line = locator_ ? static_cast<int>(locator_->getLineNumber()) : 1;
     int col = locator_ ? static_cast<int>(locator_->getColumnNumber()) : 1;
-    throw StopParse{line, col, "external resource '" + utf8(systemId) + "' refused"};
+    throw StopParse{line, col, "external resource '" + utf8(systemId) + "' refused", {}};
   }
 
   void warning(const x::SAXParseException&) override {}
@@ -191,7 +188,7 @@ DocumentReader::DocumentReader(const std::filesystem::path& schemaFile, std::siz
   try {
     XMLString16 path(schemaFile.string());
     if (!loader->loadGrammar(path.p, x::Grammar::SchemaGrammarType, true))
-      throw StopParse{0, 0, "could not load the schema"};
+      throw StopParse{0, 0, "could not load the schema", {}};
   } catch (const StopParse& s) {
     loader.reset();
     impl_.reset();

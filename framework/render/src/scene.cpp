@@ -97,7 +97,7 @@ Scene::Scene(const RenderOptions& options, int width, int height) : options_(opt
   }
 }
 
-void Scene::addBox(const core::Entity&) {
+void Scene::addBox() {
   Box b;
   b.transform = new osg::MatrixTransform;
   auto geode = new osg::Geode;
@@ -133,7 +133,7 @@ void Scene::update(const plugin::Simulation& sim) {
   if (!hooksFound_) findHooks(sim);
   for (VisualHook* h : hooks_) h->update(sim);
   const core::EntityStore& store = sim.world().entities();
-  while (items_.size() < store.size()) addBox(store[static_cast<core::EntityId>(items_.size())]);
+  while (items_.size() < store.size()) addBox();
   for (std::size_t i = 0; i < store.size(); ++i) {
     const core::Entity& e = store[static_cast<core::EntityId>(i)];
     Box& b = items_[i];

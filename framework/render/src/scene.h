@@ -28,7 +28,7 @@ class Scene {
     osg::ref_ptr<osg::Material> material;
     core::Colour colour{-1, -1, -1, -1};
   };
-  void addBox(const core::Entity& e);
+  void addBox();
   void updateLines(const plugin::Simulation& sim, const plugin::Visuals& v);
   void findHooks(const plugin::Simulation& sim);
 

@@ -4,6 +4,7 @@
 // block it lines up with whether the face it is beside may take a block.
 // Outside build mode VFF/WFM steers it around obstacles.
 #include <cmath>
+#include <numbers>
 
 #include "ves/construction/perimeter_follower.h"
 #include "ves/construction/site.h"
@@ -18,7 +19,7 @@ using core::Vec2;
 class Builder final : public plugin::Controller {
  public:
   explicit Builder(const plugin::Params& p)
-      : speed_(p.real("speed")), followSpeed_(p.real("follow-speed")), slowSpeed_(p.real("slow-speed")),
+      : speed_(p.real("speed")), slowSpeed_(p.real("slow-speed")),
         slowRadius_(p.real("slow-radius")), closeBlock_(p.real("close-block")), closeSite_(p.real("close-site")),
         siteGain_(p.real("site-gain")),
         follower_({p.real("follow-speed"), p.real("overshoot"), p.real("align-tolerance"), static_cast<int>(p.integer("lost-frames"))}),
@@ -37,7 +38,7 @@ class Builder final : public plugin::Controller {
     perimeter_ = &a.requireSensor<plugin::RaySetSensor>(labels_[3], "controller 'builder'");
     if (!a.avoidance()) throw std::runtime_error("needs an <avoidance> plugin");
     core::Rng rng = ctx.world.seeds().stream("builder.heading", static_cast<std::uint64_t>(a.index()));
-    heading_ = core::fromAngle(rng.uniform(0, 2 * 3.14159265358979323846));
+    heading_ = core::fromAngle(rng.uniform(0, 2 * std::numbers::pi));
     escapeRng_ = ctx.world.seeds().stream("builder.escape", static_cast<std::uint64_t>(a.index()));
     stallCheck_ = a.position(ctx.world);
   }
@@ -117,7 +118,7 @@ class Builder final : public plugin::Controller {
     if (!stalled) return false;
     stopBuilding(0);
     escape_ = stallFrames_ / 2;
-    escapeHeading_ = core::fromAngle(escapeRng_.uniform(0, 2 * 3.14159265358979323846));
+    escapeHeading_ = core::fromAngle(escapeRng_.uniform(0, 2 * std::numbers::pi));
     return false;
   }
 
@@ -154,7 +155,7 @@ class Builder final : public plugin::Controller {
     }
   }
 
-  double speed_, followSpeed_, slowSpeed_, slowRadius_, closeBlock_, closeSite_, siteGain_;
+  double speed_, slowSpeed_, slowRadius_, closeBlock_, closeSite_, siteGain_;
   vc::PerimeterFollower follower_;
   int cooldownFrames_, giveUpFrames_, stallFrames_;
   int escape_ = 0;

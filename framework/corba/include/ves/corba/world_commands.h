@@ -6,12 +6,14 @@
 
 #include "ves/corba/ves.hh"
 #include "ves/open/command.h"
+#include "ves/open/document_reader.h"
 
 namespace ves::corba {
 
-// Runs a validated command on `world`; answers the world's <state> document.
-// Unknown names raise ves::Error listing the known ones.
-std::string runCommand(POA_ves::World& world, const open::Command& command);
+// Validates a <command> request, runs it on `world` and answers the world's
+// <state> document. Bad documents throw open::DocumentError; unknown names raise
+// ves::Error listing the known ones.
+std::string runCommand(POA_ves::World& world, const open::DocumentReader& reader, const char* commandXml);
 std::string knownCommands();
 
 }  // namespace ves::corba

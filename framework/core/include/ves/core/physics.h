@@ -52,7 +52,6 @@ class Physics {
   RayResult rayTest(double x, double y, double z, double dx, double dy, double maxDistance) const;
 
   double timestep() const { return timestep_; }
-  int bodyCount() const;
 
  private:
   struct Impl;
