@@ -6,7 +6,7 @@ include(CMakePackageConfigHelpers)
 install(TARGETS ves_open ves_core ves_plugin ves_construction ves_render ves_plugin_entry
         EXPORT VESTargets
         LIBRARY DESTINATION lib ARCHIVE DESTINATION lib RUNTIME DESTINATION bin INCLUDES DESTINATION include)
-install(TARGETS ves ves-explorer ves-conductor RUNTIME DESTINATION bin)
+install(TARGETS ves ves-explorer ves-conductor ves-ce ves-unit RUNTIME DESTINATION bin)
 install(TARGETS ves_corba LIBRARY DESTINATION lib)  # used by the servers, not part of the plugin SDK
 install(TARGETS construction sensors algorithms LIBRARY DESTINATION ${VES_PLUGIN_SUBDIR})
 foreach(dir framework/open framework/core framework/plugin framework/render plugins/construction)
@@ -14,7 +14,9 @@ foreach(dir framework/open framework/core framework/plugin framework/render plug
 endforeach()
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/xml/schema/ DESTINATION ${VES_SHARE_SUBDIR}/schema)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/xml/scenarios/ DESTINATION ${VES_SHARE_SUBDIR}/scenarios)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/xml/sweeps/ DESTINATION ${VES_SHARE_SUBDIR}/sweeps)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/share/shapes/ DESTINATION ${VES_SHARE_SUBDIR}/shapes)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/share/analysis/ DESTINATION ${VES_SHARE_SUBDIR}/analysis)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/share/doc/ DESTINATION ${VES_SHARE_SUBDIR}/doc)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/share/examples/ DESTINATION ${VES_SHARE_SUBDIR}/examples)
 

@@ -1,3 +1,6 @@
+add_subdirectory(results)
 add_subdirectory(ves)
 add_subdirectory(explorer)
 add_subdirectory(conductor)
+add_subdirectory(ce)
+add_subdirectory(unit)

@@ -3,6 +3,7 @@
 // explorer's events to subscribed clients with oneway calls.
 #include <CLI/CLI.hpp>
 #include <iostream>
+#include <atomic>
 #include <mutex>
 
 #include "ves/corba/notifier.h"
@@ -28,8 +29,14 @@ class Relay final : public POA_ves::Listener {
 
 class ConductorServant final : public POA_ves::Conductor {
  public:
-  ConductorServant(corba::Orb& orb, std::string explorer, corba::Notifier& clients, const open::DocumentReader& reader)
-      : orb_(orb), explorerAddress_(std::move(explorer)), clients_(clients), reader_(reader), relay_(clients) {}
+  ConductorServant(corba::Orb& orb, std::string explorer, std::string engine, corba::Notifier& clients,
+                   const open::DocumentReader& reader)
+      : orb_(orb),
+        explorerAddress_(std::move(explorer)),
+        engineAddress_(std::move(engine)),
+        clients_(clients),
+        reader_(reader),
+        relay_(clients) {}
 
   void activate() {
     orb_.activate(this, "Conductor");
@@ -70,6 +77,13 @@ class ConductorServant final : public POA_ves::Conductor {
     });
   }
   void subscribe(::ves::Listener_ptr client) override { clients_.subscribe(client); }
+  char* submit(const char* xml) override {
+    guarded([&] { reader_.readString(xml, "submit request", "sweep"); });
+    return toEngine([&](::ves::Engine_ptr e) { return e->submit(xml); });
+  }
+  char* jobs() override {
+    return toEngine([](::ves::Engine_ptr e) { return e->status(""); });
+  }
   void shutdown() override {
     try {
       explorer()->shutdown();
@@ -86,6 +100,36 @@ class ConductorServant final : public POA_ves::Conductor {
       explorer_ = ::ves::Explorer::_unchecked_narrow(obj);
     }
     return explorer_.in();
+  }
+
+  // The engine is optional for a live session: reached on first use, with our
+  // relay subscribed so its events (runs, sweeps) reach our clients too.
+  template <class F>
+  auto toEngine(F f) -> decltype(f(::ves::Engine_ptr{})) {
+    try {
+      ::ves::Engine_var e;
+      {
+        std::lock_guard<std::mutex> l(m_);
+        if (CORBA::is_nil(engine_)) {
+          CORBA::Object_var obj = orb_.resolve(engineAddress_);
+          engine_ = ::ves::Engine::_unchecked_narrow(obj);
+          engineSubscribed_ = false;
+        }
+        e = ::ves::Engine::_duplicate(engine_);
+      }
+      if (!engineSubscribed_) {
+        e->subscribe(relayRef_);
+        engineSubscribed_ = true;
+      }
+      return f(e.in());
+    } catch (const ::ves::Error&) {
+      throw;
+    } catch (const CORBA::SystemException& x) {
+      std::lock_guard<std::mutex> l(m_);
+      engine_ = ::ves::Engine::_nil();
+      corba::raise(ErrorCode::unavailable,
+                   "the computational engine at " + engineAddress_ + " is not answering (" + corba::describe(x) + ")");
+    }
   }
 
   // A restarted explorer knows nothing: give it the scenario, the changes made
@@ -133,12 +177,15 @@ class ConductorServant final : public POA_ves::Conductor {
 
   corba::Orb& orb_;
   std::string explorerAddress_;
+  std::string engineAddress_;
   corba::Notifier& clients_;
   const open::DocumentReader& reader_;
   Relay relay_;
   ::ves::Listener_var relayRef_;
   std::mutex m_;
   ::ves::Explorer_var explorer_;
+  ::ves::Engine_var engine_;
+  std::atomic<bool> engineSubscribed_{false};
   bool stale_ = true;  // the explorer has not heard from us yet
   std::string scenario_;
   std::vector<std::pair<std::string, std::string>> sets_;
@@ -152,14 +199,16 @@ int main(int argc, char** argv) {
   corba::OrbOptions o;
   o.port = 17400;
   std::string explorer = "corbaloc::127.0.0.1:17401/Explorer";
+  std::string engine = "corbaloc::127.0.0.1:17402/Engine";
   app.add_option("--port", o.port, "TCP port (corbaloc::HOST:PORT/Conductor)");
   app.add_option("--listen", o.listen, "address to listen on");
   app.add_option("--explorer", explorer, "the explorer's address");
+  app.add_option("--engine", engine, "the computational engine's address");
   CLI11_PARSE(app, argc, argv);
-  return corba::serve("conductor", o, [&explorer](corba::Orb& orb, const corba::Announce& announce) {
+  return corba::serve("conductor", o, [&explorer, &engine](corba::Orb& orb, const corba::Announce& announce) {
     open::DocumentReader reader(open::defaultSchemaFile());
     corba::Notifier clients;
-    servers::ConductorServant servant(orb, explorer, clients, reader);
+    servers::ConductorServant servant(orb, explorer, engine, clients, reader);
     servant.activate();
     announce("Conductor");
     orb.run();

@@ -14,6 +14,8 @@ void addBenchCommand(CLI::App& app, CliContext& ctx, int& result);
 void addCtlCommand(CLI::App& app, CliContext& ctx, int& result);
 void addSessionCommand(CLI::App& app, CliContext& ctx, int& result);
 void addBenchCtl(CLI::App& bench, int& result);
+void addSweepCommand(CLI::App& app, CliContext& ctx, int& result);
+void addReportCommand(CLI::App& app, CliContext& ctx, int& result);
 
 // Runs f, turning the errors users can cause into one line and an exit code.
 int guarded(const std::function<int()>& f);

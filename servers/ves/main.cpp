@@ -31,6 +31,8 @@ int main(int argc, char** argv) {
   addBenchCommand(app, ctx, result);
   addCtlCommand(app, ctx, result);
   addSessionCommand(app, ctx, result);
+  addSweepCommand(app, ctx, result);
+  addReportCommand(app, ctx, result);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -53,6 +53,12 @@ void Orb::activate(PortableServer::Servant servant, const std::string& key) {
 }
 
 std::string Orb::address(const std::string& key) const {
+  // A port the system picked is only known to the reference itself.
+  if (options_.port == 0) {
+    CORBA::Object_var ref = reference(key);
+    CORBA::String_var ior = orb_->object_to_string(ref);
+    return ior.in();
+  }
   return "corbaloc::" + options_.listen + ":" + std::to_string(options_.port) + "/" + key;
 }
 

@@ -26,6 +26,7 @@ class Orb {
   CORBA::ORB_ptr orb() const { return orb_.in(); }
   // Makes servant reachable at corbaloc::listen:port/key.
   void activate(PortableServer::Servant servant, const std::string& key);
+  // corbaloc::listen:port/key, or a stringified IOR when the port was picked by the system.
   std::string address(const std::string& key) const;
   // A reference to the object activated under key (for callbacks: pass it on).
   CORBA::Object_ptr reference(const std::string& key) const;

@@ -1,0 +1,58 @@
+#pragma once
+// <sweep>: a scenario, axes over --set paths, repetitions and a base seed,
+// expanded into the list of runs the computational engine hands out. Pure
+// data: checking the axes against the scenario and the plugins is
+// ves::plugin::checkSweep.
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "ves/open/document_reader.h"
+#include "ves/open/element.h"
+
+namespace ves::open {
+
+struct SweepAxis {
+  std::string path;                 // a --set path, e.g. agents.sensor[block].range
+  std::vector<std::string> values;  // as text, in order
+  std::string where;                // file:line:col of the <axis>
+};
+
+struct SweepRun {
+  std::size_t index = 0;            // position in the expansion; the run's key
+  std::vector<std::string> values;  // one per axis
+  std::uint64_t repetition = 0;     // 0-based
+  std::uint64_t seed = 0;
+};
+
+struct Sweep {
+  std::string name;
+  Element scenario;  // the scenario document, inline (resolve() reads a referenced file)
+  std::vector<SweepAxis> axes;
+  std::uint64_t repetitions = 1;
+  std::uint64_t baseSeed = 1;
+  std::string database;
+  double runTimeoutSeconds = 600;
+
+  // From a schema-valid <sweep> whose scenario is inline. Throws DocumentError
+  // for an empty axis or a missing scenario.
+  static Sweep fromElement(const Element& root);
+  // Reads a sweep file and puts its referenced scenario inline (paths are
+  // relative to the sweep file), so the document can travel to another host.
+  static Element resolve(const DocumentReader& reader, const std::filesystem::path& file);
+
+  std::size_t runCount() const;
+  std::vector<SweepRun> expand() const;  // axes nest in document order, repetition innermost
+  // Same sweep on any host => same id (the database keys runs by it). The
+  // database name is not part of it.
+  std::string id() const;
+  // The --set assignments that make run r's scenario (values and seed).
+  std::vector<std::string> assignments(const SweepRun& r) const;
+};
+
+// A run's seed: from the base seed, the axis values and the repetition only.
+std::uint64_t runSeed(std::uint64_t baseSeed, const std::vector<std::string>& paths,
+                      const std::vector<std::string>& values, std::uint64_t repetition);
+
+}  // namespace ves::open

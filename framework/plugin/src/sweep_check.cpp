@@ -1,0 +1,38 @@
+#include "ves/plugin/sweep_check.h"
+
+#include "ves/open/document_error.h"
+#include "ves/open/parameter_path.h"
+#include "ves/open/scenario.h"
+#include "ves/open/scenario_loader.h"
+#include "ves/plugin/simulation.h"
+
+namespace ves::plugin {
+
+void checkSweep(const open::Sweep& sweep, const open::DocumentReader& reader, const Registry& registry) {
+  // The scenario alone first, so its own faults are not blamed on an axis.
+  { Simulation base(open::Scenario::fromElement(sweep.scenario), registry); }
+  for (const open::SweepAxis& axis : sweep.axes) {
+    for (const std::string& value : axis.values) {
+      try {
+        open::Element changed = sweep.scenario;
+        open::applyAssignment(reader, changed, axis.path + "=" + value);
+        Simulation check(open::Scenario::fromElement(changed), registry);
+      } catch (const open::DocumentError& e) {
+        throw open::DocumentError(axis.where, "axis " + axis.path + " value " + value + ": " + e.message());
+      }
+    }
+  }
+}
+
+open::Element runScenario(const open::Sweep& sweep, const open::SweepRun& run) {
+  open::Element scenario = sweep.scenario;
+  for (const std::string& a : sweep.assignments(run)) {
+    auto [path, value] = open::parseAssignment(a);
+    open::Element* e = open::findElement(scenario, path);
+    if (!e) throw open::DocumentError(a, "no such parameter in the scenario");
+    e->setAttribute(path.attribute, value);
+  }
+  return scenario;
+}
+
+}  // namespace ves::plugin

@@ -1,0 +1,6 @@
+add_executable(ves-ce main.cpp sweep_scheduler.cpp)
+target_link_libraries(ves-ce PRIVATE ves_results ves_corba ves_plugin ves_open ves_core)
+if(TARGET CLI11::CLI11)
+  target_link_libraries(ves-ce PRIVATE CLI11::CLI11)
+endif()
+add_dependencies(ves-ce construction sensors algorithms ves_xml ves_shapes)

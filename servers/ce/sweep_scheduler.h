@@ -1,0 +1,87 @@
+#pragma once
+// The computational engine's work: sweeps become queued runs, one dispatcher
+// thread per registered unit hands them out one at a time, results are
+// committed to the sweep's database. A unit that dies or overruns the run
+// timeout loses its run to the next free unit and is dropped; a run that
+// fails three times is committed as failed, so a sweep always finishes.
+#include <chrono>
+#include <condition_variable>
+#include <deque>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "result_store.h"
+#include "ves/corba/notifier.h"
+#include "ves/open/document_reader.h"
+#include "ves/open/sweep.h"
+#include "ves/plugin/registry.h"
+
+namespace ves::servers {
+
+class SweepScheduler {
+ public:
+  static constexpr int kMaxAttempts = 3;
+
+  SweepScheduler(const open::DocumentReader& reader, const plugin::Registry& registry, corba::Notifier& events,
+         std::string defaultDatabase);
+  ~SweepScheduler();
+
+  std::uint32_t addUnit(::ves::Unit_ptr unit, const std::string& name, const std::string& host);
+  std::string submit(const std::string& sweepXml);  // throws open::DocumentError, std::runtime_error
+  std::string status(const std::string& sweepId);   // a <jobs> document
+  void cancel(const std::string& sweepId);
+  // Stops handing out runs and tells every unit to shut down.
+  void stop();
+
+ private:
+  struct SweepJob {
+    std::string id;
+    open::Sweep spec;
+    std::string document;
+    std::vector<open::SweepRun> runs;
+    std::shared_ptr<results::ResultStore> store;
+    std::size_t done = 0, skipped = 0, failed = 0, running = 0, retried = 0;
+    bool cancelled = false;
+    std::chrono::steady_clock::time_point started;
+    bool finished() const { return done + skipped + failed == runs.size(); }
+  };
+  struct Task {
+    SweepJob* sweep;
+    std::size_t run;
+    int attempts = 0;
+    std::string lastFailure;
+  };
+  struct UnitSlot {
+    std::uint32_t id;
+    ::ves::Unit_var ref;
+    std::string name, host;
+    std::thread thread;
+    bool alive = true;
+  };
+
+  void dispatch(UnitSlot& unit);
+  bool next(Task& task);  // blocks; false when stopping
+  void finish(Task& task, results::RunRecord record);
+  void retryOrFail(Task task, const std::string& failure);
+  std::shared_ptr<results::ResultStore> storeFor(const std::string& file);
+
+  const open::DocumentReader& reader_;
+  const plugin::Registry& registry_;
+  corba::Notifier& events_;
+  std::string defaultDatabase_;
+
+  std::mutex m_;
+  std::condition_variable cv_;
+  std::deque<Task> queue_;
+  std::map<std::string, std::unique_ptr<SweepJob>> sweeps_;
+  std::map<std::string, std::weak_ptr<results::ResultStore>> stores_;
+  std::vector<std::unique_ptr<UnitSlot>> units_;
+  std::uint32_t nextUnit_ = 1;
+  bool stopping_ = false;
+};
+
+}  // namespace ves::servers

@@ -1,0 +1,91 @@
+#include "result_store.h"
+
+#include <chrono>
+#include <ctime>
+
+namespace ves::results {
+namespace {
+
+std::string nowUtc() {
+  const std::time_t t = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+  std::tm tm{};
+  gmtime_r(&t, &tm);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
+  return buf;
+}
+
+}  // namespace
+
+ResultStore::ResultStore(const std::string& file) : db_(file, Database::Mode::readWrite) {
+  db_.exec("PRAGMA journal_mode=WAL");
+  db_.exec("PRAGMA synchronous=NORMAL");
+  db_.exec(
+      "CREATE TABLE IF NOT EXISTS sweeps(id TEXT PRIMARY KEY, name TEXT NOT NULL, scenario TEXT NOT NULL,"
+      " runs INTEGER NOT NULL, repetitions INTEGER NOT NULL, base_seed INTEGER NOT NULL, axes TEXT NOT NULL,"
+      " document TEXT NOT NULL, submitted TEXT NOT NULL)");
+  db_.exec(
+      "CREATE TABLE IF NOT EXISTS runs(sweep_id TEXT NOT NULL REFERENCES sweeps(id), run INTEGER NOT NULL,"
+      " repetition INTEGER NOT NULL, seed INTEGER NOT NULL, frames INTEGER, completed INTEGER NOT NULL,"
+      " reason TEXT, blocks_placed INTEGER, blocks_total INTEGER, stuck_agents INTEGER, failure TEXT,"
+      " attempts INTEGER NOT NULL, wall_seconds REAL, unit TEXT, host TEXT, finished_at TEXT,"
+      " PRIMARY KEY(sweep_id, run))");
+}
+
+std::set<std::size_t> ResultStore::begin(const open::Sweep& sweep, const std::string& sweepId,
+                                         const std::string& document) {
+  std::lock_guard<std::mutex> l(m_);
+  std::set<std::string> columns;
+  for (const auto& row : db_.query("SELECT name FROM pragma_table_info('runs')")) columns.insert(asText(row[0]));
+  std::string axes;
+  for (const open::SweepAxis& a : sweep.axes) {
+    if (!axes.empty()) axes += ',';
+    axes += a.path;
+    if (!columns.count(a.path)) db_.exec("ALTER TABLE runs ADD COLUMN " + quoteIdentifier(a.path));
+  }
+  db_.query("INSERT OR IGNORE INTO sweeps VALUES(?,?,?,?,?,?,?,?,?)",
+            {sweepId, sweep.name, sweep.scenario.attributeOr("name", ""), static_cast<std::int64_t>(sweep.runCount()),
+             static_cast<std::int64_t>(sweep.repetitions), static_cast<std::int64_t>(sweep.baseSeed), axes, document,
+             nowUtc()});
+  std::set<std::size_t> done;
+  for (const auto& row : db_.query("SELECT run FROM runs WHERE sweep_id=?", {sweepId}))
+    done.insert(static_cast<std::size_t>(std::get<std::int64_t>(row[0])));
+  return done;
+}
+
+bool ResultStore::commit(const std::string& sweepId, const open::Sweep& sweep, const RunRecord& rec) {
+  std::string sql =
+      "INSERT OR IGNORE INTO runs(sweep_id, run, repetition, seed, frames, completed, reason, blocks_placed,"
+      " blocks_total, stuck_agents, failure, attempts, wall_seconds, unit, host, finished_at";
+  std::string marks = "?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?";
+  for (const open::SweepAxis& a : sweep.axes) {
+    sql += "," + quoteIdentifier(a.path);
+    marks += ",?";
+  }
+  sql += ") VALUES(" + marks + ")";
+  const open::SweepRun& r = *rec.run;
+  const bool ran = rec.failure.empty();
+  auto orNull = [&](Value v) { return ran ? v : Value{}; };
+  std::vector<Value> p = {sweepId,
+                          static_cast<std::int64_t>(r.index),
+                          static_cast<std::int64_t>(r.repetition),
+                          static_cast<std::int64_t>(r.seed),
+                          orNull(static_cast<std::int64_t>(rec.result.frames)),
+                          static_cast<std::int64_t>(ran && rec.result.completed ? 1 : 0),
+                          ran && !rec.result.reason.empty() ? Value{rec.result.reason} : Value{},
+                          orNull(static_cast<std::int64_t>(rec.result.blocksPlaced)),
+                          orNull(static_cast<std::int64_t>(rec.result.blocksTotal)),
+                          orNull(static_cast<std::int64_t>(rec.result.stuckAgents)),
+                          ran ? Value{} : Value{rec.failure},
+                          static_cast<std::int64_t>(rec.attempts),
+                          rec.wallSeconds,
+                          rec.unit,
+                          rec.host,
+                          nowUtc()};
+  for (const std::string& v : r.values) p.push_back(typedValue(v));
+  std::lock_guard<std::mutex> l(m_);
+  db_.query(sql, p);
+  return db_.changes() > 0;
+}
+
+}  // namespace ves::results

@@ -1,0 +1,40 @@
+#pragma once
+// Where a sweep's runs are kept: the schema in README.md, each run committed
+// once in its own transaction (WAL), so whatever was committed survives a
+// killed engine and resuming skips exactly those runs.
+#include <cstdint>
+#include <mutex>
+#include <set>
+#include <string>
+
+#include "database.h"
+#include "ves/open/result.h"
+#include "ves/open/sweep.h"
+
+namespace ves::results {
+
+struct RunRecord {
+  const open::SweepRun* run = nullptr;
+  open::Result result;    // when it ran
+  std::string failure;    // when it could not be run
+  int attempts = 1;
+  double wallSeconds = 0;
+  std::string unit, host;
+};
+
+class ResultStore {
+ public:
+  explicit ResultStore(const std::string& file);  // creates the file and schema if needed
+
+  // Records the sweep (once) and answers the runs of it already committed.
+  std::set<std::size_t> begin(const open::Sweep& sweep, const std::string& sweepId, const std::string& document);
+  // false if the run was already committed (it is then left as it was).
+  bool commit(const std::string& sweepId, const open::Sweep& sweep, const RunRecord& record);
+  const std::string& file() const { return db_.file(); }
+
+ private:
+  std::mutex m_;
+  Database db_;
+};
+
+}  // namespace ves::results

@@ -1,0 +1,6 @@
+add_executable(ves-unit main.cpp)
+target_link_libraries(ves-unit PRIVATE ves_corba ves_plugin ves_open ves_core)
+if(TARGET CLI11::CLI11)
+  target_link_libraries(ves-unit PRIVATE CLI11::CLI11)
+endif()
+add_dependencies(ves-unit construction sensors algorithms ves_xml ves_shapes)

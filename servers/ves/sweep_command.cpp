@@ -1,0 +1,178 @@
+// ves sweep SWEEP.xml: checks the sweep, starts an engine and N local units
+// (or uses --ce), submits, shows progress until every run is committed, and
+// says where the results are. ves unit --ce ADDRESS: joins a unit from here.
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <iostream>
+#include <thread>
+
+#include "child_process.h"
+#include "commands.h"
+#include "sweep_progress.h"
+#include "ves/corba/orb.h"
+#include "ves/corba/servant_support.h"
+#include "ves/open/document_error.h"
+#include "ves/open/sweep.h"
+#include "ves/open/xml_writer.h"
+#include "ves/plugin/sweep_check.h"
+
+namespace ves::cli {
+namespace {
+
+struct SweepArgs {
+  std::string file, db, ce, listen = "127.0.0.1";
+  int units = 0;
+  bool resume = false;
+};
+
+SweepCounts parseCounts(const open::DocumentReader& reader, const std::string& jobsXml, std::string& state) {
+  open::Element jobs = reader.readString(jobsXml, "engine status", "jobs");
+  const open::Element* s = jobs.child("sweep");
+  if (!s) throw std::runtime_error("the engine no longer knows the sweep");
+  auto n = [&](const char* k) { return static_cast<std::size_t>(std::stoull(s->attributeOr(k, "0"))); };
+  SweepCounts c;
+  c.total = n("total");
+  c.done = n("done");
+  c.skipped = n("skipped");
+  c.failed = n("failed");
+  c.running = n("running");
+  c.retried = n("retried");
+  c.units = static_cast<std::size_t>(std::stoull(jobs.attributeOr("units", "0")));
+  c.elapsed = std::stod(s->attributeOr("elapsed", "0"));
+  state = s->attributeOr("state", "");
+  return c;
+}
+
+int sweep(CliContext& ctx, const SweepArgs& a) {
+  // Everything about the sweep is checked here, before anything starts.
+  open::Element doc = open::Sweep::resolve(ctx.reader(), a.file);
+  if (!a.db.empty()) doc.setAttribute("database", a.db);
+  std::string db = doc.attributeOr("database", "");
+  if (db.empty()) throw open::DocumentError(doc.where(), "the sweep names no database; give database=\"FILE\" or --db");
+  if (a.ce.empty()) db = std::filesystem::absolute(db).string();  // the engine may run elsewhere
+  doc.setAttribute("database", db);
+  const open::Sweep spec = open::Sweep::fromElement(doc);
+  plugin::checkSweep(spec, ctx.reader(), ctx.registry());
+  if (a.resume && a.ce.empty() && !std::filesystem::exists(db))
+    throw open::DocumentError("--resume", "there is nothing to resume: " + db + " does not exist");
+  const std::string sweepXml = open::toXml(doc);
+
+  sigset_t signals;
+  sigemptyset(&signals);
+  sigaddset(&signals, SIGINT);
+  sigaddset(&signals, SIGTERM);
+  pthread_sigmask(SIG_BLOCK, &signals, nullptr);
+
+  Child engine;
+  std::vector<Child> units;
+  auto stopUnits = [&] {
+    for (Child& u : units) stop(u);
+  };
+  std::string address = a.ce;
+  const int unitCount = a.units > 0 ? a.units : (a.ce.empty() ? static_cast<int>(std::max(1u, std::thread::hardware_concurrency())) : 0);
+  try {
+    if (address.empty()) {
+      engine = spawn(binDir() + "/ves-ce", {"--port", "0", "--listen", a.listen}, 20000);
+      address = engine.address;
+      std::cout << "engine-pid " << engine.pid << std::endl;
+    }
+    for (int k = 0; k < unitCount; ++k) {
+      units.push_back(spawn(binDir() + "/ves-unit", {"--ce", address, "--listen", a.listen}, 20000));
+      std::cout << "unit-pid " << units.back().pid << std::endl;
+    }
+  } catch (...) {
+    stopUnits();
+    stop(engine);
+    throw;
+  }
+
+  corba::Orb orb(corba::OrbOptions{});
+  CORBA::Object_var obj = orb.resolve(address);
+  ::ves::Engine_var ce = ::ves::Engine::_narrow(obj);
+  int code = kOk;
+  try {
+    CORBA::String_var id = ce->submit(sweepXml.c_str());
+    std::cout << "sweep " << spec.name << " " << id.in() << ": " << spec.runCount() << " runs into " << db << std::endl;
+    SweepProgress progress(isatty(STDERR_FILENO));
+    SweepCounts c;
+    std::string state;
+    timespec tick{0, 250'000'000};  // how often the display refreshes; signals end the wait early
+    for (;;) {
+      CORBA::String_var st = ce->status(id.in());
+      c = parseCounts(ctx.reader(), st.in(), state);
+      const bool over = state != "running";
+      progress.show(c, over);
+      if (over) break;
+      siginfo_t info;
+      if (sigtimedwait(&signals, &info, &tick) > 0) {
+        progress.show(c, true);
+        std::cerr << "ves: interrupted; " << (c.done + c.skipped + c.failed) << " of " << c.total
+                  << " runs are committed in " << db << "; run again with --resume to finish\n";
+        code = kFailure;
+        break;
+      }
+    }
+    if (code == kOk)
+      std::cout << "sweep " << spec.name << ": " << c.total << " runs (" << c.done << " run now, " << c.skipped
+                << " already done, " << c.failed << " failed, " << c.retried << " retried) in "
+                << formatDuration(c.elapsed) << "; results in " << db << std::endl;
+    if (c.failed) code = kFailure;
+  } catch (const ::ves::Error& e) {
+    stopUnits();
+    stop(engine);
+    throw std::runtime_error("the engine refused the sweep: " + corba::describe(e));
+  } catch (const CORBA::SystemException& e) {
+    std::cerr << "ves: the computational engine at " << (a.ce.empty() ? "pid " + std::to_string(engine.pid) : a.ce)
+              << " stopped answering (" << corba::describe(e) << "); what was committed is in " << db
+              << "; run again with --resume to finish\n";
+    code = kFailure;
+  }
+  // A local engine stops its units when it stops.
+  if (engine.pid > 0) {
+    try {
+      ce->shutdown();
+    } catch (const CORBA::Exception&) {
+    }
+    int status = 0;
+    waitpid(engine.pid, &status, 0);
+    engine.pid = -1;
+  }
+  stopUnits();
+  return code;
+}
+
+}  // namespace
+
+void addSweepCommand(CLI::App& app, CliContext& ctx, int& result) {
+  auto a = std::make_shared<SweepArgs>();
+  auto* cmd = app.add_subcommand("sweep", "Run a parameter sweep on worker units; results in SQLite");
+  cmd->add_option("sweep", a->file, "sweep document")->required();
+  cmd->add_option("--units", a->units, "local units to start (default: one per core; none with --ce)")
+      ->check(CLI::Range(1, 256));
+  cmd->add_option("--db", a->db, "results database (default: the sweep's database attribute)");
+  cmd->add_option("--ce", a->ce, "submit to a running engine (corbaloc::HOST:PORT/Engine) instead of starting one");
+  cmd->add_option("--listen", a->listen, "address local servers listen on");
+  cmd->add_flag("--resume", a->resume, "finish a sweep begun on this database (re-running does the same)");
+  cmd->callback([&ctx, &result, a] { result = guarded([&] { return sweep(ctx, *a); }); });
+
+  auto unitArgs = std::make_shared<std::vector<std::string>>();
+  auto* unit = app.add_subcommand("unit", "Join a worker unit to an engine: ves unit --ce corbaloc::HOST:PORT/Engine");
+  unit->allow_extras();
+  unit->prefix_command();
+  unit->callback([unit, &result] {
+    // ves-unit itself, so a unit never loads the rendering libraries this command links.
+    std::vector<std::string> args = {binDir() + "/ves-unit"};
+    for (const std::string& s : unit->remaining()) args.push_back(s);
+    std::vector<char*> argv;
+    for (std::string& s : args) argv.push_back(s.data());
+    argv.push_back(nullptr);
+    execv(argv[0], argv.data());
+    std::cerr << "ves: cannot start " << args[0] << "\n";
+    result = kFailure;
+  });
+}
+
+}  // namespace ves::cli
