@@ -41,11 +41,14 @@ target_compile_definitions(plugin_test PRIVATE VES_TEST_PLUGINS="${CMAKE_BINARY_
 
 # Whole-command tests: the ves binary on real scenarios.
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
-foreach(t cli_bad_input thesis_matrix determinism second_scenario bad_scenarios render_outputs session_control)
+foreach(t cli_bad_input thesis_matrix determinism second_scenario bad_scenarios render_outputs session_control sweeps report_numbers)
   add_test(NAME ${t} COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/integration/${t}.py
            --ves $<TARGET_FILE:ves> --source ${PROJECT_SOURCE_DIR} --data ${CMAKE_CURRENT_SOURCE_DIR}/data)
 endforeach()
-set_tests_properties(thesis_matrix PROPERTIES TIMEOUT 900)
+set_tests_properties(thesis_matrix sweeps PROPERTIES TIMEOUT 900)
+add_test(NAME sweep_netns COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/integration/sweep_netns.py
+         --ves $<TARGET_FILE:ves> --source ${PROJECT_SOURCE_DIR} --data ${CMAKE_CURRENT_SOURCE_DIR}/data)
+set_tests_properties(sweep_netns PROPERTIES SKIP_RETURN_CODE 77)
 add_test(NAME sdk COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/integration/sdk.py
          --ves $<TARGET_FILE:ves> --source ${PROJECT_SOURCE_DIR} --data ${CMAKE_CURRENT_SOURCE_DIR}/data --build ${CMAKE_BINARY_DIR})
 set_tests_properties(sdk PROPERTIES TIMEOUT 900)

@@ -1,5 +1,6 @@
 // ves ctl: talks to a session's conductor.
 #include <chrono>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -11,6 +12,8 @@
 #include "ves/open/document_error.h"
 #include "ves/open/state.h"
 #include "ves/open/document_reader.h"
+#include "ves/open/sweep.h"
+#include "ves/open/xml_writer.h"
 
 namespace ves::cli {
 namespace {
@@ -188,6 +191,26 @@ void addCtlCommand(CLI::App& app, CliContext& ctx, int& result) {
       return kOk;
     });
   });
+  auto* submit = cmd->add_subcommand("submit", "submit a sweep to the session's engine; prints its id");
+  submit->add_option("file", a->file)->required();
+  submit->callback([&ctx, &result, a] {
+    result = guarded([&] {
+      open::Element doc = open::Sweep::resolve(ctx.reader(), a->file);
+      if (const std::string* db = doc.attribute("database"))
+        doc.setAttribute("database", std::filesystem::absolute(*db).string());
+      const std::string text = open::toXml(doc);
+      return withConductor(*a, [&](::ves::Conductor_ptr c) {
+        CORBA::String_var id = c->submit(text.c_str());
+        std::cout << id.in() << "\n";
+        return kOk;
+      });
+    });
+  });
+  cmd->add_subcommand("jobs", "print the engine's <jobs> document")->callback(run([](auto c) {
+    CORBA::String_var s = c->jobs();
+    std::cout << s.in();
+    return kOk;
+  }));
   cmd->add_subcommand("shutdown", "stop the session's servers")->callback(run([](auto c) { c->shutdown(); return kOk; }));
 }
 

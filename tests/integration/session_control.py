@@ -16,7 +16,7 @@ import tempfile
 import time
 import zlib
 
-from common import Checks, args, run
+from common import png_pixels, Checks, args, run
 
 a = args()
 checks = Checks("session_control")
@@ -29,7 +29,7 @@ def free_base():
     for _ in range(100):
         base = random.randrange(20000, 50000)
         try:
-            for port in (base, base + 1):
+            for port in (base, base + 1, base + 2):
                 s = socket.socket()
                 s.bind(("127.0.0.1", port))
                 s.close()
@@ -50,37 +50,6 @@ def read_until(proc, marker, timeout=60):
         if line.startswith(marker):
             return lines
     raise RuntimeError(f"no '{marker}' from child: {lines}")
-
-
-def png_pixels(data):
-    """Width, height and RGBA rows of an 8-bit RGBA PNG (the format VES writes)."""
-    assert data[:8] == b"\x89PNG\r\n\x1a\n"
-    pos, idat, w, h = 8, b"", 0, 0
-    while pos < len(data):
-        n, kind = struct.unpack(">I4s", data[pos:pos + 8])
-        chunk = data[pos + 8:pos + 8 + n]
-        if kind == b"IHDR":
-            w, h, depth, colour = struct.unpack(">IIBB", chunk[:10])
-            assert depth == 8 and colour == 6
-        elif kind == b"IDAT":
-            idat += chunk
-        pos += 12 + n
-    raw, rows, prev, stride = zlib.decompress(idat), [], bytearray(w * 4), w * 4
-    for y in range(h):
-        f, line = raw[y * (stride + 1)], bytearray(raw[y * (stride + 1) + 1:(y + 1) * (stride + 1)])
-        for i in range(stride):
-            left = line[i - 4] if i >= 4 else 0
-            up, ul = prev[i], prev[i - 4] if i >= 4 else 0
-            if f == 1: line[i] = (line[i] + left) & 255
-            elif f == 2: line[i] = (line[i] + up) & 255
-            elif f == 3: line[i] = (line[i] + (left + up) // 2) & 255
-            elif f == 4:
-                p = left + up - ul
-                pa, pb, pc = abs(p - left), abs(p - up), abs(p - ul)
-                line[i] = (line[i] + (left if pa <= pb and pa <= pc else up if pb <= pc else ul)) & 255
-        rows.append(line)
-        prev = line
-    return w, h, rows
 
 
 base = free_base()
@@ -141,7 +110,7 @@ try:
                  f"session placements equal ves run: {len(attached)} events; first difference "
                  f"{next(((i, x, y) for i, (x, y) in enumerate(zip(attached, expected)) if x != y), None)}")
     # And, checked independently, every placement is a valid one.
-    from common import check_build_order, read_shape
+    from common import png_pixels, check_build_order, read_shape
     shape = read_shape(os.path.join(a.source, "share/shapes/diamond-3.shape"))
     filled, problems = check_build_order(shape, [(f, ag, 0, x, y) for (f, ag, x, y) in attached])
     checks.check(len(attached) == 24 and filled == shape and not problems, f"the session built the shape correctly: {problems[:3]}")
@@ -194,6 +163,27 @@ try:
     print(r.stdout.strip())
     checks.check(r.returncode == 0 and "errors 0" in r.stdout, f"8 x 1000 calls without an error: {r.stdout} {r.stderr}")
 
+    # The session's engine and unit: a sweep submitted through the conductor runs to the end.
+    checks.check(info.get("engine") == f"corbaloc::127.0.0.1:{base + 2}/Engine" and "unit-pid" in info,
+                 f"the session started an engine and a unit: {lines}")
+    sweep_file = os.path.join(tmp, "small-sweep.xml")
+    with open(sweep_file, "w") as f:
+        f.write(f'<sweep name="small" scenario="{scenario}" repetitions="2" database="{tmp}/small.sqlite">'
+                '<axis path="agents.count"><value>3</value><value>6</value></axis></sweep>')
+    r = ctl("submit", sweep_file)
+    checks.check(r.returncode == 0 and len(r.stdout.strip()) == 16, f"submit answers the sweep id: {r.stdout} {r.stderr}")
+    deadline = time.monotonic() + 120
+    while time.monotonic() < deadline:
+        jobs = ctl("jobs").stdout
+        if 'state="done"' in jobs:
+            break
+        time.sleep(0.2)  # polling the engine's progress, not standing in for it
+    checks.check('state="done"' in jobs and 'total="4"' in jobs and 'done="4"' in jobs and 'units="1"' in jobs,
+                 f"the sweep finished on the session's unit: {jobs}")
+    import sqlite3
+    rows = sqlite3.connect(os.path.join(tmp, "small.sqlite")).execute("SELECT COUNT(*), SUM(completed) FROM runs").fetchone()
+    checks.check(rows == (4, 4), f"4 runs committed: {rows}")
+
     # Killing the explorer: a clear error; restarting it lets the session continue.
     os.kill(int(info["explorer-pid"]), signal.SIGKILL)
     r = ctl("state", timeout=60)
@@ -215,7 +205,7 @@ finally:
     for p in [session] + [x for x in [locals().get("explorer"), locals().get("watcher")] if x]:
         if p.poll() is None:
             p.kill()
-    for key in ("conductor-pid", "explorer-pid"):  # never leave servers behind, whatever failed
+    for key in ("conductor-pid", "explorer-pid", "engine-pid", "unit-pid"):  # never leave servers behind, whatever failed
         try:
             os.kill(int(info[key]), signal.SIGKILL)
         except (KeyError, ProcessLookupError, ValueError):

@@ -1,0 +1,84 @@
+#!/usr/bin/env python3
+"""ves report against a database written by hand (the schema of
+servers/results/README.md): means and standard deviations equal a hand
+computation, incomplete runs are counted but not averaged, and the exponential
+fit recovers a known curve."""
+import csv
+import math
+import os
+import sqlite3
+import statistics
+import tempfile
+
+from common import Checks, args, run
+
+a = args()
+checks = Checks("report_numbers")
+tmp = tempfile.mkdtemp(prefix="ves-report-")
+db = os.path.join(tmp, "hand.sqlite")
+c = sqlite3.connect(db)
+c.execute("CREATE TABLE sweeps(id TEXT PRIMARY KEY, name TEXT NOT NULL, scenario TEXT NOT NULL, runs INTEGER NOT NULL,"
+          " repetitions INTEGER NOT NULL, base_seed INTEGER NOT NULL, axes TEXT NOT NULL, document TEXT NOT NULL,"
+          " submitted TEXT NOT NULL)")
+c.execute('CREATE TABLE runs(sweep_id TEXT NOT NULL, run INTEGER NOT NULL, repetition INTEGER NOT NULL, seed INTEGER NOT NULL,'
+          ' frames INTEGER, completed INTEGER NOT NULL, reason TEXT, blocks_placed INTEGER, blocks_total INTEGER,'
+          ' stuck_agents INTEGER, failure TEXT, attempts INTEGER NOT NULL, wall_seconds REAL, unit TEXT, host TEXT,'
+          ' finished_at TEXT, "agents.count", "agents.sensor[block].range", PRIMARY KEY(sweep_id, run))')
+c.execute("INSERT INTO sweeps VALUES('abc', 'hand', 'thesis-testcase', 0, 3, 1, 'agents.count,agents.sensor[block].range', '', '2026-01-01')")
+# An older sweep in the same file must not be picked by default.
+c.execute("INSERT INTO sweeps VALUES('old', 'older', 'thesis-testcase', 0, 3, 1, 'agents.count', '', '2025-01-01')")
+
+A, T1, K = 3000.0, 20000.0, 0.5
+expected, run_no = {}, 0
+for n in (1, 2, 3, 4, 6, 8):
+    for rng in (20, 50):
+        centre = A + T1 * math.exp(-K * n) if rng == 50 else 1000.0 * n + 7
+        frames = [round(centre) - 10, round(centre), round(centre) + 10] if rng == 50 else [int(1000 * n), int(1000 * n + 7), int(1000 * n + 29)]
+        for rep, f in enumerate(frames):
+            c.execute("INSERT INTO runs VALUES(?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)",
+                      ("abc", run_no, rep, run_no, f, 1, None, 24, 24, 0, None, 1, 0.1, "u", "h", "t", n, rng))
+            run_no += 1
+        # One run that hit the frame limit and one that failed: counted, not averaged.
+        c.execute("INSERT INTO runs VALUES(?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)",
+                  ("abc", run_no, 3, run_no, 200000, 0, "frame limit", 10, 24, 3, None, 1, 9.0, "u", "h", "t", n, rng))
+        run_no += 1
+        c.execute("INSERT INTO runs VALUES(?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)",
+                  ("abc", run_no, 4, run_no, None, 0, None, None, None, None, "unit died", 3, 0, "u", "h", "t", n, rng))
+        run_no += 1
+        expected[(n, rng)] = (statistics.mean(frames), statistics.stdev(frames))
+c.commit()
+c.close()
+
+out = os.path.join(tmp, "out")
+r = run(a.ves, "report", db, "--out", out)
+checks.check(r.returncode == 0 and "report of hand (abc)" in r.stdout, f"report runs: {r.stdout} {r.stderr}")
+table = list(csv.DictReader(open(os.path.join(out, "table.csv"))))
+checks.check(len(table) == 12, f"12 cells: {len(table)}")
+for row in table:
+    key = (int(float(row["x"])), int(float(row["y"])))
+    mean, sd = expected[key]
+    checks.check(abs(float(row["mean_frames"]) - mean) < 1e-6 and abs(float(row["sd_frames"]) - sd) < 1e-6,
+                 f"{key}: mean {row['mean_frames']} sd {row['sd_frames']} vs {mean} {sd}")
+    checks.check(row["runs"] == "5" and row["completed"] == "3", f"{key}: 5 runs, 3 completed: {row}")
+md = open(os.path.join(out, "table.md")).read()
+checks.check("| 4 |" in md and f"{round(expected[(4, 50)][0])} ({round(expected[(4, 50)][1])}) [3/5]" in md,
+             f"the Markdown table has the cell and its incomplete count: {md}")
+fits = {float(f["y"]): f for f in csv.DictReader(open(os.path.join(out, "fits.csv")))}
+f50 = fits.get(50.0)
+checks.check(f50 is not None and abs(float(f50["A"]) - A) / A < 0.01 and abs(float(f50["T1"]) - T1) / T1 < 0.01
+             and abs(float(f50["K"]) - K) / K < 0.01 and float(f50["R2"]) > 0.9999,
+             f"the fit recovers A={A} T1={T1} K={K}: {f50}")
+# R^2 of the other range, recomputed here from its A, T1, K and the cell means.
+f20 = fits.get(20.0)
+if f20:
+    pts = [(n, expected[(n, 20)][0]) for n in (1, 2, 3, 4, 6, 8)]
+    model = lambda n: float(f20["A"]) + float(f20["T1"]) * math.exp(-float(f20["K"]) * n)
+    mean_t = statistics.mean(t for _, t in pts)
+    r2 = 1 - sum((t - model(n)) ** 2 for n, t in pts) / sum((t - mean_t) ** 2 for _, t in pts)
+checks.check(f20 is not None and abs(r2 - float(f20["R2"])) < 1e-6, f"R2 is 1 - SSE/SST of the fitted curve: {f20}")
+r = run(a.ves, "report", db, "--out", os.path.join(tmp, "old"), "--sweep", "older", "--no-plots")
+checks.check(r.returncode == 2 and "has no runs yet" in r.stderr, f"an empty sweep is a clear error: {r.stderr}")
+r = run(a.ves, "report", os.path.join(tmp, "nope.sqlite"))
+checks.check(r.returncode == 2 and "nope.sqlite: no such database" in r.stderr and not os.path.exists(os.path.join(tmp, "nope.sqlite")),
+             f"a missing database is a clear error and is not created: {r.stderr}")
+checks.done()
