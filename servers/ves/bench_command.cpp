@@ -61,6 +61,7 @@ int benchRays(CliContext& ctx, const std::string& file, int rays, double range) 
             << " ft (Bullet's convex ray cast is approximate)\n";
   static volatile double keep;  // the timed loops' results must not be optimised away
   keep = sink;
+  static_cast<void>(keep);
   return kOk;
 }
 

@@ -160,7 +160,9 @@ TEST(RayGrid, AgreesWithBulletRayTestOnRandomScenes) {
       Physics::RayResult b = w.physics().rayTest(o.x, o.y, 0.5, d.x, d.y, 72);
       if (b.body == (g ? w.entities()[g.entity].body : -1)) {
         ++sameAsBullet;
-        if (g) EXPECT_NEAR(g.distance, b.distance, 0.15) << "scene " << scene << " ray " << r;
+        if (g) {
+          EXPECT_NEAR(g.distance, b.distance, 0.15) << "scene " << scene << " ray " << r;
+        }
       }
     }
   }
@@ -203,13 +205,83 @@ TEST(RayGrid, RingCastEqualsSingleCasts) {
         if (!one) continue;
         ++hits;
         EXPECT_EQ(one.distance, ring[static_cast<std::size_t>(k)].distance);
-        if (one.entity != ring[static_cast<std::size_t>(k)].entity)  // only a true tie may differ
+        if (one.entity != ring[static_cast<std::size_t>(k)].entity) {  // only a true tie may differ
           EXPECT_EQ(one.distance, ring[static_cast<std::size_t>(k)].distance);
+        }
       }
     }
   }
   EXPECT_GT(rays, 5000);
   EXPECT_GT(hits, 2000);
+}
+
+// So is the fan cast of a sweeping detector, from entities (cached views) and
+// from free points (no cache).
+TEST(RayGrid, FanCastEqualsSingleCasts) {
+  int rays = 0, hits = 0;
+  for (std::uint64_t scene = 1; scene <= 10; ++scene) {
+    WorldConfig cfg;
+    cfg.cellSize = scene % 2 ? 1.0 : 2.0;
+    World w(cfg);
+    Rng rng(100 + scene);
+    std::vector<EntityId> ids;
+    for (int i = 0; i < 50; ++i) {
+      BoxEntity b;
+      b.body.x = i < 2 ? rng.uniform(-14, 14) : rng.uniform(-24, 24);  // long ones inside the grid
+      b.body.y = rng.uniform(-24, 24);
+      b.body.yaw = i % 3 == 0 && i >= 2 ? rng.uniform(0, 3) : 0;
+      b.body.hx = i < 2 ? 10 : 0.5;
+      b.body.mass = 0;
+      ids.push_back(w.addBox(b));
+    }
+    for (int trial = 0; trial < 60; ++trial) {
+      const int n = 1 + static_cast<int>(rng.below(30));
+      const double step = rng.uniform(0.001, 3.0 / n), angle = rng.uniform(-7, 7), range = rng.uniform(2, 80);
+      const bool fromEntity = trial % 2 == 0;
+      const EntityId self = fromEntity ? ids[rng.below(ids.size())] : kNoEntity;
+      const Vec2 o = fromEntity ? Vec2{w.entities()[self].box.x, w.entities()[self].box.y}
+                                : Vec2{rng.uniform(-25, 25), rng.uniform(-25, 25)};
+      std::vector<RayHit> fan(static_cast<std::size_t>(n));
+      w.castFan(o, angle, step, n, range, 0.5, self, fan.data());
+      for (int k = 0; k < n; ++k) {
+        RayHit one = w.cast(o, fromAngle(angle + k * step), range, 0.5, self);
+        const RayHit& f = fan[static_cast<std::size_t>(k)];
+        ++rays;
+        ASSERT_EQ(bool(one), bool(f)) << scene << " " << trial << " " << k << " fan e" << f.entity << " d " << f.distance
+                                      << " n " << n << " step " << step << " range " << range << " o " << o.x << "," << o.y
+                                      << " one e" << one.entity << " d " << one.distance << " box " << w.entities()[one.entity == kNoEntity ? 0 : one.entity].box.x << "," << w.entities()[one.entity == kNoEntity ? 0 : one.entity].box.y << " angle " << angle << " self " << self;
+        if (!one) continue;
+        ++hits;
+        EXPECT_NEAR(one.distance, f.distance, 1e-9);  // directions by rotation differ in the last bits
+        if (one.entity != f.entity) {
+          EXPECT_NEAR(one.distance, f.distance, 1e-9);
+        }
+      }
+    }
+  }
+  EXPECT_GT(rays, 4000);
+  EXPECT_GT(hits, 1500);
+}
+
+// Views are cached per caster: a change in the grid must be seen at once.
+TEST(RayGrid, RingSeesWhatMovedSinceTheLastCast) {
+  World w(WorldConfig{});
+  BoxEntity b;
+  b.body.mass = 0;
+  const EntityId self = w.addBox(b);
+  b.body.x = 10;
+  const EntityId other = w.addBox(b);
+  std::vector<Vec2> dirs;
+  for (int k = 0; k < 4; ++k) dirs.push_back(fromAngle(std::numbers::pi / 2 * k));
+  RayHit hits[4];
+  w.castRing({0, 0}, dirs, 0, 50, 0.5, self, hits);
+  EXPECT_EQ(hits[0].entity, other);
+  EXPECT_FALSE(hits[1]);
+  w.place(other, 0, 7, 0, 0, 1);
+  w.castRing({0, 0}, dirs, 0, 50, 0.5, self, hits);
+  EXPECT_FALSE(hits[0]);
+  EXPECT_EQ(hits[1].entity, other);
+  EXPECT_NEAR(hits[1].distance, 6.5, 1e-12);
 }
 
 TEST(RayGrid, FollowsMovingBodies) {

@@ -4,82 +4,10 @@
 #include <cmath>
 #include <limits>
 
+#include "ray_math.h"
+
 namespace ves::core {
-namespace {
-
-// atan2 to within 1e-5 rad, several times faster than std::atan2.
-double fastAtan2(double y, double x) {
-  constexpr double pi = 3.141592653589793, halfPi = pi / 2;
-  const double ax = std::fabs(x), ay = std::fabs(y);
-  if (ax == 0 && ay == 0) return 0;
-  const double a = std::min(ax, ay) / std::max(ax, ay);
-  const double s = a * a;
-  // Minimax polynomial for atan on [0, 1].
-  double r = ((((((-0.0040540580 * s + 0.0218612288) * s - 0.0559098861) * s + 0.0964200441) * s - 0.1390853351) * s +
-              0.1994653599) * s - 0.3332985605) * s * a + a;
-  if (ay > ax) r = halfPi - r;
-  if (x < 0) r = pi - r;
-  return y < 0 ? -r : r;
-}
-
-// std::floor and std::ceil are library calls on baseline x86-64.
-inline int floorInt(double x) {
-  const int i = static_cast<int>(x);
-  return i - (x < i);
-}
-inline int ceilInt(double x) {
-  const int i = static_cast<int>(x);
-  return i + (x > i);
-}
-
-}  // namespace
-
-namespace {
-
-// The slab test in the box's own frame. inv = 1/direction per axis (inf for 0).
-inline double slabDistance(double lox, double loy, double ldx, double ldy, double invx, double invy, double hx, double hy,
-                           double maxDistance) {
-  double t0 = 0, t1 = maxDistance;
-  if (ldx == 0) {
-    if (lox < -hx || lox > hx) return -1;
-  } else {
-    double a = (-hx - lox) * invx, c = (hx - lox) * invx;
-    if (a > c) std::swap(a, c);
-    t0 = std::max(t0, a);
-    t1 = std::min(t1, c);
-    if (t0 > t1) return -1;
-  }
-  if (ldy == 0) {
-    if (loy < -hy || loy > hy) return -1;
-  } else {
-    double a = (-hy - loy) * invy, c = (hy - loy) * invy;
-    if (a > c) std::swap(a, c);
-    t0 = std::max(t0, a);
-    t1 = std::min(t1, c);
-    if (t0 > t1) return -1;
-  }
-  return t0;
-}
-
-// Precomputed per ray: most boxes are upright (walls, the structure, agents),
-// and for them the test needs no rotation and no division. Plain doubles, so
-// an array of them costs nothing to declare.
-struct Ray {
-  double ox, oy, dx, dy, ix, iy;
-};
-
-inline Ray makeRay(Vec2 o, Vec2 d) { return {o.x, o.y, d.x, d.y, d.x != 0 ? 1 / d.x : 0, d.y != 0 ? 1 / d.y : 0}; }
-
-inline double distanceTo(const Footprint& b, const Ray& r, double maxDistance, double height) {
-  if (height < b.z0 || height > b.z1) return -1;
-  const double px = r.ox - b.x, py = r.oy - b.y;
-  if (b.sinYaw == 0 && b.cosYaw == 1) return slabDistance(px, py, r.dx, r.dy, r.ix, r.iy, b.hx, b.hy, maxDistance);
-  const double lox = b.cosYaw * px + b.sinYaw * py, loy = -b.sinYaw * px + b.cosYaw * py;
-  const double ldx = b.cosYaw * r.dx + b.sinYaw * r.dy, ldy = -b.sinYaw * r.dx + b.cosYaw * r.dy;
-  return slabDistance(lox, loy, ldx, ldy, ldx != 0 ? 1 / ldx : 0, ldy != 0 ? 1 / ldy : 0, b.hx, b.hy, maxDistance);
-}
-
-}  // namespace
+using namespace detail;
 
 double rayBoxDistance(const Footprint& b, Vec2 o, Vec2 d, double maxDistance, double height) {
   return distanceTo(b, makeRay(o, d), maxDistance, height);
@@ -128,6 +56,7 @@ void RayGrid::erase(EntityId id, const Span& s) {
 }
 
 void RayGrid::insert(EntityId id, const Footprint& box) {
+  ++generation_;
   if (spans_.size() <= id) spans_.resize(id + 1);
   listed_.push_back(id);
   spans_[id] = spanOf(box);
@@ -135,6 +64,7 @@ void RayGrid::insert(EntityId id, const Footprint& box) {
 }
 
 void RayGrid::update(EntityId id, const Footprint& box) {
+  ++generation_;
   Span s = spanOf(box);
   Span& old = spans_[id];
   if (s.x0 == old.x0 && s.y0 == old.y0 && s.x1 == old.x1 && s.y1 == old.y1) return;
@@ -144,6 +74,7 @@ void RayGrid::update(EntityId id, const Footprint& box) {
 }
 
 void RayGrid::remove(EntityId id) {
+  ++generation_;
   if (id >= spans_.size()) return;
   listed_.erase(std::remove(listed_.begin(), listed_.end(), id), listed_.end());
   erase(id, spans_[id]);
@@ -206,77 +137,9 @@ RayHit RayGrid::cast(const EntityStore& store, Vec2 o, Vec2 d, double maxDistanc
   return best;
 }
 
-void RayGrid::castRing(const EntityStore& store, Vec2 o, std::span<const Vec2> dirs, double phase, double maxDistance,
-                       double height, EntityId ignore, RayHit* out) const {
-  constexpr double twoPi = 6.283185307179586;
-  const int n = static_cast<int>(dirs.size());
-  const double invStep = n / twoPi;
-  for (int k = 0; k < n; ++k) {
-    out[k] = RayHit{};
-    out[k].distance = std::numeric_limits<double>::infinity();
-  }
-  Ray local[64];
-  std::vector<Ray> many(n > 64 ? static_cast<std::size_t>(n) : 0);
-  Ray* rays = n > 64 ? many.data() : local;
-  for (int k = 0; k < n; ++k) rays[k] = makeRay(o, dirs[static_cast<std::size_t>(k)]);
-  auto test = [&](EntityId id, int k) {
-    if (k < 0) k += n;  // ranges come within one turn of [0, n)
-    else if (k >= n) k -= n;
-    const double t = distanceTo(store[id].box, rays[k], std::min(maxDistance, out[k].distance), height);
-    if (t >= 0 && t < out[k].distance) {
-      out[k].distance = t;
-      out[k].entity = id;
-    }
-  };
-  auto testRange = [&](EntityId id, double from, double to) {  // angles relative to phase
-    const int k0 = ceilInt(from * invStep);
-    const int k1 = floorInt(to * invStep);
-    for (int k = k0; k <= k1 && k - k0 < n; ++k) test(id, k);
-  };
-  constexpr double kSlack = 2e-3;  // covers fastAtan2's error with room to spare
+bool RayGrid::reachesAll(double maxDistance) const {
   const double spanX = nx_ * cell_, spanY = ny_ * cell_;
-  const bool reachesAll = maxDistance * maxDistance >= spanX * spanX + spanY * spanY;
-  for (EntityId id : listed_) {
-    if (id == ignore) continue;
-    const Footprint& b = store[id].box;
-    if (height < b.z0 || height > b.z1) continue;
-    const Vec2 v{b.x - o.x, b.y - o.y};
-    const double r2 = b.hx * b.hx + b.hy * b.hy;  // bounding circle, squared
-    const double d2 = v.lengthSquared();
-    if (!reachesAll) {
-      const double reach = maxDistance + std::sqrt(r2);
-      if (d2 > reach * reach) continue;
-    }
-    if (d2 <= r2 && b.contains(o.x, o.y)) {  // every ray starts inside it
-      for (int k = 0; k < n; ++k) test(id, k);
-      continue;
-    }
-    double centre = fastAtan2(v.y, v.x) - phase;  // into [0, 2pi): ranges then stay within a turn of [0, n)
-    while (centre < 0) centre += twoPi;
-    while (centre >= twoPi) centre -= twoPi;
-    if (r2 < 0.25 * d2) {
-      // Small and far: the rays within the circle's angular half-width;
-      // asin(x) <= 1.05 x for x <= 0.5.
-      const double half = 1.05 * std::sqrt(r2 / d2) + kSlack;
-      testRange(id, centre - half, centre + half);
-      continue;
-    }
-    // Large or near (walls): the exact angular span of the corners; a convex
-    // box seen from outside spans less than half a turn.
-    double lo = 0, hi = 0;
-    for (int c = 0; c < 4; ++c) {
-      const double sx = (c & 1) ? b.hx : -b.hx, sy = (c & 2) ? b.hy : -b.hy;
-      const Vec2 w{b.x + b.cosYaw * sx - b.sinYaw * sy - o.x, b.y + b.sinYaw * sx + b.cosYaw * sy - o.y};
-      const double a = fastAtan2(v.cross(w), v.dot(w));
-      lo = std::min(lo, a);
-      hi = std::max(hi, a);
-    }
-    testRange(id, centre + lo - kSlack, centre + hi + kSlack);
-  }
-  for (int k = 0; k < n; ++k) {
-    if (out[k].entity == kNoEntity) out[k].distance = 0;
-    else out[k].point = o + dirs[static_cast<std::size_t>(k)] * out[k].distance;
-  }
+  return maxDistance * maxDistance >= spanX * spanX + spanY * spanY;
 }
 
 }  // namespace ves::core

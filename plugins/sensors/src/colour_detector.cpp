@@ -3,6 +3,7 @@
 // the next frame goes on from that angle. Once it has a target it stays on it
 // while it can see it; a target hidden for longer than hold-frames is dropped
 // and the sweep resumes, so no target sticks for ever.
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -66,18 +67,28 @@ class ColourDetector final : public plugin::DetectorSensor {
   }
 
   // Searching: a few steps counter-clockwise a frame; stop at the first match.
+  // The frame's rays are cast as one fan (the same hits as one cast each).
   void sweep(const core::World& w, core::Vec2 o, core::EntityId self) {
-    const int steps = std::max(1, static_cast<int>(std::lround(sweep_ / step_)));
-    for (int i = 0; i < steps; ++i) {
-      core::RayHit hit = w.cast(o, core::fromAngle(angle_), range_, height_, self);
-      if (hit && matches(w, hit.entity) && !(hit.entity == ignored_ && w.frame() < ignoreUntil_)) {
-        target_ = plugin::Detection{hit.entity, {}, 0};
-        lastSeen_ = w.frame();
-        return;  // the next frame goes on from this angle
+    int steps = std::max(1, static_cast<int>(std::lround(sweep_ / step_)));
+    const int chunk = std::clamp(static_cast<int>(std::numbers::pi / step_) - 1, 1, kFan);
+    while (steps > 0) {
+      const int n = std::min(steps, chunk);
+      w.castFan(o, angle_, step_, n, range_, height_, self, hits_);
+      for (int i = 0; i < n; ++i) {
+        const core::RayHit& hit = hits_[i];
+        if (hit && matches(w, hit.entity) && !(hit.entity == ignored_ && w.frame() < ignoreUntil_)) {
+          target_ = plugin::Detection{hit.entity, {}, 0};
+          lastSeen_ = w.frame();
+          angle_ = std::fmod(angle_ + i * step_, 2 * std::numbers::pi);
+          return;  // the next frame goes on from this angle
+        }
       }
-      angle_ = std::fmod(angle_ + step_, 2 * std::numbers::pi);
+      angle_ = std::fmod(angle_ + n * step_, 2 * std::numbers::pi);
+      steps -= n;
     }
   }
+  static constexpr int kFan = 32;
+  core::RayHit hits_[kFan];
 
   bool matches(const core::World& w, core::EntityId e) const {
     const core::Entity& en = w.entities()[e];

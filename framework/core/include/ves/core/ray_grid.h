@@ -41,6 +41,12 @@ class RayGrid {
   void castRing(const EntityStore& store, Vec2 origin, std::span<const Vec2> directions, double phase,
                 double maxDistance, double height, EntityId ignore, RayHit* out) const;
 
+  // A fan of `count` rays at angle + k*step (count*step less than half a turn),
+  // e.g. a sweeping detector's rays for one frame: the same first hits as
+  // count calls to cast(), in one pass that skips entities off the fan's wedge.
+  void castFan(const EntityStore& store, Vec2 origin, double angle, double step, int count, double maxDistance,
+               double height, EntityId ignore, RayHit* out) const;
+
   // Calls f(id) for every entity listed in the cells overlapping the box; an
   // entity spanning several cells may be reported more than once.
   template <class F>
@@ -58,8 +64,23 @@ class RayGrid {
 
  private:
   struct Span { int x0 = 0, y0 = 0, x1 = -1, y1 = -1; };
+  // Every entity at one height as seen from one origin (ray_fan.cpp).
+  struct AngularView {
+    std::uint64_t generation = ~0ull;
+    Vec2 origin;
+    double height = 0;
+    std::size_t count = 0;  // entries in use; the arrays only grow
+    std::vector<EntityId> ids;
+    std::vector<float> dx, dy, r2, centre, halfWidth, nearest;
+    std::vector<double> from, width;  // angular extent; width < 0: the origin is inside
+  };
+  // Cached per ignored entity (the caster) until the grid changes, so a
+  // caster's ring and fans share one view. Casts for one caster must come
+  // from one thread at a time.
+  const AngularView& viewFrom(const EntityStore& store, Vec2 origin, double height, EntityId ignore) const;
   void cellRange(double minX, double minY, double maxX, double maxY, int& x0, int& y0, int& x1, int& y1) const;
   Span spanOf(const Footprint& box) const;
+  bool reachesAll(double maxDistance) const;  // a ray this long from anywhere reaches every cell
   void add(EntityId id, const Span& s);
   void erase(EntityId id, const Span& s);
 
@@ -68,6 +89,9 @@ class RayGrid {
   std::vector<std::vector<EntityId>> cells_;
   std::vector<Span> spans_;  // by entity id
   std::vector<EntityId> listed_;  // every entity in the grid, in insertion order
+  std::uint64_t generation_ = 0;  // bumped by every change, invalidating views
+  mutable std::vector<AngularView> views_;
+  mutable AngularView scratch_;
 };
 
 // Exact ray / upright-box test shared by the grid and tests. Returns the entry

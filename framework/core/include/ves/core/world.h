@@ -76,7 +76,11 @@ class World {
   void castRing(Vec2 origin, std::span<const Vec2> directions, double phase, double maxDistance, double height,
                 EntityId ignore, RayHit* out) const {
     grid_.castRing(entities_, origin, directions, phase, maxDistance, height, ignore, out);
+  }  void castFan(Vec2 origin, double angle, double step, int count, double maxDistance, double height, EntityId ignore,
+               RayHit* out) const {
+    grid_.castFan(entities_, origin, angle, step, count, maxDistance, height, ignore, out);
   }
+
 
  private:
   void syncFromPhysics();
