@@ -16,11 +16,15 @@ enum : int { kGroupGround = 1 << 6, kGroupBox = 1 << 7, kGroupStatic = 1 << 8 };
 struct Physics::Impl {
   btDefaultCollisionConfiguration config;
   btCollisionDispatcher dispatcher{&config};
-  btDbvtBroadphase broadphase;
+  // Sweep and prune: motion is coherent (agents move a fraction of a foot a
+  // frame), so its sorted axes change little each step, where the dynamic
+  // tree rebuilt its leaves for every moving box every frame.
+  // No ray accelerator: VES casts its rays on its own grid (Bullet rayTest still
+  // works, by testing every object, for the tests that compare with it).
+  btAxisSweep3 broadphase{btVector3(-4096, -4096, -64), btVector3(4096, 4096, 64), 1024, nullptr, true};
   btSequentialImpulseConstraintSolver solver;
   btDiscreteDynamicsWorld world{&dispatcher, &broadphase, &solver, &config};
   std::vector<std::unique_ptr<btCollisionShape>> shapes;
-  std::vector<std::unique_ptr<btDefaultMotionState>> motions;
   std::vector<std::unique_ptr<btRigidBody>> bodies;
   std::vector<bool> inWorld;
   std::vector<BoxBody> specs;
@@ -55,8 +59,10 @@ int Physics::addBox(const BoxBody& s) {
   shape->setMargin(0);
   btVector3 inertia(0, 0, 0);
   if (s.mass > 0) shape->calculateLocalInertia(btScalar(s.mass), inertia);
-  auto motion = std::make_unique<btDefaultMotionState>(transformOf(s.x, s.y, s.z, s.yaw));
-  btRigidBody::btRigidBodyConstructionInfo info(btScalar(s.mass), motion.get(), shape.get(), inertia);
+  // No motion state: poses are read from the bodies, so Bullet need not copy
+  // every transform into one each step.
+  btRigidBody::btRigidBodyConstructionInfo info(btScalar(s.mass), nullptr, shape.get(), inertia);
+  info.m_startWorldTransform = transformOf(s.x, s.y, s.z, s.yaw);
   info.m_friction = btScalar(s.friction);
   info.m_restitution = btScalar(s.restitution);
   info.m_linearDamping = btScalar(s.linearDamping);
@@ -72,7 +78,6 @@ int Physics::addBox(const BoxBody& s) {
     impl_->world.addRigidBody(body.get(), kGroupStatic, kGroupBox);
   }
   impl_->shapes.push_back(std::move(shape));
-  impl_->motions.push_back(std::move(motion));
   impl_->bodies.push_back(std::move(body));
   impl_->inWorld.push_back(true);
   impl_->specs.push_back(s);
@@ -81,12 +86,10 @@ int Physics::addBox(const BoxBody& s) {
 
 void Physics::addGround(double z) {
   auto shape = std::make_unique<btStaticPlaneShape>(btVector3(0, 0, 1), btScalar(z));
-  auto motion = std::make_unique<btDefaultMotionState>();
-  btRigidBody::btRigidBodyConstructionInfo info(0, motion.get(), shape.get());
+  btRigidBody::btRigidBodyConstructionInfo info(0, nullptr, shape.get());
   auto body = std::make_unique<btRigidBody>(info);
   impl_->world.addRigidBody(body.get(), kGroupGround, 0);
   impl_->shapes.push_back(std::move(shape));
-  impl_->motions.push_back(std::move(motion));
   impl_->bodies.push_back(std::move(body));
   impl_->inWorld.push_back(true);
   impl_->specs.push_back(BoxBody{});
@@ -109,7 +112,6 @@ void Physics::attachStatic(int id, double x, double y, double yaw) {
   b->setAngularVelocity(btVector3(0, 0, 0));
   btTransform t = transformOf(x, y, impl_->specs[i].z, yaw);
   b->setWorldTransform(t);
-  b->getMotionState()->setWorldTransform(t);
   b->updateInertiaTensor();
   impl_->world.addRigidBody(b, kGroupStatic, kGroupBox);
   impl_->inWorld[i] = true;
@@ -126,7 +128,7 @@ void Physics::setPose(int id, double x, double y, double yaw) {
   btRigidBody* b = impl_->bodies[i].get();
   btTransform t = transformOf(x, y, impl_->specs[i].z, yaw);
   b->setWorldTransform(t);
-  b->getMotionState()->setWorldTransform(t);
+  b->setInterpolationWorldTransform(t);
   b->activate(true);
 }
 

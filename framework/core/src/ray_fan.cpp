@@ -18,6 +18,8 @@ namespace {
 
 constexpr double kTwoPi = 6.283185307179586, kPi = 3.141592653589793;
 constexpr double kSlack = 2e-3;  // rad; covers the float angle's error with room to spare
+// Widths that are not widths: an entity every ray starts inside, or one the rays do not see.
+constexpr double kEveryRay = -1, kNotSeen = -2;
 
 // atan2 without branches, so the loop over entities vectorises.
 inline float atan2Lanes(float y, float x) {
@@ -34,7 +36,9 @@ inline float atan2Lanes(float y, float x) {
   return std::copysign(r, y);
 }
 
-inline void testRay(const EntityStore& store, EntityId id, const Ray& ray, double maxDistance, double height, RayHit& out) {
+inline void testRay(const EntityStore& store, EntityId id, const Ray& ray, double maxDistance, double height, RayHit& out,
+                    double nearest = -1) {
+  if (nearest >= out.distance) return;  // a nearer hit hides all of it
   const double t = distanceTo(store[id].box, ray, std::min(maxDistance, out.distance), height);
   if (t >= 0 && t < out.distance) {
     out.distance = t;
@@ -76,6 +80,28 @@ void angles(const float* __restrict dx, const float* __restrict dy, const float*
 
 }  // namespace
 
+const RayGrid::Snapshot& RayGrid::snapshot(const EntityStore& store) const {
+  if (snapshot_.generation == generation_) return snapshot_;
+  Snapshot& s = snapshot_;
+  s.generation = generation_;
+  const std::size_t n = listed_.size();
+  s.ids.assign(listed_.begin(), listed_.end());
+  s.x.resize(n);
+  s.y.resize(n);
+  s.r2.resize(n);
+  s.z0.resize(n);
+  s.z1.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Footprint& b = store[listed_[i]].box;
+    s.x[i] = static_cast<float>(b.x);
+    s.y[i] = static_cast<float>(b.y);
+    s.r2[i] = static_cast<float>(b.hx * b.hx + b.hy * b.hy);
+    s.z0[i] = b.z0;
+    s.z1[i] = b.z1;
+  }
+  return s;
+}
+
 const RayGrid::AngularView& RayGrid::viewFrom(const EntityStore& store, Vec2 o, double height, EntityId ignore) const {
   AngularView* v = &scratch_;
   if (ignore != kNoEntity) {
@@ -83,32 +109,31 @@ const RayGrid::AngularView& RayGrid::viewFrom(const EntityStore& store, Vec2 o, 
     v = &views_[ignore];
     if (v->generation == generation_ && v->origin.x == o.x && v->origin.y == o.y && v->height == height) return *v;
   }
+  // Positions are gathered once a frame for every caster; each caster's view
+  // is then a few passes over flat arrays.
+  const Snapshot& s = snapshot(store);
   v->generation = generation_;
   v->origin = o;
   v->height = height;
-  const std::size_t cap = listed_.size();
-  for (auto* a : {&v->dx, &v->dy, &v->r2, &v->centre, &v->halfWidth, &v->nearest})
-    if (a->size() < cap) a->resize(cap);
-  if (v->ids.size() < cap) v->ids.resize(cap);
-  std::size_t n = 0;
-  for (EntityId id : listed_) {
-    const Footprint& b = store[id].box;
-    if (id == ignore || height < b.z0 || height > b.z1) continue;
-    v->ids[n] = id;
-    v->dx[n] = static_cast<float>(b.x - o.x);
-    v->dy[n] = static_cast<float>(b.y - o.y);
-    v->r2[n] = static_cast<float>(b.hx * b.hx + b.hy * b.hy);
-    ++n;
-  }
+  const std::size_t n = s.ids.size();
   v->count = n;
-  angles(v->dx.data(), v->dy.data(), v->r2.data(), n, v->centre.data(), v->halfWidth.data(), v->nearest.data());
+  v->ids = s.ids.data();
+  for (auto* a : {&v->dx, &v->dy, &v->centre, &v->halfWidth, &v->nearest}) a->resize(n);
+  v->from.resize(n);
+  v->width.resize(n);
+  const float ox = static_cast<float>(o.x), oy = static_cast<float>(o.y);
+  for (std::size_t i = 0; i < n; ++i) {
+    v->dx[i] = s.x[i] - ox;
+    v->dy[i] = s.y[i] - oy;
+  }
+  angles(v->dx.data(), v->dy.data(), s.r2.data(), n, v->centre.data(), v->halfWidth.data(), v->nearest.data());
   // Each entity's angular extent [from, from + width]; large or near ones
   // (walls) by their exact corners, once here for every cast of this view.
-  if (v->from.size() < cap) {
-    v->from.resize(cap);
-    v->width.resize(cap);
-  }
   for (std::size_t i = 0; i < n; ++i) {
+    if (s.ids[i] == ignore || height < s.z0[i] || height > s.z1[i]) {
+      v->width[i] = kNotSeen;
+      continue;
+    }
     const double c = v->centre[i], w = v->halfWidth[i];
     if (w >= 0) {
       v->from[i] = c - w;
@@ -116,12 +141,12 @@ const RayGrid::AngularView& RayGrid::viewFrom(const EntityStore& store, Vec2 o, 
       continue;
     }
     double lo, hi;
-    if (cornerSpan(store[v->ids[i]].box, o, lo, hi)) {
+    if (cornerSpan(store[s.ids[i]].box, o, lo, hi)) {
       v->from[i] = c + lo - kSlack;
       v->width[i] = hi - lo + 2 * kSlack;
     } else {
       v->from[i] = 0;
-      v->width[i] = -1;  // the origin is inside: every ray
+      v->width[i] = kEveryRay;  // the origin is inside it
     }
   }
   return *v;
@@ -138,17 +163,21 @@ void RayGrid::castRing(const EntityStore& store, Vec2 o, std::span<const Vec2> d
   const AngularView& v = viewFrom(store, o, height, ignore);
   const bool all = reachesAll(maxDistance);
   const double invStep = n / kTwoPi;
+  const double base = phase - kTwoPi * floorInt(phase * (1 / kTwoPi));  // phase in [0, 2pi)
   for (std::size_t i = 0; i < v.count; ++i) {
     const EntityId id = v.ids[i];
     if (!all && v.nearest[i] > maxDistance) continue;
     if (v.width[i] < 0) {
-      for (int k = 0; k < n; ++k) testRay(store, id, rays[k], maxDistance, height, out[k]);
+      if (v.width[i] == kEveryRay)
+        for (int k = 0; k < n; ++k) testRay(store, id, rays[k], maxDistance, height, out[k]);
       continue;
     }
     // The extent's start into [0, 2pi) from the first ray; it then spans less
-    // than a turn, so ray indices need at most one wrap.
-    double from = v.from[i] - phase;
-    from -= kTwoPi * floorInt(from * (1 / kTwoPi));
+    // than a turn, so ray indices need at most one wrap. Extents start within
+    // (-2pi, 2pi), so two conditional turns do (no float-int round trip).
+    double from = v.from[i] - base;
+    from += from < 0 ? kTwoPi : 0;
+    from += from < 0 ? kTwoPi : 0;
     const int k0 = ceilInt(from * invStep), k1 = floorInt((from + v.width[i]) * invStep);
     for (int k = k0; k <= k1 && k - k0 < n; ++k) {
       const int j = k >= n ? (k >= 2 * n ? k - 2 * n : k - n) : k;
@@ -177,22 +206,25 @@ void RayGrid::castFan(const EntityStore& store, Vec2 o, double angle, double ste
   const AngularView& v = viewFrom(store, o, height, ignore);
   const bool all = reachesAll(maxDistance);
   const double invStep = 1 / step, span = step * (count - 1);
+  const double start = angle - kTwoPi * floorInt(angle * (1 / kTwoPi));  // in [0, 2pi)
   for (std::size_t i = 0; i < v.count; ++i) {
     const EntityId id = v.ids[i];
     if (!all && v.nearest[i] > maxDistance) continue;
     if (v.width[i] < 0) {
-      for (int k = 0; k < count; ++k) testRay(store, id, rays[k], maxDistance, height, out[k]);
+      if (v.width[i] == kEveryRay)
+        for (int k = 0; k < count; ++k) testRay(store, id, rays[k], maxDistance, height, out[k]);
       continue;
     }
     // The extent's start into [-pi, pi) from the first ray: extent and fan
     // each span less than half a turn, so that is the only place they can meet.
-    double from = v.from[i] - angle + kPi;
-    from -= kTwoPi * floorInt(from * (1 / kTwoPi));
-    from -= kPi;
+    double from = v.from[i] - start;  // within (-3pi, 2pi)
+    from += from < -kPi ? kTwoPi : 0;
+    from += from < -kPi ? kTwoPi : 0;
+    from -= from >= kPi ? kTwoPi : 0;
     const double to = from + v.width[i];
     if (to < 0 || from > span) continue;
     const int k0 = std::max(0, ceilInt(from * invStep)), k1 = std::min(count - 1, floorInt(to * invStep));
-    for (int k = k0; k <= k1; ++k) testRay(store, id, rays[k], maxDistance, height, out[k]);
+    for (int k = k0; k <= k1; ++k) testRay(store, id, rays[k], maxDistance, height, out[k], v.nearest[i]);
   }
   for (int k = 0; k < count; ++k) {
     if (out[k].entity == kNoEntity) out[k].distance = 0;

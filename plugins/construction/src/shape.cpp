@@ -19,7 +19,14 @@ const char* sideStateName(SideState s) {
 
 Site::~Site() = default;
 
-std::string cellText(Cell c) { return "(" + std::to_string(c.x) + ", " + std::to_string(c.y) + ")"; }
+std::string cellText(Cell c) {
+  std::string s = "(";  // appended piecewise: GCC 12 warns falsely (-Wrestrict) on "(" + to_string
+  s += std::to_string(c.x);
+  s += ", ";
+  s += std::to_string(c.y);
+  s += ')';
+  return s;
+}
 
 Shape Shape::fromRows(const std::vector<std::string>& rows, std::optional<std::pair<int, int>> seedOverride) {
   if (rows.empty()) throw std::invalid_argument("the shape has no rows");

@@ -65,19 +65,26 @@ class RayGrid {
  private:
   struct Span { int x0 = 0, y0 = 0, x1 = -1, y1 = -1; };
   // Every entity at one height as seen from one origin (ray_fan.cpp).
+  struct Snapshot {  // every listed entity's position, gathered once per change
+    std::uint64_t generation = ~0ull;
+    std::vector<EntityId> ids;
+    std::vector<float> x, y, r2;
+    std::vector<double> z0, z1;
+  };
   struct AngularView {
     std::uint64_t generation = ~0ull;
     Vec2 origin;
     double height = 0;
-    std::size_t count = 0;  // entries in use; the arrays only grow
-    std::vector<EntityId> ids;
-    std::vector<float> dx, dy, r2, centre, halfWidth, nearest;
+    std::size_t count = 0;
+    const EntityId* ids = nullptr;  // the snapshot's
+    std::vector<float> dx, dy, centre, halfWidth, nearest;
     std::vector<double> from, width;  // angular extent; width < 0: the origin is inside
   };
   // Cached per ignored entity (the caster) until the grid changes, so a
   // caster's ring and fans share one view. Casts for one caster must come
   // from one thread at a time.
   const AngularView& viewFrom(const EntityStore& store, Vec2 origin, double height, EntityId ignore) const;
+  const Snapshot& snapshot(const EntityStore& store) const;
   void cellRange(double minX, double minY, double maxX, double maxY, int& x0, int& y0, int& x1, int& y1) const;
   Span spanOf(const Footprint& box) const;
   bool reachesAll(double maxDistance) const;  // a ray this long from anywhere reaches every cell
@@ -92,6 +99,7 @@ class RayGrid {
   std::uint64_t generation_ = 0;  // bumped by every change, invalidating views
   mutable std::vector<AngularView> views_;
   mutable AngularView scratch_;
+  mutable Snapshot snapshot_;
 };
 
 // Exact ray / upright-box test shared by the grid and tests. Returns the entry

@@ -13,7 +13,7 @@ struct Vec2 {
   Vec2& operator+=(Vec2 o) { x += o.x; y += o.y; return *this; }
   constexpr double dot(Vec2 o) const { return x * o.x + y * o.y; }
   constexpr double cross(Vec2 o) const { return x * o.y - y * o.x; }
-  double length() const { return std::hypot(x, y); }
+  double length() const { return std::sqrt(x * x + y * y); }  // hypot is slow, and overflow cannot happen here
   constexpr double lengthSquared() const { return x * x + y * y; }
   Vec2 normalized() const {
     double l = length();
