@@ -1,6 +1,7 @@
 // ves bench rays | frames: performance figures, printed (never asserted).
 //   rays   — ns per ray: the core's grid against Bullet's rayTest, same rays
 //   frames — frames per second of the thesis case at several agent counts
+#include <algorithm>
 #include <chrono>
 #include <iomanip>
 #include <iostream>
@@ -65,25 +66,32 @@ int benchRays(CliContext& ctx, const std::string& file, int rays, double range) 
   return kOk;
 }
 
-int benchFrames(CliContext& ctx, const std::string& file, const std::vector<int>& counts, std::uint64_t frames) {
-  std::cout << "frames: thesis case, one core, no rendering, " << frames << " frames per count\n";
+int benchFrames(CliContext& ctx, const std::string& file, const std::vector<int>& counts, std::uint64_t frames,
+                int repetitions) {
+  std::cout << "frames: thesis case, one core, no rendering, " << frames << " frames per count, median of "
+            << repetitions << " repetitions (best in brackets; this machine's timing is noisy)\n";
   for (int n : counts) {
     open::Scenario s = open::loadScenario(ctx.reader(), file, {"agents.count=" + std::to_string(n)});
-    std::uint64_t done = 0, seed = 1;
-    double seconds = 0;
-    while (done < frames) {
-      s.run.seed = seed++;
-      plugin::Simulation sim(s, ctx.registry());
-      auto t0 = Clock::now();
-      while (!sim.completed() && done < frames) {
-        sim.step();
-        ++done;
+    std::vector<double> rates;
+    for (int rep = 0; rep < repetitions; ++rep) {
+      std::uint64_t done = 0, seed = 1;
+      double seconds = 0;
+      while (done < frames) {
+        s.run.seed = seed++;
+        plugin::Simulation sim(s, ctx.registry());
+        auto t0 = Clock::now();
+        while (!sim.completed() && done < frames) {
+          sim.step();
+          ++done;
+        }
+        seconds += std::chrono::duration<double>(Clock::now() - t0).count();
       }
-      seconds += std::chrono::duration<double>(Clock::now() - t0).count();
+      rates.push_back(static_cast<double>(done) / seconds);
     }
-    std::cout << "  " << std::setw(2) << n << " agents: " << std::fixed << std::setprecision(0)
-              << static_cast<double>(done) / seconds << " frames/s (" << std::setprecision(1)
-              << static_cast<double>(done) / seconds / 60.0 << "x real time)\n";
+    std::sort(rates.begin(), rates.end());
+    const double median = rates[rates.size() / 2];
+    std::cout << "  " << std::setw(2) << n << " agents: " << std::fixed << std::setprecision(0) << median
+              << " frames/s [" << rates.back() << "] (" << std::setprecision(1) << median / 60.0 << "x real time)\n";
   }
   return kOk;
 }
@@ -145,6 +153,8 @@ void addBenchCommand(CLI::App& app, CliContext& ctx, int& result) {
   fr->add_option("--scenario", *file, "scenario (default: thesis-testcase)");
   fr->add_option("--agents", *counts, "agent counts")->delimiter(',');
   fr->add_option("--frames", *frames, "frames per agent count")->check(CLI::PositiveNumber);
+  auto reps = std::make_shared<int>(3);
+  fr->add_option("--repetitions", *reps, "measurements per count; the median is reported")->check(CLI::Range(1, 100));
   addBenchCtl(*cmd, result);
   auto* rd = cmd->add_subcommand("render", "rendered and recorded frames per second");
   auto rframes = std::make_shared<int>(600);
@@ -153,8 +163,8 @@ void addBenchCommand(CLI::App& app, CliContext& ctx, int& result) {
   rd->callback([&ctx, &result, file, rframes] {
     result = guarded([&] { return benchRender(ctx, file->empty() ? defaultScenario() : *file, *rframes); });
   });
-  fr->callback([&ctx, &result, file, counts, frames] {
-    result = guarded([&] { return benchFrames(ctx, file->empty() ? defaultScenario() : *file, *counts, *frames); });
+  fr->callback([&ctx, &result, file, counts, frames, reps] {
+    result = guarded([&] { return benchFrames(ctx, file->empty() ? defaultScenario() : *file, *counts, *frames, *reps); });
   });
 }
 
