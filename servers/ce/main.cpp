@@ -49,6 +49,7 @@ int main(int argc, char** argv) {
   std::string database = "ves-results.sqlite";
   app.add_option("--port", o.port, "TCP port (corbaloc::HOST:PORT/Engine); 0 picks a free one");
   app.add_option("--listen", o.listen, "address to listen on");
+  app.add_option("--naming", o.naming, "also register in this omniNames (corbaname::HOST:PORT)");
   app.add_option("--db", database, "database for sweeps that name none");
   CLI11_PARSE(app, argc, argv);
   o.ephemeral = o.port == 0;  // --port 0: any free port, announced as an IOR

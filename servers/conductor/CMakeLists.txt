@@ -1,4 +1,4 @@
-add_executable(ves-conductor main.cpp)
+add_executable(ves-conductor main.cpp explorer_watch.cpp)
 target_link_libraries(ves-conductor PRIVATE ves_corba ves_open)
 if(TARGET CLI11::CLI11)
   target_link_libraries(ves-conductor PRIVATE CLI11::CLI11)

@@ -4,8 +4,11 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 #include <atomic>
+#include <type_traits>
 #include <mutex>
 
+#include "explorer_watch.h"
+#include "state_cache.h"
 #include "ves/corba/notifier.h"
 #include "ves/corba/orb.h"
 #include "ves/corba/servant_support.h"
@@ -36,7 +39,8 @@ class ConductorServant final : public POA_ves::Conductor {
         engineAddress_(std::move(engine)),
         clients_(clients),
         reader_(reader),
-        relay_(clients) {}
+        relay_(clients),
+        watch_(orb, explorerAddress_, [this] { explorerLost(); }) {}
 
   void activate() {
     orb_.activate(this, "Conductor");
@@ -49,24 +53,45 @@ class ConductorServant final : public POA_ves::Conductor {
   void load(const char* xml) override {
     // Checked here too, so a bad document is refused without bothering the explorer.
     guarded([&] { reader_.readString(xml, "load request", "scenario"); });
-    forward([&](::ves::Explorer_ptr e) { e->load(xml); });
+    {
+      Changing c(cache_);
+      forward([&](::ves::Explorer_ptr e) { e->load(xml); });
+    }
+    cache_.setRunning(false);
     std::lock_guard<std::mutex> l(m_);
     scenario_ = xml;
     sets_.clear();
   }
-  void start() override { forward([](::ves::Explorer_ptr e) { e->start(); }); }
-  void pause() override { forward([](::ves::Explorer_ptr e) { e->pause(); }); }
+  void start() override {
+    cache_.setRunning(true);  // first, so no answer from here on is kept
+    forward([](::ves::Explorer_ptr e) { e->start(); });
+  }
+  void pause() override {
+    forward([](::ves::Explorer_ptr e) { e->pause(); });
+    cache_.setRunning(false);
+  }
   CORBA::ULongLong step(CORBA::ULong n) override {
+    Changing c(cache_);
     return forward([n](::ves::Explorer_ptr e) { return e->step(n); });
   }
-  void reset() override { forward([](::ves::Explorer_ptr e) { e->reset(); }); }
+  void reset() override {
+    Changing c(cache_);
+    forward([](::ves::Explorer_ptr e) { e->reset(); });
+  }
   void set(const char* path, const char* value) override {
-    forward([&](::ves::Explorer_ptr e) { e->set(path, value); });
+    {
+      Changing c(cache_);
+      forward([&](::ves::Explorer_ptr e) { e->set(path, value); });
+    }
     std::lock_guard<std::mutex> l(m_);
     sets_.emplace_back(path, value);
   }
   char* state() override {
-    return forward([](::ves::Explorer_ptr e) { return e->state(); });
+    if (auto kept = cache_.get()) return CORBA::string_dup(kept->c_str());
+    const std::uint64_t epoch = cache_.epoch();
+    CORBA::String_var s = forward([](::ves::Explorer_ptr e) { return e->state(); });
+    cache_.put(epoch, s.in());
+    return s._retn();
   }
   ::ves::Bytes* frame(const char* camera, CORBA::Long w, CORBA::Long h) override {
     return forward([&](::ves::Explorer_ptr e) { return e->frame(camera, w, h); });
@@ -85,6 +110,7 @@ class ConductorServant final : public POA_ves::Conductor {
     return toEngine([](::ves::Engine_ptr e) { return e->status(""); });
   }
   void shutdown() override {
+    watch_.stop();
     try {
       explorer()->shutdown();
     } catch (const CORBA::Exception&) {
@@ -93,13 +119,14 @@ class ConductorServant final : public POA_ves::Conductor {
   }
 
  private:
-  ::ves::Explorer_ptr explorer() {
+  // A reference of the caller's own: another thread may drop ours meanwhile.
+  ::ves::Explorer_var explorer() {
     std::lock_guard<std::mutex> l(m_);
     if (CORBA::is_nil(explorer_)) {
       CORBA::Object_var obj = orb_.resolve(explorerAddress_);
       explorer_ = ::ves::Explorer::_unchecked_narrow(obj);
     }
-    return explorer_.in();
+    return ::ves::Explorer::_duplicate(explorer_.in());
   }
 
   // The engine is optional for a live session: reached on first use, with our
@@ -132,6 +159,16 @@ class ConductorServant final : public POA_ves::Conductor {
     }
   }
 
+  // The explorer went away: nothing kept from it holds any more.
+  void explorerLost() {
+    {
+      std::lock_guard<std::mutex> l(m_);
+      stale_ = true;
+      explorer_ = ::ves::Explorer::_nil();
+    }
+    cache_.invalidate();
+  }
+
   // A restarted explorer knows nothing: give it the scenario, the changes made
   // since, and our relay before anything else.
   void catchUp(::ves::Explorer_ptr e) {
@@ -143,6 +180,7 @@ class ConductorServant final : public POA_ves::Conductor {
       scenario = scenario_;
       sets = sets_;
     }
+    Changing c(cache_);  // a restarted explorer is back at frame 0
     e->subscribe(relayRef_);
     if (!scenario.empty()) e->load(scenario.c_str());
     for (const auto& [p, v] : sets) e->set(p.c_str(), v.c_str());
@@ -156,9 +194,18 @@ class ConductorServant final : public POA_ves::Conductor {
   auto forward(F f) -> decltype(f(::ves::Explorer_ptr{})) {
     for (int attempt = 0;; ++attempt) {
       try {
-        ::ves::Explorer_ptr e = explorer();
+        ::ves::Explorer_var held = explorer();
+        ::ves::Explorer_ptr e = held.in();
         catchUp(e);
-        return f(e);
+        if constexpr (std::is_void_v<decltype(f(e))>) {
+          f(e);
+          watch_.answered();
+          return;
+        } else {
+          auto answer = f(e);
+          watch_.answered();
+          return answer;
+        }
       } catch (const ::ves::Error&) {
         throw;
       } catch (const CORBA::SystemException& x) {
@@ -167,8 +214,11 @@ class ConductorServant final : public POA_ves::Conductor {
           stale_ = true;
           explorer_ = ::ves::Explorer::_nil();
         }
+        cache_.invalidate();
         const bool broken = dynamic_cast<const CORBA::COMM_FAILURE*>(&x) || dynamic_cast<const CORBA::TRANSIENT*>(&x);
-        if (broken && attempt < 2) continue;
+        // Each pooled connection to a dead explorer fails once, fast; after a
+        // restart the retries reach the new one.
+        if (broken && attempt < 40) continue;
         corba::raise(ErrorCode::unavailable,
                      "the explorer at " + explorerAddress_ + " is not answering (" + corba::describe(x) + ")");
       }
@@ -181,6 +231,8 @@ class ConductorServant final : public POA_ves::Conductor {
   corba::Notifier& clients_;
   const open::DocumentReader& reader_;
   Relay relay_;
+  StateCache cache_;
+  ExplorerWatch watch_;  // last: it calls back into the members above
   ::ves::Listener_var relayRef_;
   std::mutex m_;
   ::ves::Explorer_var explorer_;
@@ -202,6 +254,7 @@ int main(int argc, char** argv) {
   std::string engine = "corbaloc::127.0.0.1:17402/Engine";
   app.add_option("--port", o.port, "TCP port (corbaloc::HOST:PORT/Conductor)");
   app.add_option("--listen", o.listen, "address to listen on");
+  app.add_option("--naming", o.naming, "also register in this omniNames (corbaname::HOST:PORT)");
   app.add_option("--explorer", explorer, "the explorer's address");
   app.add_option("--engine", engine, "the computational engine's address");
   CLI11_PARSE(app, argc, argv);

@@ -1,7 +1,9 @@
 // ves-explorer: hosts one live World and renders it off-screen, for the
 // conductor. Requests become work on the world's thread, between frames.
 #include <CLI/CLI.hpp>
+#include <condition_variable>
 #include <cstring>
+#include <mutex>
 #include <iostream>
 
 #include "world_host.h"
@@ -45,13 +47,31 @@ class ExplorerServant final : public POA_ves::Explorer {
     });
   }
   void subscribe(::ves::Listener_ptr client) override { notifier_.subscribe(client); }
-  void shutdown() override { orb_.shutdown(); }
+  CORBA::Boolean hold(CORBA::ULong ms) override {
+    std::unique_lock<std::mutex> l(holdM_);
+    return !holdCv_.wait_for(l, std::chrono::milliseconds(std::min<CORBA::ULong>(ms, 60000)), [&] { return closing_; });
+  }
+  void shutdown() override {
+    release();
+    orb_.shutdown();
+  }
+  // Lets every held call return, so the ORB can stop.
+  void release() {
+    {
+      std::lock_guard<std::mutex> l(holdM_);
+      closing_ = true;
+    }
+    holdCv_.notify_all();
+  }
 
  private:
   WorldHost& host_;
   corba::Notifier& notifier_;
   const open::DocumentReader& reader_;
   corba::Orb& orb_;
+  std::mutex holdM_;
+  std::condition_variable holdCv_;
+  bool closing_ = false;
 };
 
 }  // namespace ves::servers
@@ -63,6 +83,7 @@ int main(int argc, char** argv) {
   o.port = 17401;
   app.add_option("--port", o.port, "TCP port (corbaloc::HOST:PORT/Explorer)");
   app.add_option("--listen", o.listen, "address to listen on");
+  app.add_option("--naming", o.naming, "also register in this omniNames (corbaname::HOST:PORT)");
   CLI11_PARSE(app, argc, argv);
   return corba::serve("explorer", o, [](corba::Orb& orb, const corba::Announce& announce) {
     open::DocumentReader reader(open::defaultSchemaFile());
@@ -74,5 +95,6 @@ int main(int argc, char** argv) {
     orb.activate(&servant, "Explorer");
     announce("Explorer");
     orb.run();
+    servant.release();  // stopped by a signal: held calls return too
   });
 }

@@ -85,6 +85,25 @@ int benchCtl(const std::string& address, int clients, int calls) {
   const Percentiles state = time([&] { CORBA::String_var s = c->state(); }, 2000);
   const Percentiles step = time([&] { c->step(1); }, 2000);
 
+  // Throughput of small calls: 8 clients asking for the state of a paused world.
+  std::atomic<int> stateErrors{0};
+  auto s0 = Clock::now();
+  {
+    std::vector<std::thread> threads;
+    for (int t = 0; t < clients; ++t)
+      threads.emplace_back([&] {
+        for (int i = 0; i < calls; ++i) {
+          try {
+            CORBA::String_var s = c->state();
+          } catch (const CORBA::Exception&) {
+            ++stateErrors;
+          }
+        }
+      });
+    for (auto& th : threads) th.join();
+  }
+  const double stateSeconds = std::chrono::duration<double>(Clock::now() - s0).count();
+
   std::atomic<int> errors{0}, done{0};
   auto t0 = Clock::now();
   std::vector<std::thread> threads;
@@ -111,9 +130,11 @@ int benchCtl(const std::string& address, int clients, int calls) {
             << "  state()            median " << state.median << " us, p99 " << state.p99 << " us ("
             << state.median / tcp.median << "x TCP)\n"
             << "  step(1)            median " << step.median << " us, p99 " << step.p99 << " us\n"
-            << "  " << clients << " clients x " << calls << " mixed calls (state, step, command, frame): "
+            << "  " << clients << " clients x " << calls << " state() calls: " << std::setprecision(0)
+            << clients * calls / stateSeconds << " calls/s, errors " << stateErrors.load() << "\n"
+            << "  " << clients << " clients x " << calls << " mixed calls (state, step, command, frame 64x48): "
             << std::setprecision(0) << done / seconds << " calls/s, errors " << errors.load() << "\n";
-  return errors.load() == 0 ? kOk : kFailure;
+  return errors.load() == 0 && stateErrors.load() == 0 ? kOk : kFailure;
 }
 
 }  // namespace

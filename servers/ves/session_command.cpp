@@ -8,10 +8,12 @@
 #include <unistd.h>
 
 #include <fstream>
+#include <optional>
 #include <iostream>
 #include <sstream>
 
 #include "child_process.h"
+#include "name_server.h"
 #include "commands.h"
 #include "ves/corba/orb.h"
 #include "ves/corba/servant_support.h"
@@ -24,12 +26,17 @@ void addSessionCommand(CLI::App& app, CliContext& ctx, int& result) {
   auto base = std::make_shared<int>(17400);
   auto listen = std::make_shared<std::string>("127.0.0.1");
   auto db = std::make_shared<std::string>("ves-results.sqlite");
+  auto naming = std::make_shared<std::string>();
+  auto namingStart = std::make_shared<bool>(false);
   auto* cmd = app.add_subcommand("session", "Start a conductor, an explorer, an engine and a unit serving a scenario");
   cmd->add_option("scenario", *scenario, "scenario to load")->required();
   cmd->add_option("--port-base", *base, "conductor port; the explorer and the engine take the next two");
   cmd->add_option("--db", *db, "the engine's database for submitted sweeps that name none");
+  cmd->add_option("--naming", *naming, "register the servers in this omniNames (corbaname::HOST:PORT)");
+  cmd->add_flag("--naming-start", *namingStart,
+                "start an omniNames for the session (on --naming's port, or port-base + 3; temporary log folder)");
   cmd->add_option("--listen", *listen, "address to listen on");
-  cmd->callback([&ctx, &result, scenario, base, listen, db] {
+  cmd->callback([&ctx, &result, scenario, base, listen, db, naming, namingStart] {
     result = guarded([&] {
       ctx.reader().readFile(*scenario, "scenario");  // a bad scenario fails before anything starts
       std::ifstream in(*scenario, std::ios::binary);
@@ -44,18 +51,30 @@ void addSessionCommand(CLI::App& app, CliContext& ctx, int& result) {
       pthread_sigmask(SIG_BLOCK, &set, nullptr);
       const std::string bin = binDir();
       Child explorer, conductor, engine, unit;
+      std::optional<NameServer> names;
       auto stopAll = [&] {
         stop(conductor);
         stop(unit);
         stop(engine);
         stop(explorer);
+        names.reset();
       };
+      std::vector<std::string> registry;  // servers also register here, when asked
       try {
-        explorer = spawn(bin + "/ves-explorer", {"--port", std::to_string(*base + 1), "--listen", *listen}, 20000);
-        engine = spawn(bin + "/ves-ce", {"--port", std::to_string(*base + 2), "--listen", *listen, "--db", *db}, 20000);
+        if (*namingStart) {
+          if (naming->empty()) *naming = "corbaname::" + *listen + ":" + std::to_string(*base + 3);
+          names.emplace(*naming, *listen);
+        }
+        if (!naming->empty()) registry = {"--naming", *naming};
+        auto with = [&](std::vector<std::string> args) {
+          args.insert(args.end(), registry.begin(), registry.end());
+          return args;
+        };
+        explorer = spawn(bin + "/ves-explorer", with({"--port", std::to_string(*base + 1), "--listen", *listen}), 20000);
+        engine = spawn(bin + "/ves-ce", with({"--port", std::to_string(*base + 2), "--listen", *listen, "--db", *db}), 20000);
         unit = spawn(bin + "/ves-unit", {"--ce", engine.address, "--listen", *listen}, 20000);
-        conductor = spawn(bin + "/ves-conductor", {"--port", std::to_string(*base), "--listen", *listen, "--explorer",
-                                                   explorer.address, "--engine", engine.address},
+        conductor = spawn(bin + "/ves-conductor", with({"--port", std::to_string(*base), "--listen", *listen, "--explorer",
+                                                        explorer.address, "--engine", engine.address}),
                           20000);
         corba::Orb orb(corba::OrbOptions{});
         CORBA::Object_var obj = orb.resolve(conductor.address);
@@ -68,6 +87,7 @@ void addSessionCommand(CLI::App& app, CliContext& ctx, int& result) {
         stopAll();
         throw;
       }
+      if (names) std::cout << "naming " << *naming << "\nnaming-pid " << names->pid() << "\n";
       std::cout << "conductor " << conductor.address << "\nexplorer " << explorer.address << "\nengine "
                 << engine.address << "\nconductor-pid " << conductor.pid << "\nexplorer-pid " << explorer.pid
                 << "\nengine-pid " << engine.pid << "\nunit-pid " << unit.pid << "\nsession ready" << std::endl;

@@ -78,6 +78,13 @@ try:
     checks.check(ctl("step", "37").stdout.strip() == "frame 37", "step 37 -> frame 37")
     checks.check(ctl("step", "37").stdout.strip() == "frame 74", "step 37 again -> frame 74")
     checks.check(state_frame() == 74, "state says frame 74")
+    # The conductor answers state() of a paused world itself: it must never be stale.
+    checks.check(state_frame() == 74 and ctl("step", "3").returncode == 0 and state_frame() == 77,
+                 "a kept state is dropped by the next step")
+    checks.check(ctl("set", "agents.count", "5").returncode == 0 and state_frame() == 0 and
+                 ctl("state").stdout.count("<agent ") == 5, "and by a set (back to frame 0 with 5 agents)")
+    checks.check(ctl("set", "agents.count", "24").returncode == 0 and ctl("step", "74").returncode == 0 and
+                 state_frame() == 74, "back as it was")
     png = os.path.join(tmp, "f.png")
     r = ctl("frame", png, "--camera", "top", "--size", "320x200")
     checks.check(r.returncode == 0 and os.path.exists(png), f"frame: {r.stderr}")
@@ -161,7 +168,7 @@ try:
     # 8 clients x 1000 mixed calls, zero errors (and the figures).
     r = subprocess.run([a.ves, "bench", "ctl", "--clients", "8", "--calls", "1000"], capture_output=True, text=True, timeout=600, env=env)
     print(r.stdout.strip())
-    checks.check(r.returncode == 0 and "errors 0" in r.stdout, f"8 x 1000 calls without an error: {r.stdout} {r.stderr}")
+    checks.check(r.returncode == 0 and r.stdout.count("errors 0") == 2, f"8 x 1000 calls without an error: {r.stdout} {r.stderr}")
 
     # The session's engine and unit: a sweep submitted through the conductor runs to the end.
     checks.check(info.get("engine") == f"corbaloc::127.0.0.1:{base + 2}/Engine" and "unit-pid" in info,

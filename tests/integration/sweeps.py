@@ -151,6 +151,15 @@ try:
     checks.check(len({x["unit"] for x in two}) == 2, f"both units worked: {set(x['unit'] for x in two)}")
     checks.check(len({x["seed"] for x in one}) == 12, "every run has its own seed")
 
+    # Progress: plain lines when not a terminal, a live bar on one (script gives it a pty).
+    checks.check(re.search(r"sweep: 12/12 runs .* runs/s .*ETA .*failed 0", r1.stderr) is not None,
+                 f"plain progress lines off a terminal: {r1.stderr[-300:]}")
+    tty = subprocess.run(["script", "-qec", f"{a.ves} sweep {small} --units 1 --db tty.sqlite", "/dev/null"],
+                         capture_output=True, timeout=300, env=env, cwd=tmp)  # bytes: keep the \r
+    shown = tty.stdout.decode(errors="replace")
+    checks.check(tty.returncode == 0 and re.search(r"\r\[#{30}\] 12/12 runs", shown) is not None,
+                 f"a live bar on a terminal: {shown[-300:]!r}")
+
     # A unit killed with SIGKILL mid-sweep: the sweep completes, each run recorded once.
     long_body = '<axis path="agents.count"><value>24</value></axis>'
     kill_unit = write_sweep("kill-unit", long_body, reps=16)

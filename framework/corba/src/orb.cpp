@@ -1,5 +1,7 @@
 #include "ves/corba/orb.h"
 
+#include <omniORB4/Naming.hh>
+
 #include <omniORB4/omniURI.h>
 
 #include <stdexcept>
@@ -28,6 +30,10 @@ Orb::Orb(const OrbOptions& options) : options_(options) {
   // run concurrently, each on its own connection.
   args.push_back("-ORBmaxServerThreadPerConnection");
   args.push_back("1");
+  // Concurrent callers in one client get a connection each (the default is 5),
+  // so one does not queue behind another's slow call.
+  args.push_back("-ORBmaxGIOPConnectionPerServer");
+  args.push_back("32");
   std::vector<char*> argv;
   for (std::string& a : args) argv.push_back(a.data());
   int argc = static_cast<int>(argv.size());
@@ -52,7 +58,39 @@ void Orb::activate(PortableServer::Servant servant, const std::string& key) {
   poa_->activate_object_with_id(id, servant);
 }
 
+namespace {
+
+// "corbaname::HOST:PORT[#...]" -> "HOST:PORT"
+std::string namingHostPort(const std::string& url) {
+  std::string s = url;
+  const std::string prefix = "corbaname::";
+  if (s.rfind(prefix, 0) == 0) s = s.substr(prefix.size());
+  if (auto hash = s.find('#'); hash != std::string::npos) s = s.substr(0, hash);
+  return s;
+}
+
+}  // namespace
+
+void Orb::bindName(const std::string& key) const {
+  try {
+    CORBA::Object_var obj =
+        orb_->string_to_object(("corbaloc::" + namingHostPort(options_.naming) + "/NameService").c_str());
+    CosNaming::NamingContext_var ctx = CosNaming::NamingContext::_narrow(obj);
+    if (CORBA::is_nil(ctx)) throw std::runtime_error(options_.naming + " is not a naming service");
+    CosNaming::Name name;
+    name.length(1);
+    name[0].id = key.c_str();
+    name[0].kind = "";
+    CORBA::Object_var ref = reference(key);
+    ctx->rebind(name, ref);
+  } catch (const CORBA::SystemException& e) {
+    throw std::runtime_error("cannot register " + key + " with the naming service at " + options_.naming + " (" +
+                             e._name() + ")");
+  }
+}
+
 std::string Orb::address(const std::string& key) const {
+  if (!options_.naming.empty()) return "corbaname::" + namingHostPort(options_.naming) + "#" + key;
   // A port the system picked is only known to the reference itself.
   if (options_.port == 0) {
     CORBA::Object_var ref = reference(key);

@@ -16,6 +16,7 @@ int serve(const std::string& name, const OrbOptions& options, const std::functio
   try {
     Orb orb(options);
     body(orb, [&](const std::string& key) {
+      if (!options.naming.empty()) orb.bindName(key);
       running = &orb;
       std::cout << name << " " << orb.address(key) << std::endl;
     });

@@ -78,6 +78,24 @@ void angles(const float* __restrict dx, const float* __restrict dy, const float*
   }
 }
 
+// The rays of a ring within each extent: indices k0..k1 (before wrapping).
+// The extent's start goes into [0, 2pi) from the first ray; it then spans less
+// than a turn, so indices need at most one wrap. Extents start within
+// (-2pi, 2pi), so two conditional turns do; all values are then >= 0 and
+// truncation is floor.
+void rayRanges(const double* __restrict from, const double* __restrict width, std::size_t n, double base,
+               double invStep, int* __restrict k0, int* __restrict k1) {
+  for (std::size_t i = 0; i < n; ++i) {
+    double f = from[i] - base;
+    f += f < 0 ? kTwoPi : 0;
+    f += f < 0 ? kTwoPi : 0;
+    const double a = f * invStep, b = (f + std::max(width[i], 0.0)) * invStep;
+    const int ta = static_cast<int>(a);
+    k0[i] = ta + (static_cast<double>(ta) < a ? 1 : 0);
+    k1[i] = static_cast<int>(b);
+  }
+}
+
 }  // namespace
 
 const RayGrid::Snapshot& RayGrid::snapshot(const EntityStore& store) const {
@@ -164,7 +182,22 @@ void RayGrid::castRing(const EntityStore& store, Vec2 o, std::span<const Vec2> d
   const bool all = reachesAll(maxDistance);
   const double invStep = n / kTwoPi;
   const double base = phase - kTwoPi * floorInt(phase * (1 / kTwoPi));  // phase in [0, 2pi)
+  // Every entity's first and last ray, in lanes; most entities fall between
+  // two rays, and the loop below then passes them at the cost of a compare.
+  int first[256], last[256];
+  std::vector<int> firstMany, lastMany;
+  int* k0s = first;
+  int* k1s = last;
+  if (v.count > 256) {
+    firstMany.resize(v.count);
+    lastMany.resize(v.count);
+    k0s = firstMany.data();
+    k1s = lastMany.data();
+  }
+  rayRanges(v.from.data(), v.width.data(), v.count, base, invStep, k0s, k1s);
   for (std::size_t i = 0; i < v.count; ++i) {
+    const int k0 = k0s[i], k1 = k1s[i];
+    if (k1 < k0 && v.width[i] >= 0) continue;
     const EntityId id = v.ids[i];
     if (!all && v.nearest[i] > maxDistance) continue;
     if (v.width[i] < 0) {
@@ -172,13 +205,6 @@ void RayGrid::castRing(const EntityStore& store, Vec2 o, std::span<const Vec2> d
         for (int k = 0; k < n; ++k) testRay(store, id, rays[k], maxDistance, height, out[k]);
       continue;
     }
-    // The extent's start into [0, 2pi) from the first ray; it then spans less
-    // than a turn, so ray indices need at most one wrap. Extents start within
-    // (-2pi, 2pi), so two conditional turns do (no float-int round trip).
-    double from = v.from[i] - base;
-    from += from < 0 ? kTwoPi : 0;
-    from += from < 0 ? kTwoPi : 0;
-    const int k0 = ceilInt(from * invStep), k1 = floorInt((from + v.width[i]) * invStep);
     for (int k = k0; k <= k1 && k - k0 < n; ++k) {
       const int j = k >= n ? (k >= 2 * n ? k - 2 * n : k - n) : k;
       testRay(store, id, rays[j], maxDistance, height, out[j]);

@@ -14,6 +14,9 @@ struct OrbOptions {
   int port = 0;                      // 0: client only, no endpoint...
   bool ephemeral = false;            // ...unless set: serve on a port the system picks (callbacks)
   unsigned callTimeoutMs = 10000;    // client calls give up after this long
+  // corbaname::HOST:PORT of an omniNames: servers also bind their objects there,
+  // by key, and announce corbaname::HOST:PORT#KEY instead of a corbaloc.
+  std::string naming;
 };
 
 class Orb {
@@ -26,8 +29,11 @@ class Orb {
   CORBA::ORB_ptr orb() const { return orb_.in(); }
   // Makes servant reachable at corbaloc::listen:port/key.
   void activate(PortableServer::Servant servant, const std::string& key);
-  // corbaloc::listen:port/key, or a stringified IOR when the port was picked by the system.
+  // corbaloc::listen:port/key, corbaname::HOST:PORT#key with a naming service,
+  // or a stringified IOR when the port was picked by the system.
   std::string address(const std::string& key) const;
+  // Binds the object activated under key in the naming service, by its key.
+  void bindName(const std::string& key) const;
   // A reference to the object activated under key (for callbacks: pass it on).
   CORBA::Object_ptr reference(const std::string& key) const;
   // Resolve "corbaloc::host:port/key" (or any stringified reference).
