@@ -5,6 +5,11 @@
 namespace ves::servers {
 namespace {
 constexpr CORBA::ULong kHoldMs = 500;
+
+// omniORB would otherwise retry a failed call, for seconds, on a fresh
+// connection: the failure is the very news the watch is for.
+CORBA::Boolean noRetry(void*, CORBA::ULong, const CORBA::TRANSIENT&) { return false; }
+CORBA::Boolean noRetry(void*, CORBA::ULong, const CORBA::COMM_FAILURE&) { return false; }
 }  // namespace
 
 ExplorerWatch::ExplorerWatch(corba::Orb& orb, std::string address, std::function<void()> lost)
@@ -43,6 +48,8 @@ void ExplorerWatch::loop() {
       CORBA::Object_var obj = orb_.resolve(address_);
       ::ves::Explorer_var e = ::ves::Explorer::_unchecked_narrow(obj);
       omniORB::setClientCallTimeout(e.in(), kHoldMs + 5000);
+      omniORB::installTransientExceptionHandler(e.in(), nullptr, noRetry);
+      omniORB::installCommFailureExceptionHandler(e.in(), nullptr, noRetry);
       // Bounded holds, one after another, so stopping never waits long.
       while (e->hold(kHoldMs)) {
         std::lock_guard<std::mutex> l(m_);

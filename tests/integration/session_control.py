@@ -192,8 +192,26 @@ try:
     checks.check(rows == (4, 4), f"4 runs committed: {rows}")
 
     # Killing the explorer: a clear error; restarting it lets the session continue.
-    os.kill(int(info["explorer-pid"]), signal.SIGKILL)
-    r = ctl("state", timeout=60)
+    dead = int(info["explorer-pid"])
+    os.kill(dead, signal.SIGKILL)
+    deadline = time.monotonic() + 30  # SIGKILL is asynchronous: wait until it has taken the process down
+    while time.monotonic() < deadline:
+        try:
+            if open(f"/proc/{dead}/stat").read().split()[2] in "ZX":
+                break
+        except FileNotFoundError:
+            break
+        time.sleep(0.01)  # polling the process table for the kill to land
+    # The conductor learns of the death when the call it holds open on the
+    # explorer drops, within milliseconds; until then it may still answer
+    # state() from the copy it keeps of a paused world.
+    t_dead, answered = time.monotonic(), 0
+    while True:
+        r = ctl("state", timeout=60)
+        if r.returncode != 0 or time.monotonic() - t_dead > 5:
+            break
+        answered += 1
+    print(f"explorer death noticed after {answered} state() answers from the kept copy")
     checks.check(r.returncode == 1 and f"the explorer at corbaloc::127.0.0.1:{base + 1}/Explorer is not answering" in r.stderr,
                  f"explorer down is reported: {r.returncode} {r.stderr}")
     explorer = subprocess.Popen([os.path.join(bindir, "ves-explorer"), "--port", str(base + 1)], stdout=subprocess.PIPE, text=True, env=env)

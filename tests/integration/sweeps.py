@@ -167,6 +167,9 @@ try:
     p, pids = start(kill_unit, "--units", "2")
     procs.append(p)
     checks.check(wait_rows(db, 2, p), "runs are being committed")
+    maps = open(f"/proc/{pids['unit'][0]}/maps").read()
+    checks.check("libosg" not in maps and "OSMesa" not in maps and "libves_render" not in maps,
+                 "a working unit has no rendering library loaded")
     os.kill(pids["unit"][0], signal.SIGKILL)  # 24-agent runs take ~0.4 s: it dies with one in hand
     out_, err = p.communicate(timeout=300)
     rs = rows(db)
