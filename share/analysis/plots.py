@@ -35,8 +35,13 @@ def main():
     fig, ax = plt.subplots(figsize=(7, 5))
     if len(xs) >= 2 and len(ys) >= 2:
         grid = [[mean.get((x, y), math.nan) for x in xs] for y in ys]
-        cs = ax.contourf(xs, ys, grid, levels=14, cmap="viridis")
-        ax.contour(xs, ys, grid, levels=14, colors="k", linewidths=0.4)
+        # Levels spaced by ratio: frames fall steeply then level off, and even
+        # steps would spend every level on the steep part.
+        values = [v for v in mean.values() if v > 0]
+        lo, hi = min(values), max(values)
+        levels = [lo * (hi / lo) ** (k / 14) for k in range(15)] if hi > lo else 14
+        cs = ax.contourf(xs, ys, grid, levels=levels, cmap="viridis")
+        ax.contour(xs, ys, grid, levels=levels, colors="k", linewidths=0.4)
         fig.colorbar(cs, ax=ax, label="mean frames to completion")
     else:
         sc = ax.scatter([c[0] for c in mean], [c[1] for c in mean], c=list(mean.values()), cmap="viridis", s=80)
