@@ -23,6 +23,20 @@ def read(path):
         return list(csv.DictReader(f))
 
 
+def side_view(ax, along, lines, value, along_label, line_label):
+    """Mean frames against one axis, one line per value of the other."""
+    cmap = plt.get_cmap("viridis")
+    for i, line in enumerate(lines):
+        pts = [(a, value(a, line)) for a in along if value(a, line) is not None]
+        ax.plot([p[0] for p in pts], [p[1] for p in pts], "o-", ms=3, color=cmap(i / max(1, len(lines) - 1)),
+                label=f"{line:g}")
+    ax.set_xlabel(along_label)
+    ax.set_ylabel("mean frames")
+    ax.set_title(f"against {along_label}, one line per {line_label}")
+    if len(lines) <= 12:
+        ax.legend(fontsize="small")
+
+
 def main():
     out, xlabel, ylabel = sys.argv[1], sys.argv[2], sys.argv[3] or "(none)"
     cells = [r for r in read(os.path.join(out, "table.csv")) if r["mean_frames"]]
@@ -55,30 +69,14 @@ def main():
 
     # Figure 18: the two side views.
     fig, (left, right) = plt.subplots(1, 2, figsize=(12, 5))
-    cmap = plt.get_cmap("viridis")
-    for i, y in enumerate(ys):
-        pts = [(x, mean[(x, y)]) for x in xs if (x, y) in mean]
-        left.plot([p[0] for p in pts], [p[1] for p in pts], "o-", ms=3, color=cmap(i / max(1, len(ys) - 1)),
-                  label=f"{y:g}")
-    left.set_xlabel(xlabel)
-    left.set_ylabel("mean frames")
-    left.set_title(f"against {xlabel}, one line per {ylabel}")
-    if len(ys) <= 12:
-        left.legend(fontsize="small")
-    for i, x in enumerate(xs):
-        pts = [(y, mean[(x, y)]) for y in ys if (x, y) in mean]
-        right.plot([p[0] for p in pts], [p[1] for p in pts], "o-", ms=3, color=cmap(i / max(1, len(xs) - 1)),
-                   label=f"{x:g}")
-    right.set_xlabel(ylabel)
-    right.set_ylabel("mean frames")
-    right.set_title(f"against {ylabel}, one line per {xlabel}")
-    if len(xs) <= 12:
-        right.legend(fontsize="small")
+    side_view(left, xs, ys, lambda along, line: mean.get((along, line)), xlabel, ylabel)
+    side_view(right, ys, xs, lambda along, line: mean.get((line, along)), ylabel, xlabel)
     fig.tight_layout()
     fig.savefig(os.path.join(out, "side-views.png"), dpi=100)
     plt.close(fig)
 
     # Figure 19: data and fitted T(N) = A + T1 exp(-K N) per range.
+    cmap = plt.get_cmap("viridis")
     fig, ax = plt.subplots(figsize=(7, 5))
     shown = fits if len(fits) <= 8 else fits[:: max(1, len(fits) // 8)]
     for i, f in enumerate(shown):

@@ -1,5 +1,7 @@
 """Helpers shared by the integration tests: run the real ves binary."""
 import argparse
+import random
+import socket
 import struct
 import zlib
 import os
@@ -126,3 +128,18 @@ def png_pixels(data):
             line = bytearray(b"".join(bytes(line[i:i + 3]) + b"\xff" for i in range(0, stride, 3)))
         rows.append(line)
     return w, h, rows
+
+
+def free_port_base(count):
+    """A random port with the count ports from it free on 127.0.0.1 (servers take base, base+1, ...)."""
+    for _ in range(100):
+        base = random.randrange(20000, 50000)
+        try:
+            for port in range(base, base + count):
+                s = socket.socket()
+                s.bind(("127.0.0.1", port))
+                s.close()
+            return base
+        except OSError:
+            continue
+    raise RuntimeError("no free ports")

@@ -16,7 +16,7 @@ import tempfile
 import time
 import zlib
 
-from common import png_pixels, Checks, args, run
+from common import free_port_base, png_pixels, Checks, args, run
 
 a = args()
 checks = Checks("session_control")
@@ -26,17 +26,7 @@ tmp = tempfile.mkdtemp(prefix="ves-session-")
 
 
 def free_base():
-    for _ in range(100):
-        base = random.randrange(20000, 50000)
-        try:
-            for port in (base, base + 1, base + 2):
-                s = socket.socket()
-                s.bind(("127.0.0.1", port))
-                s.close()
-            return base
-        except OSError:
-            continue
-    raise RuntimeError("no free ports")
+    return free_port_base(3)
 
 
 def read_until(proc, marker, timeout=60):

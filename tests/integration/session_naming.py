@@ -9,7 +9,7 @@ import socket
 import subprocess
 import time
 
-from common import Checks, args
+from common import free_port_base, Checks, args
 
 a = args()
 checks = Checks("session_naming")
@@ -17,17 +17,7 @@ scenario = os.path.join(a.source, "xml/scenarios/thesis-testcase.xml")
 
 
 def free_base():
-    for _ in range(100):
-        base = random.randrange(20000, 50000)
-        try:
-            for port in range(base, base + 4):
-                s = socket.socket()
-                s.bind(("127.0.0.1", port))
-                s.close()
-            return base
-        except OSError:
-            continue
-    raise RuntimeError("no free ports")
+    return free_port_base(4)
 
 
 base = free_base()
