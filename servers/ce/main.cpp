@@ -6,6 +6,7 @@
 #include "sweep_scheduler.h"
 #include "ves/corba/orb.h"
 #include "ves/corba/servant_support.h"
+#include "../server_options.h"
 #include "ves/corba/serve.h"
 #include "ves/plugin/loader.h"
 
@@ -45,14 +46,10 @@ int main(int argc, char** argv) {
   using namespace ves;
   CLI::App app{"ves-ce: the computational engine (sweeps over worker units, results in SQLite)"};
   corba::OrbOptions o;
-  o.port = 17402;
   std::string database = "ves-results.sqlite";
-  app.add_option("--port", o.port, "TCP port (corbaloc::HOST:PORT/Engine); 0 picks a free one");
-  app.add_option("--listen", o.listen, "address to listen on");
-  app.add_option("--naming", o.naming, "also register in this omniNames (corbaname::HOST:PORT)");
+  servers::addServerOptions(app, o, "Engine", 17402);
   app.add_option("--db", database, "database for sweeps that name none");
   CLI11_PARSE(app, argc, argv);
-  o.ephemeral = o.port == 0;  // --port 0: any free port, announced as an IOR
   return corba::serve("ce", o, [&database](corba::Orb& orb, const corba::Announce& announce) {
     open::DocumentReader reader(open::defaultSchemaFile());
     plugin::Registry registry;

@@ -7,23 +7,11 @@
 
 #include "ves/corba/servant_support.h"
 #include "ves/open/document_error.h"
+#include "ves/open/event.h"
 #include "ves/open/xml_writer.h"
 #include "ves/plugin/sweep_check.h"
 
 namespace ves::servers {
-namespace {
-
-std::string event(const std::string& kind, const std::vector<std::pair<std::string, std::string>>& attrs) {
-  open::Element e;
-  e.name = "event";
-  e.setAttribute("kind", kind);
-  e.setAttribute("frame", "0");
-  for (const auto& [k, v] : attrs) e.setAttribute(k, v);
-  return open::toXml(e);
-}
-
-}  // namespace
-
 SweepScheduler::SweepScheduler(const open::DocumentReader& reader, const plugin::Registry& registry, corba::Notifier& events,
                std::string defaultDatabase)
     : reader_(reader), registry_(registry), events_(events), defaultDatabase_(std::move(defaultDatabase)) {}
@@ -65,12 +53,14 @@ std::string SweepScheduler::submit(const std::string& xml) {
   job->spec = open::Sweep::fromElement(root);
   plugin::checkSweep(job->spec, reader_, registry_);
   job->id = job->spec.id();
-  job->document = xml;
   if (job->spec.database.empty()) job->spec.database = defaultDatabase_;
   std::lock_guard<std::mutex> l(m_);
   if (stopping_) throw std::runtime_error("the engine is shutting down");
-  if (auto it = sweeps_.find(job->id); it != sweeps_.end() && !it->second->finished() && !it->second->cancelled)
-    return job->id;  // already running here: submitting again changes nothing
+  if (auto it = sweeps_.find(job->id); it != sweeps_.end()) {
+    if (!it->second->finished() && !it->second->cancelled) return job->id;  // running here: nothing changes
+    // Kept, not freed: a cancelled sweep's last runs may still be on units.
+    retired_.push_back(std::move(it->second));
+  }
   job->store = storeFor(job->spec.database);
   const std::set<std::size_t> done = job->store->begin(job->spec, job->id, xml);
   job->runs = job->spec.expand();
@@ -79,11 +69,11 @@ std::string SweepScheduler::submit(const std::string& xml) {
   SweepJob* j = job.get();
   sweeps_[job->id] = std::move(job);
   for (const open::SweepRun& r : j->runs)
-    if (!done.count(r.index)) queue_.push_back(Task{j, r.index, 0, {}});
+    if (!done.count(r.index)) queue_.push_back(Task{j, r.index, 0});
   cv_.notify_all();
   std::cerr << "ves-ce: sweep " << j->spec.name << " (" << j->id << "): " << j->runs.size() << " runs, "
             << j->skipped << " already in " << j->store->file() << "\n";
-  if (j->finished()) events_.publish(event("sweep-completed", {{"sweep", j->id}}));
+  if (j->finished()) events_.publish(open::eventXml("sweep-completed", 0, {{"sweep", j->id}}));
   return j->id;
 }
 
@@ -161,7 +151,7 @@ void SweepScheduler::dispatch(UnitSlot& unit) {
     job.name = "job";
     job.setAttribute("sweep", j.id);
     job.setAttribute("run", std::to_string(run.index));
-    job.children.push_back(plugin::runScenario(j.spec, run));
+    job.children.push_back(j.spec.runScenario(run));
     const std::string jobXml = open::toXml(job);
     omniORB::setClientCallTimeout(unit.ref.in(), static_cast<CORBA::ULong>(j.spec.runTimeoutSeconds * 1000));
     const auto t0 = std::chrono::steady_clock::now();
@@ -221,13 +211,12 @@ void SweepScheduler::finish(Task& task, results::RunRecord rec) {
     done = std::to_string(j.done + j.skipped + j.failed);
     total = std::to_string(j.runs.size());
   }
-  events_.publish(event("run-completed", {{"sweep", j.id}, {"run", std::to_string(rec.run->index)}, {"done", done}, {"total", total}}));
-  if (complete) events_.publish(event("sweep-completed", {{"sweep", j.id}}));
+  events_.publish(open::eventXml("run-completed", 0, {{"sweep", j.id}, {"run", std::to_string(rec.run->index)}, {"done", done}, {"total", total}}));
+  if (complete) events_.publish(open::eventXml("sweep-completed", 0, {{"sweep", j.id}}));
 }
 
 void SweepScheduler::retryOrFail(Task task, const std::string& failure) {
   ++task.attempts;
-  task.lastFailure = failure;
   if (task.attempts >= kMaxAttempts) {
     results::RunRecord rec;
     rec.run = &task.sweep->runs[task.run];

@@ -41,7 +41,6 @@ class SweepScheduler {
   struct SweepJob {
     std::string id;
     open::Sweep spec;
-    std::string document;
     std::vector<open::SweepRun> runs;
     std::shared_ptr<results::ResultStore> store;
     std::size_t done = 0, skipped = 0, failed = 0, running = 0, retried = 0;
@@ -53,7 +52,6 @@ class SweepScheduler {
     SweepJob* sweep;
     std::size_t run;
     int attempts = 0;
-    std::string lastFailure;
   };
   struct UnitSlot {
     std::uint32_t id;
@@ -78,6 +76,7 @@ class SweepScheduler {
   std::condition_variable cv_;
   std::deque<Task> queue_;
   std::map<std::string, std::unique_ptr<SweepJob>> sweeps_;
+  std::vector<std::unique_ptr<SweepJob>> retired_;  // replaced by a new submission
   std::map<std::string, std::weak_ptr<results::ResultStore>> stores_;
   std::vector<std::unique_ptr<UnitSlot>> units_;
   std::uint32_t nextUnit_ = 1;

@@ -1,6 +1,8 @@
-// ves-conductor: the one door clients use. Forwards to the explorer; keeps what
-// was loaded so a restarted explorer picks the session up again; relays the
-// explorer's events to subscribed clients with oneway calls.
+// ves-conductor: the one door clients use. Forwards to the explorer and the
+// computational engine; keeps what was loaded so a restarted explorer picks the
+// session up again; answers state() of a paused world from its own copy;
+// relays the explorer's and the engine's events to subscribed clients with
+// oneway calls.
 #include <CLI/CLI.hpp>
 #include <iostream>
 #include <atomic>
@@ -12,6 +14,7 @@
 #include "ves/corba/notifier.h"
 #include "ves/corba/orb.h"
 #include "ves/corba/servant_support.h"
+#include "../server_options.h"
 #include "ves/corba/serve.h"
 #include "ves/corba/world_commands.h"
 #include "ves/open/document_reader.h"
@@ -144,9 +147,13 @@ class ConductorServant final : public POA_ves::Conductor {
         }
         e = ::ves::Engine::_duplicate(engine_);
       }
-      if (!engineSubscribed_) {
-        e->subscribe(relayRef_);
-        engineSubscribed_ = true;
+      if (!engineSubscribed_.exchange(true)) {  // once, whichever request comes first
+        try {
+          e->subscribe(relayRef_);
+        } catch (...) {
+          engineSubscribed_ = false;
+          throw;
+        }
       }
       return f(e.in());
     } catch (const ::ves::Error&) {
@@ -209,12 +216,7 @@ class ConductorServant final : public POA_ves::Conductor {
       } catch (const ::ves::Error&) {
         throw;
       } catch (const CORBA::SystemException& x) {
-        {
-          std::lock_guard<std::mutex> l(m_);
-          stale_ = true;
-          explorer_ = ::ves::Explorer::_nil();
-        }
-        cache_.invalidate();
+        explorerLost();
         const bool broken = dynamic_cast<const CORBA::COMM_FAILURE*>(&x) || dynamic_cast<const CORBA::TRANSIENT*>(&x);
         // Each pooled connection to a dead explorer fails once, fast; after a
         // restart the retries reach the new one.
@@ -249,12 +251,9 @@ int main(int argc, char** argv) {
   using namespace ves;
   CLI::App app{"ves-conductor: the control API of a VES session"};
   corba::OrbOptions o;
-  o.port = 17400;
   std::string explorer = "corbaloc::127.0.0.1:17401/Explorer";
   std::string engine = "corbaloc::127.0.0.1:17402/Engine";
-  app.add_option("--port", o.port, "TCP port (corbaloc::HOST:PORT/Conductor)");
-  app.add_option("--listen", o.listen, "address to listen on");
-  app.add_option("--naming", o.naming, "also register in this omniNames (corbaname::HOST:PORT)");
+  servers::addServerOptions(app, o, "Conductor", 17400);
   app.add_option("--explorer", explorer, "the explorer's address");
   app.add_option("--engine", engine, "the computational engine's address");
   CLI11_PARSE(app, argc, argv);

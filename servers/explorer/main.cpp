@@ -10,6 +10,7 @@
 #include "ves/corba/notifier.h"
 #include "ves/corba/orb.h"
 #include "ves/corba/servant_support.h"
+#include "../server_options.h"
 #include "ves/corba/serve.h"
 #include "ves/corba/world_commands.h"
 #include "ves/open/xml_writer.h"
@@ -80,10 +81,7 @@ int main(int argc, char** argv) {
   using namespace ves;
   CLI::App app{"ves-explorer: one live, rendered World, driven over CORBA"};
   corba::OrbOptions o;
-  o.port = 17401;
-  app.add_option("--port", o.port, "TCP port (corbaloc::HOST:PORT/Explorer)");
-  app.add_option("--listen", o.listen, "address to listen on");
-  app.add_option("--naming", o.naming, "also register in this omniNames (corbaname::HOST:PORT)");
+  servers::addServerOptions(app, o, "Explorer", 17401);
   CLI11_PARSE(app, argc, argv);
   return corba::serve("explorer", o, [](corba::Orb& orb, const corba::Announce& announce) {
     open::DocumentReader reader(open::defaultSchemaFile());

@@ -3,24 +3,12 @@
 #include <stdexcept>
 
 #include "ves/open/document_error.h"
+#include "ves/open/event.h"
 #include "ves/open/scenario.h"
 #include "ves/open/scenario_loader.h"
 #include "ves/open/xml_writer.h"
 
 namespace ves::servers {
-namespace {
-
-std::string event(const std::string& kind, std::uint64_t frame, std::initializer_list<std::pair<const char*, std::string>> extra = {}) {
-  open::Element e;
-  e.name = "event";
-  e.setAttribute("kind", kind);
-  e.setAttribute("frame", std::to_string(frame));
-  for (const auto& [k, v] : extra) e.setAttribute(k, v);
-  return open::toXml(e);
-}
-
-}  // namespace
-
 WorldHost::WorldHost(const open::DocumentReader& reader, const plugin::Registry& registry, Publish publish)
     : reader_(reader), registry_(registry), publish_(std::move(publish)), thread_([this] { loop(); }) {}
 
@@ -70,11 +58,11 @@ void WorldHost::advance() {
   sim_->step();
   const std::uint64_t f = sim_->frame();
   if (f % 600 == 0)
-    publish_(event("progress", f, {{"blocks-placed", std::to_string(sim_->worldPlugin().progress())}}));
+    publish_(open::eventXml("progress", f, {{"blocks-placed", std::to_string(sim_->worldPlugin().progress())}}));
   if (sim_->completed() && !completedSent_) {
     completedSent_ = true;
     running_ = false;
-    publish_(event("completed", f));
+    publish_(open::eventXml("completed", f));
   }
 }
 
@@ -82,7 +70,7 @@ void WorldHost::build(const open::Element& tree) {
   auto sim = std::make_unique<plugin::Simulation>(open::Scenario::fromElement(tree), registry_);
   sim->world().log().listen([this](const core::Event& e) {
     if (e.kind == "attach")
-      publish_(event("attach", e.frame, {{"agent", std::to_string(e.agent)}, {"cell-x", std::to_string(e.cellX)},
+      publish_(open::eventXml("attach", e.frame, {{"agent", std::to_string(e.agent)}, {"cell-x", std::to_string(e.cellX)},
                                           {"cell-y", std::to_string(e.cellY)}}));
   });
   sim_ = std::move(sim);
@@ -100,7 +88,7 @@ void WorldHost::load(const std::string& xml) {
   // Validated on the caller's thread: a bad document never reaches the world.
   open::Element tree = reader_.readString(xml, "load request", "scenario");
   onWorld([&] { build(tree); });
-  publish_(event("loaded", 0));
+  publish_(open::eventXml("loaded", 0));
 }
 
 void WorldHost::start() {

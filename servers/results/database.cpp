@@ -81,8 +81,12 @@ Value typedValue(const std::string& text) {
 
 std::string quoteIdentifier(const std::string& name) {
   std::string q = "\"";
-  for (char c : name) q += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return q + "\"";
+  for (char c : name) {
+    if (c == '"') q += '"';  // doubled inside a quoted identifier
+    q += c;
+  }
+  q += '"';
+  return q;
 }
 
 double asDouble(const Value& v) {

@@ -59,7 +59,8 @@ bool ResultStore::commit(const std::string& sweepId, const open::Sweep& sweep, c
       " blocks_total, stuck_agents, failure, attempts, wall_seconds, unit, host, finished_at";
   std::string marks = "?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?";
   for (const open::SweepAxis& a : sweep.axes) {
-    sql += "," + quoteIdentifier(a.path);
+    sql += ',';
+    sql += quoteIdentifier(a.path);
     marks += ",?";
   }
   sql += ") VALUES(" + marks + ")";

@@ -207,7 +207,7 @@ void RayGrid::castRing(const EntityStore& store, Vec2 o, std::span<const Vec2> d
     }
     for (int k = k0; k <= k1 && k - k0 < n; ++k) {
       const int j = k >= n ? (k >= 2 * n ? k - 2 * n : k - n) : k;
-      testRay(store, id, rays[j], maxDistance, height, out[j]);
+      testRay(store, id, rays[j], maxDistance, height, out[j], v.nearest[i]);
     }
   }
   for (int k = 0; k < n; ++k) {

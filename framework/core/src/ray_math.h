@@ -33,28 +33,22 @@ inline int ceilInt(double x) {
   return i + (x > i);
 }
 
-// The slab test in the box's own frame. inv = 1/direction per axis (inf for 0).
+// Narrows [t0, t1] to where the ray is within [-h, h] along one axis of the
+// box's frame; false once nothing is left. inv = 1/d (unused when d is 0).
+inline bool clipSlab(double o, double d, double inv, double h, double& t0, double& t1) {
+  if (d == 0) return o >= -h && o <= h;
+  double a = (-h - o) * inv, c = (h - o) * inv;
+  if (a > c) std::swap(a, c);
+  t0 = std::max(t0, a);
+  t1 = std::min(t1, c);
+  return t0 <= t1;
+}
+
+// The slab test in the box's own frame: the entry distance, or -1 for a miss.
 inline double slabDistance(double lox, double loy, double ldx, double ldy, double invx, double invy, double hx, double hy,
                            double maxDistance) {
   double t0 = 0, t1 = maxDistance;
-  if (ldx == 0) {
-    if (lox < -hx || lox > hx) return -1;
-  } else {
-    double a = (-hx - lox) * invx, c = (hx - lox) * invx;
-    if (a > c) std::swap(a, c);
-    t0 = std::max(t0, a);
-    t1 = std::min(t1, c);
-    if (t0 > t1) return -1;
-  }
-  if (ldy == 0) {
-    if (loy < -hy || loy > hy) return -1;
-  } else {
-    double a = (-hy - loy) * invy, c = (hy - loy) * invy;
-    if (a > c) std::swap(a, c);
-    t0 = std::max(t0, a);
-    t1 = std::min(t1, c);
-    if (t0 > t1) return -1;
-  }
+  if (!clipSlab(lox, ldx, invx, hx, t0, t1) || !clipSlab(loy, ldy, invy, hy, t0, t1)) return -1;
   return t0;
 }
 

@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "ves/open/document_error.h"
+#include "ves/open/parameter_path.h"
 #include "ves/open/value_text.h"
 #include "ves/open/xml_writer.h"
 
@@ -154,10 +155,16 @@ std::string Sweep::id() const {
   return buf;
 }
 
-std::vector<std::string> Sweep::assignments(const SweepRun& r) const {
-  std::vector<std::string> out;
-  for (std::size_t k = 0; k < axes.size(); ++k) out.push_back(axes[k].path + "=" + r.values[k]);
-  out.push_back("run.seed=" + std::to_string(r.seed));
+Element Sweep::runScenario(const SweepRun& r) const {
+  Element out = scenario;
+  auto set = [&](const std::string& pathText, const std::string& value) {
+    const ParameterPath path = ParameterPath::parse(pathText);
+    Element* e = findElement(out, path);
+    if (!e) throw DocumentError(pathText, "no such parameter in the scenario");
+    e->setAttribute(path.attribute, value);
+  };
+  for (std::size_t k = 0; k < axes.size(); ++k) set(axes[k].path, r.values[k]);
+  set("run.seed", std::to_string(r.seed));
   return out;
 }
 

@@ -1,7 +1,6 @@
 #include "ves/plugin/sweep_check.h"
 
 #include "ves/open/document_error.h"
-#include "ves/open/parameter_path.h"
 #include "ves/open/scenario.h"
 #include "ves/open/scenario_loader.h"
 #include "ves/plugin/simulation.h"
@@ -22,17 +21,6 @@ void checkSweep(const open::Sweep& sweep, const open::DocumentReader& reader, co
       }
     }
   }
-}
-
-open::Element runScenario(const open::Sweep& sweep, const open::SweepRun& run) {
-  open::Element scenario = sweep.scenario;
-  for (const std::string& a : sweep.assignments(run)) {
-    auto [path, value] = open::parseAssignment(a);
-    open::Element* e = open::findElement(scenario, path);
-    if (!e) throw open::DocumentError(a, "no such parameter in the scenario");
-    e->setAttribute(path.attribute, value);
-  }
-  return scenario;
 }
 
 }  // namespace ves::plugin

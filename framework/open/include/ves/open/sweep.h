@@ -1,8 +1,7 @@
 #pragma once
 // <sweep>: a scenario, axes over --set paths, repetitions and a base seed,
-// expanded into the list of runs the computational engine hands out. Pure
-// data: checking the axes against the scenario and the plugins is
-// ves::plugin::checkSweep.
+// expanded into the list of runs the computational engine hands out. Checking
+// the axes against the scenario and the plugins is ves::plugin::checkSweep.
 #include <cstdint>
 #include <filesystem>
 #include <string>
@@ -47,8 +46,10 @@ struct Sweep {
   // Same sweep on any host => same id (the database keys runs by it). The
   // database name is not part of it.
   std::string id() const;
-  // The --set assignments that make run r's scenario (values and seed).
-  std::vector<std::string> assignments(const SweepRun& r) const;
+  // Run r's scenario: the sweep's with r's axis values and seed. The values
+  // were checked before any run (ves::plugin::checkSweep), so this does not
+  // validate again.
+  Element runScenario(const SweepRun& r) const;
 };
 
 // A run's seed: from the base seed, the axis values and the repetition only.

@@ -12,8 +12,4 @@ namespace ves::plugin {
 // Throws open::DocumentError naming the axis (file:line:col) and the value.
 void checkSweep(const open::Sweep& sweep, const open::DocumentReader& reader, const Registry& registry);
 
-// The scenario of one run: the sweep's scenario with the run's values and seed.
-// Values were checked by checkSweep, so this does not re-validate.
-open::Element runScenario(const open::Sweep& sweep, const open::SweepRun& run);
-
 }  // namespace ves::plugin
