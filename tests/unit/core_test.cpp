@@ -192,14 +192,13 @@ TEST(RayGrid, RingCastEqualsSingleCasts) {
     for (int trial = 0; trial < 50; ++trial) {
       const int n = 1 + static_cast<int>(rng.below(40));
       const double phase = rng.uniform(-4, 4), range = rng.uniform(2, 80);
-      std::vector<Vec2> dirs;
-      for (int k = 0; k < n; ++k) dirs.push_back(fromAngle(phase + 2 * std::numbers::pi * k / n));
+      const RayRing dirs(n, phase);
       const EntityId self = ids[rng.below(ids.size())];
       const auto& sb = w.entities()[self].box;
       std::vector<RayHit> ring(static_cast<std::size_t>(n));
-      w.castRing({sb.x, sb.y}, dirs, phase, range, 0.5, self, ring.data());
+      w.castRing({sb.x, sb.y}, dirs, range, 0.5, self, ring.data());
       for (int k = 0; k < n; ++k) {
-        RayHit one = w.cast({sb.x, sb.y}, dirs[static_cast<std::size_t>(k)], range, 0.5, self);
+        RayHit one = w.cast({sb.x, sb.y}, dirs.directions()[static_cast<std::size_t>(k)], range, 0.5, self);
         ++rays;
         ASSERT_EQ(bool(one), bool(ring[static_cast<std::size_t>(k)])) << scene << " " << trial << " " << k << " n " << n << " ring e" << ring[static_cast<std::size_t>(k)].entity << " d " << ring[static_cast<std::size_t>(k)].distance << " range " << range << " origin " << sb.x << "," << sb.y;
         if (!one) continue;
@@ -271,14 +270,13 @@ TEST(RayGrid, RingSeesWhatMovedSinceTheLastCast) {
   const EntityId self = w.addBox(b);
   b.body.x = 10;
   const EntityId other = w.addBox(b);
-  std::vector<Vec2> dirs;
-  for (int k = 0; k < 4; ++k) dirs.push_back(fromAngle(std::numbers::pi / 2 * k));
+  const RayRing dirs(4, 0);
   RayHit hits[4];
-  w.castRing({0, 0}, dirs, 0, 50, 0.5, self, hits);
+  w.castRing({0, 0}, dirs, 50, 0.5, self, hits);
   EXPECT_EQ(hits[0].entity, other);
   EXPECT_FALSE(hits[1]);
   w.place(other, 0, 7, 0, 0, 1);
-  w.castRing({0, 0}, dirs, 0, 50, 0.5, self, hits);
+  w.castRing({0, 0}, dirs, 50, 0.5, self, hits);
   EXPECT_FALSE(hits[0]);
   EXPECT_EQ(hits[1].entity, other);
   EXPECT_NEAR(hits[1].distance, 6.5, 1e-12);

@@ -4,7 +4,9 @@
 // the origin, and tests only those exactly. The per-entity angles depend only
 // on the origin, so they are computed once (in float, vectorisable, with a
 // slack far above their error) and shared by every ring and fan cast from the
-// same origin until something in the grid moves.
+// same origin until something in the grid moves. Each cast then finds every
+// entity's first and last ray in lanes too, so the exact tests are all that
+// is left to do one entity at a time.
 #include <cmath>
 #include <limits>
 
@@ -17,9 +19,21 @@ using namespace detail;
 namespace {
 
 constexpr double kTwoPi = 6.283185307179586, kPi = 3.141592653589793;
-constexpr double kSlack = 2e-3;  // rad; covers the float angle's error with room to spare
-// Widths that are not widths: an entity every ray starts inside, or one the rays do not see.
-constexpr double kEveryRay = -1, kNotSeen = -2;
+constexpr float kTwoPiF = 6.2831853f, kPiF = 3.1415927f;
+constexpr double kSlack = 2e-3;  // rad; covers the float angles' error with room to spare
+// Widths that are not widths: an entity every ray starts inside, one the rays
+// do not see, and (only while a view is built) one whose extent is worked out
+// from its corners.
+constexpr float kEveryRay = -1, kNotSeen = -2, kByCorners = -3;
+constexpr int kLanes = 256;  // entities whose ray ranges fit on the stack
+
+// The loops over entities run in AVX2 lanes (8 floats a step instead of 4)
+// where the CPU has them; the build itself stays baseline x86-64.
+#if defined(__x86_64__) && defined(__GNUC__)
+#define VES_LANES __attribute__((target_clones("avx2", "default")))
+#else
+#define VES_LANES
+#endif
 
 // atan2 without branches, so the loop over entities vectorises.
 inline float atan2Lanes(float y, float x) {
@@ -36,10 +50,21 @@ inline float atan2Lanes(float y, float x) {
   return std::copysign(r, y);
 }
 
-inline void testRay(const EntityStore& store, EntityId id, const Ray& ray, double maxDistance, double height, RayHit& out,
-                    double nearest = -1) {
+// Truncation is floor and ceiling only for values of one sign; these are for both.
+inline int floorLanes(float x) {
+  const int t = static_cast<int>(x);
+  return t - static_cast<int>(x < static_cast<float>(t));
+}
+inline int ceilLanes(float x) {
+  const int t = static_cast<int>(x);
+  return t + static_cast<int>(static_cast<float>(t) < x);
+}
+
+// The entity is one the view saw at the rays' height, so no height test here.
+inline void testRay(const Footprint& box, EntityId id, const Ray& ray, double maxDistance, double nearest,
+                    RayHit& out) {
   if (nearest >= out.distance) return;  // a nearer hit hides all of it
-  const double t = distanceTo(store[id].box, ray, std::min(maxDistance, out.distance), height);
+  const double t = planarDistance(box, ray, std::min(maxDistance, out.distance));
   if (t >= 0 && t < out.distance) {
     out.distance = t;
     out.entity = id;
@@ -48,74 +73,155 @@ inline void testRay(const EntityStore& store, EntityId id, const Ray& ray, doubl
 
 // The exact angular extent of a large or near box, relative to its centre's
 // direction; false when the origin is inside it (every ray starts in it).
+// Seen from outside, a convex box spans less than half a turn, so its corners
+// are ordered by cross products and only the two extreme ones need an angle.
 bool cornerSpan(const Footprint& b, Vec2 o, double& lo, double& hi) {
   if (b.contains(o.x, o.y)) return false;
   const Vec2 v{b.x - o.x, b.y - o.y};
-  lo = hi = 0;
+  Vec2 cw, ccw;
   for (int c = 0; c < 4; ++c) {
     const double sx = (c & 1) ? b.hx : -b.hx, sy = (c & 2) ? b.hy : -b.hy;
     const Vec2 w{b.x + b.cosYaw * sx - b.sinYaw * sy - o.x, b.y + b.sinYaw * sx + b.cosYaw * sy - o.y};
-    const double a = fastAtan2(v.cross(w), v.dot(w));  // a convex box seen from outside spans less than half a turn
-    lo = std::min(lo, a);
-    hi = std::max(hi, a);
+    if (c == 0) cw = ccw = w;
+    if (ccw.cross(w) > 0) ccw = w;
+    if (w.cross(cw) > 0) cw = w;
   }
+  lo = std::min(0.0, fastAtan2(v.cross(cw), v.dot(cw)));
+  hi = std::max(0.0, fastAtan2(v.cross(ccw), v.dot(ccw)));
   return true;
 }
 
 // The per-entity angles of a view, in lanes: no branches, so it vectorises.
-void angles(const float* __restrict dx, const float* __restrict dy, const float* __restrict r2, std::size_t n,
-            float* __restrict centre, float* __restrict half, float* __restrict nearest) {
+// Small and far entities get their extent from the bounding circle's angular
+// half-width (asin(x) <= 1.05 x for x <= 0.5); large or near ones are marked
+// for their corners; unseen ones are marked so.
+VES_LANES void angles(const float* __restrict x, const float* __restrict y, const float* __restrict r2,
+            const float* __restrict seen, std::size_t n, float ox, float oy, float* __restrict from,
+            float* __restrict width, float* __restrict nearest, float* __restrict centre) {
   for (std::size_t i = 0; i < n; ++i) {
-    const float d2 = dx[i] * dx[i] + dy[i] * dy[i];
-    centre[i] = atan2Lanes(dy[i], dx[i]);
-    // Small and far: the rays within the bounding circle's angular half-width
-    // (asin(x) <= 1.05 x for x <= 0.5). Large or near: -1, exact corners later.
+    const float dx = x[i] - ox, dy = y[i] - oy;
+    const float d2 = dx * dx + dy * dy;
+    const float c = atan2Lanes(dy, dx);
     const float ratio = r2[i] / std::max(d2, 1e-30f);
     const float w = 1.05f * std::sqrt(ratio) + static_cast<float>(kSlack);
-    const float small = static_cast<float>(ratio < 0.25f);
-    half[i] = small * (w + 1.0f) - 1.0f;
+    // Selections as arithmetic (GCC keeps conditional expressions on flags
+    // out of vector lanes); each code comes out exact.
+    const float small = static_cast<float>(ratio < 0.25f), visible = seen[i];
+    centre[i] = c;
+    from[i] = small * visible * (c - w);
+    width[i] = visible * (small * (2 * w - kByCorners) + kByCorners - kNotSeen) + kNotSeen;
     nearest[i] = std::sqrt(d2) - std::sqrt(r2[i]) - 1e-3f;  // no point of the box is nearer
   }
 }
 
-// The rays of a ring within each extent: indices k0..k1 (before wrapping).
-// The extent's start goes into [0, 2pi) from the first ray; it then spans less
-// than a turn, so indices need at most one wrap. Extents start within
-// (-2pi, 2pi), so two conditional turns do; all values are then >= 0 and
-// truncation is floor.
-void rayRanges(const double* __restrict from, const double* __restrict width, std::size_t n, double base,
-               double invStep, int* __restrict k0, int* __restrict k1) {
+// Every entity's first and last ray of a ring, k0..k1 before wrapping; k1 < k0
+// when it has none (unseen, out of reach, or between two rays). The extent's
+// start goes into [0, 2pi) from the first ray; it then spans less than a turn,
+// so indices need at most one wrap.
+VES_LANES void ringRanges(const float* __restrict from, const float* __restrict width, const float* __restrict nearest,
+                std::size_t n, float base, float invStep, float reach, int rays, int* __restrict k0,
+                int* __restrict k1) {
   for (std::size_t i = 0; i < n; ++i) {
-    double f = from[i] - base;
-    f += f < 0 ? kTwoPi : 0;
-    f += f < 0 ? kTwoPi : 0;
-    const double a = f * invStep, b = (f + std::max(width[i], 0.0)) * invStep;
-    const int ta = static_cast<int>(a);
-    k0[i] = ta + (static_cast<double>(ta) < a ? 1 : 0);
-    k1[i] = static_cast<int>(b);
+    float f = from[i] - base;  // within (-3pi, 2pi)
+    f += f < 0 ? kTwoPiF : 0.0f;
+    f += f < 0 ? kTwoPiF : 0.0f;
+    const float w = width[i];
+    const int a = ceilLanes(f * invStep), b = floorLanes((f + std::max(w, 0.0f)) * invStep);
+    // Flags as all-ones masks, for the same reason.
+    const int every = -static_cast<int>(w == kEveryRay);
+    const int none = -(static_cast<int>(w == kNotSeen) | static_cast<int>(nearest[i] > reach));
+    k0[i] = a & ~(every | none);
+    k1[i] = (b & ~every) | ((rays - 1) & every) | none;
+  }
+}
+
+// The same for a fan of `rays` rays from angle `start`, `step` apart.
+VES_LANES void fanRanges(const float* __restrict from, const float* __restrict width, const float* __restrict nearest,
+               std::size_t n, float start, float invStep, float span, float reach, int rays, int* __restrict k0,
+               int* __restrict k1) {
+  constexpr float kBound = 1e7f;  // keeps the int conversion defined for tiny steps
+  for (std::size_t i = 0; i < n; ++i) {
+    // The extent's start into [-pi, pi) from the first ray: extent and fan
+    // each span less than half a turn, so that is the only place they can meet.
+    float f = from[i] - start;  // within (-3pi, 2pi)
+    f += f < -kPiF ? kTwoPiF : 0.0f;
+    f += f < -kPiF ? kTwoPiF : 0.0f;
+    f -= f >= kPiF ? kTwoPiF : 0.0f;
+    const float w = width[i], to = f + std::max(w, 0.0f);
+    const int a = ceilLanes(std::min(std::max(f * invStep, -kBound), kBound));
+    const int b = floorLanes(std::min(std::max(to * invStep, -kBound), kBound));
+    const int everyFlag = static_cast<int>(w == kEveryRay), every = -everyFlag;
+    const int off = (static_cast<int>(to < 0) | static_cast<int>(f > span)) & (1 - everyFlag);
+    const int none = -(static_cast<int>(w == kNotSeen) | static_cast<int>(nearest[i] > reach) | off);
+    k0[i] = std::max(0, a) & ~(every | none);
+    k1[i] = (std::min(rays - 1, b) & ~every) | ((rays - 1) & every) | none;
+  }
+}
+
+// Scratch for one cast's ray ranges: on the stack for the usual entity counts.
+struct RangeBuffer {
+  explicit RangeBuffer(std::size_t n) {
+    if (n > kLanes) {
+      many.resize(2 * n);
+      k0 = many.data();
+      k1 = many.data() + n;
+    }
+  }
+  int first[kLanes], last[kLanes];
+  std::vector<int> many;
+  int* k0 = first;
+  int* k1 = last;
+};
+
+void clear(RayHit* out, int n) {
+  for (int k = 0; k < n; ++k) out[k] = RayHit{EntityId{kNoEntity}, std::numeric_limits<double>::infinity(), {}};
+}
+
+void finish(RayHit* out, int n, Vec2 o, const Ray* rays) {
+  for (int k = 0; k < n; ++k) {
+    if (out[k].entity == kNoEntity) out[k].distance = 0;
+    else out[k].point = o + Vec2{rays[k].dx, rays[k].dy} * out[k].distance;
   }
 }
 
 }  // namespace
 
-const RayGrid::Snapshot& RayGrid::snapshot(const EntityStore& store) const {
-  if (snapshot_.generation == generation_) return snapshot_;
+RayRing::RayRing(int count, double phase) : phase_(phase) {
+  for (int k = 0; k < count; ++k) {
+    const Vec2 d = fromAngle(phase + kTwoPi * k / count);
+    directions_.push_back(d);
+    inverses_.push_back({d.x != 0 ? 1 / d.x : 0, d.y != 0 ? 1 / d.y : 0});
+  }
+}
+
+const RayGrid::Snapshot& RayGrid::snapshot(const EntityStore& store, double height) const {
   Snapshot& s = snapshot_;
-  s.generation = generation_;
-  const std::size_t n = listed_.size();
-  s.ids.assign(listed_.begin(), listed_.end());
-  s.x.resize(n);
-  s.y.resize(n);
-  s.r2.resize(n);
-  s.z0.resize(n);
-  s.z1.resize(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const Footprint& b = store[listed_[i]].box;
-    s.x[i] = static_cast<float>(b.x);
-    s.y[i] = static_cast<float>(b.y);
-    s.r2[i] = static_cast<float>(b.hx * b.hx + b.hy * b.hy);
-    s.z0[i] = b.z0;
-    s.z1[i] = b.z1;
+  if (s.generation != generation_) {
+    s.generation = generation_;
+    s.seenValid = false;
+    const std::size_t n = listed_.size();
+    s.ids.assign(listed_.begin(), listed_.end());
+    s.position.assign(spans_.size(), -1);
+    s.x.resize(n);
+    s.y.resize(n);
+    s.r2.resize(n);
+    s.z0.resize(n);
+    s.z1.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const Footprint& b = store[listed_[i]].box;
+      s.position[listed_[i]] = static_cast<int>(i);
+      s.x[i] = static_cast<float>(b.x);
+      s.y[i] = static_cast<float>(b.y);
+      s.r2[i] = static_cast<float>(b.hx * b.hx + b.hy * b.hy);
+      s.z0[i] = b.z0;
+      s.z1[i] = b.z1;
+    }
+  }
+  if (!s.seenValid || s.seenHeight != height) {
+    s.seenValid = true;
+    s.seenHeight = height;
+    s.seen.resize(s.ids.size());
+    for (std::size_t i = 0; i < s.ids.size(); ++i) s.seen[i] = height >= s.z0[i] && height <= s.z1[i] ? 1.0f : 0.0f;
   }
   return s;
 }
@@ -128,40 +234,26 @@ const RayGrid::AngularView& RayGrid::viewFrom(const EntityStore& store, Vec2 o, 
     if (v->generation == generation_ && v->origin.x == o.x && v->origin.y == o.y && v->height == height) return *v;
   }
   // Positions are gathered once a frame for every caster; each caster's view
-  // is then a few passes over flat arrays.
-  const Snapshot& s = snapshot(store);
+  // is then a pass over flat arrays.
+  const Snapshot& s = snapshot(store, height);
   v->generation = generation_;
   v->origin = o;
   v->height = height;
   const std::size_t n = s.ids.size();
   v->count = n;
   v->ids = s.ids.data();
-  for (auto* a : {&v->dx, &v->dy, &v->centre, &v->halfWidth, &v->nearest}) a->resize(n);
-  v->from.resize(n);
-  v->width.resize(n);
-  const float ox = static_cast<float>(o.x), oy = static_cast<float>(o.y);
+  for (auto* a : {&v->from, &v->width, &v->nearest, &v->centre}) a->resize(n);
+  angles(s.x.data(), s.y.data(), s.r2.data(), s.seen.data(), n, static_cast<float>(o.x), static_cast<float>(o.y),
+         v->from.data(), v->width.data(), v->nearest.data(), v->centre.data());
+  if (ignore != kNoEntity && ignore < s.position.size() && s.position[ignore] >= 0)
+    v->width[static_cast<std::size_t>(s.position[ignore])] = kNotSeen;
+  // Large or near ones (walls) by their exact corners, once here for every cast of this view.
   for (std::size_t i = 0; i < n; ++i) {
-    v->dx[i] = s.x[i] - ox;
-    v->dy[i] = s.y[i] - oy;
-  }
-  angles(v->dx.data(), v->dy.data(), s.r2.data(), n, v->centre.data(), v->halfWidth.data(), v->nearest.data());
-  // Each entity's angular extent [from, from + width]; large or near ones
-  // (walls) by their exact corners, once here for every cast of this view.
-  for (std::size_t i = 0; i < n; ++i) {
-    if (s.ids[i] == ignore || height < s.z0[i] || height > s.z1[i]) {
-      v->width[i] = kNotSeen;
-      continue;
-    }
-    const double c = v->centre[i], w = v->halfWidth[i];
-    if (w >= 0) {
-      v->from[i] = c - w;
-      v->width[i] = 2 * w;
-      continue;
-    }
+    if (v->width[i] != kByCorners) continue;
     double lo, hi;
     if (cornerSpan(store[s.ids[i]].box, o, lo, hi)) {
-      v->from[i] = c + lo - kSlack;
-      v->width[i] = hi - lo + 2 * kSlack;
+      v->from[i] = static_cast<float>(v->centre[i] + lo - kSlack);
+      v->width[i] = static_cast<float>(hi - lo + 2 * kSlack);
     } else {
       v->from[i] = 0;
       v->width[i] = kEveryRay;  // the origin is inside it
@@ -170,54 +262,39 @@ const RayGrid::AngularView& RayGrid::viewFrom(const EntityStore& store, Vec2 o, 
   return *v;
 }
 
-void RayGrid::castRing(const EntityStore& store, Vec2 o, std::span<const Vec2> dirs, double phase, double maxDistance,
-                       double height, EntityId ignore, RayHit* out) const {
-  const int n = static_cast<int>(dirs.size());
-  for (int k = 0; k < n; ++k) out[k] = RayHit{EntityId{kNoEntity}, std::numeric_limits<double>::infinity(), {}};
+void RayGrid::castRing(const EntityStore& store, Vec2 o, const RayRing& ring, double maxDistance, double height,
+                       EntityId ignore, RayHit* out) const {
+  const int n = ring.size();
+  clear(out, n);
   Ray local[64];
   std::vector<Ray> many(n > 64 ? static_cast<std::size_t>(n) : 0);
   Ray* rays = n > 64 ? many.data() : local;
-  for (int k = 0; k < n; ++k) rays[k] = makeRay(o, dirs[static_cast<std::size_t>(k)]);
+  const auto dirs = ring.directions(), inverses = ring.inverses();
+  for (std::size_t k = 0; k < dirs.size(); ++k)
+    rays[k] = Ray{o.x, o.y, dirs[k].x, dirs[k].y, inverses[k].x, inverses[k].y};
   const AngularView& v = viewFrom(store, o, height, ignore);
-  const bool all = reachesAll(maxDistance);
-  const double invStep = n / kTwoPi;
-  const double base = phase - kTwoPi * floorInt(phase * (1 / kTwoPi));  // phase in [0, 2pi)
-  // Every entity's first and last ray, in lanes; most entities fall between
-  // two rays, and the loop below then passes them at the cost of a compare.
-  int first[256], last[256];
-  std::vector<int> firstMany, lastMany;
-  int* k0s = first;
-  int* k1s = last;
-  if (v.count > 256) {
-    firstMany.resize(v.count);
-    lastMany.resize(v.count);
-    k0s = firstMany.data();
-    k1s = lastMany.data();
-  }
-  rayRanges(v.from.data(), v.width.data(), v.count, base, invStep, k0s, k1s);
+  const float reach = reachesAll(maxDistance) ? std::numeric_limits<float>::infinity() : static_cast<float>(maxDistance);
+  const double base = ring.phase() - kTwoPi * floorInt(ring.phase() * (1 / kTwoPi));  // in [0, 2pi)
+  RangeBuffer r(v.count);
+  ringRanges(v.from.data(), v.width.data(), v.nearest.data(), v.count, static_cast<float>(base),
+             static_cast<float>(n / kTwoPi), reach, n, r.k0, r.k1);
   for (std::size_t i = 0; i < v.count; ++i) {
-    const int k0 = k0s[i], k1 = k1s[i];
-    if (k1 < k0 && v.width[i] >= 0) continue;
+    const int k0 = r.k0[i], k1 = std::min(r.k1[i], r.k0[i] + n - 1);
+    if (k1 < k0) continue;  // most entities fall between two rays
     const EntityId id = v.ids[i];
-    if (!all && v.nearest[i] > maxDistance) continue;
-    if (v.width[i] < 0) {
-      if (v.width[i] == kEveryRay)
-        for (int k = 0; k < n; ++k) testRay(store, id, rays[k], maxDistance, height, out[k]);
-      continue;
-    }
-    for (int k = k0; k <= k1 && k - k0 < n; ++k) {
+    const Footprint& box = store[id].box;
+    const double nearest = v.nearest[i];
+    for (int k = k0; k <= k1; ++k) {
       const int j = k >= n ? (k >= 2 * n ? k - 2 * n : k - n) : k;
-      testRay(store, id, rays[j], maxDistance, height, out[j], v.nearest[i]);
+      testRay(box, id, rays[j], maxDistance, nearest, out[j]);
     }
   }
-  for (int k = 0; k < n; ++k) {
-    if (out[k].entity == kNoEntity) out[k].distance = 0;
-    else out[k].point = o + dirs[static_cast<std::size_t>(k)] * out[k].distance;
-  }
+  finish(out, n, o, rays);
 }
 
 void RayGrid::castFan(const EntityStore& store, Vec2 o, double angle, double step, int count, double maxDistance,
                       double height, EntityId ignore, RayHit* out) const {
+  clear(out, count);
   Ray local[64];
   std::vector<Ray> many(count > 64 ? static_cast<std::size_t>(count) : 0);
   Ray* rays = count > 64 ? many.data() : local;
@@ -225,37 +302,24 @@ void RayGrid::castFan(const EntityStore& store, Vec2 o, double angle, double ste
   const Vec2 turn = fromAngle(step);
   Vec2 d = fromAngle(angle);
   for (int k = 0; k < count; ++k) {
-    out[k] = RayHit{EntityId{kNoEntity}, std::numeric_limits<double>::infinity(), {}};
     rays[k] = makeRay(o, d);
     d = Vec2{d.x * turn.x - d.y * turn.y, d.x * turn.y + d.y * turn.x};
   }
   const AngularView& v = viewFrom(store, o, height, ignore);
-  const bool all = reachesAll(maxDistance);
-  const double invStep = 1 / step, span = step * (count - 1);
+  const float reach = reachesAll(maxDistance) ? std::numeric_limits<float>::infinity() : static_cast<float>(maxDistance);
   const double start = angle - kTwoPi * floorInt(angle * (1 / kTwoPi));  // in [0, 2pi)
+  RangeBuffer r(v.count);
+  fanRanges(v.from.data(), v.width.data(), v.nearest.data(), v.count, static_cast<float>(start),
+            static_cast<float>(1 / step), static_cast<float>(step * (count - 1)), reach, count, r.k0, r.k1);
   for (std::size_t i = 0; i < v.count; ++i) {
+    const int k0 = r.k0[i], k1 = r.k1[i];
+    if (k1 < k0) continue;
     const EntityId id = v.ids[i];
-    if (!all && v.nearest[i] > maxDistance) continue;
-    if (v.width[i] < 0) {
-      if (v.width[i] == kEveryRay)
-        for (int k = 0; k < count; ++k) testRay(store, id, rays[k], maxDistance, height, out[k]);
-      continue;
-    }
-    // The extent's start into [-pi, pi) from the first ray: extent and fan
-    // each span less than half a turn, so that is the only place they can meet.
-    double from = v.from[i] - start;  // within (-3pi, 2pi)
-    from += from < -kPi ? kTwoPi : 0;
-    from += from < -kPi ? kTwoPi : 0;
-    from -= from >= kPi ? kTwoPi : 0;
-    const double to = from + v.width[i];
-    if (to < 0 || from > span) continue;
-    const int k0 = std::max(0, ceilInt(from * invStep)), k1 = std::min(count - 1, floorInt(to * invStep));
-    for (int k = k0; k <= k1; ++k) testRay(store, id, rays[k], maxDistance, height, out[k], v.nearest[i]);
+    const Footprint& box = store[id].box;
+    const double nearest = v.nearest[i];
+    for (int k = k0; k <= k1; ++k) testRay(box, id, rays[k], maxDistance, nearest, out[k]);
   }
-  for (int k = 0; k < count; ++k) {
-    if (out[k].entity == kNoEntity) out[k].distance = 0;
-    else out[k].point = o + Vec2{rays[k].dx, rays[k].dy} * out[k].distance;
-  }
+  finish(out, count, o, rays);
 }
 
 }  // namespace ves::core

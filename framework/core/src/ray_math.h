@@ -61,13 +61,19 @@ struct Ray {
 
 inline Ray makeRay(Vec2 o, Vec2 d) { return {o.x, o.y, d.x, d.y, d.x != 0 ? 1 / d.x : 0, d.y != 0 ? 1 / d.y : 0}; }
 
-inline double distanceTo(const Footprint& b, const Ray& r, double maxDistance, double height) {
-  if (height < b.z0 || height > b.z1) return -1;
+// The ray against the box's footprint only; the caller knows the ray's height
+// is within the box's z range.
+inline double planarDistance(const Footprint& b, const Ray& r, double maxDistance) {
   const double px = r.ox - b.x, py = r.oy - b.y;
   if (b.sinYaw == 0 && b.cosYaw == 1) return slabDistance(px, py, r.dx, r.dy, r.ix, r.iy, b.hx, b.hy, maxDistance);
   const double lox = b.cosYaw * px + b.sinYaw * py, loy = -b.sinYaw * px + b.cosYaw * py;
   const double ldx = b.cosYaw * r.dx + b.sinYaw * r.dy, ldy = -b.sinYaw * r.dx + b.cosYaw * r.dy;
   return slabDistance(lox, loy, ldx, ldy, ldx != 0 ? 1 / ldx : 0, ldy != 0 ? 1 / ldy : 0, b.hx, b.hy, maxDistance);
+}
+
+inline double distanceTo(const Footprint& b, const Ray& r, double maxDistance, double height) {
+  if (height < b.z0 || height > b.z1) return -1;
+  return planarDistance(b, r, maxDistance);
 }
 
 }  // namespace ves::core::detail

@@ -11,22 +11,22 @@ namespace ves::plugins::sensors {
 class SonarRing final : public plugin::RaySetSensor {
  public:
   explicit SonarRing(const plugin::Params& p)
-      : range_(p.real("range")), height_(p.real("height")), phase_(p.real("phase") * std::numbers::pi / 180) {
-    const auto n = static_cast<int>(p.integer("rays"));
-    for (int i = 0; i < n; ++i) {
+      : range_(p.real("range")),
+        height_(p.real("height")),
+        ring_(static_cast<int>(p.integer("rays")), p.real("phase") * std::numbers::pi / 180) {
+    for (int i = 0; i < ring_.size(); ++i) {
       plugin::RayReading r;
-      r.direction = core::fromAngle(phase_ + 2 * std::numbers::pi * i / n);
+      r.direction = ring_.directions()[static_cast<std::size_t>(i)];
       r.range = range_;
       r.group = i;
       rays_.push_back(r);
-      directions_.push_back(r.direction);
     }
     hits_.resize(rays_.size());
   }
 
   void sense(const plugin::SenseContext& ctx) override {
     const core::Vec2 o = ctx.agent.position(ctx.world);
-    ctx.world.castRing(o, directions_, phase_, range_, height_, ctx.agent.body(), hits_.data());
+    ctx.world.castRing(o, ring_, range_, height_, ctx.agent.body(), hits_.data());
     for (std::size_t i = 0; i < rays_.size(); ++i) {
       rays_[i].origin = o;
       rays_[i].hit = hits_[i];
@@ -36,9 +36,9 @@ class SonarRing final : public plugin::RaySetSensor {
   std::span<const plugin::RayReading> rays() const override { return rays_; }
 
  private:
-  double range_, height_, phase_;
+  double range_, height_;
+  core::RayRing ring_;
   std::vector<plugin::RayReading> rays_;
-  std::vector<core::Vec2> directions_;
   std::vector<core::RayHit> hits_;
 };
 

@@ -21,6 +21,21 @@ struct RayHit {
   explicit operator bool() const { return entity != kNoEntity; }
 };
 
+// n horizontal rays at angles phase + k*2pi/n, k = 0..n-1 (a sonar ring).
+// Directions and their inverses are worked out once, not at every cast.
+class RayRing {
+ public:
+  RayRing(int count, double phase);
+  int size() const { return static_cast<int>(directions_.size()); }
+  double phase() const { return phase_; }
+  std::span<const Vec2> directions() const { return directions_; }
+  std::span<const Vec2> inverses() const { return inverses_; }  // 1/d per axis, 0 where d is 0
+
+ private:
+  double phase_;
+  std::vector<Vec2> directions_, inverses_;
+};
+
 class RayGrid {
  public:
   RayGrid(double minX, double minY, double maxX, double maxY, double cellSize);
@@ -34,12 +49,11 @@ class RayGrid {
   RayHit cast(const EntityStore& store, Vec2 origin, Vec2 direction, double maxDistance, double height,
               EntityId ignoreA = kNoEntity, EntityId ignoreB = kNoEntity) const;
 
-  // A ring of equally spaced rays from one origin: directions[k] must be the
-  // unit vector at angle phase + k*2pi/n. Gives the same first hits as n calls
-  // to cast(), found in one pass over the entities, each tested only against
-  // the rays that can reach it. `out` receives n hits.
-  void castRing(const EntityStore& store, Vec2 origin, std::span<const Vec2> directions, double phase,
-                double maxDistance, double height, EntityId ignore, RayHit* out) const;
+  // A ring of equally spaced rays from one origin: the same first hits as one
+  // cast() per direction, found in one pass over the entities, each tested
+  // only against the rays that can reach it. `out` receives ring.size() hits.
+  void castRing(const EntityStore& store, Vec2 origin, const RayRing& ring, double maxDistance, double height,
+                EntityId ignore, RayHit* out) const;
 
   // A fan of `count` rays at angle + k*step (count*step less than half a turn),
   // e.g. a sweeping detector's rays for one frame: the same first hits as
@@ -68,8 +82,12 @@ class RayGrid {
   struct Snapshot {  // every listed entity's position, gathered once per change
     std::uint64_t generation = ~0ull;
     std::vector<EntityId> ids;
+    std::vector<int> position;  // index in ids by entity id, -1 if not listed
     std::vector<float> x, y, r2;
     std::vector<double> z0, z1;
+    double seenHeight = 0;  // the height `seen` was last worked out for
+    bool seenValid = false;
+    std::vector<float> seen;  // 1 where a ray at seenHeight can hit the entity
   };
   struct AngularView {
     std::uint64_t generation = ~0ull;
@@ -77,14 +95,17 @@ class RayGrid {
     double height = 0;
     std::size_t count = 0;
     const EntityId* ids = nullptr;  // the snapshot's
-    std::vector<float> dx, dy, centre, halfWidth, nearest;
-    std::vector<double> from, width;  // angular extent; width < 0: the origin is inside
+    std::vector<float> centre;  // direction of each entity's centre
+    // Angular extent [from, from + width] and a distance no point of the
+    // entity is nearer than; width < 0 codes an entity every ray starts inside
+    // or one the rays do not see.
+    std::vector<float> from, width, nearest;
   };
   // Cached per ignored entity (the caster) until the grid changes, so a
   // caster's ring and fans share one view. Casts for one caster must come
   // from one thread at a time.
   const AngularView& viewFrom(const EntityStore& store, Vec2 origin, double height, EntityId ignore) const;
-  const Snapshot& snapshot(const EntityStore& store) const;
+  const Snapshot& snapshot(const EntityStore& store, double height) const;
   void cellRange(double minX, double minY, double maxX, double maxY, int& x0, int& y0, int& x1, int& y1) const;
   Span spanOf(const Footprint& box) const;
   bool reachesAll(double maxDistance) const;  // a ray this long from anywhere reaches every cell

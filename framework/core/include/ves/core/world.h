@@ -73,10 +73,11 @@ class World {
               EntityId ignoreB = kNoEntity) const {
     return grid_.cast(entities_, origin, direction, maxDistance, height, ignoreA, ignoreB);
   }
-  void castRing(Vec2 origin, std::span<const Vec2> directions, double phase, double maxDistance, double height,
-                EntityId ignore, RayHit* out) const {
-    grid_.castRing(entities_, origin, directions, phase, maxDistance, height, ignore, out);
-  }  void castFan(Vec2 origin, double angle, double step, int count, double maxDistance, double height, EntityId ignore,
+  void castRing(Vec2 origin, const RayRing& ring, double maxDistance, double height, EntityId ignore,
+                RayHit* out) const {
+    grid_.castRing(entities_, origin, ring, maxDistance, height, ignore, out);
+  }
+  void castFan(Vec2 origin, double angle, double step, int count, double maxDistance, double height, EntityId ignore,
                RayHit* out) const {
     grid_.castFan(entities_, origin, angle, step, count, maxDistance, height, ignore, out);
   }

@@ -3,5 +3,5 @@
 // loader refuses a module whose value differs from its own. Bump it whenever a
 // plugin interface or a type plugins exchange changes layout.
 #ifndef VES_PLUGIN_ABI
-#define VES_PLUGIN_ABI 1
+#define VES_PLUGIN_ABI 2  // 2: RayRing for castRing; the grid's per-view arrays changed
 #endif
