@@ -21,8 +21,14 @@ install(DIRECTORY ${PROJECT_SOURCE_DIR}/share/doc/ DESTINATION ${VES_SHARE_SUBDI
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/share/examples/ DESTINATION ${VES_SHARE_SUBDIR}/examples)
 
 install(EXPORT VESTargets NAMESPACE VES:: DESTINATION lib/cmake/VES)
-file(STRINGS ${PROJECT_SOURCE_DIR}/framework/plugin/include/ves/plugin/abi.h abi_line REGEX "^#define VES_PLUGIN_ABI ")
+# The installed package states the ABI that abi.h defines; a change there reconfigures.
+set(abi_header ${PROJECT_SOURCE_DIR}/framework/plugin/include/ves/plugin/abi.h)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${abi_header})
+file(STRINGS ${abi_header} abi_line REGEX "^#define VES_PLUGIN_ABI [0-9]+$")
 string(REGEX REPLACE ".* ([0-9]+)$" "\\1" VES_PLUGIN_ABI "${abi_line}")
+if(NOT VES_PLUGIN_ABI MATCHES "^[0-9]+$")
+  message(FATAL_ERROR "${abi_header}: no '#define VES_PLUGIN_ABI <number>' line")
+endif()
 configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/VESConfig.cmake.in ${CMAKE_BINARY_DIR}/VESConfig.cmake
                               INSTALL_DESTINATION lib/cmake/VES)
 write_basic_package_version_file(${CMAKE_BINARY_DIR}/VESConfigVersion.cmake COMPATIBILITY SameMinorVersion)

@@ -1,7 +1,9 @@
 #pragma once
 // The plugin ABI version. A module records the value it was compiled with; the
 // loader refuses a module whose value differs from its own. Bump it whenever a
-// plugin interface or a type plugins exchange changes layout.
+// plugin interface or a type plugins exchange changes layout (2: castRing takes
+// a core::RayRing; the grid's per-view arrays changed). The line below is read
+// by the install step: keep it a bare number.
 #ifndef VES_PLUGIN_ABI
-#define VES_PLUGIN_ABI 2  // 2: RayRing for castRing; the grid's per-view arrays changed
+#define VES_PLUGIN_ABI 2
 #endif
