@@ -300,6 +300,10 @@ class ConstructionWorld final : public plugin::WorldPlugin, public vc::Site {
       Vec2 back = cellCentre(cell + vc::offset(r.face));
       world_->place(agentBodies_[a], back.x, back.y, 0, 0, agentTop_);
       structure_->attached(cell, world_->frame());
+      // News due now (all of it, with no hop latency) reaches the structure
+      // before the next request of this frame is judged: two agents must not
+      // both be allowed one row's two ends in the same frame.
+      structure_->deliver(world_->frame());
       world_->log().add({world_->frame(), "attach", r.agent, block, cell.x, cell.y, {}});
       if (completed()) world_->log().add({world_->frame(), "completed", -1, kNoEntity, 0, 0, {}});
     }

@@ -27,8 +27,11 @@ class PerimeterSensor final : public plugin::RaySetSensor {
     // rather than walking the grid eight times.
     near_.clear();
     const double reach = length_ + 1e-3;
+    // Boxes out of the rays' height (the block the agent carries) are left out at once.
     w.grid().forEachInBox(me.x - hx - reach, me.y - hy - reach, me.x + hx + reach, me.y + hy + reach, [&](core::EntityId id) {
-      if (id != ctx.agent.body() && std::find(near_.begin(), near_.end(), id) == near_.end()) near_.push_back(id);
+      const core::Footprint& b = w.entities()[id].box;
+      if (id == ctx.agent.body() || height_ < b.z0 || height_ > b.z1) return;
+      if (std::find(near_.begin(), near_.end(), id) == near_.end()) near_.push_back(id);
     });
     for (int i = 0; i < 8; ++i) {
       plugin::RayReading& r = rays_[static_cast<std::size_t>(i)];
