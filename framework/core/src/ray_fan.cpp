@@ -26,6 +26,7 @@ constexpr double kSlack = 2e-3;  // rad; covers the float angles' error with roo
 // from its corners.
 constexpr float kEveryRay = -1, kNotSeen = -2, kByCorners = -3;
 constexpr int kLanes = 256;  // entities whose ray ranges fit on the stack
+constexpr double kLargeR2 = 8;  // ft^2: boxes with a half-diagonal over 2.8 ft are "large"
 
 // The loops over entities run in AVX2 lanes (8 floats a step instead of 4)
 // where the CPU has them; the build itself stays baseline x86-64.
@@ -199,8 +200,18 @@ const RayGrid::Snapshot& RayGrid::snapshot(const EntityStore& store, double heig
   if (s.generation != generation_) {
     s.generation = generation_;
     s.seenValid = false;
-    const std::size_t n = listed_.size();
-    s.ids.assign(listed_.begin(), listed_.end());
+    // Large boxes (walls) go last: by the time a ray reaches them it often has
+    // a nearer hit already, and their exact distance (see viewFrom) then
+    // spares the test.
+    s.ids.clear();
+    for (int pass = 0; pass < 2; ++pass) {
+      if (pass == 1) s.firstLarge = s.ids.size();
+      for (EntityId id : listed_) {
+        const Footprint& b = store[id].box;
+        if ((b.hx * b.hx + b.hy * b.hy > kLargeR2) == (pass == 1)) s.ids.push_back(id);
+      }
+    }
+    const std::size_t n = s.ids.size();
     s.position.assign(spans_.size(), -1);
     s.x.resize(n);
     s.y.resize(n);
@@ -208,8 +219,8 @@ const RayGrid::Snapshot& RayGrid::snapshot(const EntityStore& store, double heig
     s.z0.resize(n);
     s.z1.resize(n);
     for (std::size_t i = 0; i < n; ++i) {
-      const Footprint& b = store[listed_[i]].box;
-      s.position[listed_[i]] = static_cast<int>(i);
+      const Footprint& b = store[s.ids[i]].box;
+      s.position[s.ids[i]] = static_cast<int>(i);
       s.x[i] = static_cast<float>(b.x);
       s.y[i] = static_cast<float>(b.y);
       s.r2[i] = static_cast<float>(b.hx * b.hx + b.hy * b.hy);
@@ -258,6 +269,16 @@ const RayGrid::AngularView& RayGrid::viewFrom(const EntityStore& store, Vec2 o, 
       v->from[i] = 0;
       v->width[i] = kEveryRay;  // the origin is inside it
     }
+  }
+  // For large boxes the bounding circle says little (a wall's is half the
+  // arena): their exact distance, less the same margin as the others'.
+  for (std::size_t i = s.firstLarge; i < n; ++i) {
+    if (v->width[i] == kNotSeen) continue;
+    const Footprint& b = store[s.ids[i]].box;
+    const double px = o.x - b.x, py = o.y - b.y;
+    const double lx = b.cosYaw * px + b.sinYaw * py, ly = -b.sinYaw * px + b.cosYaw * py;
+    const double ex = std::max(std::fabs(lx) - b.hx, 0.0), ey = std::max(std::fabs(ly) - b.hy, 0.0);
+    v->nearest[i] = static_cast<float>(std::sqrt(ex * ex + ey * ey)) - 1e-3f;
   }
   return *v;
 }

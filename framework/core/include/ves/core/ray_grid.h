@@ -81,7 +81,8 @@ class RayGrid {
   // Every entity at one height as seen from one origin (ray_fan.cpp).
   struct Snapshot {  // every listed entity's position, gathered once per change
     std::uint64_t generation = ~0ull;
-    std::vector<EntityId> ids;
+    std::vector<EntityId> ids;  // small boxes first, in insertion order, then large ones
+    std::size_t firstLarge = 0;
     std::vector<int> position;  // index in ids by entity id, -1 if not listed
     std::vector<float> x, y, r2;
     std::vector<double> z0, z1;
