@@ -26,6 +26,8 @@ class Builder final : public plugin::Controller {
         cooldownFrames_(static_cast<int>(p.integer("cooldown-frames"))),
         giveUpFrames_(static_cast<int>(p.integer("give-up-frames"))),
         stallFrames_(static_cast<int>(p.integer("stall-frames"))),
+        trapFrames_(static_cast<int>(p.integer("trap-frames"))),
+        trapRadius_(p.real("trap-radius")),
         labels_{p.text("block-sensor"), p.text("site-sensor"), p.text("hold-sensor"), p.text("perimeter-sensor")} {}
 
   void bind(plugin::ControlContext& ctx) override {
@@ -40,7 +42,7 @@ class Builder final : public plugin::Controller {
     core::Rng rng = ctx.world.seeds().stream("builder.heading", static_cast<std::uint64_t>(a.index()));
     heading_ = core::fromAngle(rng.uniform(0, 2 * std::numbers::pi));
     escapeRng_ = ctx.world.seeds().stream("builder.escape", static_cast<std::uint64_t>(a.index()));
-    stallCheck_ = a.position(ctx.world);
+    stallCheck_ = trapCentre_ = a.position(ctx.world);
   }
 
   void control(plugin::ControlContext& ctx) override {
@@ -100,6 +102,9 @@ class Builder final : public plugin::Controller {
   // Agents can jam one another (three loaded agents in one notch, each an
   // obstacle to the others). One that has hardly moved for stall-frames
   // leaves build mode and wanders off in a random direction for a while.
+  // So does one that, outside build mode, has not left a circle of
+  // trap-radius for trap-frames: VFF can hold an agent jittering in a local
+  // minimum (the site beyond a cluster of free blocks) where it never stalls.
   bool escaping(plugin::ControlContext& ctx, Vec2 pos) {
     const std::uint64_t f = ctx.world.frame();
     if (escape_ > 0) {
@@ -112,10 +117,14 @@ class Builder final : public plugin::Controller {
       ctx.agent.command.velocity = heading_ * speed_;
       return true;
     }
-    if (f % static_cast<std::uint64_t>(stallFrames_) != 0) return false;
-    const bool stalled = f > 0 && (pos - stallCheck_).length() < 0.2;
-    stallCheck_ = pos;
+    if ((pos - trapCentre_).length() > trapRadius_) trapCentre_ = pos, trapSince_ = f;
+    const bool trapped = trapFrames_ > 0 && f - trapSince_ >= static_cast<std::uint64_t>(trapFrames_);
+    if (!trapped && f % static_cast<std::uint64_t>(stallFrames_) != 0) return false;
+    const bool stalled = trapped || (f > 0 && (pos - stallCheck_).length() < 0.2);
+    if (f % static_cast<std::uint64_t>(stallFrames_) == 0) stallCheck_ = pos;
     if (!stalled) return false;
+    trapCentre_ = pos;
+    trapSince_ = f;
     stopBuilding(0);
     escape_ = stallFrames_ / 2;
     escapeHeading_ = core::fromAngle(escapeRng_.uniform(0, 2 * std::numbers::pi));
@@ -159,7 +168,10 @@ class Builder final : public plugin::Controller {
   vc::PerimeterFollower follower_;
   int cooldownFrames_, giveUpFrames_, stallFrames_;
   int escape_ = 0;
-  Vec2 escapeHeading_{1, 0}, stallCheck_;
+  Vec2 escapeHeading_{1, 0}, stallCheck_, trapCentre_;
+  int trapFrames_;
+  double trapRadius_;
+  std::uint64_t trapSince_ = 0;
   core::Rng escapeRng_{0};
   EntityId fetching_ = kNoEntity;
   std::uint64_t fetchSince_ = 0;
@@ -189,6 +201,8 @@ VES_PLUGIN(controller, Builder, "builder",
            ves::param::integer("cooldown-frames", 30, "frames before build mode may start again after an obstacle", 0),
            ves::param::integer("give-up-frames", 1800, "frames to reach a target block before passing it over", 1),
            ves::param::integer("stall-frames", 240, "frames with hardly any movement after which the agent backs off", 2),
+           ves::param::integer("trap-frames", 1200, "frames outside build mode within trap-radius after which the agent backs off (0: never)", 0),
+           ves::param::real("trap-radius", 4.0, "ft", "radius of the circle an agent must leave to count as making headway", 0.0),
            ves::param::text("block-sensor", "block", "label of the free-block detector"),
            ves::param::text("site-sensor", "site", "label of the structure detector"),
            ves::param::text("hold-sensor", "hold", "label of the hold sensor"),
