@@ -18,7 +18,7 @@ using namespace detail;
 
 namespace {
 
-constexpr double kTwoPi = 6.283185307179586, kPi = 3.141592653589793;
+constexpr double kTwoPi = 6.283185307179586;
 constexpr float kTwoPiF = 6.2831853f, kPiF = 3.1415927f;
 constexpr double kSlack = 2e-3;  // rad; covers the float angles' error with room to spare
 // Widths that are not widths: an entity every ray starts inside, one the rays
@@ -191,7 +191,8 @@ RayRing::RayRing(int count, double phase) : phase_(phase) {
   for (int k = 0; k < count; ++k) {
     const Vec2 d = fromAngle(phase + kTwoPi * k / count);
     directions_.push_back(d);
-    inverses_.push_back({d.x != 0 ? 1 / d.x : 0, d.y != 0 ? 1 / d.y : 0});
+    const Ray r = makeRay({}, d);
+    inverses_.push_back({r.ix, r.iy});
   }
 }
 
@@ -199,7 +200,7 @@ const RayGrid::Snapshot& RayGrid::snapshot(const EntityStore& store, double heig
   Snapshot& s = snapshot_;
   if (s.generation != generation_) {
     s.generation = generation_;
-    s.seenValid = false;
+    s.seenHeight = std::numeric_limits<double>::quiet_NaN();
     // Large boxes (walls) go last: by the time a ray reaches them it often has
     // a nearer hit already, and their exact distance (see viewFrom) then
     // spares the test.
@@ -228,8 +229,7 @@ const RayGrid::Snapshot& RayGrid::snapshot(const EntityStore& store, double heig
       s.z1[i] = b.z1;
     }
   }
-  if (!s.seenValid || s.seenHeight != height) {
-    s.seenValid = true;
+  if (s.seenHeight != height) {  // NaN after a change: never equal
     s.seenHeight = height;
     s.seen.resize(s.ids.size());
     for (std::size_t i = 0; i < s.ids.size(); ++i) s.seen[i] = height >= s.z0[i] && height <= s.z1[i] ? 1.0f : 0.0f;

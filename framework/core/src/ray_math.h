@@ -28,10 +28,6 @@ inline int floorInt(double x) {
   const int i = static_cast<int>(x);
   return i - (x < i);
 }
-inline int ceilInt(double x) {
-  const int i = static_cast<int>(x);
-  return i + (x > i);
-}
 
 // Narrows [t0, t1] to where the ray is within [-h, h] along one axis of the
 // box's frame; false once nothing is left. inv = 1/d (unused when d is 0).

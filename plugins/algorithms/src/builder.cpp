@@ -102,9 +102,9 @@ class Builder final : public plugin::Controller {
   // Agents can jam one another (three loaded agents in one notch, each an
   // obstacle to the others). One that has hardly moved for stall-frames
   // leaves build mode and wanders off in a random direction for a while.
-  // So does one that, outside build mode, has not left a circle of
-  // trap-radius for trap-frames: VFF can hold an agent jittering in a local
-  // minimum (the site beyond a cluster of free blocks) where it never stalls.
+  // So does one that, in any mode, has not left a circle of trap-radius for
+  // trap-frames: VFF can hold an agent jittering in a local minimum (the site
+  // beyond a cluster of free blocks) where it never stalls.
   bool escaping(plugin::ControlContext& ctx, Vec2 pos) {
     const std::uint64_t f = ctx.world.frame();
     if (escape_ > 0) {
@@ -119,10 +119,12 @@ class Builder final : public plugin::Controller {
     }
     if ((pos - trapCentre_).length() > trapRadius_) trapCentre_ = pos, trapSince_ = f;
     const bool trapped = trapFrames_ > 0 && f - trapSince_ >= static_cast<std::uint64_t>(trapFrames_);
-    if (!trapped && f % static_cast<std::uint64_t>(stallFrames_) != 0) return false;
-    const bool stalled = trapped || (f > 0 && (pos - stallCheck_).length() < 0.2);
-    if (f % static_cast<std::uint64_t>(stallFrames_) == 0) stallCheck_ = pos;
-    if (!stalled) return false;
+    bool stalled = false;
+    if (f % static_cast<std::uint64_t>(stallFrames_) == 0) {
+      stalled = f > 0 && (pos - stallCheck_).length() < 0.2;
+      stallCheck_ = pos;
+    }
+    if (!stalled && !trapped) return false;
     trapCentre_ = pos;
     trapSince_ = f;
     stopBuilding(0);

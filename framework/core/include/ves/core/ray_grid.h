@@ -86,8 +86,7 @@ class RayGrid {
     std::vector<int> position;  // index in ids by entity id, -1 if not listed
     std::vector<float> x, y, r2;
     std::vector<double> z0, z1;
-    double seenHeight = 0;  // the height `seen` was last worked out for
-    bool seenValid = false;
+    double seenHeight = 0;  // the height `seen` was last worked out for (NaN: none yet)
     std::vector<float> seen;  // 1 where a ray at seenHeight can hit the entity
   };
   struct AngularView {
