@@ -112,10 +112,16 @@ class ConductorServant final : public POA_ves::Conductor {
   char* jobs() override {
     return toEngine([](::ves::Engine_ptr e) { return e->status(""); });
   }
+  // Stops the whole session: the explorer, the engine (which stops its units)
+  // and this conductor. A server already gone is no reason to stay up.
   void shutdown() override {
     watch_.stop();
     try {
       explorer()->shutdown();
+    } catch (const CORBA::Exception&) {
+    }
+    try {
+      engine()->shutdown();
     } catch (const CORBA::Exception&) {
     }
     orb_.shutdown();
@@ -134,19 +140,20 @@ class ConductorServant final : public POA_ves::Conductor {
 
   // The engine is optional for a live session: reached on first use, with our
   // relay subscribed so its events (runs, sweeps) reach our clients too.
+  ::ves::Engine_var engine() {
+    std::lock_guard<std::mutex> l(m_);
+    if (CORBA::is_nil(engine_)) {
+      CORBA::Object_var obj = orb_.resolve(engineAddress_);
+      engine_ = ::ves::Engine::_unchecked_narrow(obj);
+      engineSubscribed_ = false;
+    }
+    return ::ves::Engine::_duplicate(engine_);
+  }
+
   template <class F>
   auto toEngine(F f) -> decltype(f(::ves::Engine_ptr{})) {
     try {
-      ::ves::Engine_var e;
-      {
-        std::lock_guard<std::mutex> l(m_);
-        if (CORBA::is_nil(engine_)) {
-          CORBA::Object_var obj = orb_.resolve(engineAddress_);
-          engine_ = ::ves::Engine::_unchecked_narrow(obj);
-          engineSubscribed_ = false;
-        }
-        e = ::ves::Engine::_duplicate(engine_);
-      }
+      ::ves::Engine_var e = engine();
       if (!engineSubscribed_.exchange(true)) {  // once, whichever request comes first
         try {
           e->subscribe(relayRef_);

@@ -73,6 +73,9 @@ void WorldHost::build(const open::Element& tree) {
       publish_(open::eventXml("attach", e.frame, {{"agent", std::to_string(e.agent)}, {"cell-x", std::to_string(e.cellX)},
                                           {"cell-y", std::to_string(e.cellY)}}));
   });
+  // A renderer's scene holds the old world's boxes and its plugins' visual
+  // hooks: a new world gets new renderers.
+  renderers_.clear();
   sim_ = std::move(sim);
   tree_ = tree;
   running_ = false;

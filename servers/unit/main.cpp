@@ -10,6 +10,7 @@
 #include <mutex>
 #include <thread>
 
+#include "../unit_options.h"
 #include "ves/corba/orb.h"
 #include "ves/corba/servant_support.h"
 #include "ves/corba/serve.h"
@@ -99,12 +100,12 @@ int main(int argc, char** argv) {
   corba::OrbOptions o;
   o.ephemeral = true;  // the engine calls us back on whatever port we get
   o.callTimeoutMs = 3000;
-  std::string engineAddress = "corbaloc::127.0.0.1:17402/Engine", name;
-  app.add_option("--ce", engineAddress, "the engine's address (corbaloc::HOST:PORT/Engine or corbaname)");
-  app.add_option("--listen", o.listen, "address the engine reaches this unit on");
-  app.add_option("--name", name, "name recorded with each run (default unit-PID)");
+  servers::UnitOptions unit;
+  servers::addUnitOptions(app, unit);
   CLI11_PARSE(app, argc, argv);
-  if (name.empty()) name = "unit-" + std::to_string(getpid());
+  o.listen = unit.listen;
+  const std::string engineAddress = unit.engine;
+  const std::string name = unit.name.empty() ? "unit-" + std::to_string(getpid()) : unit.name;
   return corba::serve("unit", o, [&](corba::Orb& orb, const corba::Announce& announce) {
     open::DocumentReader reader(open::defaultSchemaFile());
     plugin::Registry registry;

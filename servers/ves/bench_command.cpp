@@ -8,6 +8,7 @@
 #include <numbers>
 #include <unistd.h>
 
+#include "cli_checks.h"
 #include "commands.h"
 #include "ves/open/install_layout.h"
 #include "ves/open/scenario_loader.h"
@@ -142,8 +143,8 @@ void addBenchCommand(CLI::App& app, CliContext& ctx, int& result) {
   auto n = std::make_shared<int>(200000);
   auto range = std::make_shared<double>(72.12);
   rays->add_option("--scenario", *file, "scenario (default: thesis-testcase)");
-  rays->add_option("--rays", *n, "rays to cast")->check(CLI::PositiveNumber);
-  rays->add_option("--range", *range, "ray length, ft");
+  rays->add_option("--rays", *n, "rays to cast")->check(wholeAtLeast(1));
+  rays->add_option("--range", *range, "ray length, ft")->check(realAtLeast(0));
   rays->callback([&ctx, &result, file, n, range] {
     result = guarded([&] { return benchRays(ctx, file->empty() ? defaultScenario() : *file, *n, *range); });
   });
@@ -151,15 +152,15 @@ void addBenchCommand(CLI::App& app, CliContext& ctx, int& result) {
   auto counts = std::make_shared<std::vector<int>>(std::vector<int>{1, 12, 24});
   auto frames = std::make_shared<std::uint64_t>(20000);
   fr->add_option("--scenario", *file, "scenario (default: thesis-testcase)");
-  fr->add_option("--agents", *counts, "agent counts")->delimiter(',');
-  fr->add_option("--frames", *frames, "frames per agent count")->check(CLI::PositiveNumber);
+  fr->add_option("--agents", *counts, "agent counts")->delimiter(',')->check(wholeBetween(1, 100000));
+  fr->add_option("--frames", *frames, "frames per agent count")->check(wholeAtLeast(1));
   auto reps = std::make_shared<int>(3);
-  fr->add_option("--repetitions", *reps, "measurements per count; the median is reported")->check(CLI::Range(1, 100));
+  fr->add_option("--repetitions", *reps, "measurements per count; the median is reported")->check(wholeBetween(1, 100));
   addBenchCtl(*cmd, result);
   auto* rd = cmd->add_subcommand("render", "rendered and recorded frames per second");
   auto rframes = std::make_shared<int>(600);
   rd->add_option("--scenario", *file, "scenario (default: thesis-testcase)");
-  rd->add_option("--frames", *rframes, "frames per measurement")->check(CLI::PositiveNumber);
+  rd->add_option("--frames", *rframes, "frames per measurement")->check(wholeAtLeast(1));
   rd->callback([&ctx, &result, file, rframes] {
     result = guarded([&] { return benchRender(ctx, file->empty() ? defaultScenario() : *file, *rframes); });
   });

@@ -13,6 +13,7 @@
 #include <iostream>
 #include <thread>
 
+#include "cli_checks.h"
 #include "commands.h"
 #include "ves/corba/orb.h"
 #include "ves/corba/servant_support.h"
@@ -146,8 +147,8 @@ void addBenchCtl(CLI::App& bench, int& result) {
   auto calls = std::make_shared<int>(1000);
   auto* cmd = bench.add_subcommand("ctl", "round trips and calls/s through a running session's conductor");
   cmd->add_option("--conductor", *address, "conductor address");
-  cmd->add_option("--clients", *clients, "concurrent clients")->check(CLI::Range(1, 64));
-  cmd->add_option("--calls", *calls, "calls per client")->check(CLI::PositiveNumber);
+  cmd->add_option("--clients", *clients, "concurrent clients")->check(wholeBetween(1, 64));
+  cmd->add_option("--calls", *calls, "calls per client")->check(wholeAtLeast(1));
   cmd->callback([&result, address, clients, calls] {
     result = guarded([&] {
       try {

@@ -2,6 +2,7 @@
 
 #include <poll.h>
 #include <signal.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -11,11 +12,18 @@
 
 namespace ves::cli {
 
+void dieWithParent(pid_t parent) {
+  prctl(PR_SET_PDEATHSIG, SIGTERM);
+  if (getppid() != parent) _exit(1);
+}
+
 Child spawn(const std::string& exe, const std::vector<std::string>& args, int timeoutMs) {
   int fds[2];
   if (pipe(fds) != 0) throw std::runtime_error("pipe failed");
+  const pid_t parent = getpid();
   pid_t pid = fork();
   if (pid == 0) {
+    dieWithParent(parent);
     dup2(fds[1], STDOUT_FILENO);
     close(fds[0]);
     close(fds[1]);

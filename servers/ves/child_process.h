@@ -13,7 +13,11 @@ struct Child {
   std::string address;
 };
 
-// Starts exe with args and waits up to timeoutMs for its ready line.
+// In a child just forked from `parent`: ask for SIGTERM when the parent dies
+// (even by SIGKILL), and leave at once if it already has.
+void dieWithParent(pid_t parent);
+// Starts exe with args and waits up to timeoutMs for its ready line. The
+// child dies with this process.
 Child spawn(const std::string& exe, const std::vector<std::string>& args, int timeoutMs);
 // SIGTERM, then waits for it.
 void stop(Child& child);

@@ -6,7 +6,10 @@
 #include <sstream>
 #include <thread>
 
+#include "cli_checks.h"
 #include "commands.h"
+#include "output_file.h"
+#include "output_path.h"
 #include "ves/corba/orb.h"
 #include "ves/corba/servant_support.h"
 #include "ves/open/document_error.h"
@@ -105,7 +108,7 @@ void addCtlCommand(CLI::App& app, CliContext& ctx, int& result) {
   cmd->add_subcommand("start", "run frames continuously")->callback(run([](auto c) { c->start(); return kOk; }));
   cmd->add_subcommand("pause", "stop running")->callback(run([](auto c) { c->pause(); return kOk; }));
   auto* step = cmd->add_subcommand("step", "advance exactly N frames");
-  step->add_option("frames", a->frames)->required();
+  step->add_option("frames", a->frames)->required()->check(wholeBetween(0, 4294967295LL));
   step->callback(run([a](auto c) {
     std::cout << "frame " << c->step(static_cast<CORBA::ULong>(a->frames)) << "\n";
     return kOk;
@@ -124,19 +127,25 @@ void addCtlCommand(CLI::App& app, CliContext& ctx, int& result) {
   frame->add_option("out", a->file)->required();
   frame->add_option("--camera", a->camera, "top | perspective | follow[:N]");
   frame->add_option("--size", a->size, "WxH");
-  frame->callback(run([a](auto c) {
-    int w = 0, h = 0;
-    char x = 0;
-    std::stringstream ss(a->size);
-    if (!(ss >> w >> x >> h) || x != 'x') throw open::DocumentError("--size " + a->size, "expected WxH, e.g. 640x480");
-    ::ves::Bytes_var png = c->frame(a->camera.c_str(), w, h);
-    const std::string tmp = a->file + ".partial";
-    std::ofstream(tmp, std::ios::binary).write(reinterpret_cast<const char*>(png->get_buffer()), png->length());
-    std::filesystem::rename(tmp, a->file);
-    return kOk;
-  }));
+  frame->callback([&result, a] {
+    result = guarded([&] {
+      int w = 0, h = 0;
+      char x = 0;
+      std::stringstream ss(a->size);
+      if (!(ss >> w >> x >> h) || x != 'x' || !ss.eof())
+        throw open::DocumentError("--size " + a->size, "expected WxH, e.g. 640x480");
+      checkOutputFile("frame", a->file);  // before asking the explorer to render
+      return withConductor(*a, [&](::ves::Conductor_ptr c) {
+        ::ves::Bytes_var png = c->frame(a->camera.c_str(), w, h);
+        OutputFile out(a->file);
+        out.stream().write(reinterpret_cast<const char*>(png->get_buffer()), png->length());
+        out.commit();
+        return kOk;
+      });
+    });
+  });
   auto* wait = cmd->add_subcommand("wait-complete", "wait until the run completes");
-  wait->add_option("--timeout", a->timeout, "seconds");
+  wait->add_option("--timeout", a->timeout, "seconds")->check(realAtLeast(0));
   wait->callback(run([a](auto c) {
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(a->timeout);
     while (true) {

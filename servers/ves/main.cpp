@@ -1,5 +1,6 @@
 #include <iostream>
 
+#include "cli_checks.h"
 #include "commands.h"
 #include "ves/open/document_error.h"
 
@@ -23,6 +24,7 @@ int main(int argc, char** argv) {
   using namespace ves::cli;
   CLI::App app{"VES: virtual engineering for self-organising swarms"};
   app.require_subcommand(1);
+  app.set_version_flag("--version", std::string("ves ") + VES_VERSION);
   CliContext ctx;
   int result = kOk;
   addRunCommand(app, ctx, result);
@@ -39,7 +41,13 @@ int main(int argc, char** argv) {
     return app.exit(e);
   } catch (const CLI::CallForAllHelp& e) {
     return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
   } catch (const CLI::ParseError& e) {
+    if (const std::string unknown = unknownCommand(app, argc, argv); !unknown.empty()) {
+      std::cerr << "ves: " << unknown << "\n";
+      return kBadInput;
+    }
     std::cerr << "ves: " << e.what() << " (ves --help)\n";
     return kBadInput;
   }

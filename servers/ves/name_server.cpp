@@ -1,5 +1,7 @@
 #include "name_server.h"
 
+#include "child_process.h"
+
 #include <fcntl.h>
 #include <signal.h>
 #include <sys/wait.h>
@@ -30,8 +32,10 @@ NameServer::NameServer(const std::string& url, const std::string& listen) {
   if (!mkdtemp(dir)) throw std::runtime_error("cannot make a log folder for omniNames");
   logDir_ = dir;
   const std::string log = (logDir_ / "omniNames.log").string();
+  const pid_t parent = getpid();
   pid_ = fork();
   if (pid_ == 0) {
+    dieWithParent(parent);
     const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     dup2(fd, STDOUT_FILENO);
     dup2(fd, STDERR_FILENO);

@@ -63,8 +63,23 @@ int runPlots(const fs::path& dir, const std::string& xLabel, const std::string& 
 }
 
 int report(const ReportArgs& a) {
-  if (!fs::exists(a.db)) throw open::DocumentError(a.db, "no such database");
+  std::error_code ec;
+  if (!fs::exists(a.db, ec)) throw open::DocumentError(a.db, "no such database");
+  if (!fs::is_regular_file(a.db, ec)) throw open::DocumentError(a.db, "is not a file");
+  const fs::path outParent = fs::path(a.out).parent_path().empty() ? fs::path(".") : fs::path(a.out).parent_path();
+  if (fs::exists(a.out, ec) && !fs::is_directory(a.out, ec))
+    throw open::DocumentError("--out " + a.out, "exists and is not a folder");
+  if (!fs::exists(a.out, ec) && !fs::is_directory(outParent, ec))
+    throw open::DocumentError("--out " + a.out, "folder '" + outParent.string() + "' does not exist");
   results::Database db(a.db, results::Database::Mode::readOnly);
+  // A file that is not SQLite, or SQLite without VES's tables, is named as such
+  // instead of surfacing SQLite's words.
+  try {
+    auto tables = db.query("SELECT COUNT(*) FROM sqlite_master WHERE type = 'table' AND name IN ('sweeps', 'runs')");
+    if (std::get<std::int64_t>(tables.at(0).at(0)) != 2) throw std::runtime_error("no VES tables");
+  } catch (const std::exception&) {
+    throw open::DocumentError(a.db, "is not a VES results database (made by ves sweep)");
+  }
   // Which sweep: the one asked for (id or name), else the latest submitted.
   auto sweeps = db.query(
       "SELECT id, name, axes, runs FROM sweeps WHERE ? = '' OR id = ? OR name = ? ORDER BY submitted DESC, rowid DESC",
@@ -102,10 +117,22 @@ int report(const ReportArgs& a) {
     cells.push_back(c);
   }
 
-  fs::create_directories(a.out);
-  const fs::path tmp = fs::path(a.out) / ".report.partial";
-  fs::remove_all(tmp);
-  fs::create_directories(tmp);
+  // Written into a hidden folder of this run's own, then moved into --out: the
+  // tables first, so a plotting failure loses only the plots.
+  if (!fs::exists(a.out)) fs::create_directory(a.out);
+  const fs::path tmp = fs::path(a.out) / (".report.partial-" + std::to_string(getpid()));
+  fs::create_directory(tmp);
+  struct RemoveTmp {
+    const fs::path& dir;
+    ~RemoveTmp() {
+      std::error_code e;
+      for (const auto& f : fs::directory_iterator(dir, e)) fs::remove(f.path(), e);
+      fs::remove(dir, e);
+    }
+  } removeTmp{tmp};
+  auto moveOut = [&] {
+    for (const auto& e : fs::directory_iterator(tmp)) fs::rename(e.path(), fs::path(a.out) / e.path().filename());
+  };
   const std::string xName = axes[0], yName = axes.size() > 1 ? axes[1] : "";
   {
     std::ofstream csv(tmp / "table.csv");
@@ -161,12 +188,19 @@ int report(const ReportArgs& a) {
            << num(f.r2, 10) << ',' << pts.first.size() << '\n';
     }
   }
-  if (a.plots && runPlots(tmp, xName, yName) != 0) {
-    fs::remove_all(tmp);
-    throw std::runtime_error("the plotting script failed (" + python() + ", needs python3-matplotlib)");
+  moveOut();
+  if (a.plots) {
+    for (const char* table : {"table.csv", "fits.csv"}) fs::copy_file(fs::path(a.out) / table, tmp / table);
+    if (runPlots(tmp, xName, yName) != 0) {
+      std::cout << "report of " << name << " (" << id << "): tables written in " << a.out
+                << ": table.csv table.md fits.csv\n";
+      throw std::runtime_error("the plotting script failed, so there are no plots (" + python() +
+                               ", needs python3-matplotlib); the tables are written");
+    }
+    fs::remove(tmp / "table.csv");
+    fs::remove(tmp / "fits.csv");
+    moveOut();
   }
-  for (const auto& e : fs::directory_iterator(tmp)) fs::rename(e.path(), fs::path(a.out) / e.path().filename());
-  fs::remove_all(tmp);
   std::cout << "report of " << name << " (" << id << "): " << cells.size() << " cells from " << a.db << " in "
             << a.out << ": table.csv table.md fits.csv" << (a.plots ? " contour.png side-views.png fits.png" : "")
             << "\n";

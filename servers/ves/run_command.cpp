@@ -7,8 +7,11 @@
 #include <cstdio>
 #include "ves/open/document_error.h"
 
+#include "cli_checks.h"
 #include "commands.h"
+#include "frame_folder.h"
 #include "output_file.h"
+#include "output_path.h"
 #include "ves/open/scenario_loader.h"
 #include "ves/plugin/run.h"
 #include "ves/plugin/simulation.h"
@@ -29,6 +32,7 @@ struct RunArgs {
   std::string snapshot, framesDir, record, camera = "top", size = "640x480", overlay;
   std::uint64_t every = 1;
   int fps = 30;
+  bool overwrite = false;
   bool rendering() const { return !snapshot.empty() || !framesDir.empty() || !record.empty(); }
 };
 
@@ -68,6 +72,12 @@ int run(CliContext& ctx, const RunArgs& a) {
       look->camera.agent >= static_cast<int>(sim.agents().size()))
     throw open::DocumentError("--camera " + a.camera, "there are only " + std::to_string(sim.agents().size()) + " agents");
 
+  // Every output is checked before the run, so a mistake costs no simulation.
+  for (const auto& [option, file] : {std::pair{"--placements", a.placements}, {"--trace", a.trace},
+                                     {"--snapshot", a.snapshot}, {"--record", a.record}})
+    if (!file.empty()) checkOutputFile(option, file);
+  std::optional<FrameFolder> frames;
+  if (!a.framesDir.empty()) frames.emplace(a.framesDir, a.overwrite);
   std::optional<OutputFile> placements, trace;
   if (!a.placements.empty()) placements.emplace(a.placements);
   plugin::RunOptions opt;
@@ -87,36 +97,23 @@ int run(CliContext& ctx, const RunArgs& a) {
   // Rendering only reads the world, so it never changes what happens in it.
   std::unique_ptr<render::Renderer> renderer;
   std::unique_ptr<render::VideoEncoder> video;
-  std::filesystem::path framesTmp;
   if (look) {
     renderer = std::make_unique<render::Renderer>(*look);
     if (!a.record.empty()) video = std::make_unique<render::VideoEncoder>(a.record, look->width, look->height, a.fps);
-    if (!a.framesDir.empty()) {
-      framesTmp = a.framesDir + ".partial";
-      std::filesystem::remove_all(framesTmp);
-      std::filesystem::create_directories(framesTmp);
-    }
     auto before = opt.afterFrame;
     opt.afterFrame = [&, before](const plugin::Simulation& s) {
       if (before) before(s);
-      if (s.frame() % a.every != 0 || (!video && framesTmp.empty())) return;
+      if (s.frame() % a.every != 0 || (!video && !frames)) return;
       const render::Image& img = renderer->render(s);
       if (video) video->add(img);
-      if (!framesTmp.empty()) {
-        char name[32];
-        std::snprintf(name, sizeof name, "frame-%08llu.png", static_cast<unsigned long long>(s.frame()));
-        render::writePng(img, framesTmp / name);
-      }
+      if (frames) render::writePng(img, frames->next(s.frame()));
     };
   }
   open::Result r = plugin::runToEnd(sim, opt);
   if (renderer) {
     if (!a.snapshot.empty()) render::writePng(renderer->render(sim), a.snapshot);
     if (video) video->finish();
-    if (!framesTmp.empty()) {
-      std::filesystem::remove_all(a.framesDir);
-      std::filesystem::rename(framesTmp, a.framesDir);
-    }
+    if (frames) frames->commit();
   }
   if (placements) {
     writePlacements(placements->stream(), sim.world().log());
@@ -159,18 +156,19 @@ void addRunCommand(CLI::App& app, CliContext& ctx, int& result) {
   auto a = std::make_shared<RunArgs>();
   auto* cmd = app.add_subcommand("run", "Run a scenario headless to completion or the frame limit");
   cmd->add_option("scenario", a->scenario, "scenario document")->required();
-  cmd->add_option("--seed", a->seed, "root seed (same as --set run.seed=N)");
+  cmd->add_option("--seed", a->seed, "root seed (same as --set run.seed=N)")->check(wholeAtLeast(0));
   cmd->add_option("--set", a->sets, "PATH=VALUE, e.g. agents.count=4 or agents.sensor[block].range=40")->take_all();
-  cmd->add_option("--frames-max", a->framesMax, "frame limit (same as --set run.frames-max=N)");
+  cmd->add_option("--frames-max", a->framesMax, "frame limit (same as --set run.frames-max=N)")->check(wholeAtLeast(1));
   cmd->add_flag("--json", a->json, "print one JSON object");
   cmd->add_option("--placements", a->placements, "write frame,agent,block,cell_x,cell_y CSV");
   cmd->add_option("--trace", a->trace, "write per-frame agent poses and modes (CSV)");
-  cmd->add_option("--trace-every", a->traceEvery, "trace every K frames")->check(CLI::PositiveNumber);
+  cmd->add_option("--trace-every", a->traceEvery, "trace every K frames")->check(wholeAtLeast(1));
   cmd->add_option("--snapshot", a->snapshot, "write the final frame as a PNG (off-screen, no display needed)");
-  cmd->add_option("--frames", a->framesDir, "write a PNG every K frames into this folder");
+  cmd->add_option("--frames", a->framesDir, "write a PNG every K frames into this new or empty folder");
+  cmd->add_flag("--overwrite", a->overwrite, "--frames may name a folder with files in it; only its frame-*.png are replaced");
   cmd->add_option("--record", a->record, "write an H.264 video (MP4) of every K-th frame");
-  cmd->add_option("--every", a->every, "render every K frames for --frames/--record")->check(CLI::PositiveNumber);
-  cmd->add_option("--fps", a->fps, "frame rate of the video")->check(CLI::Range(1, 240));
+  cmd->add_option("--every", a->every, "render every K frames for --frames/--record")->check(wholeAtLeast(1));
+  cmd->add_option("--fps", a->fps, "frame rate of the video")->check(wholeBetween(1, 240));
   cmd->add_option("--camera", a->camera, "top | perspective | follow[:AGENT]");
   cmd->add_option("--size", a->size, "image size WxH (default 640x480)");
   cmd->add_option("--overlay", a->overlay, "comma list: dataline,rays,forces");

@@ -14,10 +14,13 @@
 
 #include "child_process.h"
 #include "name_server.h"
+#include "cli_checks.h"
 #include "commands.h"
 #include "ves/corba/orb.h"
 #include "ves/corba/servant_support.h"
 #include "ves/open/install_layout.h"
+#include "ves/open/scenario_loader.h"
+#include "ves/plugin/simulation.h"
 
 namespace ves::cli {
 
@@ -30,7 +33,8 @@ void addSessionCommand(CLI::App& app, CliContext& ctx, int& result) {
   auto namingStart = std::make_shared<bool>(false);
   auto* cmd = app.add_subcommand("session", "Start a conductor, an explorer, an engine and a unit serving a scenario");
   cmd->add_option("scenario", *scenario, "scenario to load")->required();
-  cmd->add_option("--port-base", *base, "conductor port; the explorer and the engine take the next two");
+  cmd->add_option("--port-base", *base, "conductor port; the explorer and the engine take the next two")
+      ->check(wholeBetween(1, 65532));
   cmd->add_option("--db", *db, "the engine's database for submitted sweeps that name none");
   cmd->add_option("--naming", *naming, "register the servers in this omniNames (corbaname::HOST:PORT)");
   cmd->add_flag("--naming-start", *namingStart,
@@ -38,7 +42,9 @@ void addSessionCommand(CLI::App& app, CliContext& ctx, int& result) {
   cmd->add_option("--listen", *listen, "address to listen on");
   cmd->callback([&ctx, &result, scenario, base, listen, db, naming, namingStart] {
     result = guarded([&] {
-      ctx.reader().readFile(*scenario, "scenario");  // a bad scenario fails before anything starts
+      // A bad scenario fails before anything starts: the schema, the plugins and
+      // the world's rules, as ves run checks them.
+      plugin::Simulation check(open::loadScenario(ctx.reader(), *scenario, {}), ctx.registry());
       std::ifstream in(*scenario, std::ios::binary);
       std::stringstream text;
       text << in.rdbuf();

@@ -10,6 +10,8 @@
 #include <thread>
 
 #include "child_process.h"
+#include "cli_checks.h"
+#include "../unit_options.h"
 #include "commands.h"
 #include "sweep_progress.h"
 #include "ves/corba/orb.h"
@@ -151,21 +153,20 @@ void addSweepCommand(CLI::App& app, CliContext& ctx, int& result) {
   auto* cmd = app.add_subcommand("sweep", "Run a parameter sweep on worker units; results in SQLite");
   cmd->add_option("sweep", a->file, "sweep document")->required();
   cmd->add_option("--units", a->units, "local units to start (default: one per core; none with --ce)")
-      ->check(CLI::Range(1, 256));
+      ->check(wholeBetween(1, 256));
   cmd->add_option("--db", a->db, "results database (default: the sweep's database attribute)");
   cmd->add_option("--ce", a->ce, "submit to a running engine (corbaloc::HOST:PORT/Engine) instead of starting one");
   cmd->add_option("--listen", a->listen, "address local servers listen on");
   cmd->add_flag("--resume", a->resume, "finish a sweep begun on this database (re-running does the same)");
   cmd->callback([&ctx, &result, a] { result = guarded([&] { return sweep(ctx, *a); }); });
 
-  auto unitArgs = std::make_shared<std::vector<std::string>>();
+  auto unitOptions = std::make_shared<servers::UnitOptions>();
   auto* unit = app.add_subcommand("unit", "Join a worker unit to an engine: ves unit --ce corbaloc::HOST:PORT/Engine");
-  unit->allow_extras();
-  unit->prefix_command();
-  unit->callback([unit, &result] {
+  servers::addUnitOptions(*unit, *unitOptions);
+  unit->callback([unitOptions, &result] {
     // ves-unit itself, so a unit never loads the rendering libraries this command links.
     std::vector<std::string> args = {binDir() + "/ves-unit"};
-    for (const std::string& s : unit->remaining()) args.push_back(s);
+    for (const std::string& s : unitOptions->toArgs()) args.push_back(s);
     std::vector<char*> argv;
     for (std::string& s : args) argv.push_back(s.data());
     argv.push_back(nullptr);

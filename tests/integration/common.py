@@ -143,3 +143,45 @@ def free_port_base(count):
         except OSError:
             continue
     raise RuntimeError("no free ports")
+
+
+def read_until(proc, marker, timeout=60):
+    """Lines a child prints until one starts with marker (its own readiness signal)."""
+    import time
+    lines, deadline = [], time.monotonic() + timeout
+    while time.monotonic() < deadline:
+        line = proc.stdout.readline()
+        if not line:
+            break
+        lines.append(line.strip())
+        if line.startswith(marker):
+            return lines
+    raise RuntimeError(f"no '{marker}' from child: {lines}")
+
+
+def start_session(ves, scenario, env, base, extra=(), stderr=None):
+    """A `ves session` on ports base.. and what it printed (addresses, pids)."""
+    proc = subprocess.Popen([ves, "session", scenario, "--port-base", str(base), *extra],
+                            stdout=subprocess.PIPE, stderr=stderr, text=True, env=env)
+    lines = read_until(proc, "session ready")
+    return proc, dict(l.split(" ", 1) for l in lines if " " in l)
+
+
+def process_gone(pid):
+    """True once pid has exited (a zombie counts: it runs no more)."""
+    try:
+        return open(f"/proc/{pid}/stat").read().rsplit(")", 1)[1].split()[0] in "ZX"
+    except FileNotFoundError:
+        return True
+
+
+def wait_gone(pids, timeout=30):
+    """Waits until every pid has exited; the ones still running after timeout."""
+    import time
+    deadline = time.monotonic() + timeout
+    while time.monotonic() < deadline:
+        alive = [p for p in pids if not process_gone(p)]
+        if not alive:
+            return []
+        time.sleep(0.02)  # polling the process table for the exits to land
+    return [p for p in pids if not process_gone(p)]

@@ -109,6 +109,14 @@ CORBA::Object_ptr Orb::resolve(const std::string& reference) const { return orb_
 
 void Orb::run() { orb_->run(); }
 
-void Orb::shutdown() { orb_->shutdown(false); }
+// Called from requests, signal waiters and watchers, perhaps more than once or
+// as the ORB goes down: the second call is a no-op, never BAD_INV_ORDER.
+void Orb::shutdown() {
+  if (shutdownAsked_.exchange(true)) return;
+  try {
+    orb_->shutdown(false);
+  } catch (const CORBA::BAD_INV_ORDER&) {
+  }
+}
 
 }  // namespace ves::corba

@@ -1,6 +1,6 @@
 #include "ves/corba/serve.h"
 
-#include <atomic>
+#include <mutex>
 #include <iostream>
 
 #include "ves/corba/signals.h"
@@ -8,19 +8,36 @@
 namespace ves::corba {
 
 int serve(const std::string& name, const OrbOptions& options, const std::function<void(Orb&, const Announce&)>& body) {
-  std::atomic<Orb*> running{nullptr};
+  // The signal waiter may fire at any time, so the ORB it stops is handed over
+  // under a lock: it never sees one that is being destroyed.
+  struct Running {
+    std::mutex m;
+    Orb* orb = nullptr;
+    bool signalled = false;
+  };
+  static Running running;  // the waiter thread is detached and may outlive this call
   // First, before any ORB thread exists, so the signals reach only our waiter.
-  handleTerminationSignals([&running] {
-    if (Orb* orb = running.load()) orb->shutdown();
+  handleTerminationSignals([] {
+    std::lock_guard<std::mutex> l(running.m);
+    running.signalled = true;
+    if (running.orb) running.orb->shutdown();
   });
+  auto hand = [](Orb* orb) {
+    std::lock_guard<std::mutex> l(running.m);
+    running.orb = orb;
+    if (orb && running.signalled) orb->shutdown();  // a signal that came before we served
+  };
   try {
     Orb orb(options);
+    struct Unhand {  // destroyed before orb, however body ends
+      decltype(hand)& h;
+      ~Unhand() { h(nullptr); }
+    } unhand{hand};
     body(orb, [&](const std::string& key) {
       if (!options.naming.empty()) orb.bindName(key);
-      running = &orb;
+      hand(&orb);
       std::cout << name << " " << orb.address(key) << std::endl;
     });
-    running = nullptr;
   } catch (const CORBA::Exception& e) {
     std::cerr << "ves-" << name << ": " << e._name() << "\n";
     return 1;

@@ -2,7 +2,10 @@
 
 #include <btBulletDynamicsCommon.h>
 
+#include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 namespace ves::core {
@@ -21,9 +24,27 @@ struct Physics::Impl {
   // tree rebuilt its leaves for every moving box every frame.
   // No ray accelerator: VES casts its rays on its own grid (Bullet rayTest still
   // works, by testing every object, for the tests that compare with it).
-  btAxisSweep3 broadphase{btVector3(-4096, -4096, -64), btVector3(4096, 4096, 64), 1024, nullptr, true};
+  // 16-bit handles while they suffice (the thesis case's broadphase, unchanged),
+  // 32-bit beyond; both hand out handles in the same order.
+  std::unique_ptr<btBroadphaseInterface> broadphase;
   btSequentialImpulseConstraintSolver solver;
-  btDiscreteDynamicsWorld world{&dispatcher, &broadphase, &solver, &config};
+  std::unique_ptr<btDiscreteDynamicsWorld> worldPtr;
+  btDiscreteDynamicsWorld& world;
+
+  explicit Impl(std::size_t capacity)
+      : broadphase(makeBroadphase(capacity)),
+        worldPtr(std::make_unique<btDiscreteDynamicsWorld>(&dispatcher, broadphase.get(), &solver, &config)),
+        world(*worldPtr) {}
+  ~Impl() { worldPtr.reset(); }
+
+  static std::unique_ptr<btBroadphaseInterface> makeBroadphase(std::size_t capacity) {
+    const btVector3 lo(-4096, -4096, -64), hi(4096, 4096, 64);
+    constexpr std::size_t kShortHandles = 16000;
+    const std::size_t handles = std::max<std::size_t>(capacity, 1024);
+    if (handles <= kShortHandles)
+      return std::make_unique<btAxisSweep3>(lo, hi, static_cast<unsigned short>(handles), nullptr, true);
+    return std::make_unique<bt32BitAxisSweep3>(lo, hi, static_cast<unsigned int>(handles), nullptr, true);
+  }
   std::vector<std::unique_ptr<btCollisionShape>> shapes;
   std::vector<std::unique_ptr<btRigidBody>> bodies;
   std::vector<bool> inWorld;
@@ -38,7 +59,8 @@ static btTransform transformOf(double x, double y, double z, double yaw) {
   return t;
 }
 
-Physics::Physics(double timestep) : impl_(std::make_unique<Impl>()), timestep_(timestep) {
+Physics::Physics(double timestep, std::size_t capacity)
+    : impl_(std::make_unique<Impl>(capacity)), timestep_(timestep), capacity_(std::max<std::size_t>(capacity, 1024)) {
   impl_->world.setGravity(btVector3(0, 0, 0));
   // Static bodies never move; Bullet would otherwise refresh their bounds every step.
   impl_->world.setForceUpdateAllAabbs(false);
@@ -53,6 +75,8 @@ Physics::~Physics() {
 }
 
 int Physics::addBox(const BoxBody& s) {
+  if (impl_->bodies.size() >= capacity_)
+    throw std::length_error("the world was sized for " + std::to_string(capacity_) + " bodies and one more was added");
   auto shape = std::make_unique<btBoxShape>(btVector3(btScalar(s.hx), btScalar(s.hy), btScalar(s.hz)));
   // Sharp corners: a margin would round them, and box-box contacts (Bullet's
   // dedicated box-box detector) do not need one.
@@ -85,6 +109,7 @@ int Physics::addBox(const BoxBody& s) {
 }
 
 void Physics::addGround(double z) {
+  if (impl_->bodies.size() >= capacity_) throw std::length_error("no room for the ground body");
   auto shape = std::make_unique<btStaticPlaneShape>(btVector3(0, 0, 1), btScalar(z));
   btRigidBody::btRigidBodyConstructionInfo info(0, nullptr, shape.get());
   auto body = std::make_unique<btRigidBody>(info);

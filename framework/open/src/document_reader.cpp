@@ -19,11 +19,11 @@
 #include <cstdlib>
 #include <fstream>
 #include <mutex>
-#include <regex>
 #include <sstream>
 
 #include "ves/open/document_error.h"
 #include "ves/open/install_layout.h"
+#include "plain_message.h"
 
 namespace ves::open {
 namespace x = xercesc;
@@ -64,12 +64,20 @@ struct StopParse {
 
 class TreeBuilder : public x::DefaultHandler {
  public:
+  static constexpr std::size_t kMaxDepth = 64;
   explicit TreeBuilder(std::string source) : source_(std::move(source)) {}
 
   void setDocumentLocator(const x::Locator* const locator) override { locator_ = locator; }
 
   void startElement(const XMLCh* const, const XMLCh* const localname, const XMLCh* const,
                     const x::Attributes& attrs) override {
+    // Elements are kept on a stack, not by recursion; the limit keeps the
+    // finished tree's (recursive) copies and destruction shallow.
+    if (stack_.size() >= kMaxDepth) {
+      int line = locator_ ? static_cast<int>(locator_->getLineNumber()) : 1;
+      int col = locator_ ? static_cast<int>(locator_->getColumnNumber()) : 1;
+      throw StopParse{line, col, "elements nested more than " + std::to_string(kMaxDepth) + " deep", {}};
+    }
     Element e;
     e.name = utf8(localname);
     e.source = source_;
@@ -136,29 +144,61 @@ std::size_t offsetOf(std::string_view text, int line, int column) {
   return std::min(text.size(), off + static_cast<std::size_t>(std::max(0, column - 1)));
 }
 
+bool nameStart(char c) { return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || c == '_'; }
+bool nameChar(char c) { return nameStart(c) || (c >= '0' && c <= '9') || c == '.' || c == '-'; }
+
 // Xerces reports attribute faults just past the start tag's '>' and does not
 // say which attribute; find the tag there and name the attribute whose value
-// the message quotes (or the one it names).
+// the message quotes ("attribute 'count' of <agents>"), or the element ("in
+// <agents>"). A plain left-to-right scan: the
+// text is untrusted, so nothing here may backtrack, recurse or copy it whole.
 std::string blameAttribute(std::string_view text, int line, int column, const std::string& message) {
+  constexpr std::size_t kMaxTag = 64 * 1024;  // a start tag longer than this is not worth a better message
   std::size_t end = offsetOf(text, line, column);
   if (end == 0) return {};
   std::size_t lt = text.rfind('<', end - 1);
-  if (lt == std::string_view::npos) return {};
-  std::string tag(text.substr(lt, end - lt));
-  static const std::regex nameRe(R"(^<([A-Za-z_][\w.-]*))");
-  std::smatch m;
-  if (!std::regex_search(tag, m, nameRe)) return {};
-  std::string element = m[1];
-  if (message.find("attribute '") != std::string::npos) return " (in <" + element + ">)";
-  static const std::regex quoted(R"('([^']*)')");
-  if (!std::regex_search(message, m, quoted)) return " (in <" + element + ">)";
-  std::string value = m[1];
-  static const std::regex attrRe(R"(([A-Za-z_][\w.-]*)\s*=\s*(\"([^\"]*)\"|'([^']*)'))");
-  for (auto it = std::sregex_iterator(tag.begin(), tag.end(), attrRe); it != std::sregex_iterator(); ++it) {
-    std::string v = (*it)[3].matched ? (*it)[3].str() : (*it)[4].str();
-    if (v == value) return " (attribute '" + (*it)[1].str() + "' of <" + element + ">)";
+  if (lt == std::string_view::npos || end - lt > kMaxTag) return {};
+  std::string_view tag = text.substr(lt, end - lt);
+  std::size_t i = 1;
+  if (i >= tag.size() || !nameStart(tag[i])) return {};
+  while (i < tag.size() && nameChar(tag[i])) ++i;
+  if (i - 1 > 256) return {};
+  const std::string element(tag.substr(1, i - 1));
+  const std::string inElement = "in <" + element + ">";
+  if (message.find("attribute '") != std::string::npos) return inElement;
+  const std::size_t q0 = message.find('\'');
+  const std::size_t q1 = q0 == std::string::npos ? q0 : message.find('\'', q0 + 1);
+  if (q1 == std::string::npos) return inElement;
+  const std::string_view value = std::string_view(message).substr(q0 + 1, q1 - q0 - 1);
+  // name = "value" | name = 'value', one after another.
+  while (i < tag.size()) {
+    while (i < tag.size() && !nameStart(tag[i])) ++i;
+    const std::size_t n0 = i;
+    while (i < tag.size() && nameChar(tag[i])) ++i;
+    const std::string_view name = tag.substr(n0, i - n0);
+    while (i < tag.size() && (tag[i] == ' ' || tag[i] == '\t' || tag[i] == '\n' || tag[i] == '\r')) ++i;
+    if (i >= tag.size() || tag[i] != '=') continue;
+    ++i;
+    while (i < tag.size() && (tag[i] == ' ' || tag[i] == '\t' || tag[i] == '\n' || tag[i] == '\r')) ++i;
+    if (i >= tag.size() || (tag[i] != '"' && tag[i] != '\'')) continue;
+    const char quote = tag[i++];
+    const std::size_t v0 = i;
+    while (i < tag.size() && tag[i] != quote) ++i;
+    if (tag.substr(v0, i - v0) == value && name.size() <= 256)
+      return "attribute '" + std::string(name) + "' of <" + element + ">";
+    ++i;
   }
-  return " (in <" + element + ">)";
+  return inElement;
+}
+
+// "attribute 'count' of <agents> must be at least 1 (got '0')", or Xerces's
+// own words with where they apply.
+std::string describeFault(std::string_view text, const StopParse& s) {
+  const std::string where = blameAttribute(text, s.line, s.column, s.message);
+  const std::string plain = plainSchemaMessage(s.message);
+  if (where.empty()) return plain;
+  if (plain != s.message && where.rfind("attribute", 0) == 0) return where + " " + plain;
+  return plain + " (" + where + ")";
 }
 
 }  // namespace
@@ -263,7 +303,7 @@ Element DocumentReader::readString(std::string_view text, std::string_view sourc
   try {
     reader->parse(input);
   } catch (const StopParse& s) {
-    throw DocumentError(source, s.line, s.column, s.message + blameAttribute(text, s.line, s.column, s.message));
+    throw DocumentError(source, s.line, s.column, describeFault(text, s));
   } catch (const x::SAXParseException& e) {
     throw DocumentError(source, static_cast<int>(e.getLineNumber()), static_cast<int>(e.getColumnNumber()),
                         utf8(e.getMessage()));

@@ -85,6 +85,10 @@ Simulation::Simulation(const open::Scenario& scenario, const Registry& registry)
   core::WorldConfig config = worldPlugin_->configure(scenario_, registry);
   config.seed = scenario_.run.seed;
   config.timestep = scenario_.run.timestep;
+  if (config.bodies > core::WorldConfig::kMaxBodies)
+    throw open::DocumentError(scenario_.world.origin.source, scenario_.world.origin.line, scenario_.world.origin.column,
+                              "this world would hold " + std::to_string(config.bodies) + " bodies; VES supports at most " +
+                                  std::to_string(core::WorldConfig::kMaxBodies));
   world_ = std::make_unique<core::World>(config);
 
   BuildContext ctx{*world_, scenario_, registry};

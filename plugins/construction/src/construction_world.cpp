@@ -109,6 +109,8 @@ class ConstructionWorld final : public plugin::WorldPlugin, public vc::Site {
     c.minY = -depth_ / 2 - t;
     c.maxY = depth_ / 2 + t;
     c.cellSize = cellSize_;
+    // ground, four walls, the seed and the free blocks, the agents
+    c.bodies = 5 + 1 + static_cast<std::size_t>(s.blocks.count) + static_cast<std::size_t>(s.agents.count);
     return c;
   }
 

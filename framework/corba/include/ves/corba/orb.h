@@ -5,6 +5,7 @@
 // naming service. CORBA headers stay in framework/corba and servers/.
 #include <omniORB4/CORBA.h>
 
+#include <atomic>
 #include <string>
 
 namespace ves::corba {
@@ -45,6 +46,7 @@ class Orb {
   OrbOptions options_;
   CORBA::ORB_var orb_;
   PortableServer::POA_var poa_;
+  std::atomic<bool> shutdownAsked_{false};
 };
 
 }  // namespace ves::corba

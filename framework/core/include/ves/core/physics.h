@@ -2,6 +2,7 @@
 // Bullet dynamics for planar worlds: boxes slide and spin on the floor, never
 // leave it. Bullet headers stay in physics.cpp so the core's users do not
 // parse them.
+#include <cstddef>
 #include <memory>
 
 namespace ves::core {
@@ -23,7 +24,9 @@ struct Pose {
 
 class Physics {
  public:
-  explicit Physics(double timestep);
+  // capacity: the most bodies (ground included) this world will hold; adding
+  // more throws std::length_error.
+  Physics(double timestep, std::size_t capacity);
   ~Physics();
   Physics(const Physics&) = delete;
   Physics& operator=(const Physics&) = delete;
@@ -57,6 +60,7 @@ class Physics {
   struct Impl;
   std::unique_ptr<Impl> impl_;
   double timestep_;
+  std::size_t capacity_;
 };
 
 }  // namespace ves::core

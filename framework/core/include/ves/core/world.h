@@ -28,6 +28,10 @@ struct WorldConfig {
   double cellSize = 1.0;
   double timestep = 1.0 / 60.0;
   std::uint64_t seed = 1;
+  // Bodies the world will hold, the ground included: Bullet's broadphase is
+  // sized for them once, so world plugins say how many they will add.
+  std::size_t bodies = 1024;
+  static constexpr std::size_t kMaxBodies = 1'000'000;
 };
 
 struct BoxEntity {

@@ -1,0 +1,28 @@
+#pragma once
+// The options of a worker unit, worded once for `ves-unit` and for `ves unit`
+// (which execs ves-unit, so a unit never loads the rendering libraries).
+#include <CLI/CLI.hpp>
+#include <string>
+#include <vector>
+
+namespace ves::servers {
+
+struct UnitOptions {
+  std::string engine = "corbaloc::127.0.0.1:17402/Engine";
+  std::string listen = "127.0.0.1";
+  std::string name;  // default unit-PID
+
+  std::vector<std::string> toArgs() const {
+    std::vector<std::string> a = {"--ce", engine, "--listen", listen};
+    if (!name.empty()) a.insert(a.end(), {"--name", name});
+    return a;
+  }
+};
+
+inline void addUnitOptions(CLI::App& app, UnitOptions& o) {
+  app.add_option("--ce", o.engine, "the engine's address (corbaloc::HOST:PORT/Engine or corbaname)");
+  app.add_option("--listen", o.listen, "address the engine reaches this unit on");
+  app.add_option("--name", o.name, "name recorded with each run (default unit-PID)");
+}
+
+}  // namespace ves::servers
