@@ -1,11 +1,15 @@
 // ves validate FILE...: schema-checks every file; scenarios are also checked
-// against the plugins (labels, parameters) and the world's rules (shape).
+// against the plugins (labels, parameters) and the world's rules (shape), and
+// sweeps as ves sweep checks them before any run.
 #include <iostream>
 
 #include "commands.h"
 #include "ves/open/document_error.h"
 #include "ves/open/scenario.h"
+#include "ves/open/scenario_loader.h"
+#include "ves/open/sweep.h"
 #include "ves/plugin/simulation.h"
+#include "ves/plugin/sweep_check.h"
 
 namespace ves::cli {
 
@@ -18,7 +22,10 @@ void addValidateCommand(CLI::App& app, CliContext& ctx, int& result) {
     for (const std::string& f : *files) {
       int code = guarded([&] {
         open::Element root = ctx.reader().readFile(f);
-        if (root.name == "scenario") plugin::Simulation check(open::Scenario::fromElement(root), ctx.registry());
+        if (root.name == "scenario") plugin::Simulation check(open::loadScenario(ctx.reader(), f, {}), ctx.registry());
+        // A sweep is checked as ves sweep checks it: its scenario, and every axis value against the plugins.
+        if (root.name == "sweep")
+          plugin::checkSweep(open::Sweep::fromElement(open::Sweep::resolve(ctx.reader(), f)), ctx.reader(), ctx.registry());
         std::cout << f << ": ok (" << root.name << ")\n";
         return kOk;
       });

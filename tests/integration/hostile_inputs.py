@@ -15,9 +15,10 @@ import subprocess
 import sys
 import tempfile
 
-from common import Checks, args, free_port_base, start_session, wait_gone
+from common import Checks, args, free_port_base, process_gone, start_session, wait_gone
 
 a = args()
+a.source, a.data, a.ves = (os.path.abspath(p) for p in (a.source, a.data, a.ves))
 checks = Checks("hostile_inputs")
 scenario = os.path.join(a.source, "xml/scenarios/thesis-testcase.xml")
 quick = os.path.join(a.source, "xml/sweeps/thesis-quick.xml")
@@ -44,7 +45,8 @@ os.mkdir(os.path.join(work, "user-folder"))
 for name, text in [("user-folder/notes.txt", "mine\n"), ("results.csv", "a,b\n1,2\n"), ("user-folder/frame-x.png", "not VES's")]:
     with open(os.path.join(work, name), "w") as f:
         f.write(text)
-doc("not-a-database.sqlite", "just text\n")
+with open(os.path.join(work, "not-a-database.sqlite"), "w") as f:
+    f.write("just text\n")
 os.mkfifo(os.path.join(docs, "fifo.xml"))
 shutil.copy(scenario, os.path.join(docs, "good.xml"))
 
@@ -85,10 +87,10 @@ DOCUMENTS = [
     (variant("duplicate-label.xml", '<sensor label="site"', '<sensor label="block"'), r"duplicate sensor label 'block'"),
     (variant("unknown-param.xml", 'repulsion="1"', 'repulsion="1" warp="9"'), r"no parameter 'warp'"),
     (variant("frames-max-zero.xml", 'frames-max="200000"', 'frames-max="0"'), r"frames-max"),
-    (doc("empty-sweep.xml", f"<sweep name='s' scenario='{scenario}'><axis path='agents.count'/></sweep>"), r": "),
-    (doc("sweep-bad-path.xml", f"<sweep name='s' scenario='{scenario}'><axis path='agents.cnt' from='1' to='2'/></sweep>"), r"agents.cnt"),
-    (doc("sweep-backwards.xml", f"<sweep name='s' scenario='{scenario}'><axis path='agents.count' from='9' to='2'/></sweep>"), r": "),
-    (doc("sweep-self.xml", "<sweep name='s' scenario='sweep-self.xml'><axis path='agents.count' from='1' to='2'/></sweep>"), r": "),
+    (doc("empty-sweep.xml", f"<sweep name='s' scenario='{scenario}' database='s.sqlite'><axis path='agents.count'/></sweep>"), r": "),
+    (doc("sweep-bad-path.xml", f"<sweep name='s' scenario='{scenario}' database='s.sqlite'><axis path='agents.cnt' from='1' to='2'/></sweep>"), r"agents.cnt"),
+    (doc("sweep-backwards.xml", f"<sweep name='s' scenario='{scenario}' database='s.sqlite'><axis path='agents.count' from='9' to='2'/></sweep>"), r": "),
+    (doc("sweep-self.xml", "<sweep name='s' scenario='sweep-self.xml' database='s.sqlite'><axis path='agents.count' from='1' to='2'/></sweep>"), r": "),
 ]
 for name in ["malformed.xml", "unknown-element.xml", "out-of-range.xml", "external-entity.xml", "entity-bomb.xml",
              "binary.xml", "empty.xml", "unknown-plugin.xml", "scenarios/hole.xml", "scenarios/few-blocks.xml",
@@ -244,7 +246,7 @@ for argv in [["set", "a" * 100_000 + ".b", "1"], ["set", "agents.count", "9" * 1
                  f"ctl {argv[0]} hostile: exit 2, one line: {r.returncode} {[l[:200] for l in lines]}")
     checks.check(ctl("state").returncode == 0, f"after ctl {argv[0]}: the session serves")
 checks.check(not os.path.exists(os.path.join(work, "x.png")), "no frame written for refused requests")
-checks.check(all(not wait_gone([p], timeout=0) for p in pids), "all four servers still running")
+checks.check(not any(process_gone(p) for p in pids), "all four servers still running")
 
 # ves ctl shutdown after those: every server stops, and none dies noisily.
 r = ctl("shutdown")

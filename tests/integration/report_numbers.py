@@ -6,6 +6,7 @@ fit recovers a known curve."""
 import csv
 import math
 import os
+import subprocess
 import sqlite3
 import statistics
 import tempfile
@@ -78,6 +79,15 @@ if f20:
 checks.check(f20 is not None and abs(r2 - float(f20["R2"])) < 1e-6, f"R2 is 1 - SSE/SST of the fitted curve: {f20}")
 r = run(a.ves, "report", db, "--out", os.path.join(tmp, "old"), "--sweep", "older", "--no-plots")
 checks.check(r.returncode == 2 and "has no runs yet" in r.stderr, f"an empty sweep is a clear error: {r.stderr}")
+# A plotting step that fails loses only the plots: the tables are written first.
+env = dict(os.environ, VES_PYTHON="/bin/false")
+broken = os.path.join(tmp, "broken-plots")
+r = subprocess.run([a.ves, "report", db, "--out", broken], capture_output=True, text=True, env=env, timeout=120)
+lines = r.stderr.strip().splitlines()
+checks.check(r.returncode == 1 and len(lines) == 1 and "plotting script failed" in lines[0] and "tables are written" in lines[0],
+             f"a failing plot step is reported in one line: {r.returncode} {lines}")
+left = sorted(os.listdir(broken)) if os.path.isdir(broken) else []
+checks.check(left == ["fits.csv", "table.csv", "table.md"], f"the tables survive a failing plot step, nothing else is left: {left}")
 r = run(a.ves, "report", os.path.join(tmp, "nope.sqlite"))
 checks.check(r.returncode == 2 and "nope.sqlite: no such database" in r.stderr and not os.path.exists(os.path.join(tmp, "nope.sqlite")),
              f"a missing database is a clear error and is not created: {r.stderr}")

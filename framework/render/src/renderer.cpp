@@ -16,7 +16,8 @@ CameraSpec CameraSpec::parse(const std::string& text) {
   if (text == "top") c.kind = Kind::top;
   else if (text == "perspective") c.kind = Kind::perspective;
   else if (text == "follow") c.kind = Kind::follow;
-  else if (text.rfind("follow:", 0) == 0 && text.size() > 7 && text.find_first_not_of("0123456789", 7) == std::string::npos) {
+  else if (text.rfind("follow:", 0) == 0 && text.size() > 7 && text.size() <= 16 &&
+           text.find_first_not_of("0123456789", 7) == std::string::npos) {  // at most 9 digits: fits an int
     c.kind = Kind::follow;
     c.agent = std::stoi(text.substr(7));
   } else {

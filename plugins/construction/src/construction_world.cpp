@@ -1,6 +1,7 @@
 // The construction world of the thesis: a walled arena, unit blocks, agents,
 // a seed block and a target shape. It owns the rules of the world: what a
 // pick-up or an attach needs, how a carried block rides, when the run is done.
+#include <charconv>
 #include <cmath>
 #include <fstream>
 #include <optional>
@@ -31,7 +32,17 @@ const core::Colour kWall{0.55f, 0.55f, 0.6f, 0.35f};
 
 enum class Role : std::uint8_t { none, wall, freeBlock, carried, attached, agent };
 
+// The ray grid's cells are allocated up front: bound them before building.
+constexpr double kMaxGridCells = 16.0 * 1024 * 1024;
+
+// Any path a scenario names: only a regular file of sensible size is read
+// (not a folder, a FIFO that would block, or /dev/zero that never ends).
 std::vector<std::string> readShapeFile(const std::filesystem::path& p) {
+  constexpr std::uintmax_t kMaxShapeBytes = 1 << 20;
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(p, ec)) throw std::invalid_argument("'" + p.string() + "' is not a file");
+  if (std::filesystem::file_size(p, ec) > kMaxShapeBytes)
+    throw std::invalid_argument("'" + p.string() + "' is over " + std::to_string(kMaxShapeBytes) + " bytes");
   std::ifstream in(p);
   std::vector<std::string> rows;
   std::string line;
@@ -68,12 +79,23 @@ class ConstructionWorld final : public plugin::WorldPlugin, public vc::Site {
       if (!std::filesystem::exists(f)) f = open::shareDir() / "shapes" / s.shape.file;
       if (!std::filesystem::exists(f))
         throw fail("shape file '" + s.shape.file + "' not found next to the scenario or in share/ves/shapes");
-      rows = readShapeFile(f);
+      try {
+        rows = readShapeFile(f);
+      } catch (const std::invalid_argument& e) {
+        throw fail(std::string("shape file ") + e.what());
+      }
     }
     std::optional<std::pair<int, int>> seed;
     if (!s.shape.seed.empty()) {
-      auto comma = s.shape.seed.find(',');
-      seed = {std::stoi(s.shape.seed.substr(0, comma)), std::stoi(s.shape.seed.substr(comma + 1))};
+      // The schema allows only "digits,digits"; the numbers may still be too long.
+      const std::string& t = s.shape.seed;
+      const auto comma = t.find(',');
+      int c = 0, r = 0;
+      const auto a = std::from_chars(t.data(), t.data() + comma, c);
+      const auto b = std::from_chars(t.data() + comma + 1, t.data() + t.size(), r);
+      if (a.ec != std::errc() || b.ec != std::errc() || c > 100000 || r > 100000)
+        throw fail("seed '" + t + "' is out of range (column and row at most 100000)");
+      seed = {c, r};
     }
     try {
       shape_ = vc::Shape::fromRows(rows, seed);
@@ -109,6 +131,12 @@ class ConstructionWorld final : public plugin::WorldPlugin, public vc::Site {
     c.minY = -depth_ / 2 - t;
     c.maxY = depth_ / 2 + t;
     c.cellSize = cellSize_;
+    const double cells = std::ceil((c.maxX - c.minX) / c.cellSize) * std::ceil((c.maxY - c.minY) / c.cellSize);
+    if (cells > kMaxGridCells)
+      throw open::DocumentError(s.world.origin.source, s.world.origin.line, s.world.origin.column,
+                                "an arena of " + std::to_string(width_) + " x " + std::to_string(depth_) + " ft with grid-cell " +
+                                    std::to_string(cellSize_) + " needs " + std::to_string(static_cast<long long>(cells)) +
+                                    " ray-grid cells; at most " + std::to_string(kMaxGridCells) + " (raise grid-cell)");
     // ground, four walls, the seed and the free blocks, the agents
     c.bodies = 5 + 1 + static_cast<std::size_t>(s.blocks.count) + static_cast<std::size_t>(s.agents.count);
     return c;
@@ -333,8 +361,8 @@ class ConstructionWorld final : public plugin::WorldPlugin, public vc::Site {
 
 VES_PLUGIN(world, ConstructionWorld, "construction",
            "Walled arena with unit blocks, agents and a seed block; agents build the target shape.",
-           ves::param::real("arena-width", 51, "ft", "inner width of the arena (x)", 4.0),
-           ves::param::real("arena-depth", 51, "ft", "inner depth of the arena (y)", 4.0),
+           ves::param::real("arena-width", 51, "ft", "inner width of the arena (x)", 4.0, 4000.0),
+           ves::param::real("arena-depth", 51, "ft", "inner depth of the arena (y)", 4.0, 4000.0),
            ves::param::real("wall-height", 51, "ft", "height of the walls", 0.1),
            ves::param::real("friction", 0.5, "", "friction of walls", 0.0),
            ves::param::real("clearance", 1.6, "ft", "free margin around the shape's bounding box at placement", 0.0),
