@@ -86,7 +86,10 @@ class ConductorServant final : public POA_ves::Conductor {
       Changing c(cache_);
       forward([&](::ves::Explorer_ptr e) { e->set(path, value); });
     }
+    // Only the latest value of a path matters to a restarted explorer; keeping
+    // every one would grow without bound under a client that sets in a loop.
     std::lock_guard<std::mutex> l(m_);
+    std::erase_if(sets_, [&](const auto& s) { return s.first == path; });
     sets_.emplace_back(path, value);
   }
   char* state() override {

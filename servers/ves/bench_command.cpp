@@ -157,6 +157,7 @@ void addBenchCommand(CLI::App& app, CliContext& ctx, int& result) {
   auto reps = std::make_shared<int>(3);
   fr->add_option("--repetitions", *reps, "measurements per count; the median is reported")->check(wholeBetween(1, 100));
   addBenchCtl(*cmd, result);
+  addBenchSoak(*cmd, ctx, result);
   auto* rd = cmd->add_subcommand("render", "rendered and recorded frames per second");
   auto rframes = std::make_shared<int>(600);
   rd->add_option("--scenario", *file, "scenario (default: thesis-testcase)");

@@ -14,6 +14,7 @@ void addBenchCommand(CLI::App& app, CliContext& ctx, int& result);
 void addCtlCommand(CLI::App& app, CliContext& ctx, int& result);
 void addSessionCommand(CLI::App& app, CliContext& ctx, int& result);
 void addBenchCtl(CLI::App& bench, int& result);
+void addBenchSoak(CLI::App& bench, CliContext& ctx, int& result);
 void addSweepCommand(CLI::App& app, CliContext& ctx, int& result);
 void addReportCommand(CLI::App& app, CliContext& ctx, int& result);
 

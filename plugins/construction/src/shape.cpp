@@ -30,6 +30,11 @@ std::string cellText(Cell c) {
 
 Shape Shape::fromRows(const std::vector<std::string>& rows, std::optional<std::pair<int, int>> seedOverride) {
   if (rows.empty()) throw std::invalid_argument("the shape has no rows");
+  // Larger than any arena VES builds (4000 ft); also keeps width x height in range.
+  constexpr std::size_t kMaxSide = 4096;
+  if (rows.size() > kMaxSide) throw std::invalid_argument("the shape has more than 4096 rows");
+  for (const std::string& row : rows)
+    if (row.size() > kMaxSide) throw std::invalid_argument("a shape row is longer than 4096 cells");
   std::optional<std::pair<int, int>> seed = seedOverride;
   int seeds = 0;
   for (int r = 0; r < static_cast<int>(rows.size()); ++r)

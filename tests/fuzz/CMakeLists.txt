@@ -1,0 +1,29 @@
+# libFuzzer targets for every reader of untrusted text. A project of its own,
+# built with clang by scripts/fuzz (the main build uses g++ and no fuzzer
+# runtime); it compiles the readers' sources straight from the tree.
+cmake_minimum_required(VERSION 3.25)
+project(VESFuzz LANGUAGES CXX)
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+find_package(XercesC REQUIRED)
+
+get_filename_component(top ${CMAKE_CURRENT_SOURCE_DIR}/../.. ABSOLUTE)
+set(sanitizers -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+add_compile_options(-g -O1 ${sanitizers} -fsanitize=fuzzer-no-link)
+add_link_options(${sanitizers} -fsanitize=fuzzer)
+
+file(GLOB open_sources ${top}/framework/open/src/*.cpp)
+add_library(fuzz_open STATIC ${open_sources})
+target_include_directories(fuzz_open PUBLIC ${top}/framework/open/include)
+target_link_libraries(fuzz_open PUBLIC XercesC::XercesC)
+
+add_library(fuzz_shape_lib STATIC ${top}/plugins/construction/src/shape.cpp)
+target_include_directories(fuzz_shape_lib PUBLIC ${top}/plugins/construction/include ${top}/framework/core/include)
+
+foreach(t scenario sweep command state shape parameter_path set_value)
+  add_executable(fuzz_${t} fuzz_${t}.cpp)
+  target_link_libraries(fuzz_${t} PRIVATE fuzz_open)
+  target_compile_definitions(fuzz_${t} PRIVATE VES_FUZZ_SCHEMA="${top}/xml/schema/ves.xsd"
+                                               VES_FUZZ_SCENARIO="${top}/xml/scenarios/thesis-testcase.xml")
+endforeach()
+target_link_libraries(fuzz_shape PRIVATE fuzz_shape_lib)

@@ -1,0 +1,1 @@
+<command name="set"><data name="path"><string>agents.count</string></data><data name="value"><string>4</string></data></command>

@@ -1,0 +1,1 @@
+<command name="step"><data name="frames"><integer>5</integer></data></command>

@@ -1,0 +1,3 @@
+<scenario name="broken">
+  <run seed="1">
+</scenario>

@@ -1,0 +1,17 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<scenario name="negative-range">
+  <run seed="1" frames-max="5000"/>
+  <world plugin="construction"/>
+  <blocks count="24"/>
+  <shape file="diamond-3.shape"/>
+  <structure plugin="communicating-blocks"/>
+  <agents count="2">
+    <controller plugin="builder"/>
+    <avoidance plugin="vff"/>
+    <sensor label="hold" plugin="hold"/>
+    <sensor label="block" plugin="colour-detector" colour="white" range="-5"/>
+    <sensor label="site" plugin="colour-detector" colour="dark-grey" range="36"/>
+    <sensor label="obstacle" plugin="sonar-ring"/>
+    <sensor label="perimeter" plugin="perimeter"/>
+  </agents>
+</scenario>

@@ -1,0 +1,8 @@
+<scenario name="x">
+  <run seed="1"/>
+  <world plugin="construction"/>
+  <blocks count="24" mass="-1"/>
+  <shape file="diamond-3.shape"/>
+  <structure plugin="communicating-blocks"/>
+  <agents count="2"><controller plugin="builder"/></agents>
+</scenario>

@@ -1,0 +1,5 @@
+<scenario name="x">
+  <run/>
+  <world plugin="construction"/>
+  <gravity value="32.2"/>
+</scenario>

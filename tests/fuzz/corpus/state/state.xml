@@ -1,0 +1,1 @@
+<state scenario="thesis-testcase" frame="1805" running="false" completed="false" blocks-placed="3" blocks-total="24"><agent index="0" x="1.5" y="-2.25" mode="searching" holding="true" blocks-placed="1"/><agent index="1" x="0" y="0"/></state>
