@@ -12,14 +12,21 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
-option(VES_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+set(VES_SANITIZE OFF CACHE STRING "OFF, address (ASan + UBSan; ON means the same) or thread (TSan)")
+set_property(CACHE VES_SANITIZE PROPERTY STRINGS OFF address thread)
 option(VES_TESTS "Build the tests" ON)
 option(VES_BENCHMARKS "Build the benchmarks" ON)
 
 add_compile_options(-Wall -Wextra)
-if(VES_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+if(VES_SANITIZE STREQUAL "address" OR VES_SANITIZE STREQUAL "ON")
+  # Undefined behaviour stops the program, so a test cannot pass over it.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
+elseif(VES_SANITIZE STREQUAL "thread")
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
+elseif(NOT VES_SANITIZE STREQUAL "OFF")
+  message(FATAL_ERROR "VES_SANITIZE must be OFF, address or thread, not '${VES_SANITIZE}'")
 endif()
 
 # The build tree mirrors an install prefix, so binaries find plugins and schemas

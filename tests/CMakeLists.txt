@@ -52,3 +52,17 @@ set_tests_properties(sweep_netns PROPERTIES SKIP_RETURN_CODE 77)
 add_test(NAME sdk COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/integration/sdk.py
          --ves $<TARGET_FILE:ves> --source ${PROJECT_SOURCE_DIR} --data ${CMAKE_CURRENT_SOURCE_DIR}/data --build ${CMAKE_BINARY_DIR})
 set_tests_properties(sdk PROPERTIES TIMEOUT 900)
+
+# The servers' tests: ThreadSanitizer runs these (scripts/sanitize thread).
+set_tests_properties(session_control session_naming session_rebuild hostile_inputs sweeps sweep_netns
+                     PROPERTIES LABELS servers)
+set_tests_properties(hostile_inputs PROPERTIES TIMEOUT 900)
+
+# A short soak: a session under mixed load answers every call and keeps its
+# descriptors (the full 10-minute figures come from ves bench soak).
+add_test(NAME soak_short COMMAND ves bench soak --minutes 0.3)
+set_tests_properties(soak_short PROPERTIES LABELS servers TIMEOUT 300)
+
+# Every fuzz target for 20 s, built with clang in a folder of its own.
+add_test(NAME fuzz COMMAND ${PROJECT_SOURCE_DIR}/scripts/fuzz 20)
+set_tests_properties(fuzz PROPERTIES LABELS fuzz TIMEOUT 1800 ENVIRONMENT VES_FUZZ_BUILD=${CMAKE_BINARY_DIR}/fuzz)

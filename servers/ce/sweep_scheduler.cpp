@@ -58,9 +58,12 @@ std::string SweepScheduler::submit(const std::string& xml) {
   if (stopping_) throw std::runtime_error("the engine is shutting down");
   if (auto it = sweeps_.find(job->id); it != sweeps_.end()) {
     if (!it->second->finished() && !it->second->cancelled) return job->id;  // running here: nothing changes
-    // Kept, not freed: a cancelled sweep's last runs may still be on units.
-    retired_.push_back(std::move(it->second));
+    // A cancelled sweep's last runs may still be on units: kept until they are
+    // back. Otherwise the old job is freed when the new one takes its place.
+    if (it->second->running > 0) retired_.push_back(std::move(it->second));
   }
+  // Retired jobs with nothing left on units are referred to by no task.
+  std::erase_if(retired_, [](const std::unique_ptr<SweepJob>& j) { return j->running == 0; });
   job->store = storeFor(job->spec.database);
   const std::set<std::size_t> done = job->store->begin(job->spec, job->id, xml);
   job->runs = job->spec.expand();
@@ -187,6 +190,9 @@ void SweepScheduler::dispatch(UnitSlot& unit) {
 
 void SweepScheduler::finish(Task& task, results::RunRecord rec) {
   SweepJob& j = *task.sweep;
+  // Once this run is counted the job may be freed by a resubmission: what the
+  // events need is copied while the run still holds it.
+  const std::string sweepId = j.id, runIndex = std::to_string(rec.run->index);
   bool fresh = false;
   try {
     fresh = j.store->commit(j.id, j.spec, rec);
@@ -211,8 +217,8 @@ void SweepScheduler::finish(Task& task, results::RunRecord rec) {
     done = std::to_string(j.done + j.skipped + j.failed);
     total = std::to_string(j.runs.size());
   }
-  events_.publish(open::eventXml("run-completed", 0, {{"sweep", j.id}, {"run", std::to_string(rec.run->index)}, {"done", done}, {"total", total}}));
-  if (complete) events_.publish(open::eventXml("sweep-completed", 0, {{"sweep", j.id}}));
+  events_.publish(open::eventXml("run-completed", 0, {{"sweep", sweepId}, {"run", runIndex}, {"done", done}, {"total", total}}));
+  if (complete) events_.publish(open::eventXml("sweep-completed", 0, {{"sweep", sweepId}}));
 }
 
 void SweepScheduler::retryOrFail(Task task, const std::string& failure) {
