@@ -2,6 +2,8 @@
 
 #include <omniORB4/omniORB.h>
 
+#include <malloc.h>
+
 #include <filesystem>
 #include <iostream>
 
@@ -52,6 +54,10 @@ std::string SweepScheduler::submit(const std::string& xml) {
   auto job = std::make_unique<SweepJob>();
   job->spec = open::Sweep::fromElement(root);
   plugin::checkSweep(job->spec, reader_, registry_);
+  // Checking built a world per axis value on this request's thread; glibc keeps
+  // what they freed in that thread's arena, and each ORB thread has its own, so
+  // a server submitted to from many connections would hold every arena's peak.
+  malloc_trim(0);
   job->id = job->spec.id();
   if (job->spec.database.empty()) job->spec.database = defaultDatabase_;
   std::lock_guard<std::mutex> l(m_);
@@ -169,6 +175,14 @@ void SweepScheduler::dispatch(UnitSlot& unit) {
       rec.host = unit.host;
       finish(task, std::move(rec));
     } catch (const ::ves::Error& e) {
+      if (static_cast<corba::ErrorCode>(e.code) == corba::ErrorCode::leaving) {
+        // Not the run's fault: it goes to another unit as it was, and this unit gets no more.
+        release(task);
+        std::lock_guard<std::mutex> l(m_);
+        unit.alive = false;
+        std::cerr << "ves-ce: unit " << unit.name << " left: " << e.message.in() << "\n";
+        return;
+      }
       retryOrFail(task, unit.name + ": " + corba::describe(e));
     } catch (const open::DocumentError& e) {
       retryOrFail(task, unit.name + " answered a bad result: " + e.what());
@@ -219,6 +233,14 @@ void SweepScheduler::finish(Task& task, results::RunRecord rec) {
   }
   events_.publish(open::eventXml("run-completed", 0, {{"sweep", sweepId}, {"run", runIndex}, {"done", done}, {"total", total}}));
   if (complete) events_.publish(open::eventXml("sweep-completed", 0, {{"sweep", sweepId}}));
+}
+
+void SweepScheduler::release(Task task) {
+  std::lock_guard<std::mutex> l(m_);
+  --task.sweep->running;
+  if (task.sweep->cancelled) return;
+  queue_.push_front(task);
+  cv_.notify_one();
 }
 
 void SweepScheduler::retryOrFail(Task task, const std::string& failure) {

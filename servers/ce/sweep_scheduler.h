@@ -3,7 +3,9 @@
 // thread per registered unit hands them out one at a time, results are
 // committed to the sweep's database. A unit that dies or overruns the run
 // timeout loses its run to the next free unit and is dropped; a run that
-// fails three times is committed as failed, so a sweep always finishes.
+// fails three times is committed as failed, so a sweep always finishes. A unit
+// that says it is leaving (a time limit, SIGTERM) hands its run back without
+// an attempt counted.
 #include <chrono>
 #include <condition_variable>
 #include <deque>
@@ -65,6 +67,7 @@ class SweepScheduler {
   bool next(Task& task);  // blocks; false when stopping
   void finish(Task& task, results::RunRecord record);
   void retryOrFail(Task task, const std::string& failure);
+  void release(Task task);  // back to the front of the queue, attempts unchanged
   std::shared_ptr<results::ResultStore> storeFor(const std::string& file);
 
   const open::DocumentReader& reader_;

@@ -1,4 +1,4 @@
-add_executable(ves-unit main.cpp)
+add_executable(ves-unit main.cpp unit_servant.cpp)
 target_link_libraries(ves-unit PRIVATE ves_corba ves_plugin ves_open ves_core)
 if(TARGET CLI11::CLI11)
   target_link_libraries(ves-unit PRIVATE CLI11::CLI11)

@@ -11,6 +11,7 @@
 #include <thread>
 
 #include "../unit_options.h"
+#include "unit_servant.h"
 #include "ves/corba/orb.h"
 #include "ves/corba/servant_support.h"
 #include "ves/corba/serve.h"
@@ -24,30 +25,6 @@
 
 namespace ves::servers {
 using corba::guarded;
-
-class UnitServant final : public POA_ves::Unit {
- public:
-  UnitServant(const open::DocumentReader& reader, const plugin::Registry& registry, corba::Orb& orb)
-      : reader_(reader), registry_(registry), orb_(orb) {}
-
-  char* run(const char* jobXml) override {
-    return guarded([&] {
-      open::Element job = reader_.readString(jobXml, "job", "job");
-      plugin::Simulation sim(open::Scenario::fromElement(*job.child("scenario")), registry_);
-      plugin::RunOptions options;
-      options.framesMax = sim.scenario().run.framesMax;
-      open::Result r = plugin::runToEnd(sim, options);
-      return CORBA::string_dup(open::toXml(r.toElement()).c_str());
-    });
-  }
-  void ping() override {}
-  void shutdown() override { orb_.shutdown(); }
-
- private:
-  const open::DocumentReader& reader_;
-  const plugin::Registry& registry_;
-  corba::Orb& orb_;
-};
 
 // The engine is the unit's reason to live: when it stops answering, stop.
 class EngineWatch {
@@ -106,11 +83,21 @@ int main(int argc, char** argv) {
   o.listen = unit.listen;
   const std::string engineAddress = unit.engine;
   const std::string name = unit.name.empty() ? "unit-" + std::to_string(getpid()) : unit.name;
+  // SIGTERM (a scheduler's cancel or preemption) is the servant's to handle:
+  // it abandons a run in progress and answers it "leaving" before going.
+  // Held by the signal waiter while it calls in, so it never calls a servant being destroyed.
+  std::atomic<std::shared_ptr<servers::UnitServant>> active;
   return corba::serve("unit", o, [&](corba::Orb& orb, const corba::Announce& announce) {
     open::DocumentReader reader(open::defaultSchemaFile());
     plugin::Registry registry;
     plugin::Loader(plugin::Loader::defaultDirectories()).loadAll(registry);
-    servers::UnitServant servant(reader, registry, orb);
+    std::optional<servers::UnitServant::Clock::time_point> limit;
+    if (unit.timeLimitSeconds > 0)
+      limit = servers::UnitServant::Clock::now() + std::chrono::duration_cast<servers::UnitServant::Clock::duration>(
+                                                       std::chrono::duration<double>(unit.timeLimitSeconds));
+    auto held = std::make_shared<servers::UnitServant>(reader, registry, orb, limit);
+    servers::UnitServant& servant = *held;
+    active.store(held);
     orb.activate(&servant, "Unit");
     CORBA::Object_var self = orb.reference("Unit");
     CORBA::Object_var obj = orb.resolve(engineAddress);
@@ -128,5 +115,8 @@ int main(int argc, char** argv) {
     servers::EngineWatch watch(engine, orb);
     announce("Unit");
     orb.run();
+    active.store(nullptr);
+  }, [&active] {
+    if (auto s = active.load()) s->terminate();
   });
 }

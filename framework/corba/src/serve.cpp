@@ -7,25 +7,28 @@
 
 namespace ves::corba {
 
-int serve(const std::string& name, const OrbOptions& options, const std::function<void(Orb&, const Announce&)>& body) {
+int serve(const std::string& name, const OrbOptions& options, const std::function<void(Orb&, const Announce&)>& body,
+          std::function<void()> onSignal) {
   // The signal waiter may fire at any time, so the ORB it stops is handed over
   // under a lock: it never sees one that is being destroyed.
   struct Running {
     std::mutex m;
     Orb* orb = nullptr;
     bool signalled = false;
+    std::function<void()> onSignal;
   };
   static Running running;  // the waiter thread is detached and may outlive this call
   // First, before any ORB thread exists, so the signals reach only our waiter.
+  running.onSignal = std::move(onSignal);
   handleTerminationSignals([] {
     std::lock_guard<std::mutex> l(running.m);
     running.signalled = true;
-    if (running.orb) running.orb->shutdown();
+    if (running.orb) running.onSignal ? running.onSignal() : running.orb->shutdown();
   });
   auto hand = [](Orb* orb) {
     std::lock_guard<std::mutex> l(running.m);
     running.orb = orb;
-    if (orb && running.signalled) orb->shutdown();  // a signal that came before we served
+    if (orb && running.signalled) running.onSignal ? running.onSignal() : orb->shutdown();  // a signal before we served
   };
   try {
     Orb orb(options);

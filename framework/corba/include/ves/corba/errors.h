@@ -12,6 +12,7 @@ enum class ErrorCode : int {
   notLoaded = 3,    // no scenario loaded yet
   unavailable = 4,  // a server this one needs is not answering
   internal = 5,
+  leaving = 6,      // a unit that is leaving (time limit, SIGTERM): run it elsewhere; not the run's fault
 };
 
 }  // namespace ves::corba

@@ -1,0 +1,106 @@
+#include "unit_servant.h"
+
+#include <iostream>
+
+#include "ves/corba/servant_support.h"
+#include "ves/open/scenario.h"
+#include "ves/open/xml_writer.h"
+#include "ves/plugin/run.h"
+#include "ves/plugin/simulation.h"
+
+namespace ves::servers {
+namespace {
+struct Abandoned {};
+// Time kept in hand before a limit: a scheduler kills soon after it.
+constexpr std::chrono::seconds kMargin{20};
+}  // namespace
+
+UnitServant::UnitServant(const open::DocumentReader& reader, const plugin::Registry& registry, corba::Orb& orb,
+                         std::optional<Clock::time_point> timeLimit)
+    : reader_(reader), registry_(registry), orb_(orb), timeLimit_(timeLimit) {
+  if (timeLimit_) limitWatch_ = std::thread([this] { watchTimeLimit(); });
+}
+
+UnitServant::~UnitServant() {
+  {
+    std::lock_guard<std::mutex> l(m_);
+    closing_ = true;
+  }
+  cv_.notify_all();
+  if (limitWatch_.joinable()) limitWatch_.join();
+}
+
+char* UnitServant::run(const char* jobXml) {
+  {
+    std::lock_guard<std::mutex> l(m_);
+    if (leaving_) {
+      orb_.shutdown();  // the reply still goes out
+      corba::raise(corba::ErrorCode::leaving, "this unit is leaving; give the run to another");
+    }
+    busy_ = true;
+  }
+  const auto t0 = Clock::now();
+  std::string answer;
+  bool abandoned = false;
+  try {
+    answer = corba::guarded([&] {
+      open::Element job = reader_.readString(jobXml, "job", "job");
+      plugin::Simulation sim(open::Scenario::fromElement(*job.child("scenario")), registry_);
+      plugin::RunOptions options;
+      options.framesMax = sim.scenario().run.framesMax;
+      options.afterFrame = [this](const plugin::Simulation&) {
+        if (abandon_) throw Abandoned{};
+      };
+      return open::toXml(plugin::runToEnd(sim, options).toElement());
+    });
+  } catch (const Abandoned&) {
+    abandoned = true;
+  } catch (...) {
+    std::lock_guard<std::mutex> l(m_);
+    busy_ = false;
+    if (leaving_) orb_.shutdown();
+    throw;
+  }
+  std::lock_guard<std::mutex> l(m_);
+  busy_ = false;
+  longestRun_ = std::max(longestRun_, Clock::now() - t0);
+  // Another run like the longest so far would not end before the limit: this is the last.
+  if (timeLimit_ && Clock::now() + longestRun_ * 3 / 2 + kMargin > *timeLimit_ && !leaving_) {
+    leaving_ = true;
+    std::cerr << "ves-unit: the time limit is near; leaving after this run\n";
+  }
+  if (abandoned) {
+    orb_.shutdown();
+    corba::raise(corba::ErrorCode::leaving, "this unit was stopped (SIGTERM) during the run; give it to another");
+  }
+  cv_.notify_all();
+  return CORBA::string_dup(answer.c_str());
+}
+
+void UnitServant::terminate() {
+  std::lock_guard<std::mutex> l(m_);
+  std::cerr << "ves-unit: stopped by a signal; leaving\n";
+  leaving_ = true;
+  abandon_ = true;
+  if (!busy_) orb_.shutdown();
+}
+
+void UnitServant::leaveWhenIdle() {
+  std::unique_lock<std::mutex> l(m_);
+  leaving_ = true;
+  cv_.wait(l, [&] { return !busy_ || closing_; });
+  orb_.shutdown();
+}
+
+// At the limit (less the margin) a unit that is not running anything goes; one
+// that is finishes its run first (run() then refuses the next).
+void UnitServant::watchTimeLimit() {
+  {
+    std::unique_lock<std::mutex> l(m_);
+    if (cv_.wait_until(l, *timeLimit_ - kMargin, [&] { return closing_; })) return;
+    std::cerr << "ves-unit: the time limit is near; leaving\n";
+  }
+  leaveWhenIdle();
+}
+
+}  // namespace ves::servers
