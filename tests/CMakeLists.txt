@@ -49,6 +49,10 @@ set_tests_properties(thesis_matrix sweeps PROPERTIES TIMEOUT 900)
 add_test(NAME sweep_netns COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/integration/sweep_netns.py
          --ves $<TARGET_FILE:ves> --source ${PROJECT_SOURCE_DIR} --data ${CMAKE_CURRENT_SOURCE_DIR}/data)
 set_tests_properties(sweep_netns PROPERTIES SKIP_RETURN_CODE 77)
+# ves sweep --slurm against a real one-node Slurm the test starts itself.
+add_test(NAME sweep_slurm COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/integration/sweep_slurm.py
+         --ves $<TARGET_FILE:ves> --source ${PROJECT_SOURCE_DIR} --data ${CMAKE_CURRENT_SOURCE_DIR}/data)
+set_tests_properties(sweep_slurm PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900 LABELS servers)
 add_test(NAME sdk COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/integration/sdk.py
          --ves $<TARGET_FILE:ves> --source ${PROJECT_SOURCE_DIR} --data ${CMAKE_CURRENT_SOURCE_DIR}/data --build ${CMAKE_BINARY_DIR})
 set_tests_properties(sdk PROPERTIES TIMEOUT 900)

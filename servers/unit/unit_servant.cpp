@@ -28,12 +28,15 @@ UnitServant::~UnitServant() {
   }
   cv_.notify_all();
   if (limitWatch_.joinable()) limitWatch_.join();
+  if (signalLeave_.joinable()) signalLeave_.join();
 }
 
 char* UnitServant::run(const char* jobXml) {
   {
     std::lock_guard<std::mutex> l(m_);
     if (leaving_) {
+      refused_ = true;
+      cv_.notify_all();
       orb_.shutdown();  // the reply still goes out
       corba::raise(corba::ErrorCode::leaving, "this unit is leaving; give the run to another");
     }
@@ -82,7 +85,14 @@ void UnitServant::terminate() {
   std::cerr << "ves-unit: stopped by a signal; leaving\n";
   leaving_ = true;
   abandon_ = true;
-  if (!busy_) orb_.shutdown();
+  if (busy_ || signalLeave_.joinable()) return;  // the run ends at its next frame and says so
+  // Between runs, the engine has most likely sent the next one already: wait a
+  // moment for it, so it is answered "leaving" rather than lost with the connection.
+  signalLeave_ = std::thread([this] {
+    std::unique_lock<std::mutex> l(m_);
+    cv_.wait_for(l, std::chrono::seconds(2), [&] { return refused_ || closing_; });
+    orb_.shutdown();
+  });
 }
 
 void UnitServant::leaveWhenIdle() {

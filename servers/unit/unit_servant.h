@@ -46,10 +46,10 @@ class UnitServant final : public POA_ves::Unit {
 
   std::mutex m_;
   std::condition_variable cv_;
-  bool busy_ = false, leaving_ = false, closing_ = false;
+  bool busy_ = false, leaving_ = false, closing_ = false, refused_ = false;
   std::atomic<bool> abandon_{false};
   Clock::duration longestRun_{};
-  std::thread limitWatch_;
+  std::thread limitWatch_, signalLeave_;
 };
 
 }  // namespace ves::servers

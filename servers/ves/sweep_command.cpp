@@ -6,6 +6,9 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <fstream>
+#include <chrono>
+#include <optional>
 #include <iostream>
 #include <thread>
 
@@ -13,6 +16,8 @@
 #include "cli_checks.h"
 #include "../unit_options.h"
 #include "commands.h"
+#include "output_file.h"
+#include "slurm_job.h"
 #include "sweep_progress.h"
 #include "ves/corba/orb.h"
 #include "ves/corba/servant_support.h"
@@ -23,12 +28,45 @@
 
 namespace ves::cli {
 namespace {
+namespace fs = std::filesystem;
 
 struct SweepArgs {
   std::string file, db, ce, listen = "127.0.0.1";
   int units = 0;
   bool resume = false;
+  // --slurm: the units are a Slurm job array
+  bool slurm = false, dryRun = false;
+  std::string partition, time, unitListen;
+  std::vector<std::string> sbatchArgs;
 };
+
+// The batch script goes next to the database; one VES did not write is never replaced.
+fs::path writeBatchScript(const SweepArgs& a, const open::Sweep& spec, const std::string& db, const std::string& engine) {
+  SlurmRequest r;
+  r.sweepName = spec.name;
+  r.engineAddress = engine;
+  r.unitListen = !a.unitListen.empty() ? a.unitListen : a.listen.rfind("127.", 0) == 0 ? a.listen : "";
+  r.units = a.units > 0 ? a.units : 2;
+  r.partition = a.partition;
+  r.time = a.time;
+  r.sbatchArgs = a.sbatchArgs;
+  r.outputDir = fs::path(db).parent_path();
+  const fs::path script = fs::path(db).replace_extension(".slurm.sh");
+  std::error_code ec;
+  if (fs::exists(script, ec)) {
+    std::ifstream in(script);
+    std::string first, second;
+    std::getline(in, first);
+    std::getline(in, second);
+    if (second.rfind("# Written by ves sweep --slurm", 0) != 0)
+      throw open::DocumentError(script.string(), "exists and was not written by ves sweep --slurm; move it away");
+  }
+  OutputFile out(script);
+  out.stream() << batchScript(r, binDir() + "/ves-unit");
+  out.commit();
+  fs::permissions(script, fs::perms::owner_exec | fs::perms::group_exec, fs::perm_options::add);
+  return script;
+}
 
 SweepCounts parseCounts(const open::DocumentReader& reader, const std::string& jobsXml, std::string& state) {
   open::Element jobs = reader.readString(jobsXml, "engine status", "jobs");
@@ -61,6 +99,14 @@ int sweep(CliContext& ctx, const SweepArgs& a) {
   if (a.resume && a.ce.empty() && !std::filesystem::exists(db))
     throw open::DocumentError("--resume", "there is nothing to resume: " + db + " does not exist");
   const std::string sweepXml = open::toXml(doc);
+  if (a.slurm && !a.ce.empty()) throw open::DocumentError("--slurm", "starts its own engine; drop --ce");
+  if (a.dryRun && !a.slurm) throw open::DocumentError("--dry-run", "goes with --slurm");
+  if (!a.time.empty()) slurmSeconds(a.time);  // a bad --time fails before anything starts
+  if (a.dryRun) {
+    const fs::path script = writeBatchScript(a, spec, db, "corbaloc::" + a.listen + ":PORT/Engine");
+    std::cout << "wrote " << script.string() << " (not submitted; a real run puts the engine's address in it)\n";
+    return kOk;
+  }
 
   sigset_t signals;
   sigemptyset(&signals);
@@ -74,12 +120,19 @@ int sweep(CliContext& ctx, const SweepArgs& a) {
     for (Child& u : units) stop(u);
   };
   std::string address = a.ce;
-  const int unitCount = a.units > 0 ? a.units : (a.ce.empty() ? static_cast<int>(std::max(1u, std::thread::hardware_concurrency())) : 0);
+  const int unitCount = a.slurm ? 0 : a.units > 0 ? a.units : (a.ce.empty() ? static_cast<int>(std::max(1u, std::thread::hardware_concurrency())) : 0);
+  std::optional<SlurmJob> slurm;
   try {
     if (address.empty()) {
       engine = spawn(binDir() + "/ves-ce", {"--port", "0", "--listen", a.listen}, 20000);
       address = engine.address;
       std::cout << "engine-pid " << engine.pid << std::endl;
+    }
+    if (a.slurm) {
+      const fs::path script = writeBatchScript(a, spec, db, address);
+      slurm = SlurmJob::submit(script);
+      std::cout << "slurm job " << slurm->id() << ": " << (a.units > 0 ? a.units : 2) << " units (" << script.string()
+                << ")" << std::endl;
     }
     for (int k = 0; k < unitCount; ++k) {
       units.push_back(spawn(binDir() + "/ves-unit", {"--ce", address, "--listen", a.listen}, 20000));
@@ -90,6 +143,16 @@ int sweep(CliContext& ctx, const SweepArgs& a) {
     stop(engine);
     throw;
   }
+  // Nothing of the sweep is left queued or running on the cluster, however it ends.
+  struct CancelSlurm {
+    std::optional<SlurmJob>& job;
+    ~CancelSlurm() {
+      if (job) job->cancel();
+    }
+  } cancelSlurm{slurm};
+  std::string slurmNote;
+  auto lastSlurmLook = std::chrono::steady_clock::time_point{};
+  const int slurmUnits = a.units > 0 ? a.units : 2;
 
   corba::Orb orb(corba::OrbOptions{});
   CORBA::Object_var obj = orb.resolve(address);
@@ -106,7 +169,13 @@ int sweep(CliContext& ctx, const SweepArgs& a) {
       CORBA::String_var st = ce->status(id.in());
       c = parseCounts(ctx.reader(), st.in(), state);
       const bool over = state != "running";
-      progress.show(c, over);
+      if (slurm && std::chrono::steady_clock::now() - lastSlurmLook > std::chrono::seconds(2)) {
+        lastSlurmLook = std::chrono::steady_clock::now();
+        const SlurmTasks t = slurm->tasks();
+        slurmNote = "slurm: " + std::to_string(t.running) + " running, " + std::to_string(t.pending) + " pending, " +
+                    std::to_string(std::max(0, slurmUnits - t.running - t.pending)) + " gone";
+      }
+      progress.show(c, over, slurmNote);
       if (over) break;
       siginfo_t info;
       if (sigtimedwait(&signals, &info, &tick) > 0) {
@@ -158,6 +227,13 @@ void addSweepCommand(CLI::App& app, CliContext& ctx, int& result) {
   cmd->add_option("--ce", a->ce, "submit to a running engine (corbaloc::HOST:PORT/Engine) instead of starting one");
   cmd->add_option("--listen", a->listen, "address local servers listen on");
   cmd->add_flag("--resume", a->resume, "finish a sweep begun on this database (re-running does the same)");
+  cmd->add_flag("--slurm", a->slurm, "start the units as a Slurm job array (--units tasks, default 2); the engine runs here");
+  cmd->add_option("--partition", a->partition, "--slurm: the partition to submit to");
+  cmd->add_option("--time", a->time, "--slurm: each unit's time limit (Slurm's forms, e.g. 2:00:00); units leave before it");
+  cmd->add_option("--sbatch-arg", a->sbatchArgs, "--slurm: one more #SBATCH line, e.g. --sbatch-arg=--mem=1G")
+      ->allow_extra_args(false);
+  cmd->add_option("--unit-listen", a->unitListen, "--slurm: address units listen on (default: each node's own)");
+  cmd->add_flag("--dry-run", a->dryRun, "--slurm: write the batch script next to the database and stop");
   cmd->callback([&ctx, &result, a] { result = guarded([&] { return sweep(ctx, *a); }); });
 
   auto unitOptions = std::make_shared<servers::UnitOptions>();

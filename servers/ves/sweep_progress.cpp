@@ -14,14 +14,14 @@ std::string formatDuration(double s) {
   return buf;
 }
 
-void SweepProgress::show(const SweepCounts& c, bool final) {
+void SweepProgress::show(const SweepCounts& c, bool final, const std::string& note) {
   const std::size_t finished = c.done + c.skipped + c.failed;
   // Rate and ETA from this session's runs only: skipped ones cost nothing.
   const double rate = c.elapsed > 0 ? static_cast<double>(c.done + c.failed) / c.elapsed : 0;
   const double eta = rate > 0 ? static_cast<double>(c.total - finished) / rate : -1;
   char stats[160];
-  std::snprintf(stats, sizeof stats, "%zu/%zu runs  %.1f runs/s  ETA %s  failed %zu  units %zu", finished, c.total,
-                rate, formatDuration(eta).c_str(), c.failed, c.units);
+  std::snprintf(stats, sizeof stats, "%zu/%zu runs  %.1f runs/s  ETA %s  failed %zu  units %zu%s%s", finished, c.total,
+                rate, formatDuration(eta).c_str(), c.failed, c.units, note.empty() ? "" : "  ", note.c_str());
   if (terminal_) {
     constexpr int width = 30;
     const int filled = c.total ? static_cast<int>(width * finished / c.total) : width;

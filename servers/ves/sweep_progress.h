@@ -15,7 +15,8 @@ struct SweepCounts {
 class SweepProgress {
  public:
   explicit SweepProgress(bool terminal) : terminal_(terminal) {}
-  void show(const SweepCounts& c, bool final = false);
+  // note: appended to the line (e.g. what Slurm says of the units)
+  void show(const SweepCounts& c, bool final = false, const std::string& note = {});
 
  private:
   bool terminal_;

@@ -185,3 +185,28 @@ def wait_gone(pids, timeout=30):
             return []
         time.sleep(0.02)  # polling the process table for the exits to land
     return [p for p in pids if not process_gone(p)]
+
+
+def sweep_rows(db):
+    """Every row of a results database's runs table, as dicts, in run order."""
+    import sqlite3
+    c = sqlite3.connect(db)
+    cur = c.execute("SELECT * FROM runs ORDER BY run")
+    names = [d[0] for d in cur.description]
+    out = [dict(zip(names, r)) for r in cur.fetchall()]
+    c.close()
+    return out
+
+
+def sweep_count(db):
+    """Rows committed so far (0 while the database does not exist yet)."""
+    import sqlite3
+    if not os.path.exists(db):
+        return 0
+    try:
+        c = sqlite3.connect(db)
+        n = c.execute("SELECT COUNT(*) FROM runs").fetchone()[0]
+        c.close()
+        return n
+    except sqlite3.OperationalError:
+        return 0

@@ -12,7 +12,7 @@ import subprocess
 import tempfile
 import time
 
-from common import Checks, args, png_pixels, run
+from common import Checks, args, png_pixels, run, sweep_count as count, sweep_rows as rows
 
 a = args()
 checks = Checks("sweeps")
@@ -29,27 +29,6 @@ def write_sweep(name, body, reps=2, extra=""):
         f.write(f'<?xml version="1.0"?>\n<sweep name="{name}" scenario="{scenario}" repetitions="{reps}" '
                 f'base-seed="5" database="{name}.sqlite" {extra}>\n{body}\n</sweep>\n')
     return path
-
-
-def rows(db, columns=False):
-    c = sqlite3.connect(db)
-    cur = c.execute("SELECT * FROM runs ORDER BY run")
-    names = [d[0] for d in cur.description]
-    out = [dict(zip(names, r)) for r in cur.fetchall()]
-    c.close()
-    return out
-
-
-def count(db):
-    if not os.path.exists(db):
-        return 0
-    try:
-        c = sqlite3.connect(db)
-        n = c.execute("SELECT COUNT(*) FROM runs").fetchone()[0]
-        c.close()
-        return n
-    except sqlite3.OperationalError:
-        return 0
 
 
 def start(sweep, *extra):
