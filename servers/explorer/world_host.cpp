@@ -1,5 +1,7 @@
 #include "world_host.h"
 
+#include <malloc.h>
+
 #include <stdexcept>
 
 #include "ves/open/document_error.h"
@@ -78,6 +80,9 @@ void WorldHost::build(const open::Element& tree) {
   renderers_.clear();
   sim_ = std::move(sim);
   tree_ = tree;
+  // The old world and its renderers are freed: give the memory back, or a
+  // session whose world is rebuilt over and over holds every peak.
+  malloc_trim(0);
   running_ = false;
   completedSent_ = false;
 }

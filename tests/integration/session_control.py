@@ -16,7 +16,7 @@ import tempfile
 import time
 import zlib
 
-from common import free_port_base, png_pixels, Checks, args, run
+from common import free_port_base, png_pixels, read_until, Checks, args, run
 
 a = args()
 checks = Checks("session_control")
@@ -27,19 +27,6 @@ tmp = tempfile.mkdtemp(prefix="ves-session-")
 
 def free_base():
     return free_port_base(3)
-
-
-def read_until(proc, marker, timeout=60):
-    """Lines a child prints until one starts with marker (its own readiness signal)."""
-    lines, deadline = [], time.monotonic() + timeout
-    while time.monotonic() < deadline:
-        line = proc.stdout.readline()
-        if not line:
-            break
-        lines.append(line.strip())
-        if line.startswith(marker):
-            return lines
-    raise RuntimeError(f"no '{marker}' from child: {lines}")
 
 
 base = free_base()
