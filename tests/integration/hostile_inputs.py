@@ -212,6 +212,13 @@ for argv, pattern in CASES:
                  f"{sorted(set(after.items()) ^ set(before.items()))[:5]}")
     before = after
 
+# What a new user types first.
+r = subprocess.run([a.ves, "--version"], capture_output=True, text=True, env=env)
+checks.check(r.returncode == 0 and re.fullmatch(r"ves \d+\.\d+\.\d+\n", r.stdout) is not None, f"ves --version: {r.stdout!r}")
+r = subprocess.run([a.ves, "unit", "--help"], capture_output=True, text=True, env=env)
+checks.check(r.returncode == 0 and all(o in r.stdout for o in ("--ce", "--listen", "--name", "--time-limit")),
+             f"ves unit --help lists the unit's options: {r.stdout}")
+
 # The same large hostile documents against a live conductor: refused with one
 # line, and the session keeps serving after each.
 base = free_port_base(3)

@@ -30,7 +30,9 @@ constexpr double kLargeR2 = 8;  // ft^2: boxes with a half-diagonal over 2.8 ft 
 
 // The loops over entities run in AVX2 lanes (8 floats a step instead of 4)
 // where the CPU has them; the build itself stays baseline x86-64.
-#if defined(__x86_64__) && defined(__GNUC__) && defined(__GLIBC__)  // clones need ifunc
+// ThreadSanitizer's runtime is not up yet when ifunc resolvers run at load time
+// (its build crashes in them), so a TSan build keeps one version.
+#if defined(__x86_64__) && defined(__GNUC__) && defined(__GLIBC__) && !defined(__SANITIZE_THREAD__)  // clones need ifunc
 #define VES_LANES __attribute__((target_clones("avx2", "default")))
 #else
 #define VES_LANES
