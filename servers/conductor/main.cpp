@@ -244,7 +244,6 @@ class ConductorServant final : public POA_ves::Conductor {
   const open::DocumentReader& reader_;
   Relay relay_;
   StateCache cache_;
-  ExplorerWatch watch_;  // last: it calls back into the members above
   ::ves::Listener_var relayRef_;
   std::mutex m_;
   ::ves::Explorer_var explorer_;
@@ -253,6 +252,9 @@ class ConductorServant final : public POA_ves::Conductor {
   bool stale_ = true;  // the explorer has not heard from us yet
   std::string scenario_;
   std::vector<std::pair<std::string, std::string>> sets_;
+  // Last: its thread calls back into the members above, so it is made after
+  // them and stopped (destroyed) before any of them goes.
+  ExplorerWatch watch_;
 };
 
 }  // namespace ves::servers
