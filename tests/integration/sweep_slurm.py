@@ -84,8 +84,10 @@ with SlurmCluster() as cluster:
     checks.check(p.returncode == 0 and comparable(db) == reference,
                  f"with task 1 cancelled: 105 rows, each run once, equal to the local sweep ({p.returncode}, {len(rows)} rows)")
     checks.check(len({r["run"] for r in rows}) == len(rows) == 105, "no run lost or doubled")
-    checks.check({r["attempts"] for r in rows} == {1}, "the cancelled unit's run was handed back, not counted as a "
-                 f"failed attempt: {sorted({r['attempts'] for r in rows})}")
+    # Its run is handed back uncounted when the signal finds it running; one sent
+    # to it just as the signal came can still cost an attempt (never more).
+    checks.check(max(r["attempts"] for r in rows) <= 2 and sum(r["attempts"] > 1 for r in rows) <= 1,
+                 f"the cancelled unit cost at most one retried run: {sorted(r['attempts'] for r in rows)[-3:]}")
 
     # Ctrl-C: the job array is cancelled, nothing left queued or running; --resume finishes.
     db = os.path.join(tmp, "interrupt.sqlite")
@@ -100,6 +102,23 @@ with SlurmCluster() as cluster:
     out, err = p.communicate(timeout=900)
     checks.check(p.returncode == 0 and comparable(db) == reference and before < 105,
                  f"--resume through Slurm finishes the sweep ({before} were committed): {err[-300:]}")
+
+    # A time limit: each unit takes no run it could not finish 20 s before it, then
+    # leaves by itself; what was committed stays whole, and --resume finishes.
+    db = os.path.join(tmp, "limit.sqlite")
+    p, job = start(db, "--time", "0:24")
+    left = wait_for(lambda: sweep_count(db) > 0 and cluster.squeue(job) == [], p, timeout=120)
+    checks.check(left, f"both units left before their limit: {cluster.squeue(job)}")
+    p.send_signal(signal.SIGINT)
+    out, err = p.communicate(timeout=120)
+    logs = "".join(open(os.path.join(tmp, f)).read() for f in os.listdir(tmp) if f.startswith("thesis-quick.slurm-"))
+    rows = sweep_rows(db)
+    checks.check("the time limit is near; leaving" in logs, f"the units said why they left: {logs[-300:]}")
+    checks.check(0 < len(rows) < 105 and len({r["run"] for r in rows}) == len(rows) and {r["attempts"] for r in rows} == {1},
+                 f"{len(rows)} whole runs committed before the limit, none twice or retried")
+    p, job = start(db, "--resume")
+    out, err = p.communicate(timeout=900)
+    checks.check(p.returncode == 0 and comparable(db) == reference, f"--resume after the limit finishes the sweep: {err[-300:]}")
 
     # --dry-run: the script only.
     db = os.path.join(tmp, "dry.sqlite")
