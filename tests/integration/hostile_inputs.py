@@ -194,6 +194,7 @@ env.pop("DISPLAY", None)
 env["VES_CONDUCTOR"] = f"corbaloc::127.0.0.1:{free_port_base(1)}/Conductor"  # nobody there
 before = snapshot(work)
 checks.check(len(CASES) >= 50, f"at least 50 hostile cases ({len(CASES)})")
+print(f"hostile_inputs: {len(CASES)} command lines ({len(DOCUMENTS)} bad documents among them)", flush=True)
 for argv, pattern in CASES:
     shown = " ".join(x if len(x) < 60 else x[:40] + "..." for x in argv)
     try:
