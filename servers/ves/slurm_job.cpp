@@ -3,6 +3,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cctype>
 #include <chrono>
 #include <sstream>
 #include <stdexcept>
@@ -61,7 +62,10 @@ long slurmSeconds(const std::string& time) {
   auto fail = [&] {
     return open::DocumentError("--time " + time, "expected a Slurm time limit: MM, MM:SS, HH:MM:SS, D-HH, D-HH:MM or D-HH:MM:SS");
   };
+  // At most 6 digits a field (a million days is beyond any cluster), so stol cannot overflow.
   if (time.empty() || time.size() > 20 || time.find_first_not_of("0123456789:-") != std::string::npos) throw fail();
+  for (std::size_t i = 0, run = 0; i < time.size(); ++i)
+    if ((run = std::isdigit(static_cast<unsigned char>(time[i])) ? run + 1 : 0) > 6) throw fail();
   long days = 0;
   std::string rest = time;
   const bool hasDays = rest.find('-') != std::string::npos;
