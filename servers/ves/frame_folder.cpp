@@ -46,9 +46,10 @@ FrameFolder::FrameFolder(fs::path dir, bool overwrite) {
 FrameFolder::~FrameFolder() {
   if (committed_) return;
   std::error_code ec;
-  // Only what this object made: its own frames, its hidden folder, and DIR if it made that.
+  // Only what this object made: its hidden folder (every file in it is one of
+  // this run's frames, or a half-written one), and DIR if it made that.
   for (const auto& e : fs::directory_iterator(partial_, ec))
-    if (isFrameFile(e.path())) fs::remove(e.path(), ec);
+    if (e.is_regular_file(ec)) fs::remove(e.path(), ec);
   fs::remove(partial_, ec);
   if (created_) fs::remove(dir_, ec);  // fails, harmlessly, if someone else put a file there meanwhile
 }
