@@ -11,6 +11,12 @@ import tempfile
 import time
 
 
+def _die_with_parent():
+    """In the child: SIGTERM when the test process dies, however it dies (a ctest time-out)."""
+    import ctypes
+    ctypes.CDLL("libc.so.6", use_errno=True).prctl(1, signal.SIGTERM)  # PR_SET_PDEATHSIG
+
+
 def free_port():
     s = socket.socket()
     s.bind(("127.0.0.1", 0))
@@ -108,7 +114,8 @@ PartitionName=test Nodes={node} Default=YES MaxTime=INFINITE State=UP
 
     def _start(self, argv, name):
         out = open(self.path(name + ".out"), "w")
-        p = subprocess.Popen(argv, env=self.env(), stdout=out, stderr=subprocess.STDOUT, start_new_session=True)
+        p = subprocess.Popen(argv, env=self.env(), stdout=out, stderr=subprocess.STDOUT, start_new_session=True,
+                             preexec_fn=_die_with_parent)
         self.procs.append(p)
 
     def _node_idle(self):
