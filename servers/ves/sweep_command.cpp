@@ -38,6 +38,7 @@ struct SweepArgs {
   bool slurm = false, dryRun = false;
   std::string partition, time, unitListen;
   std::vector<std::string> sbatchArgs;
+  int slurmUnits() const { return units > 0 ? units : 2; }  // --slurm's default: two tasks
 };
 
 // The batch script goes next to the database; one VES did not write is never replaced.
@@ -46,7 +47,7 @@ fs::path writeBatchScript(const SweepArgs& a, const open::Sweep& spec, const std
   r.sweepName = spec.name;
   r.engineAddress = engine;
   r.unitListen = !a.unitListen.empty() ? a.unitListen : a.listen.rfind("127.", 0) == 0 ? a.listen : "";
-  r.units = a.units > 0 ? a.units : 2;
+  r.units = a.slurmUnits();
   r.partition = a.partition;
   r.time = a.time;
   r.sbatchArgs = a.sbatchArgs;
@@ -131,7 +132,7 @@ int sweep(CliContext& ctx, const SweepArgs& a) {
     if (a.slurm) {
       const fs::path script = writeBatchScript(a, spec, db, address);
       slurm = SlurmJob::submit(script);
-      std::cout << "slurm job " << slurm->id() << ": " << (a.units > 0 ? a.units : 2) << " units (" << script.string()
+      std::cout << "slurm job " << slurm->id() << ": " << a.slurmUnits() << " units (" << script.string()
                 << ")" << std::endl;
     }
     for (int k = 0; k < unitCount; ++k) {
@@ -152,7 +153,6 @@ int sweep(CliContext& ctx, const SweepArgs& a) {
   } cancelSlurm{slurm};
   std::string slurmNote;
   auto lastSlurmLook = std::chrono::steady_clock::time_point{};
-  const int slurmUnits = a.units > 0 ? a.units : 2;
 
   corba::Orb orb(corba::OrbOptions{});
   CORBA::Object_var obj = orb.resolve(address);
@@ -173,7 +173,7 @@ int sweep(CliContext& ctx, const SweepArgs& a) {
         lastSlurmLook = std::chrono::steady_clock::now();
         const SlurmTasks t = slurm->tasks();
         slurmNote = "slurm: " + std::to_string(t.running) + " running, " + std::to_string(t.pending) + " pending, " +
-                    std::to_string(std::max(0, slurmUnits - t.running - t.pending)) + " gone";
+                    std::to_string(std::max(0, a.slurmUnits() - t.running - t.pending)) + " gone";
       }
       progress.show(c, over, slurmNote);
       if (over) break;
