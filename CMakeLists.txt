@@ -46,6 +46,7 @@ find_package(Bullet REQUIRED)
 find_package(CLI11 CONFIG QUIET)
 find_package(nlohmann_json REQUIRED)
 find_package(Threads REQUIRED)
+find_package(TBB REQUIRED)  # oneTBB: the parallel sense and control phases
 
 include(cmake/VesPlugin.cmake)
 

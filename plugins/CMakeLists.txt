@@ -1,3 +1,4 @@
 add_subdirectory(construction)
 add_subdirectory(sensors)
 add_subdirectory(algorithms)
+add_subdirectory(diffusion)

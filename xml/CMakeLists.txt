@@ -1,12 +1,13 @@
 # Schemas and scenarios are copied into the build tree's share/ves so binaries
 # find them exactly as they would in an install prefix.
-file(GLOB VES_SCHEMAS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/schema/*.xsd)
+file(GLOB VES_SCHEMAS CONFIGURE_DEPENDS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/schema
+  ${CMAKE_CURRENT_SOURCE_DIR}/schema/*.xsd ${CMAKE_CURRENT_SOURCE_DIR}/schema/worlds/*.xsd)
 file(GLOB VES_SCENARIOS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/*.xml)
 file(GLOB VES_SWEEPS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sweeps/*.xml)
 set(out ${CMAKE_BINARY_DIR}/${VES_SHARE_SUBDIR})
 set(copied)
-foreach(f ${VES_SCHEMAS})
-  get_filename_component(n ${f} NAME)
+foreach(n ${VES_SCHEMAS})  # paths below schema/ (worlds/ holds the world plugins' fragments)
+  set(f ${CMAKE_CURRENT_SOURCE_DIR}/schema/${n})
   add_custom_command(OUTPUT ${out}/schema/${n} COMMAND ${CMAKE_COMMAND} -E copy ${f} ${out}/schema/${n} DEPENDS ${f})
   list(APPEND copied ${out}/schema/${n})
 endforeach()

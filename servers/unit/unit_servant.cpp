@@ -48,7 +48,11 @@ char* UnitServant::run(const char* jobXml) {
   try {
     answer = corba::guarded([&] {
       open::Element job = reader_.readString(jobXml, "job", "job");
-      plugin::Simulation sim(open::Scenario::fromElement(*job.child("scenario")), registry_);
+      open::Scenario scenario = open::Scenario::fromElement(*job.child("scenario"));
+      // A sweep's parallelism is its units, one a core: a run takes one
+      // thread unless its scenario asks for more.
+      if (scenario.run.threads == 0) scenario.run.threads = 1;
+      plugin::Simulation sim(scenario, registry_);
       plugin::RunOptions options;
       options.framesMax = sim.scenario().run.framesMax;
       options.afterFrame = [this](const plugin::Simulation&) {

@@ -24,7 +24,7 @@ namespace {
 struct RunArgs {
   std::string scenario;
   std::vector<std::string> sets;
-  std::optional<std::uint64_t> seed, framesMax;
+  std::optional<std::uint64_t> seed, framesMax, threads;
   bool json = false;
   std::string placements, trace;
   std::uint64_t traceEvery = 1;
@@ -64,6 +64,7 @@ int run(CliContext& ctx, const RunArgs& a) {
   std::vector<std::string> sets = a.sets;
   if (a.seed) sets.push_back("run.seed=" + std::to_string(*a.seed));
   if (a.framesMax) sets.push_back("run.frames-max=" + std::to_string(*a.framesMax));
+  if (a.threads) sets.push_back("run.threads=" + std::to_string(*a.threads));
   open::Scenario scenario = open::loadScenario(ctx.reader(), a.scenario, sets);
   std::optional<render::RenderOptions> look;
   if (a.rendering()) look = renderOptions(a);  // bad options fail before the run
@@ -159,6 +160,8 @@ void addRunCommand(CLI::App& app, CliContext& ctx, int& result) {
   cmd->add_option("--seed", a->seed, "root seed (same as --set run.seed=N)")->check(wholeAtLeast(0));
   cmd->add_option("--set", a->sets, "PATH=VALUE, e.g. agents.count=4 or agents.sensor[block].range=40")->take_all();
   cmd->add_option("--frames-max", a->framesMax, "frame limit (same as --set run.frames-max=N)")->check(wholeAtLeast(1));
+  cmd->add_option("--threads", a->threads, "threads for sensing and control (default: every core; same as --set run.threads=N)")
+      ->check(wholeBetween(1, 1024));
   cmd->add_flag("--json", a->json, "print one JSON object");
   cmd->add_option("--placements", a->placements, "write frame,agent,block,cell_x,cell_y CSV");
   cmd->add_option("--trace", a->trace, "write per-frame agent poses and modes (CSV)");

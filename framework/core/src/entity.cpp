@@ -16,14 +16,15 @@ void Footprint::setYaw(double radians) {
 
 bool Footprint::contains(double px, double py) const {
   double dx = px - x, dy = py - y;
+  if (round) return dx * dx + dy * dy <= hx * hx;
   double lx = cosYaw * dx + sinYaw * dy;
   double ly = -sinYaw * dx + cosYaw * dy;
   return std::fabs(lx) <= hx && std::fabs(ly) <= hy;
 }
 
 void Footprint::bounds(double& minX, double& minY, double& maxX, double& maxY) const {
-  double ex = std::fabs(cosYaw) * hx + std::fabs(sinYaw) * hy;
-  double ey = std::fabs(sinYaw) * hx + std::fabs(cosYaw) * hy;
+  double ex = round ? hx : std::fabs(cosYaw) * hx + std::fabs(sinYaw) * hy;
+  double ey = round ? hx : std::fabs(sinYaw) * hx + std::fabs(cosYaw) * hy;
   minX = x - ex;
   maxX = x + ex;
   minY = y - ey;

@@ -19,13 +19,12 @@ enum : int { kGroupGround = 1 << 6, kGroupBox = 1 << 7, kGroupStatic = 1 << 8 };
 struct Physics::Impl {
   btDefaultCollisionConfiguration config;
   btCollisionDispatcher dispatcher{&config};
-  // Sweep and prune: motion is coherent (agents move a fraction of a foot a
-  // frame), so its sorted axes change little each step, where the dynamic
-  // tree rebuilt its leaves for every moving box every frame.
+  // Sweep and prune for worlds up to 8,192 bodies: motion is coherent
+  // (agents move a fraction of a foot a frame), so its sorted axes change
+  // little each step, where the dynamic tree rebuilt its leaves for every
+  // moving box every frame. Beyond, Bullet's dynamic AABB tree (its default).
   // No ray accelerator: VES casts its rays on its own grid (Bullet rayTest still
   // works, by testing every object, for the tests that compare with it).
-  // 16-bit handles while they suffice (the thesis case's broadphase, unchanged),
-  // 32-bit beyond; both hand out handles in the same order.
   std::unique_ptr<btBroadphaseInterface> broadphase;
   btSequentialImpulseConstraintSolver solver;
   std::unique_ptr<btDiscreteDynamicsWorld> worldPtr;
@@ -39,11 +38,15 @@ struct Physics::Impl {
 
   static std::unique_ptr<btBroadphaseInterface> makeBroadphase(std::size_t capacity) {
     const btVector3 lo(-4096, -4096, -64), hi(4096, 4096, 64);
-    constexpr std::size_t kShortHandles = 16000;
+    // Measured (diffusion world, 1 thread): at 1,205 bodies sweep and prune
+    // ran 570 frames/s to the tree's 458; at 12,005 bodies the tree was ahead
+    // (23 to 21 frames/s) and built the world in a fraction of the time
+    // (inserting into sorted axes is linear per body).
+    constexpr std::size_t kShortHandles = 8192;
     const std::size_t handles = std::max<std::size_t>(capacity, 1024);
     if (handles <= kShortHandles)
       return std::make_unique<btAxisSweep3>(lo, hi, static_cast<unsigned short>(handles), nullptr, true);
-    return std::make_unique<bt32BitAxisSweep3>(lo, hi, static_cast<unsigned int>(handles), nullptr, true);
+    return std::make_unique<btDbvtBroadphase>();
   }
   std::vector<std::unique_ptr<btCollisionShape>> shapes;
   std::vector<std::unique_ptr<btRigidBody>> bodies;
@@ -77,10 +80,18 @@ Physics::~Physics() {
 int Physics::addBox(const BoxBody& s) {
   if (impl_->bodies.size() >= capacity_)
     throw std::length_error("the world was sized for " + std::to_string(capacity_) + " bodies and one more was added");
-  auto shape = std::make_unique<btBoxShape>(btVector3(btScalar(s.hx), btScalar(s.hy), btScalar(s.hz)));
-  // Sharp corners: a margin would round them, and box-box contacts (Bullet's
-  // dedicated box-box detector) do not need one.
-  shape->setMargin(0);
+  std::unique_ptr<btConvexInternalShape> shape;
+  if (s.round) {
+    shape = std::make_unique<btCylinderShapeZ>(btVector3(btScalar(s.hx), btScalar(s.hx), btScalar(s.hz)));
+    // The margin only rounds the rims (the circle keeps its radius); it must
+    // stay well inside a small body.
+    shape->setMargin(btScalar(std::min(0.04, 0.2 * std::min(s.hx, s.hz))));
+  } else {
+    shape = std::make_unique<btBoxShape>(btVector3(btScalar(s.hx), btScalar(s.hy), btScalar(s.hz)));
+    // Sharp corners: a margin would round them, and box-box contacts (Bullet's
+    // dedicated box-box detector) do not need one.
+    shape->setMargin(0);
+  }
   btVector3 inertia(0, 0, 0);
   if (s.mass > 0) shape->calculateLocalInertia(btScalar(s.mass), inertia);
   // No motion state: poses are read from the bodies, so Bullet need not copy
@@ -146,6 +157,12 @@ void Physics::setVelocity(int id, double vx, double vy) {
   btRigidBody* b = impl_->bodies[static_cast<std::size_t>(id)].get();
   b->setLinearVelocity(btVector3(btScalar(vx), btScalar(vy), 0));
   if (vx != 0 || vy != 0) b->activate(true);
+}
+
+void Physics::setSpin(int id, double w) {
+  btRigidBody* b = impl_->bodies[static_cast<std::size_t>(id)].get();
+  b->setAngularVelocity(btVector3(0, 0, btScalar(w)));
+  if (w != 0) b->activate(true);
 }
 
 void Physics::setPose(int id, double x, double y, double yaw) {

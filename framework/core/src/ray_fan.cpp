@@ -7,6 +7,7 @@
 // same origin until something in the grid moves. Each cast then finds every
 // entity's first and last ray in lanes too, so the exact tests are all that
 // is left to do one entity at a time.
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -80,6 +81,12 @@ inline void testRay(const Footprint& box, EntityId id, const Ray& ray, double ma
 // are ordered by cross products and only the two extreme ones need an angle.
 bool cornerSpan(const Footprint& b, Vec2 o, double& lo, double& hi) {
   if (b.contains(o.x, o.y)) return false;
+  if (b.round) {  // a circle: exactly asin(r / d) either side of its centre
+    const double d = std::hypot(b.x - o.x, b.y - o.y);
+    hi = std::asin(std::min(1.0, b.hx / d));
+    lo = -hi;
+    return true;
+  }
   const Vec2 v{b.x - o.x, b.y - o.y};
   Vec2 cw, ccw;
   for (int c = 0; c < 4; ++c) {
@@ -191,6 +198,7 @@ void finish(RayHit* out, int n, Vec2 o, const Ray* rays) {
 
 RayRing::RayRing(int count, double phase) : phase_(phase) {
   for (int k = 0; k < count; ++k) {
+    base_.push_back(fromAngle(kTwoPi * k / count));
     const Vec2 d = fromAngle(phase + kTwoPi * k / count);
     directions_.push_back(d);
     const Ray r = makeRay({}, d);
@@ -198,73 +206,124 @@ RayRing::RayRing(int count, double phase) : phase_(phase) {
   }
 }
 
-const RayGrid::Snapshot& RayGrid::snapshot(const EntityStore& store, double height) const {
+void RayRing::setPhase(double phase) {
+  phase_ = phase;
+  const Vec2 turn = fromAngle(phase);
+  for (std::size_t k = 0; k < base_.size(); ++k) {
+    const Vec2 b = base_[k];
+    const Vec2 d{b.x * turn.x - b.y * turn.y, b.x * turn.y + b.y * turn.x};
+    directions_[k] = d;
+    const Ray r = makeRay({}, d);
+    inverses_[k] = {r.ix, r.iy};
+  }
+}
+
+const RayGrid::Snapshot& RayGrid::snapshot(const EntityStore& store) const {
   Snapshot& s = snapshot_;
-  if (s.generation != generation_) {
-    s.generation = generation_;
-    s.seenHeight = std::numeric_limits<double>::quiet_NaN();
-    // Large boxes (walls) go last: by the time a ray reaches them it often has
-    // a nearer hit already, and their exact distance (see viewFrom) then
-    // spares the test.
-    s.ids.clear();
-    for (int pass = 0; pass < 2; ++pass) {
-      if (pass == 1) s.firstLarge = s.ids.size();
-      for (EntityId id : listed_) {
-        const Footprint& b = store[id].box;
-        if ((b.hx * b.hx + b.hy * b.hy > kLargeR2) == (pass == 1)) s.ids.push_back(id);
-      }
-    }
-    const std::size_t n = s.ids.size();
-    s.position.assign(spans_.size(), -1);
-    s.x.resize(n);
-    s.y.resize(n);
-    s.r2.resize(n);
-    s.z0.resize(n);
-    s.z1.resize(n);
-    for (std::size_t i = 0; i < n; ++i) {
-      const Footprint& b = store[s.ids[i]].box;
-      s.position[s.ids[i]] = static_cast<int>(i);
-      s.x[i] = static_cast<float>(b.x);
-      s.y[i] = static_cast<float>(b.y);
-      s.r2[i] = static_cast<float>(b.hx * b.hx + b.hy * b.hy);
-      s.z0[i] = b.z0;
-      s.z1[i] = b.z1;
+  if (s.generation.load(std::memory_order_acquire) == generation_) return s;
+  std::lock_guard lock(snapshotLock_);
+  if (s.generation.load(std::memory_order_relaxed) == generation_) return s;  // another cast built it
+  // Large boxes (walls) go last: by the time a ray reaches them it often has
+  // a nearer hit already, and their exact distance (see viewFrom) then
+  // spares the test.
+  s.ids.clear();
+  for (int pass = 0; pass < 2; ++pass) {
+    if (pass == 1) s.firstLarge = s.ids.size();
+    for (EntityId id : listed_) {
+      const Footprint& b = store[id].box;
+      if ((b.hx * b.hx + b.hy * b.hy > kLargeR2) == (pass == 1)) s.ids.push_back(id);
     }
   }
-  if (s.seenHeight != height) {  // NaN after a change: never equal
-    s.seenHeight = height;
-    s.seen.resize(s.ids.size());
-    for (std::size_t i = 0; i < s.ids.size(); ++i) s.seen[i] = height >= s.z0[i] && height <= s.z1[i] ? 1.0f : 0.0f;
+  const std::size_t n = s.ids.size();
+  s.position.assign(spans_.size(), -1);
+  s.x.resize(n);
+  s.y.resize(n);
+  s.r2.resize(n);
+  s.z0.resize(n);
+  s.z1.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Footprint& b = store[s.ids[i]].box;
+    s.position[s.ids[i]] = static_cast<int>(i);
+    s.x[i] = static_cast<float>(b.x);
+    s.y[i] = static_cast<float>(b.y);
+    s.r2[i] = static_cast<float>(b.hx * b.hx + b.hy * b.hy);
+    s.z0[i] = b.z0;
+    s.z1[i] = b.z1;
   }
+  s.generation.store(generation_, std::memory_order_release);
   return s;
 }
 
-const RayGrid::AngularView& RayGrid::viewFrom(const EntityStore& store, Vec2 o, double height, EntityId ignore) const {
-  AngularView* v = &scratch_;
-  if (ignore != kNoEntity) {
-    if (views_.size() <= ignore) views_.resize(ignore + 1);
+const RayGrid::AngularView& RayGrid::viewFrom(const EntityStore& store, Vec2 o, double height, double maxDistance,
+                                              EntityId ignore) const {
+  thread_local AngularView scratch;  // casts that name no caster share nothing
+  AngularView* v = &scratch;
+  const bool everything = reachesAll(maxDistance);
+  const double reach = everything ? std::numeric_limits<double>::infinity() : maxDistance;
+  if (ignore != kNoEntity && ignore < views_.size()) {
     v = &views_[ignore];
-    if (v->generation == generation_ && v->origin.x == o.x && v->origin.y == o.y && v->height == height) return *v;
+    if (v->generation == generation_ && v->origin.x == o.x && v->origin.y == o.y && v->height == height &&
+        v->reach >= reach)
+      return *v;
   }
-  // Positions are gathered once a frame for every caster; each caster's view
-  // is then a pass over flat arrays.
-  const Snapshot& s = snapshot(store, height);
+  const Snapshot& s = snapshot(store);
   v->generation = generation_;
   v->origin = o;
   v->height = height;
-  const std::size_t n = s.ids.size();
-  v->count = n;
-  v->ids = s.ids.data();
+  v->reach = reach;
+  const int self = ignore < s.position.size() ? s.position[ignore] : -1;
+  // Only the cells within reach, unless they are most of the grid: then
+  // every entity, as flat arrays, is cheaper than the cells' lists.
+  int x0 = 0, y0 = 0, x1 = nx_ - 1, y1 = ny_ - 1;
+  if (!everything) cellRange(o.x - reach, o.y - reach, o.x + reach, o.y + reach, x0, y0, x1, y1);
+  const bool whole = everything || 4.0 * (x1 - x0 + 1) * (y1 - y0 + 1) >= 1.0 * nx_ * ny_;
+  const float *x, *y, *r2;
+  if (whole) {
+    v->count = s.ids.size();
+    v->firstLarge = s.firstLarge;
+    v->ids = s.ids.data();
+    x = s.x.data(), y = s.y.data(), r2 = s.r2.data();
+    v->seen.resize(v->count);
+    for (std::size_t i = 0; i < v->count; ++i)
+      v->seen[i] = height >= s.z0[i] && height <= s.z1[i] && static_cast<int>(i) != self ? 1.0f : 0.0f;
+  } else {
+    std::vector<int>& picked = v->picked;
+    picked.clear();
+    for (int cy = y0; cy <= y1; ++cy)
+      for (int cx = x0; cx <= x1; ++cx)
+        for (EntityId id : cells_[static_cast<std::size_t>(cy * nx_ + cx)]) {
+          const int i = s.position[id];
+          if (i != self && height >= s.z0[static_cast<std::size_t>(i)] && height <= s.z1[static_cast<std::size_t>(i)])
+            picked.push_back(i);
+        }
+    std::sort(picked.begin(), picked.end());  // snapshot order, each once
+    picked.erase(std::unique(picked.begin(), picked.end()), picked.end());
+    const std::size_t n = picked.size();
+    v->count = n;
+    v->firstLarge = static_cast<std::size_t>(std::lower_bound(picked.begin(), picked.end(), static_cast<int>(s.firstLarge)) -
+                                             picked.begin());
+    for (auto* a : {&v->x, &v->y, &v->r2}) a->resize(n);
+    v->gathered.resize(n);
+    for (std::size_t k = 0; k < n; ++k) {
+      const auto i = static_cast<std::size_t>(picked[k]);
+      v->gathered[k] = s.ids[i];
+      v->x[k] = s.x[i];
+      v->y[k] = s.y[i];
+      v->r2[k] = s.r2[i];
+    }
+    v->ids = v->gathered.data();
+    v->seen.assign(n, 1.0f);
+    x = v->x.data(), y = v->y.data(), r2 = v->r2.data();
+  }
+  const std::size_t n = v->count;
   for (auto* a : {&v->from, &v->width, &v->nearest, &v->centre}) a->resize(n);
-  angles(s.x.data(), s.y.data(), s.r2.data(), s.seen.data(), n, static_cast<float>(o.x), static_cast<float>(o.y),
-         v->from.data(), v->width.data(), v->nearest.data(), v->centre.data());
-  if (ignore != kNoEntity && ignore < s.position.size() && s.position[ignore] >= 0)
-    v->width[static_cast<std::size_t>(s.position[ignore])] = kNotSeen;
+  angles(x, y, r2, v->seen.data(), n, static_cast<float>(o.x), static_cast<float>(o.y), v->from.data(), v->width.data(),
+         v->nearest.data(), v->centre.data());
   // Large or near ones (walls) by their exact corners, once here for every cast of this view.
   for (std::size_t i = 0; i < n; ++i) {
     if (v->width[i] != kByCorners) continue;
     double lo, hi;
-    if (cornerSpan(store[s.ids[i]].box, o, lo, hi)) {
+    if (cornerSpan(store[v->ids[i]].box, o, lo, hi)) {
       v->from[i] = static_cast<float>(v->centre[i] + lo - kSlack);
       v->width[i] = static_cast<float>(hi - lo + 2 * kSlack);
     } else {
@@ -274,10 +333,14 @@ const RayGrid::AngularView& RayGrid::viewFrom(const EntityStore& store, Vec2 o, 
   }
   // For large boxes the bounding circle says little (a wall's is half the
   // arena): their exact distance, less the same margin as the others'.
-  for (std::size_t i = s.firstLarge; i < n; ++i) {
+  for (std::size_t i = v->firstLarge; i < n; ++i) {
     if (v->width[i] == kNotSeen) continue;
-    const Footprint& b = store[s.ids[i]].box;
+    const Footprint& b = store[v->ids[i]].box;
     const double px = o.x - b.x, py = o.y - b.y;
+    if (b.round) {
+      v->nearest[i] = static_cast<float>(std::max(std::hypot(px, py) - b.hx, 0.0)) - 1e-3f;
+      continue;
+    }
     const double lx = b.cosYaw * px + b.sinYaw * py, ly = -b.sinYaw * px + b.cosYaw * py;
     const double ex = std::max(std::fabs(lx) - b.hx, 0.0), ey = std::max(std::fabs(ly) - b.hy, 0.0);
     v->nearest[i] = static_cast<float>(std::sqrt(ex * ex + ey * ey)) - 1e-3f;
@@ -295,7 +358,7 @@ void RayGrid::castRing(const EntityStore& store, Vec2 o, const RayRing& ring, do
   const auto dirs = ring.directions(), inverses = ring.inverses();
   for (std::size_t k = 0; k < dirs.size(); ++k)
     rays[k] = Ray{o.x, o.y, dirs[k].x, dirs[k].y, inverses[k].x, inverses[k].y};
-  const AngularView& v = viewFrom(store, o, height, ignore);
+  const AngularView& v = viewFrom(store, o, height, maxDistance, ignore);
   const float reach = reachesAll(maxDistance) ? std::numeric_limits<float>::infinity() : static_cast<float>(maxDistance);
   const double base = ring.phase() - kTwoPi * floorInt(ring.phase() * (1 / kTwoPi));  // in [0, 2pi)
   RangeBuffer r(v.count);
@@ -328,7 +391,7 @@ void RayGrid::castFan(const EntityStore& store, Vec2 o, double angle, double ste
     rays[k] = makeRay(o, d);
     d = Vec2{d.x * turn.x - d.y * turn.y, d.x * turn.y + d.y * turn.x};
   }
-  const AngularView& v = viewFrom(store, o, height, ignore);
+  const AngularView& v = viewFrom(store, o, height, maxDistance, ignore);
   const float reach = reachesAll(maxDistance) ? std::numeric_limits<float>::infinity() : static_cast<float>(maxDistance);
   const double start = angle - kTwoPi * floorInt(angle * (1 / kTwoPi));  // in [0, 2pi)
   RangeBuffer r(v.count);

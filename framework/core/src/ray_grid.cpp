@@ -58,6 +58,7 @@ void RayGrid::erase(EntityId id, const Span& s) {
 void RayGrid::insert(EntityId id, const Footprint& box) {
   ++generation_;
   if (spans_.size() <= id) spans_.resize(id + 1);
+  if (views_.size() <= id) views_.resize(id + 1);  // never while casts run: insertions are serial
   listed_.push_back(id);
   spans_[id] = spanOf(box);
   add(id, spans_[id]);

@@ -59,8 +59,21 @@ inline Ray makeRay(Vec2 o, Vec2 d) { return {o.x, o.y, d.x, d.y, d.x != 0 ? 1 / 
 
 // The ray against the box's footprint only; the caller knows the ray's height
 // is within the box's z range.
+// The ray against an upright cylinder's circle: entry distance, 0 inside, -1 for a miss.
+inline double circleDistance(double px, double py, double dx, double dy, double radius, double maxDistance) {
+  const double c = px * px + py * py - radius * radius;
+  if (c <= 0) return 0;
+  const double b = px * dx + py * dy;
+  if (b >= 0) return -1;  // outside and heading away
+  const double disc = b * b - c;
+  if (disc < 0) return -1;
+  const double t = -b - std::sqrt(disc);
+  return t <= maxDistance ? t : -1;
+}
+
 inline double planarDistance(const Footprint& b, const Ray& r, double maxDistance) {
   const double px = r.ox - b.x, py = r.oy - b.y;
+  if (b.round) return circleDistance(px, py, r.dx, r.dy, b.hx, maxDistance);
   if (b.sinYaw == 0 && b.cosYaw == 1) return slabDistance(px, py, r.dx, r.dy, r.ix, r.iy, b.hx, b.hy, maxDistance);
   const double lox = b.cosYaw * px + b.sinYaw * py, loy = -b.sinYaw * px + b.cosYaw * py;
   const double ldx = b.cosYaw * r.dx + b.sinYaw * r.dy, ldy = -b.sinYaw * r.dx + b.cosYaw * r.dy;

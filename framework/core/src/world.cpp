@@ -26,6 +26,8 @@ EntityId World::addBox(const BoxEntity& spec) {
   e.box.hy = spec.body.hy;
   e.box.z0 = spec.body.z - spec.body.hz;
   e.box.z1 = spec.body.z + spec.body.hz;
+  e.box.round = spec.body.round;
+  if (e.box.round) e.box.hy = e.box.hx;
   e.colour = spec.colour;
   e.tag = spec.tag;
   e.inGrid = spec.inGrid;
@@ -65,6 +67,7 @@ void World::place(EntityId id, double x, double y, double yaw, double z0, double
 }
 
 void World::setVelocity(EntityId id, Vec2 v) { physics_.setVelocity(entities_[id].body, v.x, v.y); }
+void World::setSpin(EntityId id, double radiansPerSecond) { physics_.setSpin(entities_[id].body, radiansPerSecond); }
 
 void World::addSystem(Phase phase, std::string name, System system) {
   systems_[static_cast<std::size_t>(phase)].push_back({std::move(name), std::move(system)});

@@ -16,6 +16,7 @@
 #include <xercesc/util/XMLException.hpp>
 #include <xercesc/util/XMLUni.hpp>
 
+#include <algorithm>
 #include <cstdlib>
 #include <fstream>
 #include <mutex>
@@ -201,6 +202,41 @@ std::string describeFault(std::string_view text, const StopParse& s) {
   return plain + " (" + where + ")";
 }
 
+// World plugins' schema fragments: worlds/*.xsd beside the root schema, and
+// any *.xsd in the folders of VES_PLUGIN_PATH (a third-party world's, next to
+// its module). Sorted, so every reader builds the same grammar.
+std::vector<std::filesystem::path> worldFragments(const std::filesystem::path& schemaFile) {
+  std::vector<std::filesystem::path> dirs{schemaFile.parent_path() / "worlds"};
+  if (const char* env = std::getenv("VES_PLUGIN_PATH"); env && *env) {
+    std::stringstream ss(env);
+    for (std::string d; std::getline(ss, d, ':');)
+      if (!d.empty()) dirs.emplace_back(d);
+  }
+  std::vector<std::filesystem::path> found;
+  for (const auto& d : dirs) {
+    std::error_code ec;
+    std::vector<std::filesystem::path> here;
+    for (const auto& e : std::filesystem::directory_iterator(d, ec))
+      if (e.path().extension() == ".xsd" && e.is_regular_file(ec)) here.push_back(std::filesystem::absolute(e.path()));
+    std::sort(here.begin(), here.end());
+    found.insert(found.end(), here.begin(), here.end());
+  }
+  return found;
+}
+
+// One schema that includes the root schema and every fragment, loaded from memory.
+std::string composedSchema(const std::filesystem::path& root, const std::vector<std::filesystem::path>& fragments) {
+  auto quoted = [](const std::filesystem::path& p) {
+    std::string s;
+    for (char c : p.string()) s += c == '"' ? std::string("%22") : c == ' ' ? std::string("%20") : std::string(1, c);
+    return s;
+  };
+  std::string x = "<xs:schema xmlns:xs=\"http://www.w3.org/2001/XMLSchema\" elementFormDefault=\"unqualified\">";
+  x += "<xs:include schemaLocation=\"" + quoted(std::filesystem::absolute(root)) + "\"/>";
+  for (const auto& f : fragments) x += "<xs:include schemaLocation=\"" + quoted(f) + "\"/>";
+  return x + "</xs:schema>";
+}
+
 }  // namespace
 
 struct DocumentReader::Impl {
@@ -226,9 +262,18 @@ DocumentReader::DocumentReader(const std::filesystem::path& schemaFile, std::siz
   loader->setErrorHandler(&errors);
   loader->setFeature(x::XMLUni::fgXercesSchemaFullChecking, true);
   try {
-    XMLString16 path(schemaFile.string());
-    if (!loader->loadGrammar(path.p, x::Grammar::SchemaGrammarType, true))
-      throw StopParse{0, 0, "could not load the schema", {}};
+    const std::vector<std::filesystem::path> fragments = worldFragments(schemaFile);
+    if (fragments.empty()) {
+      XMLString16 path(schemaFile.string());
+      if (!loader->loadGrammar(path.p, x::Grammar::SchemaGrammarType, true))
+        throw StopParse{0, 0, "could not load the schema", {}};
+    } else {
+      const std::string text = composedSchema(schemaFile, fragments);
+      x::MemBufInputSource source(reinterpret_cast<const XMLByte*>(text.data()), text.size(),
+                                  (std::filesystem::absolute(schemaFile).parent_path() / "composed.xsd").c_str());
+      if (!loader->loadGrammar(source, x::Grammar::SchemaGrammarType, true))
+        throw StopParse{0, 0, "could not load the schema", {}};
+    }
   } catch (const StopParse& s) {
     loader.reset();
     impl_.reset();

@@ -1,5 +1,7 @@
 #include "ves/open/scenario.h"
 
+#include <algorithm>
+
 #include "ves/open/document_error.h"
 #include "ves/open/value_text.h"
 #include "ves/open/xml_writer.h"
@@ -49,6 +51,8 @@ Element pluginElement(const PluginUse& use) {
 
 }  // namespace
 
+PluginUse PluginUse::fromElement(const Element& e) { return pluginUse(e); }
+
 const std::string* PluginUse::parameter(std::string_view key) const {
   for (const auto& [k, v] : parameters)
     if (k == key) return &v;
@@ -69,21 +73,9 @@ Scenario Scenario::fromElement(const Element& root) {
       s.run.seed = static_cast<std::uint64_t>(intAttr(c, "seed", 1));
       s.run.timestep = realAttr(c, "timestep", 1.0 / 60.0);
       s.run.framesMax = static_cast<std::uint64_t>(intAttr(c, "frames-max", 200000));
+      s.run.threads = static_cast<int>(intAttr(c, "threads", 0));
     } else if (c.name == "world") {
       s.world = pluginUse(c);
-    } else if (c.name == "blocks") {
-      s.blocks.count = static_cast<int>(intAttr(c, "count", 0));
-      s.blocks.size = realAttr(c, "size", 1.0);
-      s.blocks.mass = realAttr(c, "mass", 1.0);
-      s.blocks.friction = realAttr(c, "friction", 0.5);
-      s.blocks.restitution = realAttr(c, "restitution", 0.0);
-    } else if (c.name == "shape") {
-      s.shape.origin = originOf(c);
-      s.shape.file = c.attributeOr("file", "");
-      s.shape.seed = c.attributeOr("seed", "");
-      for (const Element* r : c.childrenNamed("row")) s.shape.rows.push_back(r->text);
-    } else if (c.name == "structure") {
-      s.structure = pluginUse(c);
     } else if (c.name == "agents") {
       s.agents.count = static_cast<int>(intAttr(c, "count", 1));
       s.agents.size = realAttr(c, "size", 1.0);
@@ -95,6 +87,8 @@ Scenario Scenario::fromElement(const Element& root) {
       }
     } else if (c.name == "render") {
       s.render = c;
+    } else {
+      s.worldParts.push_back(c);  // schema-valid, so a member of world-part
     }
   }
   return s;
@@ -115,28 +109,10 @@ Element Scenario::toElement() const {
   r.setAttribute("seed", std::to_string(run.seed));
   r.setAttribute("timestep", formatDouble(run.timestep));
   r.setAttribute("frames-max", std::to_string(run.framesMax));
+  if (run.threads) r.setAttribute("threads", std::to_string(run.threads));
   root.children.push_back(std::move(r));
   root.children.push_back(pluginElement(world));
-  Element b;
-  b.name = "blocks";
-  b.setAttribute("count", std::to_string(blocks.count));
-  b.setAttribute("size", formatDouble(blocks.size));
-  b.setAttribute("mass", formatDouble(blocks.mass));
-  b.setAttribute("friction", formatDouble(blocks.friction));
-  b.setAttribute("restitution", formatDouble(blocks.restitution));
-  root.children.push_back(std::move(b));
-  Element sh;
-  sh.name = "shape";
-  if (!shape.file.empty()) sh.setAttribute("file", shape.file);
-  if (!shape.seed.empty()) sh.setAttribute("seed", shape.seed);
-  for (const std::string& row : shape.rows) {
-    Element re;
-    re.name = "row";
-    re.text = row;
-    sh.children.push_back(std::move(re));
-  }
-  root.children.push_back(std::move(sh));
-  if (structure) root.children.push_back(pluginElement(*structure));
+  for (const Element& part : worldParts) root.children.push_back(part);
   Element a;
   a.name = "agents";
   a.setAttribute("count", std::to_string(agents.count));
@@ -150,9 +126,19 @@ Element Scenario::toElement() const {
   return root;
 }
 
+std::vector<const Element*> Scenario::parts(std::string_view partName) const {
+  std::vector<const Element*> found;
+  for (const Element& e : worldParts)
+    if (e.name == partName) found.push_back(&e);
+  return found;
+}
+
 bool Scenario::operator==(const Scenario& o) const {
   return name == o.name && description == o.description && run == o.run && world == o.world &&
-         blocks == o.blocks && shape == o.shape && structure == o.structure && agents == o.agents &&
+         worldParts.size() == o.worldParts.size() &&
+         std::equal(worldParts.begin(), worldParts.end(), o.worldParts.begin(),
+                    [](const Element& x, const Element& y) { return x.sameContent(y); }) &&
+         agents == o.agents &&
          render.has_value() == o.render.has_value() && (!render || render->sameContent(*o.render));
 }
 

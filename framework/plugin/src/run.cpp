@@ -25,7 +25,7 @@ open::Result runToEnd(Simulation& sim, const RunOptions& o) {
   r.scenario = sim.scenario().name;
   r.seed = sim.scenario().run.seed;
   r.frames = sim.frame();
-  r.completed = sim.completed();
+  r.completed = sim.completed() || (!sim.worldPlugin().hasGoal() && sim.frame() >= o.framesMax);
   r.blocksPlaced = sim.worldPlugin().progress();
   r.blocksTotal = sim.worldPlugin().total();
   if (!r.completed)

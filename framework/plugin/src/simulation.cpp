@@ -1,7 +1,13 @@
 #include "ves/plugin/simulation.h"
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include <algorithm>
 #include <set>
 #include <stdexcept>
+#include <thread>
 
 #include "ves/open/document_error.h"
 #include "ves/plugin/avoidance.h"
@@ -64,6 +70,32 @@ Prepared checked(const Registry& r, Kind kind, const open::PluginUse& use) {
 
 }  // namespace
 
+// The sense and control phases run over agents on a oneTBB arena of the
+// scenario's thread count. Each agent's sensors and controller touch only that
+// agent's state (and queue requests in its own slot), so the order agents are
+// run in cannot change anything: results are the same for any thread count.
+struct Simulation::Parallel {
+  static constexpr std::size_t kGrain = 16;  // agents per task: a few microseconds of work each
+  explicit Parallel(int threads) : count(threads > 0 ? threads : tbb::this_task_arena::max_concurrency()), arena(count) {}
+
+  template <class F>
+  void overAgents(std::vector<Agent>& agents, F&& f) {
+    if (count == 1 || agents.size() < 2 * kGrain) {
+      for (Agent& a : agents) f(a);
+      return;
+    }
+    arena.execute([&] {
+      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, agents.size(), kGrain),
+                        [&](const tbb::blocked_range<std::size_t>& r) {
+                          for (std::size_t i = r.begin(); i != r.end(); ++i) f(agents[i]);
+                        });
+    });
+  }
+
+  int count;
+  tbb::task_arena arena;
+};
+
 Simulation::Simulation(const open::Scenario& scenario, const Registry& registry) : scenario_(scenario) {
   // Check every label and parameter first: nothing is built for a bad scenario.
   Prepared world = prepare(registry, Kind::world, scenario_.world);
@@ -82,6 +114,15 @@ Simulation::Simulation(const open::Scenario& scenario, const Registry& registry)
   if (scenario_.agents.avoidance) avoidance = checked<Avoidance>(registry, Kind::avoidance, *scenario_.agents.avoidance);
 
   worldPlugin_ = world.make<WorldPlugin>();
+  const std::vector<std::string> takes = worldPlugin_->partNames();
+  for (const open::Element& part : scenario_.worldParts)
+    if (std::find(takes.begin(), takes.end(), part.name) == takes.end()) {
+      std::string list;
+      for (const std::string& t : takes) list += (list.empty() ? "<" : ", <") + t + ">";
+      throw open::DocumentError(part.source, part.line, part.column,
+                                "<" + part.name + "> is not part of world '" + scenario_.world.plugin + "' (it takes " +
+                                    (list.empty() ? "no elements besides <world> and <agents>" : list) + ")");
+    }
   core::WorldConfig config = worldPlugin_->configure(scenario_, registry);
   config.seed = scenario_.run.seed;
   config.timestep = scenario_.run.timestep;
@@ -120,22 +161,33 @@ Simulation::Simulation(const open::Scenario& scenario, const Registry& registry)
     }
   }
 
+  parallel_ = std::make_unique<Parallel>(scenario_.run.threads);
   world_->addSystem(core::Phase::sense, "sensors", [this](core::World& w) {
-    for (Agent& a : agents_) {
+    parallel_->overAgents(agents_, [&w](Agent& a) {
       SenseContext sc{w, a};
       for (const auto& [label, s] : a.sensors()) s->sense(sc);
-    }
+    });
   });
   world_->addSystem(core::Phase::control, "controllers", [this](core::World& w) {
-    for (Agent& a : agents_) {
+    parallel_->overAgents(agents_, [this, &w](Agent& a) {
       ControlContext cc{w, a, *worldPlugin_};
       a.controller()->control(cc);
+    });
+  });
+  spinning_.assign(agents_.size(), 0);
+  world_->addSystem(core::Phase::act, "velocities", [this](core::World& w) {
+    for (Agent& a : agents_) {
+      w.setVelocity(a.body(), a.command.velocity);
+      // Spin is set only for agents that use it (and once more to stop), so
+      // bodies that never turn are left to physics as before.
+      auto& was = spinning_[static_cast<std::size_t>(a.index())];
+      if (a.command.spin != 0 || was) w.setSpin(a.body(), a.command.spin);
+      was = a.command.spin != 0;
     }
   });
-  world_->addSystem(core::Phase::act, "velocities", [this](core::World& w) {
-    for (Agent& a : agents_) w.setVelocity(a.body(), a.command.velocity);
-  });
 }
+
+int Simulation::threads() const { return parallel_->count; }
 
 Simulation::~Simulation() {
   agents_.clear();  // plugins before the world they point into

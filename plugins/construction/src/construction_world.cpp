@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "construction_spec.h"
 #include "placement.h"
 #include "ves/construction/site.h"
 #include "ves/construction/structure.h"
@@ -69,16 +70,19 @@ class ConstructionWorld final : public plugin::WorldPlugin, public vc::Site {
         reach_(p.real("reach")),
         cellSize_(p.real("grid-cell")) {}
 
+  std::vector<std::string> partNames() const override { return constructionParts(); }
+
   core::WorldConfig configure(const open::Scenario& s, const plugin::Registry& registry) override {
-    const open::Origin& at = s.shape.origin;
+    spec_ = ConstructionSpec::fromScenario(s);
+    const open::Origin& at = spec_.shape.origin;
     auto fail = [&](const std::string& why) { return open::DocumentError(at.source, at.line, at.column, why); };
-    std::vector<std::string> rows = s.shape.rows;
-    if (!s.shape.file.empty()) {
+    std::vector<std::string> rows = spec_.shape.rows;
+    if (!spec_.shape.file.empty()) {
       if (!rows.empty()) throw fail("<shape> takes either a file or rows, not both");
-      std::filesystem::path f = s.directory / s.shape.file;
-      if (!std::filesystem::exists(f)) f = open::shareDir() / "shapes" / s.shape.file;
+      std::filesystem::path f = s.directory / spec_.shape.file;
+      if (!std::filesystem::exists(f)) f = open::shareDir() / "shapes" / spec_.shape.file;
       if (!std::filesystem::exists(f))
-        throw fail("shape file '" + s.shape.file + "' not found next to the scenario or in share/ves/shapes");
+        throw fail("shape file '" + spec_.shape.file + "' not found next to the scenario or in share/ves/shapes");
       try {
         rows = readShapeFile(f);
       } catch (const std::invalid_argument& e) {
@@ -86,9 +90,9 @@ class ConstructionWorld final : public plugin::WorldPlugin, public vc::Site {
       }
     }
     std::optional<std::pair<int, int>> seed;
-    if (!s.shape.seed.empty()) {
+    if (!spec_.shape.seed.empty()) {
       // The schema allows only "digits,digits"; the numbers may still be too long.
-      const std::string& t = s.shape.seed;
+      const std::string& t = spec_.shape.seed;
       const auto comma = t.find(',');
       int c = 0, r = 0;
       const auto a = std::from_chars(t.data(), t.data() + comma, c);
@@ -103,19 +107,17 @@ class ConstructionWorld final : public plugin::WorldPlugin, public vc::Site {
       throw fail(std::string("shape: ") + e.what());
     }
     if (auto why = shape_.problem()) throw fail("shape cannot be built: " + *why);
-    if (s.blocks.count < shape_.size() - 1)
+    const BlockSettings& blocks = spec_.blocks;
+    if (blocks.count < shape_.size() - 1)
       throw fail("the shape needs " + std::to_string(shape_.size() - 1) + " free blocks besides the seed; <blocks count> is " +
-                 std::to_string(s.blocks.count));
-    blockSize_ = s.blocks.size;
+                 std::to_string(blocks.count));
+    blockSize_ = blocks.size;
     for (vc::Cell c : shape_.cells()) {
       Vec2 p = cellCentre(c);
       if (std::fabs(p.x) + blockSize_ / 2 > width_ / 2 - blockSize_ || std::fabs(p.y) + blockSize_ / 2 > depth_ / 2 - blockSize_)
         throw fail("shape cell " + vc::cellText(c) + " lies outside the arena or against its wall");
     }
-    if (!s.structure)
-      throw open::DocumentError(s.world.origin.source, s.world.origin.line, s.world.origin.column,
-                                "the construction world needs a <structure> element (e.g. plugin=\"communicating-blocks\")");
-    const open::PluginUse& su = *s.structure;
+    const open::PluginUse& su = spec_.structure;
     const plugin::PluginInfo& info = registry.require(plugin::Kind::structure, su.plugin, su.origin);
     auto params = plugin::Params::resolve(info.params, su, "structure (" + su.plugin + ")");
     std::unique_ptr<plugin::Plugin> made = info.create(params);
@@ -138,7 +140,7 @@ class ConstructionWorld final : public plugin::WorldPlugin, public vc::Site {
                                     std::to_string(cellSize_) + " needs " + std::to_string(static_cast<long long>(cells)) +
                                     " ray-grid cells; at most " + std::to_string(kMaxGridCells) + " (raise grid-cell)");
     // ground, four walls, the seed and the free blocks, the agents
-    c.bodies = 5 + 1 + static_cast<std::size_t>(s.blocks.count) + static_cast<std::size_t>(s.agents.count);
+    c.bodies = 5 + 1 + static_cast<std::size_t>(blocks.count) + static_cast<std::size_t>(s.agents.count);
     return c;
   }
 
@@ -160,9 +162,10 @@ class ConstructionWorld final : public plugin::WorldPlugin, public vc::Site {
     wall(0, -hd - t / 2, hw + t, t / 2);
 
     const double hb = blockSize_ / 2;
+    const BlockSettings& blocks = spec_.blocks;
     auto blockBody = [&](Vec2 p, double mass) {
       core::BoxEntity b;
-      b.body = {p.x, p.y, hb, 0, hb, hb, hb, mass, s.blocks.friction, s.blocks.restitution, floorDamping_, floorDamping_, true};
+      b.body = {p.x, p.y, hb, 0, hb, hb, hb, mass, blocks.friction, blocks.restitution, floorDamping_, floorDamping_, true};
       return b;
     };
     // The seed block: attached from the start.
@@ -183,8 +186,8 @@ class ConstructionWorld final : public plugin::WorldPlugin, public vc::Site {
     core::Rng blockRng = w.seeds().stream("placement.blocks");
     core::Rng agentRng = w.seeds().stream("placement.agents");
     try {
-      for (int i = 0; i < s.blocks.count; ++i) {
-        core::BoxEntity b = blockBody(place.next(blockRng, "block", i), s.blocks.mass);
+      for (int i = 0; i < blocks.count; ++i) {
+        core::BoxEntity b = blockBody(place.next(blockRng, "block", i), blocks.mass);
         b.colour = kFree;
         remember(w.addBox(b), Role::freeBlock);
       }
@@ -194,7 +197,7 @@ class ConstructionWorld final : public plugin::WorldPlugin, public vc::Site {
         Vec2 p = place.next(agentRng, "agent", i);
         core::BoxEntity a;
         // Agents never rotate: their sensors are fixed to world axes.
-        a.body = {p.x, p.y, ha, 0, ha, ha, ha, s.agents.mass, s.blocks.friction, 0, 0, 0, false};
+        a.body = {p.x, p.y, ha, 0, ha, ha, ha, s.agents.mass, blocks.friction, 0, 0, 0, false};
         a.colour = kAgent;
         EntityId id = w.addBox(a);
         remember(id, Role::agent);
@@ -203,6 +206,8 @@ class ConstructionWorld final : public plugin::WorldPlugin, public vc::Site {
       agentBodies_ = agents;
       carrying_.assign(agents.size(), kNoEntity);
       score_.assign(agents.size(), 0);
+      pickUpRequests_.assign(agents.size(), {});
+      attachRequests_.assign(agents.size(), {});
       agentTop_ = 2 * ha;
       w.addSystem(core::Phase::act, "construction.pick-up", [this](core::World&) { pickUps(); });
       w.addSystem(core::Phase::post, "construction.attach", [this](core::World&) { post(); });
@@ -254,8 +259,14 @@ class ConstructionWorld final : public plugin::WorldPlugin, public vc::Site {
     return i >= 0 && filled_[static_cast<std::size_t>(i)] != kNoEntity;
   }
   EntityId carriedBy(int agent) const override { return carrying_[static_cast<std::size_t>(agent)]; }
-  void requestPickUp(int agent, EntityId block) override { pickUpRequests_.push_back({agent, block}); }
-  void requestAttach(int agent, EntityId neighbour, vc::Face f) override { attachRequests_.push_back({agent, neighbour, f}); }
+  // Controllers run in parallel: each agent queues into its own slot, and the
+  // slots are judged in agent order, as if the agents had asked one by one.
+  void requestPickUp(int agent, EntityId block) override {
+    pickUpRequests_[static_cast<std::size_t>(agent)].push_back({agent, block});
+  }
+  void requestAttach(int agent, EntityId neighbour, vc::Face f) override {
+    attachRequests_[static_cast<std::size_t>(agent)].push_back({agent, neighbour, f});
+  }
 
   Vec2 cellCentre(vc::Cell c) const { return {c.x * blockSize_, c.y * blockSize_}; }
 
@@ -271,17 +282,19 @@ class ConstructionWorld final : public plugin::WorldPlugin, public vc::Site {
   Vec2 centre(EntityId e) const { return {world_->entities()[e].box.x, world_->entities()[e].box.y}; }
 
   void pickUps() {
-    for (const PickUp& r : pickUpRequests_) {
-      auto a = static_cast<std::size_t>(r.agent);
-      if (carrying_[a] != kNoEntity || !isFreeBlock(r.block)) continue;
-      if ((centre(r.block) - centre(agentBodies_[a])).length() > reach_) continue;
-      world_->detach(r.block);
-      remember(r.block, Role::carried);
-      carrying_[a] = r.block;
-      ride(r.agent);
-      world_->log().add({world_->frame(), "pick-up", r.agent, r.block, 0, 0, {}});
+    for (auto& slot : pickUpRequests_) {
+      for (const PickUp& r : slot) {
+        auto a = static_cast<std::size_t>(r.agent);
+        if (carrying_[a] != kNoEntity || !isFreeBlock(r.block)) continue;
+        if ((centre(r.block) - centre(agentBodies_[a])).length() > reach_) continue;
+        world_->detach(r.block);
+        remember(r.block, Role::carried);
+        carrying_[a] = r.block;
+        ride(r.agent);
+        world_->log().add({world_->frame(), "pick-up", r.agent, r.block, 0, 0, {}});
+      }
+      slot.clear();
     }
-    pickUpRequests_.clear();
   }
 
   // A carried block sits on its agent, above every floor-level ray.
@@ -309,35 +322,37 @@ class ConstructionWorld final : public plugin::WorldPlugin, public vc::Site {
   }
 
   void post() {
-    for (const Attach& r : attachRequests_) {
-      auto a = static_cast<std::size_t>(r.agent);
-      EntityId block = carrying_[a];
-      if (block == kNoEntity || !isStructure(r.neighbour)) continue;
-      vc::Cell cell = cellOfEntity_.at(r.neighbour) + vc::offset(r.face);
-      if (!shape_.contains(cell) || filled_[static_cast<std::size_t>(shape_.index(cell))] != kNoEntity) continue;
-      if (structure_->side(cellOfEntity_.at(r.neighbour), r.face) != vc::SideState::attachable) continue;
-      if (!cellClear(cell, r.agent)) continue;
-      Vec2 p = cellCentre(cell);
-      world_->makeStatic(block, p.x, p.y, 0);
-      world_->entities()[block].colour = kAttached;
-      remember(block, Role::attached);
-      cellOfEntity_[block] = cell;
-      filled_[static_cast<std::size_t>(shape_.index(cell))] = block;
-      ++filledCount_;
-      carrying_[a] = kNoEntity;
-      ++score_[a];
-      // The agent was standing in the cell; it steps back out of it.
-      Vec2 back = cellCentre(cell + vc::offset(r.face));
-      world_->place(agentBodies_[a], back.x, back.y, 0, 0, agentTop_);
-      structure_->attached(cell, world_->frame());
-      // News due now (all of it, with no hop latency) reaches the structure
-      // before the next request of this frame is judged: two agents must not
-      // both be allowed one row's two ends in the same frame.
-      structure_->deliver(world_->frame());
-      world_->log().add({world_->frame(), "attach", r.agent, block, cell.x, cell.y, {}});
-      if (completed()) world_->log().add({world_->frame(), "completed", -1, kNoEntity, 0, 0, {}});
+    for (auto& slot : attachRequests_) {
+      for (const Attach& r : slot) {
+        auto a = static_cast<std::size_t>(r.agent);
+        EntityId block = carrying_[a];
+        if (block == kNoEntity || !isStructure(r.neighbour)) continue;
+        vc::Cell cell = cellOfEntity_.at(r.neighbour) + vc::offset(r.face);
+        if (!shape_.contains(cell) || filled_[static_cast<std::size_t>(shape_.index(cell))] != kNoEntity) continue;
+        if (structure_->side(cellOfEntity_.at(r.neighbour), r.face) != vc::SideState::attachable) continue;
+        if (!cellClear(cell, r.agent)) continue;
+        Vec2 p = cellCentre(cell);
+        world_->makeStatic(block, p.x, p.y, 0);
+        world_->entities()[block].colour = kAttached;
+        remember(block, Role::attached);
+        cellOfEntity_[block] = cell;
+        filled_[static_cast<std::size_t>(shape_.index(cell))] = block;
+        ++filledCount_;
+        carrying_[a] = kNoEntity;
+        ++score_[a];
+        // The agent was standing in the cell; it steps back out of it.
+        Vec2 back = cellCentre(cell + vc::offset(r.face));
+        world_->place(agentBodies_[a], back.x, back.y, 0, 0, agentTop_);
+        structure_->attached(cell, world_->frame());
+        // News due now (all of it, with no hop latency) reaches the structure
+        // before the next request of this frame is judged: two agents must not
+        // both be allowed one row's two ends in the same frame.
+        structure_->deliver(world_->frame());
+        world_->log().add({world_->frame(), "attach", r.agent, block, cell.x, cell.y, {}});
+        if (completed()) world_->log().add({world_->frame(), "completed", -1, kNoEntity, 0, 0, {}});
+      }
+      slot.clear();
     }
-    attachRequests_.clear();
     structure_->deliver(world_->frame());
     for (std::size_t a = 0; a < carrying_.size(); ++a)
       if (carrying_[a] != kNoEntity) ride(static_cast<int>(a));
@@ -345,6 +360,7 @@ class ConstructionWorld final : public plugin::WorldPlugin, public vc::Site {
 
   double width_, depth_, wallHeight_, wallFriction_, clearance_, spacing_, wallMargin_, floorDamping_, reach_, cellSize_;
   double blockSize_ = 1, agentTop_ = 1;
+  ConstructionSpec spec_;
   vc::Shape shape_;
   std::unique_ptr<vc::Structure> structure_;
   core::World* world_ = nullptr;
@@ -355,8 +371,8 @@ class ConstructionWorld final : public plugin::WorldPlugin, public vc::Site {
   std::vector<EntityId> agentBodies_;
   std::vector<EntityId> carrying_;
   std::vector<int> score_;
-  std::vector<PickUp> pickUpRequests_;
-  std::vector<Attach> attachRequests_;
+  std::vector<std::vector<PickUp>> pickUpRequests_;  // by agent
+  std::vector<std::vector<Attach>> attachRequests_;
 };
 
 VES_PLUGIN(world, ConstructionWorld, "construction",

@@ -16,12 +16,14 @@ struct Colour {
   bool operator==(const Colour&) const = default;
 };
 
-// An upright box: centre (x, y), yaw about z, half extents, and z range.
+// An upright box: centre (x, y), yaw about z, half extents, and z range; or,
+// when `round`, an upright cylinder of radius hx (hy equal to it).
 struct Footprint {
   double x = 0, y = 0, yaw = 0;
   double hx = 0.5, hy = 0.5;
   double z0 = 0, z1 = 1;
   double cosYaw = 1, sinYaw = 0;  // cached with yaw
+  bool round = false;
 
   void setYaw(double radians);
   bool contains(double px, double py) const;

@@ -16,6 +16,7 @@ struct BoxBody {
   double linearDamping = 0;
   double angularDamping = 0;
   bool rotates = true;  // may spin about z when pushed
+  bool round = false;   // an upright cylinder of radius hx instead of a box
 };
 
 struct Pose {
@@ -38,6 +39,7 @@ class Physics {
   // Put a body back as static at a pose (e.g. attached to a structure).
   void attachStatic(int body, double x, double y, double yaw);
   void setVelocity(int body, double vx, double vy);
+  void setSpin(int body, double radiansPerSecond);  // about z (a body that rotates)
   void setPose(int body, double x, double y, double yaw);
   Pose pose(int body) const;
   bool awake(int body) const;

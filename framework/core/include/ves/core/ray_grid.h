@@ -5,7 +5,9 @@
 // hit. Rays are horizontal at a given height and hit a box only if that height
 // lies within the box's z range, so a block carried on top of an agent is
 // above every floor-level ray.
+#include <atomic>
 #include <cstdint>
+#include <mutex>
 #include <span>
 #include <vector>
 
@@ -26,6 +28,8 @@ struct RayHit {
 class RayRing {
  public:
   RayRing(int count, double phase);
+  // Turn the ring to a new phase (a ring fixed to a turning body), no allocation.
+  void setPhase(double phase);
   int size() const { return static_cast<int>(directions_.size()); }
   double phase() const { return phase_; }
   std::span<const Vec2> directions() const { return directions_; }
@@ -33,7 +37,7 @@ class RayRing {
 
  private:
   double phase_;
-  std::vector<Vec2> directions_, inverses_;
+  std::vector<Vec2> base_, directions_, inverses_;  // base_: at phase 0
 };
 
 class RayGrid {
@@ -78,23 +82,29 @@ class RayGrid {
 
  private:
   struct Span { int x0 = 0, y0 = 0, x1 = -1, y1 = -1; };
-  // Every entity at one height as seen from one origin (ray_fan.cpp).
-  struct Snapshot {  // every listed entity's position, gathered once per change
-    std::uint64_t generation = ~0ull;
+  // Every listed entity's position, gathered once per change of the grid (by
+  // whichever cast first needs it, under a lock: casts run on many threads).
+  struct Snapshot {
+    std::atomic<std::uint64_t> generation{~0ull};
     std::vector<EntityId> ids;  // small boxes first, in insertion order, then large ones
     std::size_t firstLarge = 0;
     std::vector<int> position;  // index in ids by entity id, -1 if not listed
     std::vector<float> x, y, r2;
     std::vector<double> z0, z1;
-    double seenHeight = 0;  // the height `seen` was last worked out for (NaN: none yet)
-    std::vector<float> seen;  // 1 where a ray at seenHeight can hit the entity
   };
+  // Every entity within reach of one origin at one height, in snapshot order
+  // (so ties between equally near boxes go the same way whatever the reach).
   struct AngularView {
     std::uint64_t generation = ~0ull;
     Vec2 origin;
     double height = 0;
-    std::size_t count = 0;
-    const EntityId* ids = nullptr;  // the snapshot's
+    double reach = -1;  // built for rays up to this long (infinity: the whole grid)
+    std::size_t count = 0, firstLarge = 0;
+    const EntityId* ids = nullptr;  // the snapshot's, or `gathered`
+    std::vector<EntityId> gathered;
+    std::vector<float> x, y, r2;  // of the gathered entities (a whole-grid view reads the snapshot's)
+    std::vector<int> picked;
+    std::vector<float> seen;  // 1 where a ray at `height` can hit the entity
     std::vector<float> centre;  // direction of each entity's centre
     // Angular extent [from, from + width] and a distance no point of the
     // entity is nearer than; width < 0 codes an entity every ray starts inside
@@ -103,9 +113,10 @@ class RayGrid {
   };
   // Cached per ignored entity (the caster) until the grid changes, so a
   // caster's ring and fans share one view. Casts for one caster must come
-  // from one thread at a time.
-  const AngularView& viewFrom(const EntityStore& store, Vec2 origin, double height, EntityId ignore) const;
-  const Snapshot& snapshot(const EntityStore& store, double height) const;
+  // from one thread at a time; different casters may cast at once.
+  const AngularView& viewFrom(const EntityStore& store, Vec2 origin, double height, double maxDistance,
+                              EntityId ignore) const;
+  const Snapshot& snapshot(const EntityStore& store) const;
   void cellRange(double minX, double minY, double maxX, double maxY, int& x0, int& y0, int& x1, int& y1) const;
   Span spanOf(const Footprint& box) const;
   bool reachesAll(double maxDistance) const;  // a ray this long from anywhere reaches every cell
@@ -118,9 +129,9 @@ class RayGrid {
   std::vector<Span> spans_;  // by entity id
   std::vector<EntityId> listed_;  // every entity in the grid, in insertion order
   std::uint64_t generation_ = 0;  // bumped by every change, invalidating views
-  mutable std::vector<AngularView> views_;
-  mutable AngularView scratch_;
+  mutable std::vector<AngularView> views_;  // by caster; sized as entities are inserted
   mutable Snapshot snapshot_;
+  mutable std::mutex snapshotLock_;
 };
 
 // Exact ray / upright-box test shared by the grid and tests. Returns the entry

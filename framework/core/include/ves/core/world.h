@@ -53,6 +53,7 @@ class World {
   // Teleport an entity; physics, store and grid agree afterwards.
   void place(EntityId id, double x, double y, double yaw, double z0, double z1);
   void setVelocity(EntityId id, Vec2 v);
+  void setSpin(EntityId id, double radiansPerSecond);
 
   using System = std::function<void(World&)>;
   void addSystem(Phase phase, std::string name, System system);

@@ -1,7 +1,8 @@
 #pragma once
-// <scenario>: one experiment. The schema fixes the structure; the attributes of
-// elements that name a plugin are the plugin's parameters, checked against the
-// plugin's own declarations when the scenario is assembled.
+// <scenario>: one experiment of any world. The schema fixes the structure; the
+// attributes of elements that name a plugin are the plugin's parameters,
+// checked against the plugin's own declarations when the scenario is
+// assembled. What a world needs beyond them is the world plugin's business.
 #include <cstdint>
 #include <filesystem>
 #include <optional>
@@ -22,6 +23,7 @@ struct PluginUse {
   Origin origin;
 
   const std::string* parameter(std::string_view name) const;
+  static PluginUse fromElement(const Element& e);  // an element naming a plugin
   bool operator==(const PluginUse&) const = default;
 };
 
@@ -29,24 +31,10 @@ struct RunSettings {
   std::uint64_t seed = 1;
   double timestep = 1.0 / 60.0;
   std::uint64_t framesMax = 200000;
+  // Threads for the sense and control phases; 0: every core. Results do not
+  // depend on it (the same seed gives the same frames for any count).
+  int threads = 0;
   bool operator==(const RunSettings&) const = default;
-};
-
-struct BlockSettings {
-  int count = 0;
-  double size = 1.0;
-  double mass = 1.0;
-  double friction = 0.5;
-  double restitution = 0.0;
-  bool operator==(const BlockSettings&) const = default;
-};
-
-struct ShapeSpec {
-  std::vector<std::string> rows;  // top row first: '#' filled, 'S' seed, '.' empty
-  std::string file;               // or a file in share/shapes (or relative to the scenario)
-  std::string seed;               // "column,row" of the seed cell, overriding an 'S'
-  Origin origin;
-  bool operator==(const ShapeSpec&) const = default;
 };
 
 struct AgentSettings {
@@ -64,14 +52,17 @@ struct Scenario {
   std::string description;
   RunSettings run;
   PluginUse world;
-  BlockSettings blocks;
-  ShapeSpec shape;
-  std::optional<PluginUse> structure;
+  // The world plugin's own elements (the construction world's <blocks>,
+  // <shape>, <structure>), as read: each world declares them in its schema
+  // fragment and reads them into its own settings.
+  std::vector<Element> worldParts;
   AgentSettings agents;
   std::optional<Element> render;  // read by framework/render; carried through as is
   std::filesystem::path directory;  // where relative files are looked up; not serialised
 
   static Scenario fromElement(const Element& root);  // root must be schema-valid
+  // The world parts called `name`, in document order.
+  std::vector<const Element*> parts(std::string_view name) const;
   Element toElement() const;
   bool operator==(const Scenario& o) const;
 };

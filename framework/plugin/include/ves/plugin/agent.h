@@ -18,7 +18,8 @@ class Controller;
 class Avoidance;
 
 struct AgentCommand {
-  core::Vec2 velocity;  // ft/s, world frame
+  core::Vec2 velocity;  // world units a second (ft/s in the construction world), world frame
+  double spin = 0;      // rad/s about z, for bodies that turn (e.g. differential drive)
 };
 
 class Agent {
@@ -33,6 +34,11 @@ class Agent {
   core::Vec2 position(const core::World& w) const {
     const auto& b = w.entities()[body_].box;
     return {b.x, b.y};
+  }
+  double heading(const core::World& w) const { return w.entities()[body_].box.yaw; }  // rad
+  core::Vec2 facing(const core::World& w) const {  // unit vector of heading()
+    const auto& b = w.entities()[body_].box;
+    return {b.cosYaw, b.sinYaw};
   }
 
   // The sensor with this label if it implements S, else nullptr.

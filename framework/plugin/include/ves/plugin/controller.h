@@ -6,7 +6,7 @@
 namespace ves::plugin {
 
 struct ControlContext {
-  core::World& world;
+  const core::World& world;  // read-only: only the act and physics phases change the world
   Agent& agent;
   WorldPlugin& worldPlugin;
 };

@@ -37,6 +37,15 @@ class RaySetSensor : public Sensor {
   virtual std::span<const RayReading> rays() const = 0;
 };
 
+// Proximity rings (ARGoS's foot-bot proximity sensor): one reading a ray, 0
+// when nothing is within reach to 1 touching, at angles in the body's frame.
+class ProximitySensor : public RaySetSensor {
+ public:
+  virtual std::span<const double> readings() const = 0;
+  virtual std::span<const double> angles() const = 0;  // rad, body frame, counter-clockwise from ahead
+  virtual std::span<const core::Vec2> directions() const = 0;  // the same angles as unit vectors
+};
+
 // Something found by a detector (e.g. a colour detector's current target).
 struct Detection {
   core::EntityId entity = core::kNoEntity;

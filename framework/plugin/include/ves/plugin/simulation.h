@@ -35,12 +35,17 @@ class Simulation {
   const open::Scenario& scenario() const { return scenario_; }
 
   open::State state(bool running = false) const;
+  int threads() const;  // threads the sense and control phases run on
+
 
  private:
   open::Scenario scenario_;
   std::unique_ptr<WorldPlugin> worldPlugin_;
   std::unique_ptr<core::World> world_;
   std::vector<Agent> agents_;
+  std::vector<std::uint8_t> spinning_;  // by agent: spin was set last frame
+  struct Parallel;  // oneTBB stays out of this header
+  std::unique_ptr<Parallel> parallel_;
 };
 
 }  // namespace ves::plugin

@@ -23,6 +23,10 @@ struct BuildContext {
 
 class WorldPlugin : public Plugin {
  public:
+  // Names of the scenario elements this world takes beyond <world> and
+  // <agents> (declared in its schema fragment, worlds/NAME.xsd); any other
+  // world part in a scenario is refused before anything is built.
+  virtual std::vector<std::string> partNames() const { return {}; }
   // Extents and timing, known before the World exists. Throws
   // open::DocumentError for a scenario this world cannot build.
   virtual core::WorldConfig configure(const open::Scenario& scenario, const Registry& registry) = 0;
@@ -31,6 +35,9 @@ class WorldPlugin : public Plugin {
   // Called once all agents exist, before the first frame.
   virtual void bindAgents(std::span<Agent> agents) { (void)agents; }
 
+  // A world without a goal (e.g. diffusion) runs to its frame limit, and
+  // reaching it is a complete run.
+  virtual bool hasGoal() const { return true; }
   virtual bool completed() const = 0;
   virtual int progress() const = 0;  // units of work done (blocks placed)
   virtual int total() const = 0;     // units of work in all

@@ -1,0 +1,55 @@
+// argos3-examples' footbot_diffusion: average the proximity readings as
+// vectors; if the average is short and points nearly straight ahead, drive
+// both wheels at the cruise speed; otherwise turn away from the obstacle by
+// stopping the wheel on its far side. Differential drive: the wheel speeds
+// become a forward speed and a spin.
+#include <cmath>
+#include <numbers>
+
+#include "ves/plugin/agent.h"
+#include "ves/plugin/register.h"
+
+namespace ves::plugins::diffusion {
+
+class Diffusion final : public plugin::Controller {
+ public:
+  explicit Diffusion(const plugin::Params& p)
+      : alpha_(p.real("alpha") * std::numbers::pi / 180), delta_(p.real("delta")), speed_(p.real("velocity")),
+        wheelBase_(p.real("wheel-base")), label_(p.text("proximity-sensor")) {}
+
+  void bind(plugin::ControlContext& ctx) override {
+    proximity_ = &ctx.agent.requireSensor<plugin::ProximitySensor>(label_, "controller 'diffusion'");
+  }
+
+  void control(plugin::ControlContext& ctx) override {
+    const auto readings = proximity_->readings();
+    const auto directions = proximity_->directions();
+    core::Vec2 sum;
+    for (std::size_t k = 0; k < readings.size(); ++k) sum += directions[k] * readings[k];
+    const core::Vec2 mean = readings.empty() ? sum : sum * (1.0 / static_cast<double>(readings.size()));
+    const double angle = std::atan2(mean.y, mean.x);
+    double left = speed_, right = speed_;
+    if (std::fabs(angle) > alpha_ || mean.length() >= delta_) {
+      if (angle > 0) right = 0;  // obstacle on the left: turn right
+      else left = 0;
+    }
+    ctx.agent.command.velocity = ctx.agent.facing(ctx.world) * ((left + right) / 2);
+    ctx.agent.command.spin = (right - left) / wheelBase_;
+    ctx.agent.mode = left == right ? "straight" : "turn";
+  }
+
+ private:
+  double alpha_, delta_, speed_, wheelBase_;
+  std::string label_;
+  const plugin::ProximitySensor* proximity_ = nullptr;
+};
+
+VES_PLUGIN(controller, Diffusion, "diffusion",
+           "ARGoS foot-bot diffusion: straight on while the way ahead is clear, else turn away on one wheel.",
+           ves::param::real("alpha", 7.5, "deg", "half-width of the go-straight cone", 0.0, 180.0),
+           ves::param::real("delta", 0.1, "", "longest averaged proximity vector that still counts as clear", 0.0),
+           ves::param::real("velocity", 0.05, "world units/s", "wheel speed (5 cm/s in metres)", 0.0),
+           ves::param::real("wheel-base", 0.14, "world units", "distance between the wheels", 1e-6),
+           ves::param::text("proximity-sensor", "proximity", "label of the proximity ring"))
+
+}  // namespace ves::plugins::diffusion

@@ -1,0 +1,145 @@
+// The world of ARGoS's diffusion experiments (argos3-examples, diffusion_*.argos):
+// a walled square arena with static boxes and cylinders, and foot-bot-like
+// robots, all placed uniformly at random with random headings and never
+// overlapping. Units are metres. It has no goal: a run lasts its frame limit.
+#include <cmath>
+#include <numbers>
+#include <string>
+
+#include "scatter.h"
+#include "ves/open/document_error.h"
+#include "ves/plugin/register.h"
+
+namespace ves::plugins::diffusion {
+using core::EntityId;
+using core::Vec2;
+
+namespace {
+const core::Colour kRobot{0.15f, 0.45f, 0.9f, 1};
+const core::Colour kBox{0.6f, 0.42f, 0.25f, 1};
+const core::Colour kCylinder{0.35f, 0.35f, 0.35f, 1};
+const core::Colour kWall{0.55f, 0.55f, 0.6f, 0.35f};
+constexpr double kMaxGridCells = 16.0 * 1024 * 1024;
+}  // namespace
+
+class DiffusionWorld final : public plugin::WorldPlugin {
+ public:
+  explicit DiffusionWorld(const plugin::Params& p)
+      : width_(p.real("arena-width")), depth_(p.real("arena-depth")), wallHeight_(p.real("wall-height")),
+        boxes_(static_cast<int>(p.integer("boxes"))), boxSize_(p.real("box-size")),
+        cylinders_(static_cast<int>(p.integer("cylinders"))), cylinderRadius_(p.real("cylinder-radius")),
+        obstacleHeight_(p.real("obstacle-height")), robotHeight_(p.real("robot-height")),
+        friction_(p.real("friction")), trials_(static_cast<int>(p.integer("placement-trials"))),
+        cellSize_(p.real("grid-cell")) {}
+
+  core::WorldConfig configure(const open::Scenario& s, const plugin::Registry&) override {
+    const open::Origin& at = s.world.origin;
+    core::WorldConfig c;
+    const double t = kWallThickness;
+    c.minX = -width_ / 2 - t;
+    c.maxX = width_ / 2 + t;
+    c.minY = -depth_ / 2 - t;
+    c.maxY = depth_ / 2 + t;
+    c.cellSize = cellSize_;
+    const double cells = std::ceil((c.maxX - c.minX) / c.cellSize) * std::ceil((c.maxY - c.minY) / c.cellSize);
+    if (cells > kMaxGridCells)
+      throw open::DocumentError(at.source, at.line, at.column,
+                                "an arena of " + std::to_string(width_) + " x " + std::to_string(depth_) +
+                                    " m with grid-cell " + std::to_string(cellSize_) + " needs " +
+                                    std::to_string(static_cast<long long>(cells)) + " ray-grid cells; at most " +
+                                    std::to_string(static_cast<long long>(kMaxGridCells)) + " (raise grid-cell)");
+    // ground, four walls, the obstacles, the robots
+    c.bodies = 5 + static_cast<std::size_t>(boxes_) + static_cast<std::size_t>(cylinders_) +
+               static_cast<std::size_t>(s.agents.count);
+    return c;
+  }
+
+  std::vector<EntityId> build(plugin::BuildContext& ctx) override {
+    core::World& w = ctx.world;
+    const open::Scenario& s = ctx.scenario;
+    const double t = kWallThickness, hw = width_ / 2, hd = depth_ / 2, hz = wallHeight_ / 2;
+    auto wall = [&](double x, double y, double hx, double hy) {
+      core::BoxEntity b;
+      b.body = {x, y, hz, 0, hx, hy, hz, 0, friction_, 0, 0, 0, false};
+      b.colour = kWall;
+      w.addBox(b);
+    };
+    wall(hw + t / 2, 0, t / 2, hd + t);
+    wall(-hw - t / 2, 0, t / 2, hd + t);
+    wall(0, hd + t / 2, hw + t, t / 2);
+    wall(0, -hd - t / 2, hw + t, t / 2);
+
+    const double robotRadius = s.agents.size / 2;
+    const double boxRadius = boxSize_ * std::numbers::sqrt2 / 2;  // placement keeps bounding circles apart
+    Scatter scatter(-hw, -hd, hw, hd, std::max({robotRadius, boxRadius, cylinderRadius_}));
+    auto spot = [&](core::Rng& rng, double radius, const char* what, int i) {
+      Vec2 p;
+      if (!scatter.place(rng, radius, trials_, p))
+        throw open::DocumentError(s.world.origin.source, s.world.origin.line, s.world.origin.column,
+                                  std::string("cannot place ") + what + " " + std::to_string(i) + " in " +
+                                      std::to_string(trials_) + " trials: the arena is too crowded");
+      return p;
+    };
+    core::Rng boxRng = w.seeds().stream("diffusion.boxes");
+    for (int i = 0; i < boxes_; ++i) {
+      const Vec2 p = spot(boxRng, boxRadius, "box", i);
+      const double yaw = boxRng.uniform(0, 2 * std::numbers::pi);
+      core::BoxEntity b;
+      b.body = {p.x, p.y, obstacleHeight_ / 2, yaw, boxSize_ / 2, boxSize_ / 2, obstacleHeight_ / 2, 0, friction_, 0, 0, 0, false};
+      b.colour = kBox;
+      w.addBox(b);
+    }
+    core::Rng cylinderRng = w.seeds().stream("diffusion.cylinders");
+    for (int i = 0; i < cylinders_; ++i) {
+      const Vec2 p = spot(cylinderRng, cylinderRadius_, "cylinder", i);
+      core::BoxEntity b;
+      b.body = {p.x, p.y, obstacleHeight_ / 2, 0, cylinderRadius_, cylinderRadius_, obstacleHeight_ / 2, 0, friction_, 0, 0, 0, false, true};
+      b.colour = kCylinder;
+      w.addBox(b);
+    }
+    core::Rng robotRng = w.seeds().stream("diffusion.robots");
+    std::vector<EntityId> robots;
+    robots.reserve(static_cast<std::size_t>(s.agents.count));
+    for (int i = 0; i < s.agents.count; ++i) {
+      const Vec2 p = spot(robotRng, robotRadius, "robot", i);
+      const double yaw = robotRng.uniform(0, 2 * std::numbers::pi);
+      core::BoxEntity b;
+      b.body = {p.x, p.y, robotHeight_ / 2, yaw, robotRadius, robotRadius, robotHeight_ / 2, s.agents.mass, friction_, 0, 0, 0, true, true};
+      b.colour = kRobot;
+      robots.push_back(w.addBox(b));
+    }
+    return robots;
+  }
+
+  bool hasGoal() const override { return false; }
+  bool completed() const override { return false; }
+  int progress() const override { return 0; }
+  int total() const override { return 0; }
+
+ private:
+  static constexpr double kWallThickness = 0.1;
+  double width_, depth_, wallHeight_;
+  int boxes_;
+  double boxSize_;
+  int cylinders_;
+  double cylinderRadius_, obstacleHeight_, robotHeight_, friction_;
+  int trials_;
+  double cellSize_;
+};
+
+VES_PLUGIN(world, DiffusionWorld, "diffusion",
+           "ARGoS's foot-bot diffusion world, in metres: walled arena, static boxes and cylinders, robots placed at random.",
+           ves::param::real("arena-width", 32, "m", "inner width of the arena (x)", 0.5, 4000.0),
+           ves::param::real("arena-depth", 32, "m", "inner depth of the arena (y)", 0.5, 4000.0),
+           ves::param::real("wall-height", 0.5, "m", "height of the walls", 0.01),
+           ves::param::integer("boxes", 100, "static boxes placed at random", 0, 1000000),
+           ves::param::real("box-size", 0.3, "m", "side of each box", 0.01),
+           ves::param::integer("cylinders", 100, "static cylinders placed at random", 0, 1000000),
+           ves::param::real("cylinder-radius", 0.15, "m", "radius of each cylinder", 0.01),
+           ves::param::real("obstacle-height", 0.5, "m", "height of boxes and cylinders", 0.01),
+           ves::param::real("robot-height", 0.146, "m", "height of a robot's body", 0.01),
+           ves::param::real("friction", 0.5, "", "friction of every body", 0.0),
+           ves::param::integer("placement-trials", 100, "random draws per object before placement fails (ARGoS max_trials)", 1, 100000),
+           ves::param::real("grid-cell", 0.5, "m", "cell size of the ray grid", 0.05, 8.0))
+
+}  // namespace ves::plugins::diffusion

@@ -1,0 +1,68 @@
+// ARGoS's foot-bot proximity sensor: rays in a ring fixed to the body (they
+// turn with it), each reaching `reach` beyond the body's edge. A reading is 0
+// when nothing is within reach and grows linearly to 1 at the body's edge.
+#include <algorithm>
+#include <numbers>
+
+#include "ves/plugin/agent.h"
+#include "ves/plugin/register.h"
+
+namespace ves::plugins::diffusion {
+
+class ProximityRing final : public plugin::ProximitySensor {
+ public:
+  explicit ProximityRing(const plugin::Params& p)
+      : reach_(p.real("reach")),
+        height_(p.real("height")),
+        phase_(p.real("phase") * std::numbers::pi / 180),
+        ring_(static_cast<int>(p.integer("rays")), phase_) {
+    const int n = ring_.size();
+    for (int k = 0; k < n; ++k) {
+      angles_.push_back(phase_ + 2 * std::numbers::pi * k / n);
+      directions_.push_back(core::fromAngle(angles_.back()));
+      plugin::RayReading r;
+      r.group = k;
+      rays_.push_back(r);
+    }
+    readings_.assign(static_cast<std::size_t>(n), 0);
+    hits_.resize(static_cast<std::size_t>(n));
+  }
+
+  void sense(const plugin::SenseContext& ctx) override {
+    const core::Footprint& me = ctx.world.entities()[ctx.agent.body()].box;
+    const core::Vec2 o{me.x, me.y};
+    const double radius = me.hx, range = radius + reach_;
+    ring_.setPhase(me.yaw + phase_);  // the ring turns with the body
+    ctx.world.castRing(o, ring_, range, height_, ctx.agent.body(), hits_.data());
+    for (std::size_t k = 0; k < rays_.size(); ++k) {
+      plugin::RayReading& r = rays_[k];
+      r.origin = o;
+      r.direction = ring_.directions()[k];
+      r.range = range;
+      r.hit = hits_[k];
+      readings_[k] = r.hit ? std::clamp(1 - (r.hit.distance - radius) / reach_, 0.0, 1.0) : 0.0;
+    }
+  }
+
+  std::span<const plugin::RayReading> rays() const override { return rays_; }
+  std::span<const double> readings() const override { return readings_; }
+  std::span<const double> angles() const override { return angles_; }
+  std::span<const core::Vec2> directions() const override { return directions_; }
+
+ private:
+  double reach_, height_, phase_;
+  core::RayRing ring_;
+  std::vector<plugin::RayReading> rays_;
+  std::vector<core::RayHit> hits_;
+  std::vector<double> readings_, angles_;
+  std::vector<core::Vec2> directions_;
+};
+
+VES_PLUGIN(sensor, ProximityRing, "proximity-ring",
+           "Ring of proximity rays turning with the body (ARGoS foot-bot): readings 0 (nothing in reach) to 1 (touching).",
+           ves::param::integer("rays", 24, "number of rays, equally spaced", 1, 720),
+           ves::param::real("reach", 0.1, "world units", "how far beyond the body's edge a ray reaches", 1e-6),
+           ves::param::real("phase", 7.5, "deg", "angle of the first ray from straight ahead, counter-clockwise"),
+           ves::param::real("height", 0.05, "world units", "height of the rays above the floor", 0.0))
+
+}  // namespace ves::plugins::diffusion

@@ -1,0 +1,17 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!-- ARGoS's foot-bot diffusion (argos3-examples diffusion_1000.argos), rebuilt:
+     100 robots in a walled 10.119 x 10.119 m arena with 10 static boxes and
+     10 static cylinders, everything placed uniformly at random with random
+     headings. Units are metres; 10 frames a second, as ARGoS's ticks_per_second.
+     Density as diffusion_1000: ~1 robot per m^2, 0.1 boxes and 0.1 cylinders a robot. -->
+<scenario name="diffusion-100">
+  <description>Foot-bot diffusion: drive straight, turn away from whatever the proximity ring sees.</description>
+  <run seed="1" timestep="0.1" frames-max="1000"/>
+  <world plugin="diffusion" arena-width="10.119" arena-depth="10.119" boxes="10" box-size="0.3"
+         cylinders="10" cylinder-radius="0.15"/>
+  <agents count="100" size="0.17" mass="1.6">
+    <controller plugin="diffusion" alpha="7.5" delta="0.1" velocity="0.05" wheel-base="0.14"/>
+    <sensor label="proximity" plugin="proximity-ring" rays="24" reach="0.1"/>
+  </agents>
+  <render camera="top" width="1024" height="1024"/>
+</scenario>
