@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <thread>
 
 #include <LinearMath/btAabbUtil2.h>
 
@@ -260,6 +261,103 @@ TEST(RayGrid, FanCastEqualsSingleCasts) {
   }
   EXPECT_GT(rays, 4000);
   EXPECT_GT(hits, 1500);
+}
+
+// A crowded world: views then list only what is within reach (or, for long
+// rays, each ray walks its cells), and must still find what single casts find,
+// for boxes, turned boxes, cylinders and long walls alike; casts from many
+// threads at once give the same hits.
+TEST(RayGrid, CrowdedWorldRingsAndFansEqualSingleCasts) {
+  WorldConfig cfg;
+  cfg.minX = cfg.minY = -100;
+  cfg.maxX = cfg.maxY = 100;
+  cfg.bodies = 8000;
+  int rays = 0, hits = 0, roundHits = 0;
+  for (double cell : {0.5, 2.0}) {
+    cfg.cellSize = cell;
+    World w(cfg);
+    Rng rng(static_cast<std::uint64_t>(cell * 10));
+    std::vector<EntityId> ids;
+    for (int i = 0; i < 6000; ++i) {
+      BoxEntity b;
+      b.body.x = rng.uniform(-99, 99);
+      b.body.y = rng.uniform(-99, 99);
+      b.body.round = i % 3 == 1;
+      b.body.yaw = i % 3 == 2 ? rng.uniform(0, 3) : 0;
+      b.body.hx = i % 500 == 0 ? 8 : rng.uniform(0.05, 0.6);
+      b.body.hy = b.body.round ? b.body.hx : rng.uniform(0.05, 0.6);
+      ids.push_back(w.addBox(b));
+    }
+    auto compare = [&](const RayHit& one, const RayHit& many, const char* what) {
+      ++rays;
+      ASSERT_EQ(bool(one), bool(many)) << what << " e" << one.entity << " vs e" << many.entity;
+      if (!one) return;
+      ++hits;
+      if (w.entities()[one.entity].box.round) ++roundHits;
+      EXPECT_NEAR(one.distance, many.distance, 1e-9) << what;
+    };
+    for (int trial = 0; trial < 400; ++trial) {
+      const EntityId self = ids[rng.below(ids.size())];
+      const Vec2 o{w.entities()[self].box.x, w.entities()[self].box.y};
+      const double range = trial % 4 == 0 ? rng.uniform(10, 60) : rng.uniform(0.2, 4);
+      const int n = 1 + static_cast<int>(rng.below(30));
+      const RayRing ring(n, rng.uniform(-4, 4));
+      std::vector<RayHit> out(static_cast<std::size_t>(n));
+      w.castRing(o, ring, range, 0.5, self, out.data());
+      for (int k = 0; k < n; ++k)
+        compare(w.cast(o, ring.directions()[static_cast<std::size_t>(k)], range, 0.5, self), out[static_cast<std::size_t>(k)], "ring");
+      const double step = rng.uniform(0.001, 3.0 / n), angle = rng.uniform(-7, 7);
+      w.castFan(o, angle, step, n, range, 0.5, self, out.data());
+      for (int k = 0; k < n; ++k) compare(w.cast(o, fromAngle(angle + k * step), range, 0.5, self), out[static_cast<std::size_t>(k)], "fan");
+      if (trial % 50 == 0)  // something moves: every view must see it
+        for (int m = 0; m < 100; ++m) {
+          const EntityId id = ids[rng.below(ids.size())];
+          const Footprint& f = w.entities()[id].box;
+          w.place(id, f.x + rng.uniform(-1, 1), f.y + rng.uniform(-1, 1), f.yaw, f.z0, f.z1);
+        }
+    }
+    // Every entity casts its ring on two threads at once, as the sense phase does.
+    const RayRing ring(24, 0.1);
+    auto castAll = [&](std::size_t from, std::size_t step, std::vector<RayHit>& into) {
+      for (std::size_t i = from; i < ids.size(); i += step) {
+        const Footprint& f = w.entities()[ids[i]].box;
+        w.castRing({f.x, f.y}, ring, 1.5, 0.5, ids[i], into.data() + 24 * i);
+      }
+    };
+    std::vector<RayHit> serial(24 * ids.size()), parallel(24 * ids.size());
+    castAll(0, 1, serial);
+    w.place(ids[0], 0, 0, 0, 0, 1);  // a fresh generation: the views are rebuilt under the threads
+    w.place(ids[0], w.entities()[ids[0]].box.x, w.entities()[ids[0]].box.y, 0, 0, 1);
+    castAll(0, 1, serial);
+    w.place(ids[1], w.entities()[ids[1]].box.x, w.entities()[ids[1]].box.y, w.entities()[ids[1]].box.yaw, 0, 1);
+    std::thread t1([&] { castAll(0, 2, parallel); }), t2([&] { castAll(1, 2, parallel); });
+    t1.join();
+    t2.join();
+    for (std::size_t i = 0; i < serial.size(); ++i) {
+      ASSERT_EQ(serial[i].entity, parallel[i].entity) << i;
+      ASSERT_EQ(serial[i].distance, parallel[i].distance) << i;
+    }
+  }
+  EXPECT_GT(rays, 15000);
+  EXPECT_GT(hits, 3000);
+  EXPECT_GT(roundHits, 500);
+}
+
+// A cylinder: a ray through its centre enters at the radius, one that passes
+// beside it misses, a ray from inside starts at 0.
+TEST(RayGrid, CylindersAreRound) {
+  World w(WorldConfig{});
+  BoxEntity b;
+  b.body.x = 5;
+  b.body.hx = b.body.hy = 1;
+  b.body.round = true;
+  const EntityId c = w.addBox(b);
+  EXPECT_EQ(w.cast({0, 0}, {1, 0}, 20, 0.5).entity, c);
+  EXPECT_NEAR(w.cast({0, 0}, {1, 0}, 20, 0.5).distance, 4, 1e-12);
+  EXPECT_NEAR(w.cast({0, 0.95}, {1, 0}, 20, 0.5).distance, 5 - std::sqrt(1 - 0.95 * 0.95), 1e-12);  // a box: 4
+  EXPECT_FALSE(w.cast({0, 0}, fromAngle(0.25), 20, 0.5));  // asin(1/5) = 0.201: beside it
+  EXPECT_TRUE(w.cast({0, 0}, fromAngle(0.19), 20, 0.5));
+  EXPECT_EQ(w.cast({5.5, 0}, {1, 0}, 20, 0.5).distance, 0);
 }
 
 // Views are cached per caster: a change in the grid must be seen at once.

@@ -348,9 +348,22 @@ const RayGrid::AngularView& RayGrid::viewFrom(const EntityStore& store, Vec2 o, 
   return *v;
 }
 
+// Long rays in a big world: a view would list every entity in a wide square
+// around the origin, while walking the few rays' cells costs their length.
+bool RayGrid::walkIsCheaper(double maxDistance, int rays) const {
+  if (reachesAll(maxDistance)) return false;
+  const double side = 2 * maxDistance * inv_ + 2;
+  const double box = std::min<double>(side, nx_) * std::min<double>(side, ny_);
+  return box > 4.0 * rays * (maxDistance * inv_ + 1);
+}
+
 void RayGrid::castRing(const EntityStore& store, Vec2 o, const RayRing& ring, double maxDistance, double height,
                        EntityId ignore, RayHit* out) const {
   const int n = ring.size();
+  if (walkIsCheaper(maxDistance, n)) {
+    for (int k = 0; k < n; ++k) out[k] = cast(store, o, ring.directions()[static_cast<std::size_t>(k)], maxDistance, height, ignore);
+    return;
+  }
   clear(out, n);
   Ray local[64];
   std::vector<Ray> many(n > 64 ? static_cast<std::size_t>(n) : 0);
@@ -380,6 +393,15 @@ void RayGrid::castRing(const EntityStore& store, Vec2 o, const RayRing& ring, do
 
 void RayGrid::castFan(const EntityStore& store, Vec2 o, double angle, double step, int count, double maxDistance,
                       double height, EntityId ignore, RayHit* out) const {
+  if (walkIsCheaper(maxDistance, count)) {
+    const Vec2 turn = fromAngle(step);
+    Vec2 d = fromAngle(angle);
+    for (int k = 0; k < count; ++k) {
+      out[k] = cast(store, o, d, maxDistance, height, ignore);
+      d = Vec2{d.x * turn.x - d.y * turn.y, d.x * turn.y + d.y * turn.x};
+    }
+    return;
+  }
   clear(out, count);
   Ray local[64];
   std::vector<Ray> many(count > 64 ? static_cast<std::size_t>(count) : 0);

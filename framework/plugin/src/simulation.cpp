@@ -1,10 +1,12 @@
 #include "ves/plugin/simulation.h"
 
 #include <tbb/blocked_range.h>
+#include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
 #include <algorithm>
+#include <optional>
 #include <set>
 #include <stdexcept>
 #include <thread>
@@ -75,24 +77,36 @@ Prepared checked(const Registry& r, Kind kind, const open::PluginUse& use) {
 // agent's state (and queue requests in its own slot), so the order agents are
 // run in cannot change anything: results are the same for any thread count.
 struct Simulation::Parallel {
-  static constexpr std::size_t kGrain = 16;  // agents per task: a few microseconds of work each
-  explicit Parallel(int threads) : count(threads > 0 ? threads : tbb::this_task_arena::max_concurrency()), arena(count) {}
+  // Left to itself (threads="0": every core) a world goes parallel only with
+  // enough agents to pay for it, 16 an agent-task; a thread count asked for
+  // is honoured at any size, in tasks of a few agents.
+  static constexpr std::size_t kGrain = 16;
+  explicit Parallel(int threads)
+      : asked(threads > 0), count(threads > 0 ? threads : tbb::this_task_arena::max_concurrency()), arena(count) {
+    // More threads than cores is honoured too (TBB caps its workers at the
+    // core count unless told otherwise).
+    if (count > tbb::this_task_arena::max_concurrency())
+      limit.emplace(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(count));
+  }
 
   template <class F>
   void overAgents(std::vector<Agent>& agents, F&& f) {
-    if (count == 1 || agents.size() < 2 * kGrain) {
+    const std::size_t n = agents.size();
+    if (count == 1 || n < 2 || (!asked && n < 2 * kGrain)) {
       for (Agent& a : agents) f(a);
       return;
     }
+    const std::size_t grain = asked ? std::clamp<std::size_t>(n / (4 * static_cast<std::size_t>(count)), 1, kGrain) : kGrain;
     arena.execute([&] {
-      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, agents.size(), kGrain),
-                        [&](const tbb::blocked_range<std::size_t>& r) {
-                          for (std::size_t i = r.begin(); i != r.end(); ++i) f(agents[i]);
-                        });
+      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, grain), [&](const tbb::blocked_range<std::size_t>& r) {
+        for (std::size_t i = r.begin(); i != r.end(); ++i) f(agents[i]);
+      });
     });
   }
 
+  bool asked;
   int count;
+  std::optional<tbb::global_control> limit;
   tbb::task_arena arena;
 };
 

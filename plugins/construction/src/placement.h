@@ -2,6 +2,7 @@
 // Random, seeded placement of free blocks and agents: inside the arena, away
 // from the walls and the structure's footprint, apart from each other.
 #include <stdexcept>
+#include <unordered_map>
 #include <vector>
 
 #include "ves/core/rng.h"
@@ -21,13 +22,18 @@ class Placement {
   // Another position at least `spacing` (on both axes' larger gap) from every
   // earlier one. Throws std::runtime_error when the arena is too crowded.
   core::Vec2 next(core::Rng& rng, const char* what, int index);
-  void reserve(core::Vec2 p) { taken_.push_back(p); }
+  void reserve(core::Vec2 p);
 
  private:
+  // Earlier positions bucketed by cells of `spacing`: a clash can only come
+  // from the 3 x 3 cells around, so the same positions are accepted as by a
+  // test against every earlier one, at any count.
+  long long cellOf(core::Vec2 p, int dx, int dy) const;
   double minX_, minY_, maxX_, maxY_;
   Keepout keepout_;
   double spacing_;
   std::vector<core::Vec2> taken_;
+  std::unordered_map<long long, std::vector<std::size_t>> buckets_;
 };
 
 }  // namespace ves::plugins::construction

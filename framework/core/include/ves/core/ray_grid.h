@@ -54,8 +54,9 @@ class RayGrid {
               EntityId ignoreA = kNoEntity, EntityId ignoreB = kNoEntity) const;
 
   // A ring of equally spaced rays from one origin: the same first hits as one
-  // cast() per direction, found in one pass over the entities, each tested
-  // only against the rays that can reach it. `out` receives ring.size() hits.
+  // cast() per direction, found in one pass over the entities within reach,
+  // each tested only against the rays that can reach it (or, for long rays in
+  // a big world, by walking each ray's cells). `out` receives ring.size() hits.
   void castRing(const EntityStore& store, Vec2 origin, const RayRing& ring, double maxDistance, double height,
                 EntityId ignore, RayHit* out) const;
 
@@ -120,6 +121,7 @@ class RayGrid {
   void cellRange(double minX, double minY, double maxX, double maxY, int& x0, int& y0, int& x1, int& y1) const;
   Span spanOf(const Footprint& box) const;
   bool reachesAll(double maxDistance) const;  // a ray this long from anywhere reaches every cell
+  bool walkIsCheaper(double maxDistance, int rays) const;  // single casts beat a view
   void add(EntityId id, const Span& s);
   void erase(EntityId id, const Span& s);
 
