@@ -38,27 +38,45 @@ int benchRays(CliContext& ctx, const std::string& file, int rays, double range) 
   // Bullet's ray starts at the agent's centre, inside the agent; start both
   // just outside it so they see the same world.
   for (Ray& r : set) r.o = r.o + r.d * 0.75;
+  // Bullet as its users set it up: the same boxes in a world with the default
+  // broadphase, the dynamic AABB tree, whose rayTest walks the tree (its ray
+  // accelerator) instead of testing every object.
+  core::Physics bullet(w.timestep(), w.entities().size() + 1, core::Broadphase::dynamicTree);
+  std::vector<core::EntityId> entityOf;
+  for (core::EntityId id = 0; id < w.entities().size(); ++id) {
+    const core::Entity& e = w.entities()[id];
+    if (!e.inGrid) continue;
+    core::BoxBody b;
+    b.x = e.box.x, b.y = e.box.y, b.yaw = e.box.yaw, b.hx = e.box.hx, b.hy = e.box.hy;
+    b.z = (e.box.z0 + e.box.z1) / 2, b.hz = (e.box.z1 - e.box.z0) / 2, b.round = e.box.round;
+    const int body = bullet.addBox(b);
+    if (entityOf.size() <= static_cast<std::size_t>(body)) entityOf.resize(static_cast<std::size_t>(body) + 1, core::kNoEntity);
+    entityOf[static_cast<std::size_t>(body)] = id;
+  }
   double sink = 0;
   int agree = 0;
   double worst = 0;
   auto t0 = Clock::now();
   for (const Ray& r : set) sink += w.cast(r.o, r.d, range, 0.5).distance;
   auto t1 = Clock::now();
-  for (const Ray& r : set) sink += w.physics().rayTest(r.o.x, r.o.y, 0.5, r.d.x, r.d.y, range).distance;
+  for (const Ray& r : set) sink += bullet.rayTest(r.o.x, r.o.y, 0.5, r.d.x, r.d.y, range).distance;
   auto t2 = Clock::now();
   for (const Ray& r : set) {
     auto g = w.cast(r.o, r.d, range, 0.5);
-    auto b = w.physics().rayTest(r.o.x, r.o.y, 0.5, r.d.x, r.d.y, range);
-    int gb = g ? w.entities()[g.entity].body : -1;
-    if (gb == b.body) ++agree;
-    if (gb == b.body && g) worst = std::max(worst, std::fabs(g.distance - b.distance));
+    auto b = bullet.rayTest(r.o.x, r.o.y, 0.5, r.d.x, r.d.y, range);
+    const core::EntityId be = b.body >= 0 ? entityOf[static_cast<std::size_t>(b.body)] : core::kNoEntity;
+    if (g.entity != be) continue;
+    ++agree;
+    if (g) worst = std::max(worst, std::fabs(g.distance - b.distance));
   }
   const double grid = std::chrono::duration<double, std::nano>(t1 - t0).count() / rays;
-  const double bullet = std::chrono::duration<double, std::nano>(t2 - t1).count() / rays;
+  const double bulletNs = std::chrono::duration<double, std::nano>(t2 - t1).count() / rays;
   std::cout << std::fixed << std::setprecision(1) << "rays: " << rays << " random rays of " << range
             << " ft from 24 agents among 24 blocks, 51 x 51 ft arena\n"
-            << "  grid   " << grid << " ns/ray\n  bullet " << bullet << " ns/ray (btCollisionWorld::rayTest)\n"
-            << "  speedup " << std::setprecision(1) << bullet / grid << "x; same first hit on " << agree << "/" << rays
+            << "  grid   " << grid << " ns/ray (VES's ray grid)\n  bullet " << bulletNs
+            << " ns/ray (btCollisionWorld::rayTest, closest hit, in a btDbvtBroadphase world: Bullet's default\n"
+            << "         broadphase with its ray accelerator on, as a Bullet user would have it)\n"
+            << "  speedup " << std::setprecision(1) << bulletNs / grid << "x; same first hit on " << agree << "/" << rays
             << ", largest distance difference " << std::setprecision(4) << worst
             << " ft (Bullet's convex ray cast is approximate)\n";
   static volatile double keep;  // the timed loops' results must not be optimised away
@@ -158,6 +176,7 @@ void addBenchCommand(CLI::App& app, CliContext& ctx, int& result) {
   fr->add_option("--repetitions", *reps, "measurements per count; the median is reported")->check(wholeBetween(1, 100));
   addBenchCtl(*cmd, result);
   addBenchSoak(*cmd, ctx, result);
+  addBenchScale(*cmd, ctx, result);
   auto* rd = cmd->add_subcommand("render", "rendered and recorded frames per second");
   auto rframes = std::make_shared<int>(600);
   rd->add_option("--scenario", *file, "scenario (default: thesis-testcase)");

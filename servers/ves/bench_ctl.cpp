@@ -85,8 +85,15 @@ int benchCtl(const std::string& address, int clients, int calls) {
   const Percentiles tcp = percentiles(tcpPingPong(5000));
   const Percentiles state = time([&] { CORBA::String_var s = c->state(); }, 2000);
   const Percentiles step = time([&] { c->step(1); }, 2000);
+  // A running world's state is never cached: each call goes to the explorer,
+  // which answers between frames.
+  c->start();
+  std::string last;
+  const Percentiles running = time([&] { CORBA::String_var s = c->state(); last = s.in(); }, 1000);
+  const bool stillRunning = last.find("running=\"true\"") != std::string::npos;
+  c->pause();
 
-  // Throughput of small calls: 8 clients asking for the state of a paused world.
+  // Throughput of small calls: 8 clients asking for the state of a paused world (the cached copy).
   std::atomic<int> stateErrors{0};
   auto s0 = Clock::now();
   {
@@ -128,11 +135,14 @@ int benchCtl(const std::string& address, int clients, int calls) {
   const double seconds = std::chrono::duration<double>(Clock::now() - t0).count();
   std::cout << std::fixed << std::setprecision(1) << "ctl: through the conductor at " << address << "\n"
             << "  raw TCP ping-pong  median " << tcp.median << " us, p99 " << tcp.p99 << " us\n"
-            << "  state()            median " << state.median << " us, p99 " << state.p99 << " us ("
-            << state.median / tcp.median << "x TCP)\n"
-            << "  step(1)            median " << step.median << " us, p99 " << step.p99 << " us\n"
+            << "  state(), paused world (the conductor's cached copy)   median " << state.median << " us, p99 "
+            << state.p99 << " us (" << state.median / tcp.median << "x TCP)\n"
+            << "  state(), running world (forwarded to the explorer)    median " << running.median << " us, p99 "
+            << running.p99 << " us" << (stillRunning ? "" : " (the world finished during the measurement)") << "\n"
+            << "  step(1), paused world (the explorer steps one frame)  median " << step.median << " us, p99 "
+            << step.p99 << " us\n"
             << "  " << clients << " clients x " << calls << " state() calls: " << std::setprecision(0)
-            << clients * calls / stateSeconds << " calls/s, errors " << stateErrors.load() << "\n"
+            << clients * calls / stateSeconds << " calls/s (paused world, cached), errors " << stateErrors.load() << "\n"
             << "  " << clients << " clients x " << calls << " mixed calls (state, step, command, frame 64x48): "
             << std::setprecision(0) << done / seconds << " calls/s, errors " << errors.load() << "\n";
   return errors.load() == 0 && stateErrors.load() == 0 ? kOk : kFailure;

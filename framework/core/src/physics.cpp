@@ -30,8 +30,8 @@ struct Physics::Impl {
   std::unique_ptr<btDiscreteDynamicsWorld> worldPtr;
   btDiscreteDynamicsWorld& world;
 
-  explicit Impl(std::size_t capacity)
-      : broadphase(makeBroadphase(capacity)),
+  Impl(std::size_t capacity, Broadphase kind)
+      : broadphase(kind == Broadphase::dynamicTree ? std::make_unique<btDbvtBroadphase>() : makeBroadphase(capacity)),
         worldPtr(std::make_unique<btDiscreteDynamicsWorld>(&dispatcher, broadphase.get(), &solver, &config)),
         world(*worldPtr) {}
   ~Impl() { worldPtr.reset(); }
@@ -62,8 +62,8 @@ static btTransform transformOf(double x, double y, double z, double yaw) {
   return t;
 }
 
-Physics::Physics(double timestep, std::size_t capacity)
-    : impl_(std::make_unique<Impl>(capacity)), timestep_(timestep), capacity_(std::max<std::size_t>(capacity, 1024)) {
+Physics::Physics(double timestep, std::size_t capacity, Broadphase broadphase)
+    : impl_(std::make_unique<Impl>(capacity, broadphase)), timestep_(timestep), capacity_(std::max<std::size_t>(capacity, 1024)) {
   impl_->world.setGravity(btVector3(0, 0, 0));
   // Static bodies never move; Bullet would otherwise refresh their bounds every step.
   impl_->world.setForceUpdateAllAabbs(false);

@@ -254,6 +254,23 @@ const RayGrid::Snapshot& RayGrid::snapshot(const EntityStore& store) const {
   return s;
 }
 
+const float* RayGrid::seenAt(const Snapshot& s, double height) const {
+  for (const Snapshot::Seen& slot : s.seen)
+    if (slot.generation.load(std::memory_order_acquire) == generation_ && slot.height == height) return slot.flags.data();
+  std::lock_guard lock(snapshotLock_);
+  for (Snapshot::Seen& slot : snapshot_.seen) {
+    const std::uint64_t g = slot.generation.load(std::memory_order_relaxed);
+    if (g == generation_ && slot.height == height) return slot.flags.data();  // another cast made it
+    if (g == generation_) continue;
+    slot.height = height;
+    slot.flags.resize(s.ids.size());
+    for (std::size_t i = 0; i < s.ids.size(); ++i) slot.flags[i] = height >= s.z0[i] && height <= s.z1[i] ? 1.0f : 0.0f;
+    slot.generation.store(generation_, std::memory_order_release);
+    return slot.flags.data();
+  }
+  return nullptr;
+}
+
 const RayGrid::AngularView& RayGrid::viewFrom(const EntityStore& store, Vec2 o, double height, double maxDistance,
                                               EntityId ignore) const {
   thread_local AngularView scratch;  // casts that name no caster share nothing
@@ -277,15 +294,19 @@ const RayGrid::AngularView& RayGrid::viewFrom(const EntityStore& store, Vec2 o, 
   int x0 = 0, y0 = 0, x1 = nx_ - 1, y1 = ny_ - 1;
   if (!everything) cellRange(o.x - reach, o.y - reach, o.x + reach, o.y + reach, x0, y0, x1, y1);
   const bool whole = everything || 4.0 * (x1 - x0 + 1) * (y1 - y0 + 1) >= 1.0 * nx_ * ny_;
-  const float *x, *y, *r2;
+  const float *x, *y, *r2, *seen;
   if (whole) {
+    v->reach = std::numeric_limits<double>::infinity();  // it holds everything: good for any ray
     v->count = s.ids.size();
     v->firstLarge = s.firstLarge;
     v->ids = s.ids.data();
     x = s.x.data(), y = s.y.data(), r2 = s.r2.data();
-    v->seen.resize(v->count);
-    for (std::size_t i = 0; i < v->count; ++i)
-      v->seen[i] = height >= s.z0[i] && height <= s.z1[i] && static_cast<int>(i) != self ? 1.0f : 0.0f;
+    seen = seenAt(s, height);
+    if (!seen) {  // a fifth height in one frame: this view's own flags
+      v->seen.resize(v->count);
+      for (std::size_t i = 0; i < v->count; ++i) v->seen[i] = height >= s.z0[i] && height <= s.z1[i] ? 1.0f : 0.0f;
+      seen = v->seen.data();
+    }
   } else {
     std::vector<int>& picked = v->picked;
     picked.clear();
@@ -313,12 +334,14 @@ const RayGrid::AngularView& RayGrid::viewFrom(const EntityStore& store, Vec2 o, 
     }
     v->ids = v->gathered.data();
     v->seen.assign(n, 1.0f);
+    seen = v->seen.data();
     x = v->x.data(), y = v->y.data(), r2 = v->r2.data();
   }
   const std::size_t n = v->count;
   for (auto* a : {&v->from, &v->width, &v->nearest, &v->centre}) a->resize(n);
-  angles(x, y, r2, v->seen.data(), n, static_cast<float>(o.x), static_cast<float>(o.y), v->from.data(), v->width.data(),
+  angles(x, y, r2, seen, n, static_cast<float>(o.x), static_cast<float>(o.y), v->from.data(), v->width.data(),
          v->nearest.data(), v->centre.data());
+  if (whole && self >= 0) v->width[static_cast<std::size_t>(self)] = kNotSeen;  // the caster
   // Large or near ones (walls) by their exact corners, once here for every cast of this view.
   for (std::size_t i = 0; i < n; ++i) {
     if (v->width[i] != kByCorners) continue;

@@ -23,11 +23,17 @@ struct Pose {
   double x = 0, y = 0, yaw = 0;
 };
 
+// sized: sweep and prune up to 8,192 bodies, Bullet's dynamic AABB tree
+// beyond (what worlds use). dynamicTree: the tree with its ray accelerator at
+// any size, as a Bullet user would set up a world (the reference benchmarks
+// compare with).
+enum class Broadphase { sized, dynamicTree };
+
 class Physics {
  public:
   // capacity: the most bodies (ground included) this world will hold; adding
   // more throws std::length_error.
-  Physics(double timestep, std::size_t capacity);
+  Physics(double timestep, std::size_t capacity, Broadphase broadphase = Broadphase::sized);
   ~Physics();
   Physics(const Physics&) = delete;
   Physics& operator=(const Physics&) = delete;

@@ -5,6 +5,7 @@
 // hit. Rays are horizontal at a given height and hit a box only if that height
 // lies within the box's z range, so a block carried on top of an agent is
 // above every floor-level ray.
+#include <array>
 #include <atomic>
 #include <cstdint>
 #include <mutex>
@@ -92,6 +93,15 @@ class RayGrid {
     std::vector<int> position;  // index in ids by entity id, -1 if not listed
     std::vector<float> x, y, r2;
     std::vector<double> z0, z1;
+    // Which entities a ray at a height can hit (1) or not (0), for the few
+    // heights sensors use, worked out once per change; a slot of the current
+    // generation is never rewritten, so readers need no lock.
+    struct Seen {
+      std::atomic<std::uint64_t> generation{~0ull};
+      double height = 0;
+      std::vector<float> flags;
+    };
+    std::array<Seen, 4> seen;
   };
   // Every entity within reach of one origin at one height, in snapshot order
   // (so ties between equally near boxes go the same way whatever the reach).
@@ -118,6 +128,7 @@ class RayGrid {
   const AngularView& viewFrom(const EntityStore& store, Vec2 origin, double height, double maxDistance,
                               EntityId ignore) const;
   const Snapshot& snapshot(const EntityStore& store) const;
+  const float* seenAt(const Snapshot& s, double height) const;  // nullptr: no slot free
   void cellRange(double minX, double minY, double maxX, double maxY, int& x0, int& y0, int& x1, int& y1) const;
   Span spanOf(const Footprint& box) const;
   bool reachesAll(double maxDistance) const;  // a ray this long from anywhere reaches every cell

@@ -1,0 +1,185 @@
+// ves bench scale: how the cost of an agent-step grows with the swarm, in two
+// worlds (diffusion, construction) at 100, 1,000 and 10,000 agents, on one
+// thread and on every core. Each measurement runs in a child process of its
+// own, so its peak resident memory is its own.
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <iomanip>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <thread>
+
+#include "cli_checks.h"
+#include "commands.h"
+#include "ves/open/install_layout.h"
+#include "ves/open/scenario_loader.h"
+#include "ves/plugin/simulation.h"
+
+namespace ves::cli {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+struct Case {
+  std::string world;  // diffusion | construction
+  int agents;
+  int threads;
+};
+
+struct Figure {
+  double stepsPerSecond = 0, microsPerStep = 0, peakMiB = 0;
+  std::uint64_t frames = 0;
+};
+
+// diffusion-100/1k/10k as shipped; construction: swarm-10k with its arena
+// scaled to keep its density (one agent and one free block per 36 ft^2), the
+// thesis diamond for 100 agents (too few blocks for diamond-20).
+std::vector<std::string> scenarioOf(const Case& c, std::string& file) {
+  const auto dir = open::shareDir() / "scenarios";
+  if (c.world == "diffusion") {
+    file = (dir / (c.agents == 100 ? "diffusion-100.xml" : c.agents == 1000 ? "diffusion-1k.xml" : "diffusion-10k.xml")).string();
+    if (c.agents == 100 || c.agents == 1000 || c.agents == 10000) return {};
+    const double side = 101.193 * std::sqrt(c.agents / 10000.0);
+    const int obstacles = std::max(1, c.agents / 10);
+    return {"agents.count=" + std::to_string(c.agents), "world.arena-width=" + std::to_string(side),
+            "world.arena-depth=" + std::to_string(side), "world.boxes=" + std::to_string(obstacles),
+            "world.cylinders=" + std::to_string(obstacles)};
+  }
+  file = (dir / "swarm-10k.xml").string();
+  const double side = 600 * std::sqrt(c.agents / 10000.0);
+  std::vector<std::string> sets{"agents.count=" + std::to_string(c.agents), "blocks.count=" + std::to_string(c.agents),
+                                "world.arena-width=" + std::to_string(side), "world.arena-depth=" + std::to_string(side)};
+  if (c.agents < 900) sets.push_back("shape.file=diamond-3.shape");
+  return sets;
+}
+
+std::uint64_t framesFor(int agents) { return std::clamp<std::uint64_t>(1'000'000 / static_cast<std::uint64_t>(agents), 50, 3000); }
+
+Figure measureHere(CliContext& ctx, const Case& c) {
+  std::string file;
+  std::vector<std::string> sets = scenarioOf(c, file);
+  sets.push_back("run.threads=" + std::to_string(c.threads));
+  open::Scenario s = open::loadScenario(ctx.reader(), file, sets);
+  plugin::Simulation sim(s, ctx.registry());
+  for (int i = 0; i < 5; ++i) sim.step();  // the first frames make Bullet's pairs; not counted
+  const std::uint64_t frames = framesFor(c.agents);
+  const auto t0 = Clock::now();
+  for (std::uint64_t i = 0; i < frames; ++i) sim.step();
+  const double seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+  Figure f;
+  f.frames = frames;
+  f.stepsPerSecond = static_cast<double>(frames) * c.agents / seconds;
+  f.microsPerStep = 1e6 / f.stepsPerSecond;
+  return f;
+}
+
+// In a child: the figure comes back through a pipe, the peak memory from wait4.
+Figure measure(CliContext& ctx, const Case& c) {
+  int fd[2];
+  if (pipe(fd) != 0) throw std::runtime_error("bench scale: pipe failed");
+  std::cout.flush();
+  const pid_t pid = fork();
+  if (pid < 0) throw std::runtime_error("bench scale: fork failed");
+  if (pid == 0) {
+    close(fd[0]);
+    int code = 0;
+    try {
+      const Figure f = measureHere(ctx, c);
+      const std::string line = std::to_string(f.stepsPerSecond) + " " + std::to_string(f.frames) + "\n";
+      if (write(fd[1], line.data(), line.size()) != static_cast<ssize_t>(line.size())) code = 3;
+    } catch (const std::exception& e) {
+      std::cerr << "ves: bench scale " << c.world << " " << c.agents << ": " << e.what() << "\n";
+      code = 2;
+    }
+    _exit(code);
+  }
+  close(fd[1]);
+  std::string text;
+  char buf[256];
+  for (ssize_t n; (n = read(fd[0], buf, sizeof buf)) > 0;) text.append(buf, static_cast<std::size_t>(n));
+  close(fd[0]);
+  int status = 0;
+  rusage use{};
+  wait4(pid, &status, 0, &use);
+  Figure f;
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 || std::sscanf(text.c_str(), "%lf %lu", &f.stepsPerSecond, &f.frames) != 2)
+    throw std::runtime_error("bench scale: the " + c.world + " run with " + std::to_string(c.agents) + " agents failed");
+  f.microsPerStep = 1e6 / f.stepsPerSecond;
+  f.peakMiB = static_cast<double>(use.ru_maxrss) / 1024.0;
+  return f;
+}
+
+int benchScale(CliContext& ctx, const std::vector<std::string>& worlds, const std::vector<int>& counts, int repetitions,
+               bool json) {
+  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  std::vector<int> threadCounts{1};
+  if (cores > 1) threadCounts.push_back(cores);
+  if (!json)
+    std::cout << "scale: agent-steps per second (one agent sensing, deciding and moving for one frame), median of "
+              << repetitions << "; each measurement its own process (peak RSS is its own); " << cores << " cores\n"
+              << "  diffusion: diffusion-100/1k/10k (ARGoS foot-bot diffusion, 10 frames/s)\n"
+              << "  construction: swarm-10k, arena scaled to keep its density (diamond-3 below 900 agents)\n";
+  nlohmann::json all = nlohmann::json::array();
+  std::map<std::tuple<std::string, int, int>, Figure> got;
+  for (const std::string& world : worlds)
+    for (int n : counts)
+      for (int t : threadCounts) {
+        std::vector<Figure> runs;
+        for (int r = 0; r < repetitions; ++r) runs.push_back(measure(ctx, {world, n, t}));
+        std::sort(runs.begin(), runs.end(), [](const Figure& a, const Figure& b) { return a.stepsPerSecond < b.stepsPerSecond; });
+        Figure m = runs[runs.size() / 2];
+        for (const Figure& f : runs) m.peakMiB = std::max(m.peakMiB, f.peakMiB);
+        got[{world, n, t}] = m;
+        all.push_back({{"world", world}, {"agents", n}, {"threads", t}, {"frames", m.frames},
+                       {"agent_steps_per_second", m.stepsPerSecond}, {"us_per_agent_step", m.microsPerStep},
+                       {"peak_rss_mib", m.peakMiB}, {"best_agent_steps_per_second", runs.back().stepsPerSecond}});
+        if (!json)
+          std::cout << "  " << std::left << std::setw(13) << world << std::right << std::setw(6) << n << " agents, "
+                    << t << " thread" << (t > 1 ? "s" : " ") << ": " << std::fixed << std::setprecision(0) << std::setw(9)
+                    << m.stepsPerSecond << " agent-steps/s  " << std::setprecision(2) << std::setw(6) << m.microsPerStep
+                    << " us/agent-step  peak RSS " << std::setprecision(0) << m.peakMiB << " MiB  (" << m.frames
+                    << " frames)\n";
+      }
+  if (json) {
+    std::cout << all.dump() << "\n";
+    return kOk;
+  }
+  // The ratios, where both sides were measured.
+  const int most = *std::max_element(counts.begin(), counts.end()), least = *std::min_element(counts.begin(), counts.end());
+  for (const std::string& world : worlds) {
+    auto a = got.find({world, most, threadCounts.back()}), b = got.find({world, least, threadCounts.back()});
+    auto one = got.find({world, most, 1});
+    if (a != got.end() && b != got.end() && most != least)
+      std::cout << "  " << world << ": us/agent-step at " << most << " agents = " << std::setprecision(2)
+                << a->second.microsPerStep / b->second.microsPerStep << "x that at " << least << "\n";
+    if (a != got.end() && one != got.end() && threadCounts.back() > 1)
+      std::cout << "  " << world << ": " << threadCounts.back() << " threads = " << std::setprecision(2)
+                << a->second.stepsPerSecond / one->second.stepsPerSecond << "x 1 thread at " << most << " agents\n";
+  }
+  return kOk;
+}
+
+}  // namespace
+
+void addBenchScale(CLI::App& bench, CliContext& ctx, int& result) {
+  auto* sc = bench.add_subcommand("scale", "agent-steps/s, us per agent-step and peak RSS at 100, 1,000 and 10,000 agents");
+  auto worlds = std::make_shared<std::vector<std::string>>(std::vector<std::string>{"diffusion", "construction"});
+  auto counts = std::make_shared<std::vector<int>>(std::vector<int>{100, 1000, 10000});
+  auto reps = std::make_shared<int>(3);
+  auto json = std::make_shared<bool>(false);
+  sc->add_option("--worlds", *worlds, "diffusion,construction")->delimiter(',')->check(CLI::IsMember({"diffusion", "construction"}));
+  sc->add_option("--agents", *counts, "agent counts")->delimiter(',')->check(wholeBetween(1, 100000));
+  sc->add_option("--repetitions", *reps, "measurements per case; the median is reported")->check(wholeBetween(1, 100));
+  sc->add_flag("--json", *json, "print one JSON array");
+  sc->callback([&ctx, &result, worlds, counts, reps, json] {
+    result = guarded([&] { return benchScale(ctx, *worlds, *counts, *reps, *json); });
+  });
+}
+
+}  // namespace ves::cli
