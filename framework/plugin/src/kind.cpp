@@ -9,13 +9,12 @@ std::string_view kindName(Kind k) {
     case Kind::controller: return "controller";
     case Kind::structure: return "structure";
     case Kind::avoidance: return "avoidance";
-    case Kind::observer: return "observer";
   }
   return "?";
 }
 
 std::optional<Kind> kindFromName(std::string_view n) {
-  for (Kind k : {Kind::world, Kind::sensor, Kind::controller, Kind::structure, Kind::avoidance, Kind::observer})
+  for (Kind k : {Kind::world, Kind::sensor, Kind::controller, Kind::structure, Kind::avoidance})
     if (kindName(k) == n) return k;
   return std::nullopt;
 }

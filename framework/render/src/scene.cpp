@@ -1,5 +1,7 @@
 #include "scene.h"
 
+#include <cmath>
+
 #include <osg/BlendFunc>
 #include <osg/Depth>
 #include <osg/LineWidth>
@@ -48,6 +50,54 @@ osg::ref_ptr<osg::Geometry> makeUnitBox() {
   return g;
 }
 
+// A unit-diameter, unit-height cylinder about z, centred on the origin: sides
+// with smooth normals, flat caps.
+osg::ref_ptr<osg::Geometry> makeUnitCylinder() {
+  constexpr int kSides = 24;
+  auto g = osg::ref_ptr<osg::Geometry>(new osg::Geometry);
+  auto v = new osg::Vec3Array;
+  auto n = new osg::Vec3Array;
+  auto idx = new osg::DrawElementsUShort(GL_TRIANGLES);
+  for (int i = 0; i <= kSides; ++i) {  // side: pairs of bottom and top vertices
+    const float a = 6.2831853f * static_cast<float>(i) / kSides;
+    const osg::Vec3 r(0.5f * std::cos(a), 0.5f * std::sin(a), 0);
+    v->push_back(r + osg::Vec3(0, 0, -0.5f));
+    v->push_back(r + osg::Vec3(0, 0, 0.5f));
+    n->push_back(r * 2);
+    n->push_back(r * 2);
+  }
+  for (unsigned short i = 0; i < kSides; ++i) {
+    const unsigned short b = static_cast<unsigned short>(2 * i);
+    for (unsigned short k : {b, static_cast<unsigned short>(b + 2), static_cast<unsigned short>(b + 1),
+                             static_cast<unsigned short>(b + 1), static_cast<unsigned short>(b + 2),
+                             static_cast<unsigned short>(b + 3)})
+      idx->push_back(k);
+  }
+  for (float z : {0.5f, -0.5f}) {  // caps: a centre and a ring each
+    const unsigned short centre = static_cast<unsigned short>(v->size());
+    v->push_back(osg::Vec3(0, 0, z));
+    n->push_back(osg::Vec3(0, 0, z * 2));
+    for (int i = 0; i < kSides; ++i) {
+      const float a = 6.2831853f * static_cast<float>(i) / kSides;
+      v->push_back(osg::Vec3(0.5f * std::cos(a), 0.5f * std::sin(a), z));
+      n->push_back(osg::Vec3(0, 0, z * 2));
+    }
+    for (unsigned short i = 0; i < kSides; ++i) {
+      const unsigned short a = static_cast<unsigned short>(centre + 1 + i);
+      const unsigned short b = static_cast<unsigned short>(centre + 1 + (i + 1) % kSides);
+      idx->push_back(centre);
+      idx->push_back(z > 0 ? a : b);
+      idx->push_back(z > 0 ? b : a);
+    }
+  }
+  g->setVertexArray(v);
+  g->setNormalArray(n, osg::Array::BIND_PER_VERTEX);
+  g->addPrimitiveSet(idx);
+  g->setUseDisplayList(false);
+  g->setUseVertexBufferObjects(true);
+  return g;
+}
+
 void unlit(osg::StateSet* ss) { ss->setMode(GL_LIGHTING, osg::StateAttribute::OFF | osg::StateAttribute::OVERRIDE); }
 
 }  // namespace
@@ -59,6 +109,7 @@ Scene::Scene(const RenderOptions& options, int width, int height) : options_(opt
   boxes_ = new osg::Group;
   root_->addChild(boxes_);
   unitBox_ = makeUnitBox();
+  unitCylinder_ = makeUnitCylinder();
 
   flat_ = new osg::Geode;
   unlit(flat_->getOrCreateStateSet());
@@ -97,11 +148,11 @@ Scene::Scene(const RenderOptions& options, int width, int height) : options_(opt
   }
 }
 
-void Scene::addBox() {
+void Scene::addBox(bool round) {
   Box b;
   b.transform = new osg::MatrixTransform;
   auto geode = new osg::Geode;
-  geode->addDrawable(unitBox_);
+  geode->addDrawable(round ? unitCylinder_ : unitBox_);
   b.transform->addChild(geode);
   b.material = new osg::Material;
   b.material->setColorMode(osg::Material::OFF);
@@ -133,7 +184,7 @@ void Scene::update(const plugin::Simulation& sim) {
   if (!hooksFound_) findHooks(sim);
   for (VisualHook* h : hooks_) h->update(sim);
   const core::EntityStore& store = sim.world().entities();
-  while (items_.size() < store.size()) addBox();
+  while (items_.size() < store.size()) addBox(store[static_cast<core::EntityId>(items_.size())].box.round);
   for (std::size_t i = 0; i < store.size(); ++i) {
     const core::Entity& e = store[static_cast<core::EntityId>(i)];
     Box& b = items_[i];

@@ -28,13 +28,13 @@ class Scene {
     osg::ref_ptr<osg::Material> material;
     core::Colour colour{-1, -1, -1, -1};
   };
-  void addBox();
+  void addBox(bool round);  // a unit cube or cylinder, scaled per frame
   void updateLines(const plugin::Simulation& sim, const plugin::Visuals& v);
   void findHooks(const plugin::Simulation& sim);
 
   RenderOptions options_;
   osg::ref_ptr<osg::Group> root_, boxes_;
-  osg::ref_ptr<osg::Geometry> unitBox_;
+  osg::ref_ptr<osg::Geometry> unitBox_, unitCylinder_;
   osg::ref_ptr<osg::Geode> flat_;
   osg::ref_ptr<osg::Geometry> lines_;
   osg::ref_ptr<osgText::Text> hud_;

@@ -111,6 +111,11 @@ class DiffusionWorld final : public plugin::WorldPlugin {
     return robots;
   }
 
+  // A light floor, so dark obstacles and blue robots stand out in pictures.
+  void visuals(const plugin::VisualRequest&, plugin::Visuals& out) const override {
+    out.quads.push_back({{0, 0}, {width_ / 2, depth_ / 2}, 0.001, {0.9f, 0.89f, 0.85f, 1}});
+  }
+
   bool hasGoal() const override { return false; }
   bool completed() const override { return false; }
   int progress() const override { return 0; }

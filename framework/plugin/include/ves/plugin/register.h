@@ -14,7 +14,6 @@
 #include "ves/plugin/abi.h"
 #include "ves/plugin/avoidance.h"
 #include "ves/plugin/controller.h"
-#include "ves/plugin/observer.h"
 #include "ves/plugin/plugin_info.h"
 #include "ves/plugin/sensor.h"
 #include "ves/plugin/world_plugin.h"
@@ -30,7 +29,6 @@ template <> struct KindBase<Kind::world> { using type = WorldPlugin; };
 template <> struct KindBase<Kind::sensor> { using type = Sensor; };
 template <> struct KindBase<Kind::controller> { using type = Controller; };
 template <> struct KindBase<Kind::avoidance> { using type = Avoidance; };
-template <> struct KindBase<Kind::observer> { using type = Observer; };
 
 template <Kind K, class T>
 struct Registration {
