@@ -273,27 +273,32 @@ const float* RayGrid::seenAt(const Snapshot& s, double height) const {
 
 const RayGrid::AngularView& RayGrid::viewFrom(const EntityStore& store, Vec2 o, double height, double maxDistance,
                                               EntityId ignore) const {
-  thread_local AngularView scratch;  // casts that name no caster share nothing
-  AngularView* v = &scratch;
   const bool everything = reachesAll(maxDistance);
   const double reach = everything ? std::numeric_limits<double>::infinity() : maxDistance;
-  if (ignore != kNoEntity && ignore < views_.size()) {
-    v = &views_[ignore];
-    if (v->generation == generation_ && v->origin.x == o.x && v->origin.y == o.y && v->height == height &&
-        v->reach >= reach)
-      return *v;
-  }
-  const Snapshot& s = snapshot(store);
-  v->generation = generation_;
-  v->origin = o;
-  v->height = height;
-  v->reach = reach;
-  const int self = ignore < s.position.size() ? s.position[ignore] : -1;
   // Only the cells within reach, unless they are most of the grid: then
   // every entity, as flat arrays, is cheaper than the cells' lists.
   int x0 = 0, y0 = 0, x1 = nx_ - 1, y1 = ny_ - 1;
   if (!everything) cellRange(o.x - reach, o.y - reach, o.x + reach, o.y + reach, x0, y0, x1, y1);
   const bool whole = everything || 4.0 * (x1 - x0 + 1) * (y1 - y0 + 1) >= 1.0 * nx_ * ny_;
+  // A whole-grid view is worth keeping per caster (its ring and fans share
+  // it). A view of a few cells is cheaper to rebuild than to fetch from a
+  // cache of thousands: it lives in this thread's scratch, which the same
+  // caster's next cast (its sensors run one after another on one thread)
+  // still finds.
+  thread_local AngularView scratch;
+  AngularView* v = &scratch;
+  if (whole && ignore != kNoEntity && ignore < views_.size()) v = &views_[ignore];
+  if (v->owner == serial_ && v->caster == ignore && v->generation == generation_ && v->origin.x == o.x &&
+      v->origin.y == o.y && v->height == height && v->reach >= reach)
+    return *v;
+  const Snapshot& s = snapshot(store);
+  v->owner = serial_;
+  v->caster = ignore;
+  v->generation = generation_;
+  v->origin = o;
+  v->height = height;
+  v->reach = reach;
+  const int self = ignore < s.position.size() ? s.position[ignore] : -1;
   const float *x, *y, *r2, *seen;
   if (whole) {
     v->reach = std::numeric_limits<double>::infinity();  // it holds everything: good for any ray

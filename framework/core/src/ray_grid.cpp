@@ -13,8 +13,12 @@ double rayBoxDistance(const Footprint& b, Vec2 o, Vec2 d, double maxDistance, do
   return distanceTo(b, makeRay(o, d), maxDistance, height);
 }
 
+namespace {
+std::atomic<std::uint64_t> nextSerial{1};  // 0: a view no grid built
+}
+
 RayGrid::RayGrid(double minX, double minY, double maxX, double maxY, double cellSize)
-    : minX_(minX), minY_(minY), cell_(cellSize), inv_(1.0 / cellSize) {
+    : minX_(minX), minY_(minY), cell_(cellSize), inv_(1.0 / cellSize), serial_(nextSerial.fetch_add(1)) {
   nx_ = std::max(1, static_cast<int>(std::ceil((maxX - minX) * inv_)));
   ny_ = std::max(1, static_cast<int>(std::ceil((maxY - minY) * inv_)));
   cells_.resize(static_cast<std::size_t>(nx_) * static_cast<std::size_t>(ny_));

@@ -20,31 +20,29 @@ class ProximityRing final : public plugin::ProximitySensor {
     for (int k = 0; k < n; ++k) {
       angles_.push_back(phase_ + 2 * std::numbers::pi * k / n);
       directions_.push_back(core::fromAngle(angles_.back()));
-      plugin::RayReading r;
-      r.group = k;
-      rays_.push_back(r);
     }
     readings_.assign(static_cast<std::size_t>(n), 0);
     hits_.resize(static_cast<std::size_t>(n));
   }
 
+  // Only the readings are kept up to date every frame (10,000 robots' sensor
+  // state must stay small to stay in cache); rays() is worked out when asked.
   void sense(const plugin::SenseContext& ctx) override {
     const core::Footprint& me = ctx.world.entities()[ctx.agent.body()].box;
-    const core::Vec2 o{me.x, me.y};
-    const double radius = me.hx, range = radius + reach_;
+    origin_ = {me.x, me.y};
+    radius_ = me.hx;
     ring_.setPhase(me.yaw + phase_);  // the ring turns with the body
-    ctx.world.castRing(o, ring_, range, height_, ctx.agent.body(), hits_.data());
-    for (std::size_t k = 0; k < rays_.size(); ++k) {
-      plugin::RayReading& r = rays_[k];
-      r.origin = o;
-      r.direction = ring_.directions()[k];
-      r.range = range;
-      r.hit = hits_[k];
-      readings_[k] = r.hit ? std::clamp(1 - (r.hit.distance - radius) / reach_, 0.0, 1.0) : 0.0;
-    }
+    ctx.world.castRing(origin_, ring_, radius_ + reach_, height_, ctx.agent.body(), hits_.data());
+    for (std::size_t k = 0; k < hits_.size(); ++k)
+      readings_[k] = hits_[k] ? std::clamp(1 - (hits_[k].distance - radius_) / reach_, 0.0, 1.0) : 0.0;
   }
 
-  std::span<const plugin::RayReading> rays() const override { return rays_; }
+  std::span<const plugin::RayReading> rays() const override {
+    rays_.resize(hits_.size());
+    for (std::size_t k = 0; k < hits_.size(); ++k)
+      rays_[k] = {origin_, ring_.directions()[k], radius_ + reach_, hits_[k], static_cast<int>(k)};
+    return rays_;
+  }
   std::span<const double> readings() const override { return readings_; }
   std::span<const double> angles() const override { return angles_; }
   std::span<const core::Vec2> directions() const override { return directions_; }
@@ -52,10 +50,12 @@ class ProximityRing final : public plugin::ProximitySensor {
  private:
   double reach_, height_, phase_;
   core::RayRing ring_;
-  std::vector<plugin::RayReading> rays_;
+  core::Vec2 origin_;
+  double radius_ = 0;
   std::vector<core::RayHit> hits_;
   std::vector<double> readings_, angles_;
   std::vector<core::Vec2> directions_;
+  mutable std::vector<plugin::RayReading> rays_;
 };
 
 VES_PLUGIN(sensor, ProximityRing, "proximity-ring",

@@ -106,6 +106,8 @@ class RayGrid {
   // Every entity within reach of one origin at one height, in snapshot order
   // (so ties between equally near boxes go the same way whatever the reach).
   struct AngularView {
+    std::uint64_t owner = 0;  // the grid (its serial) and caster it was built for
+    EntityId caster = kNoEntity;
     std::uint64_t generation = ~0ull;
     Vec2 origin;
     double height = 0;
@@ -122,9 +124,10 @@ class RayGrid {
     // or one the rays do not see.
     std::vector<float> from, width, nearest;
   };
-  // Cached per ignored entity (the caster) until the grid changes, so a
-  // caster's ring and fans share one view. Casts for one caster must come
-  // from one thread at a time; different casters may cast at once.
+  // Kept until the grid changes, so a caster's ring and fans share one view:
+  // per caster for whole-grid views, per thread otherwise. Casts for one
+  // caster must come from one thread at a time; different casters may cast
+  // at once.
   const AngularView& viewFrom(const EntityStore& store, Vec2 origin, double height, double maxDistance,
                               EntityId ignore) const;
   const Snapshot& snapshot(const EntityStore& store) const;
@@ -142,6 +145,7 @@ class RayGrid {
   std::vector<Span> spans_;  // by entity id
   std::vector<EntityId> listed_;  // every entity in the grid, in insertion order
   std::uint64_t generation_ = 0;  // bumped by every change, invalidating views
+  std::uint64_t serial_;  // unique to this grid in the process: a thread's scratch view names its grid by it
   mutable std::vector<AngularView> views_;  // by caster; sized as entities are inserted
   mutable Snapshot snapshot_;
   mutable std::mutex snapshotLock_;
