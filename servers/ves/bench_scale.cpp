@@ -59,16 +59,13 @@ std::vector<std::string> scenarioOf(const Case& c, std::string& file) {
   return sets;
 }
 
-std::uint64_t framesFor(int agents) { return std::clamp<std::uint64_t>(1'000'000 / static_cast<std::uint64_t>(agents), 50, 3000); }
-
-Figure measureHere(CliContext& ctx, const Case& c) {
+Figure measureHere(CliContext& ctx, const Case& c, std::uint64_t frames) {
   std::string file;
   std::vector<std::string> sets = scenarioOf(c, file);
   sets.push_back("run.threads=" + std::to_string(c.threads));
   open::Scenario s = open::loadScenario(ctx.reader(), file, sets);
   plugin::Simulation sim(s, ctx.registry());
   for (int i = 0; i < 5; ++i) sim.step();  // the first frames make Bullet's pairs; not counted
-  const std::uint64_t frames = framesFor(c.agents);
   const auto t0 = Clock::now();
   for (std::uint64_t i = 0; i < frames; ++i) sim.step();
   const double seconds = std::chrono::duration<double>(Clock::now() - t0).count();
@@ -80,7 +77,7 @@ Figure measureHere(CliContext& ctx, const Case& c) {
 }
 
 // In a child: the figure comes back through a pipe, the peak memory from wait4.
-Figure measure(CliContext& ctx, const Case& c) {
+Figure measure(CliContext& ctx, const Case& c, std::uint64_t frames) {
   int fd[2];
   if (pipe(fd) != 0) throw std::runtime_error("bench scale: pipe failed");
   std::cout.flush();
@@ -90,7 +87,7 @@ Figure measure(CliContext& ctx, const Case& c) {
     close(fd[0]);
     int code = 0;
     try {
-      const Figure f = measureHere(ctx, c);
+      const Figure f = measureHere(ctx, c, frames);
       const std::string line = std::to_string(f.stepsPerSecond) + " " + std::to_string(f.frames) + "\n";
       if (write(fd[1], line.data(), line.size()) != static_cast<ssize_t>(line.size())) code = 3;
     } catch (const std::exception& e) {
@@ -116,13 +113,15 @@ Figure measure(CliContext& ctx, const Case& c) {
 }
 
 int benchScale(CliContext& ctx, const std::vector<std::string>& worlds, const std::vector<int>& counts, int repetitions,
-               bool json) {
+               std::uint64_t frames, bool json) {
   const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   std::vector<int> threadCounts{1};
   if (cores > 1) threadCounts.push_back(cores);
   if (!json)
     std::cout << "scale: agent-steps per second (one agent sensing, deciding and moving for one frame), median of "
-              << repetitions << "; each measurement its own process (peak RSS is its own); " << cores << " cores\n"
+              << repetitions << "; frames 6-" << frames + 5 << " of a run (the same span at every size, so the\n"
+              << "  runs are in the same phase); each measurement its own process (peak RSS is its own); " << cores
+              << " cores\n"
               << "  diffusion: diffusion-100/1k/10k (ARGoS foot-bot diffusion, 10 frames/s)\n"
               << "  construction: swarm-10k, arena scaled to keep its density (diamond-3 below 900 agents)\n";
   nlohmann::json all = nlohmann::json::array();
@@ -131,7 +130,7 @@ int benchScale(CliContext& ctx, const std::vector<std::string>& worlds, const st
     for (int n : counts)
       for (int t : threadCounts) {
         std::vector<Figure> runs;
-        for (int r = 0; r < repetitions; ++r) runs.push_back(measure(ctx, {world, n, t}));
+        for (int r = 0; r < repetitions; ++r) runs.push_back(measure(ctx, {world, n, t}, frames));
         std::sort(runs.begin(), runs.end(), [](const Figure& a, const Figure& b) { return a.stepsPerSecond < b.stepsPerSecond; });
         Figure m = runs[runs.size() / 2];
         for (const Figure& f : runs) m.peakMiB = std::max(m.peakMiB, f.peakMiB);
@@ -173,12 +172,14 @@ void addBenchScale(CLI::App& bench, CliContext& ctx, int& result) {
   auto counts = std::make_shared<std::vector<int>>(std::vector<int>{100, 1000, 10000});
   auto reps = std::make_shared<int>(3);
   auto json = std::make_shared<bool>(false);
+  auto frames = std::make_shared<std::uint64_t>(300);
+  sc->add_option("--frames", *frames, "frames timed per measurement, after 5 untimed")->check(wholeBetween(1, 1000000));
   sc->add_option("--worlds", *worlds, "diffusion,construction")->delimiter(',')->check(CLI::IsMember({"diffusion", "construction"}));
   sc->add_option("--agents", *counts, "agent counts")->delimiter(',')->check(wholeBetween(1, 100000));
   sc->add_option("--repetitions", *reps, "measurements per case; the median is reported")->check(wholeBetween(1, 100));
   sc->add_flag("--json", *json, "print one JSON array");
-  sc->callback([&ctx, &result, worlds, counts, reps, json] {
-    result = guarded([&] { return benchScale(ctx, *worlds, *counts, *reps, *json); });
+  sc->callback([&ctx, &result, worlds, counts, reps, frames, json] {
+    result = guarded([&] { return benchScale(ctx, *worlds, *counts, *reps, *frames, *json); });
   });
 }
 

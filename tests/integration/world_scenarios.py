@@ -51,6 +51,18 @@ r, j = ran("swarm-10k.xml", None if full else 10)
 checks.check(r.returncode in (0, 1) and j.get("agents") == 10000 and j.get("frames") == (2000 if full else 10),
              f"swarm-10k: 10,000 builders ran to the frame limit ({r.returncode}: {r.stderr.strip()[:200]})")
 
+# ves bench scale --json: one figure per world, count and thread setting.
+r = run(a.ves, "bench", "scale", "--worlds", "diffusion,construction", "--agents", "60", "--frames", "5",
+        "--repetitions", "1", "--json", timeout=600)
+try:
+    figures = json.loads(r.stdout)
+except ValueError:
+    figures = []
+kinds = {(f.get("world"), f.get("agents"), f.get("threads")) for f in figures}
+checks.check(r.returncode == 0 and len(figures) >= 2 and {w for w, _, _ in kinds} == {"diffusion", "construction"} and
+             all(f["agent_steps_per_second"] > 0 and f["peak_rss_mib"] > 1 and f["frames"] == 5 for f in figures),
+             f"bench scale --json gives a positive figure and peak memory per case ({r.stderr.strip()[:200]})")
+
 # Strict world parts.
 def variant(base, old, new, fname):
     text = open(os.path.join(scenarios, base)).read()

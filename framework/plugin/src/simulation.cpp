@@ -78,9 +78,10 @@ Prepared checked(const Registry& r, Kind kind, const open::PluginUse& use) {
 // run in cannot change anything: results are the same for any thread count.
 struct Simulation::Parallel {
   // Left to itself (threads="0": every core) a world goes parallel only with
-  // enough agents to pay for it, 16 an agent-task; a thread count asked for
-  // is honoured at any size, in tasks of a few agents.
-  static constexpr std::size_t kGrain = 16;
+  // enough agents to pay for waking the workers twice a frame (measured: at
+  // 1,000 diffusion robots two threads were no faster than one), 16 agents a
+  // task; a thread count asked for is honoured at any size, in tasks of a few.
+  static constexpr std::size_t kGrain = 16, kAutomaticFrom = 2048;
   explicit Parallel(int threads)
       : asked(threads > 0), count(threads > 0 ? threads : tbb::this_task_arena::max_concurrency()), arena(count) {
     // More threads than cores is honoured too (TBB caps its workers at the
@@ -92,7 +93,7 @@ struct Simulation::Parallel {
   template <class F>
   void overAgents(std::vector<Agent>& agents, F&& f) {
     const std::size_t n = agents.size();
-    if (count == 1 || n < 2 || (!asked && n < 2 * kGrain)) {
+    if (count == 1 || n < 2 || (!asked && n < kAutomaticFrom)) {
       for (Agent& a : agents) f(a);
       return;
     }
