@@ -87,9 +87,10 @@ int benchCtl(const std::string& address, int clients, int calls) {
   const Percentiles step = time([&] { c->step(1); }, 2000);
   // A running world's state is never cached: each call goes to the explorer,
   // which answers between frames.
+  c->reset();  // from frame 0, so the world is still running while it is measured
   c->start();
   std::string last;
-  const Percentiles running = time([&] { CORBA::String_var s = c->state(); last = s.in(); }, 1000);
+  const Percentiles running = time([&] { CORBA::String_var s = c->state(); last = s.in(); }, 300);
   const bool stillRunning = last.find("running=\"true\"") != std::string::npos;
   c->pause();
 

@@ -146,6 +146,10 @@ try:
     r = subprocess.run([a.ves, "bench", "ctl", "--clients", "8", "--calls", "1000"], capture_output=True, text=True, timeout=600, env=env)
     print(r.stdout.strip())
     checks.check(r.returncode == 0 and r.stdout.count("errors 0") == 2, f"8 x 1000 calls without an error: {r.stdout} {r.stderr}")
+    checks.check("state(), paused world (the conductor's cached copy)" in r.stdout and
+                 "state(), running world (forwarded to the explorer)" in r.stdout and
+                 "step(1), paused world (the explorer steps one frame)" in r.stdout,
+                 "bench ctl says what each line measures, a running world's state() among them")
 
     # The session's engine and unit: a sweep submitted through the conductor runs to the end.
     checks.check(info.get("engine") == f"corbaloc::127.0.0.1:{base + 2}/Engine" and "unit-pid" in info,
