@@ -16,6 +16,7 @@
 #include "ves/construction/structure.h"
 #include "ves/open/document_error.h"
 #include "ves/open/install_layout.h"
+#include "ves/plugin/arena.h"
 #include "ves/plugin/register.h"
 #include "ves/plugin/registry.h"
 
@@ -32,9 +33,6 @@ const core::Colour kAgent{1, 0, 0, 1};
 const core::Colour kWall{0.55f, 0.55f, 0.6f, 0.35f};
 
 enum class Role : std::uint8_t { none, wall, freeBlock, carried, attached, agent };
-
-// The ray grid's cells are allocated up front: bound them before building.
-constexpr double kMaxGridCells = 16.0 * 1024 * 1024;
 
 // Any path a scenario names: only a regular file of sensible size is read
 // (not a folder, a FIFO that would block, or /dev/zero that never ends).
@@ -126,19 +124,7 @@ class ConstructionWorld final : public plugin::WorldPlugin, public vc::Site {
     made.release();
     structure_.reset(st);
 
-    core::WorldConfig c;
-    const double t = 1.0;  // wall thickness
-    c.minX = -width_ / 2 - t;
-    c.maxX = width_ / 2 + t;
-    c.minY = -depth_ / 2 - t;
-    c.maxY = depth_ / 2 + t;
-    c.cellSize = cellSize_;
-    const double cells = std::ceil((c.maxX - c.minX) / c.cellSize) * std::ceil((c.maxY - c.minY) / c.cellSize);
-    if (cells > kMaxGridCells)
-      throw open::DocumentError(s.world.origin.source, s.world.origin.line, s.world.origin.column,
-                                "an arena of " + std::to_string(width_) + " x " + std::to_string(depth_) + " ft with grid-cell " +
-                                    std::to_string(cellSize_) + " needs " + std::to_string(static_cast<long long>(cells)) +
-                                    " ray-grid cells; at most " + std::to_string(kMaxGridCells) + " (raise grid-cell)");
+    core::WorldConfig c = plugin::arenaConfig(arena(), cellSize_, s.world.origin);
     // ground, four walls, the seed and the free blocks, the agents
     c.bodies = 5 + 1 + static_cast<std::size_t>(blocks.count) + static_cast<std::size_t>(s.agents.count);
     return c;
@@ -148,18 +134,8 @@ class ConstructionWorld final : public plugin::WorldPlugin, public vc::Site {
     core::World& w = ctx.world;
     const open::Scenario& s = ctx.scenario;
     world_ = &w;
-    // Walls: inner faces on the arena edge.
-    const double t = 1.0, hw = width_ / 2, hd = depth_ / 2, hz = wallHeight_ / 2;
-    auto wall = [&](double x, double y, double hx, double hy) {
-      core::BoxEntity b;
-      b.body = {x, y, hz, 0, hx, hy, hz, 0, wallFriction_, 0, 0, 0, false};
-      b.colour = kWall;
-      remember(w.addBox(b), Role::wall);
-    };
-    wall(hw + t / 2, 0, t / 2, hd + t);
-    wall(-hw - t / 2, 0, t / 2, hd + t);
-    wall(0, hd + t / 2, hw + t, t / 2);
-    wall(0, -hd - t / 2, hw + t, t / 2);
+    for (EntityId id : plugin::addArenaWalls(w, arena())) remember(id, Role::wall);
+    const double hw = width_ / 2, hd = depth_ / 2;
 
     const double hb = blockSize_ / 2;
     const BlockSettings& blocks = spec_.blocks;
@@ -274,6 +250,7 @@ class ConstructionWorld final : public plugin::WorldPlugin, public vc::Site {
   struct PickUp { int agent; EntityId block; };
   struct Attach { int agent; EntityId neighbour; vc::Face face; };
 
+  plugin::Arena arena() const { return {width_, depth_, wallHeight_, 1.0, wallFriction_, kWall, "ft"}; }
   Role role(EntityId e) const { return e < roles_.size() ? roles_[e] : Role::none; }
   void remember(EntityId e, Role r) {
     if (roles_.size() <= e) roles_.resize(e + 1, Role::none);

@@ -8,6 +8,7 @@
 
 #include "scatter.h"
 #include "ves/open/document_error.h"
+#include "ves/plugin/arena.h"
 #include "ves/plugin/register.h"
 
 namespace ves::plugins::diffusion {
@@ -19,7 +20,6 @@ const core::Colour kRobot{0.15f, 0.45f, 0.9f, 1};
 const core::Colour kBox{0.6f, 0.42f, 0.25f, 1};
 const core::Colour kCylinder{0.35f, 0.35f, 0.35f, 1};
 const core::Colour kWall{0.55f, 0.55f, 0.6f, 0.35f};
-constexpr double kMaxGridCells = 16.0 * 1024 * 1024;
 }  // namespace
 
 class DiffusionWorld final : public plugin::WorldPlugin {
@@ -33,21 +33,7 @@ class DiffusionWorld final : public plugin::WorldPlugin {
         cellSize_(p.real("grid-cell")) {}
 
   core::WorldConfig configure(const open::Scenario& s, const plugin::Registry&) override {
-    const open::Origin& at = s.world.origin;
-    core::WorldConfig c;
-    const double t = kWallThickness;
-    c.minX = -width_ / 2 - t;
-    c.maxX = width_ / 2 + t;
-    c.minY = -depth_ / 2 - t;
-    c.maxY = depth_ / 2 + t;
-    c.cellSize = cellSize_;
-    const double cells = std::ceil((c.maxX - c.minX) / c.cellSize) * std::ceil((c.maxY - c.minY) / c.cellSize);
-    if (cells > kMaxGridCells)
-      throw open::DocumentError(at.source, at.line, at.column,
-                                "an arena of " + std::to_string(width_) + " x " + std::to_string(depth_) +
-                                    " m with grid-cell " + std::to_string(cellSize_) + " needs " +
-                                    std::to_string(static_cast<long long>(cells)) + " ray-grid cells; at most " +
-                                    std::to_string(static_cast<long long>(kMaxGridCells)) + " (raise grid-cell)");
+    core::WorldConfig c = plugin::arenaConfig(arena(), cellSize_, s.world.origin);
     // ground, four walls, the obstacles, the robots
     c.bodies = 5 + static_cast<std::size_t>(boxes_) + static_cast<std::size_t>(cylinders_) +
                static_cast<std::size_t>(s.agents.count);
@@ -57,17 +43,8 @@ class DiffusionWorld final : public plugin::WorldPlugin {
   std::vector<EntityId> build(plugin::BuildContext& ctx) override {
     core::World& w = ctx.world;
     const open::Scenario& s = ctx.scenario;
-    const double t = kWallThickness, hw = width_ / 2, hd = depth_ / 2, hz = wallHeight_ / 2;
-    auto wall = [&](double x, double y, double hx, double hy) {
-      core::BoxEntity b;
-      b.body = {x, y, hz, 0, hx, hy, hz, 0, friction_, 0, 0, 0, false};
-      b.colour = kWall;
-      w.addBox(b);
-    };
-    wall(hw + t / 2, 0, t / 2, hd + t);
-    wall(-hw - t / 2, 0, t / 2, hd + t);
-    wall(0, hd + t / 2, hw + t, t / 2);
-    wall(0, -hd - t / 2, hw + t, t / 2);
+    plugin::addArenaWalls(w, arena());
+    const double hw = width_ / 2, hd = depth_ / 2;
 
     const double robotRadius = s.agents.size / 2;
     const double boxRadius = boxSize_ * std::numbers::sqrt2 / 2;  // placement keeps bounding circles apart
@@ -122,7 +99,7 @@ class DiffusionWorld final : public plugin::WorldPlugin {
   int total() const override { return 0; }
 
  private:
-  static constexpr double kWallThickness = 0.1;
+  plugin::Arena arena() const { return {width_, depth_, wallHeight_, 0.1, friction_, kWall, "m"}; }
   double width_, depth_, wallHeight_;
   int boxes_;
   double boxSize_;
