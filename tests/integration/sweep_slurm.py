@@ -114,9 +114,13 @@ with SlurmCluster() as cluster:
     logs = "".join(open(os.path.join(tmp, f)).read() for f in os.listdir(tmp) if f.startswith("thesis-quick.slurm-"))
     rows = sweep_rows(db)
     checks.check("the time limit is near; leaving" in logs, f"the units said why they left: {logs[-300:]}")
-    # (On a slow machine, a sanitizer build, a unit may leave before its first run ends.)
-    checks.check(len(rows) < 105 and len({r["run"] for r in rows}) == len(rows) and {r["attempts"] for r in rows} <= {1},
-                 f"{len(rows)} whole runs committed before the limit, none twice or retried")
+    # (On a slow machine, a sanitizer build or a loaded one, a unit may leave before
+    # its first run ends, or be ended by Slurm at its limit in the middle of it:
+    # that run alone is then tried again, as with the cancelled unit above.)
+    attempts = sorted(r["attempts"] for r in rows)
+    checks.check(len(rows) < 105 and len({r["run"] for r in rows}) == len(rows) and max(attempts, default=1) <= 2 and
+                 sum(a > 1 for a in attempts) <= 1,
+                 f"{len(rows)} whole runs committed before the limit, none twice, at most one retried: {attempts[-3:]}")
     p, job = start(db, "--resume")
     out, err = p.communicate(timeout=900)
     checks.check(p.returncode == 0 and comparable(db) == reference, f"--resume after the limit finishes the sweep: {err[-300:]}")
