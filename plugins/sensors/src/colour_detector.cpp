@@ -71,6 +71,8 @@ class ColourDetector final : public plugin::DetectorSensor {
   void sweep(const core::World& w, core::Vec2 o, core::EntityId self) {
     int steps = std::max(1, static_cast<int>(std::lround(sweep_ / step_)));
     const int chunk = std::clamp(static_cast<int>(std::numbers::pi / step_) - 1, 1, kFan);
+    // Scratch of this thread, not of the sensor: 10,000 agents' detectors stay small.
+    thread_local core::RayHit hits_[kFan];
     while (steps > 0) {
       const int n = std::min(steps, chunk);
       w.castFan(o, angle_, step_, n, range_, height_, self, hits_);
@@ -88,7 +90,6 @@ class ColourDetector final : public plugin::DetectorSensor {
     }
   }
   static constexpr int kFan = 32;
-  core::RayHit hits_[kFan];
 
   bool matches(const core::World& w, core::EntityId e) const {
     const core::Entity& en = w.entities()[e];

@@ -21,15 +21,16 @@ class SonarRing final : public plugin::RaySetSensor {
       r.group = i;
       rays_.push_back(r);
     }
-    hits_.resize(rays_.size());
   }
 
   void sense(const plugin::SenseContext& ctx) override {
     const core::Vec2 o = ctx.agent.position(ctx.world);
-    ctx.world.castRing(o, ring_, range_, height_, ctx.agent.body(), hits_.data());
+    thread_local std::vector<core::RayHit> hits;  // scratch of this thread: agents' sensors stay small
+    hits.resize(rays_.size());
+    ctx.world.castRing(o, ring_, range_, height_, ctx.agent.body(), hits.data());
     for (std::size_t i = 0; i < rays_.size(); ++i) {
       rays_[i].origin = o;
-      rays_[i].hit = hits_[i];
+      rays_[i].hit = hits[i];
     }
   }
 
@@ -39,7 +40,6 @@ class SonarRing final : public plugin::RaySetSensor {
   double range_, height_;
   core::RayRing ring_;
   std::vector<plugin::RayReading> rays_;
-  std::vector<core::RayHit> hits_;
 };
 
 VES_PLUGIN(sensor, SonarRing, "sonar-ring", "Ring of horizontal rays around the agent; reports the first hit of each.",
