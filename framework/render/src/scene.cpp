@@ -18,9 +18,19 @@ namespace {
 
 osg::Vec4 vec(const core::Colour& c) { return {c.r, c.g, c.b, c.a}; }
 
+// Triangles with per-vertex normals, drawn from vertex buffers.
+osg::ref_ptr<osg::Geometry> meshOf(osg::Vec3Array* v, osg::Vec3Array* n, osg::DrawElementsUShort* idx) {
+  auto g = osg::ref_ptr<osg::Geometry>(new osg::Geometry);
+  g->setVertexArray(v);
+  g->setNormalArray(n, osg::Array::BIND_PER_VERTEX);
+  g->addPrimitiveSet(idx);
+  g->setUseDisplayList(false);
+  g->setUseVertexBufferObjects(true);
+  return g;
+}
+
 // A unit cube centred on the origin, one normal per face.
 osg::ref_ptr<osg::Geometry> makeUnitBox() {
-  auto g = osg::ref_ptr<osg::Geometry>(new osg::Geometry);
   auto v = new osg::Vec3Array;
   auto n = new osg::Vec3Array;
   const osg::Vec3 normals[6] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
@@ -42,19 +52,13 @@ osg::ref_ptr<osg::Geometry> makeUnitBox() {
     const unsigned short o = f * 4;
     for (unsigned short i : {0, 1, 2, 0, 2, 3}) idx->push_back(static_cast<unsigned short>(o + i));
   }
-  g->setVertexArray(v);
-  g->setNormalArray(n, osg::Array::BIND_PER_VERTEX);
-  g->addPrimitiveSet(idx);
-  g->setUseDisplayList(false);
-  g->setUseVertexBufferObjects(true);
-  return g;
+  return meshOf(v, n, idx);
 }
 
 // A unit-diameter, unit-height cylinder about z, centred on the origin: sides
 // with smooth normals, flat caps.
 osg::ref_ptr<osg::Geometry> makeUnitCylinder() {
   constexpr int kSides = 24;
-  auto g = osg::ref_ptr<osg::Geometry>(new osg::Geometry);
   auto v = new osg::Vec3Array;
   auto n = new osg::Vec3Array;
   auto idx = new osg::DrawElementsUShort(GL_TRIANGLES);
@@ -90,12 +94,7 @@ osg::ref_ptr<osg::Geometry> makeUnitCylinder() {
       idx->push_back(z > 0 ? b : a);
     }
   }
-  g->setVertexArray(v);
-  g->setNormalArray(n, osg::Array::BIND_PER_VERTEX);
-  g->addPrimitiveSet(idx);
-  g->setUseDisplayList(false);
-  g->setUseVertexBufferObjects(true);
-  return g;
+  return meshOf(v, n, idx);
 }
 
 void unlit(osg::StateSet* ss) { ss->setMode(GL_LIGHTING, osg::StateAttribute::OFF | osg::StateAttribute::OVERRIDE); }
