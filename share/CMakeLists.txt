@@ -7,8 +7,12 @@ foreach(f ${VES_SHAPES})
   list(APPEND copied ${out}/${n})
 endforeach()
 add_custom_target(ves_shapes ALL DEPENDS ${copied})
-# The report's plotting script, beside the shapes in the build tree's share/ves.
-set(plots ${CMAKE_BINARY_DIR}/${VES_SHARE_SUBDIR}/analysis/plots.py)
-add_custom_command(OUTPUT ${plots} COMMAND ${CMAKE_COMMAND} -E copy ${CMAKE_CURRENT_SOURCE_DIR}/analysis/plots.py ${plots}
-                   DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/analysis/plots.py)
-add_custom_target(ves_analysis ALL DEPENDS ${plots})
+# The report's plotting scripts, beside the shapes in the build tree's share/ves.
+set(scripts)
+foreach(n plots.py compare_plots.py)
+  set(dst ${CMAKE_BINARY_DIR}/${VES_SHARE_SUBDIR}/analysis/${n})
+  add_custom_command(OUTPUT ${dst} COMMAND ${CMAKE_COMMAND} -E copy ${CMAKE_CURRENT_SOURCE_DIR}/analysis/${n} ${dst}
+                     DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/analysis/${n})
+  list(APPEND scripts ${dst})
+endforeach()
+add_custom_target(ves_analysis ALL DEPENDS ${scripts})

@@ -22,8 +22,8 @@
     <controller plugin="builder"/>
     <avoidance plugin="vff"/>
     <sensor label="hold" plugin="hold"/>
-    <sensor label="block" plugin="colour-detector" colour="white" range="58"/>
-    <sensor label="site" plugin="colour-detector" colour="dark-grey" range="29" hold-frames="600"/>
+    <sensor label="block" plugin="colour-detector" colour="white" range="58" sense-while="!hold"/>
+    <sensor label="site" plugin="colour-detector" colour="dark-grey" range="29" hold-frames="600" sense-while="hold"/>
     <sensor label="obstacle" plugin="sonar-ring" range="58"/>
     <sensor label="perimeter" plugin="perimeter"/>
   </agents>

@@ -1,6 +1,10 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- The thesis test case (chapter 4): 24 free blocks build the diamond
-     |x| + |y| <= 3 around a seed block in the middle of a 51 x 51 ft arena. -->
+     |x| + |y| <= 3 around a seed block in the middle of a 51 x 51 ft arena.
+     Sensing and avoidance follow the 2008 plugin that produced the thesis's
+     data (vff mode="2008", the default; the block detector sweeps only
+     empty-handed, the site detector only when carrying): see
+     share/doc/fidelity.md for each difference from the thesis's text. -->
 <scenario name="thesis-testcase">
   <description>Communicating Blocks with the separation rule; builder agents with VFF/WFM avoidance.</description>
   <run seed="1" timestep="0.016666666666666666" frames-max="200000"/>
@@ -13,8 +17,10 @@
     <controller plugin="builder" speed="4" follow-speed="2" slow-speed="1"/>
     <avoidance plugin="vff" sensor="obstacle" repulsion="1" wall-follow-angle="145"/>
     <sensor label="hold" plugin="hold" length="1.6"/>
-    <sensor label="block" plugin="colour-detector" colour="white" range="70" rate="0.2" step="1.12"/>
-    <sensor label="site" plugin="colour-detector" colour="dark-grey" range="36.06" rate="0.2" step="1.12" hold-frames="600"/>
+    <sensor label="block" plugin="colour-detector" colour="white" range="70" rate="0.2" step="1.12"
+            sense-while="!hold"/>
+    <sensor label="site" plugin="colour-detector" colour="dark-grey" range="36.06" rate="0.2" step="1.12" hold-frames="600"
+            sense-while="hold"/>
     <sensor label="obstacle" plugin="sonar-ring" rays="18" range="72.12"/>
     <sensor label="perimeter" plugin="perimeter" length="0.2"/>
   </agents>

@@ -181,6 +181,12 @@ Pose Physics::pose(int id) const {
   return {t.getOrigin().x(), t.getOrigin().y(), std::atan2(double(m[1][0]), double(m[0][0]))};
 }
 
+void Physics::velocity(int id, double& vx, double& vy) const {
+  const btVector3& v = impl_->bodies[static_cast<std::size_t>(id)]->getLinearVelocity();
+  vx = v.x();
+  vy = v.y();
+}
+
 bool Physics::awake(int id) const {
   auto i = static_cast<std::size_t>(id);
   return impl_->inWorld[i] && impl_->bodies[i]->isActive() && !impl_->bodies[i]->isStaticObject();

@@ -67,6 +67,13 @@ void World::place(EntityId id, double x, double y, double yaw, double z0, double
 }
 
 void World::setVelocity(EntityId id, Vec2 v) { physics_.setVelocity(entities_[id].body, v.x, v.y); }
+Vec2 World::velocity(EntityId id) const {
+  const int body = entities_[id].body;
+  if (body < 0) return {};
+  Vec2 v;
+  physics_.velocity(body, v.x, v.y);
+  return v;
+}
 void World::setSpin(EntityId id, double radiansPerSecond) { physics_.setSpin(entities_[id].body, radiansPerSecond); }
 
 void World::addSystem(Phase phase, std::string name, System system) {

@@ -49,6 +49,42 @@ Element pluginElement(const PluginUse& use) {
   return e;
 }
 
+// path is controller.P, avoidance.P or sensor[LABEL].P (the schema checks the form).
+AgentVariation variation(const Element& e) {
+  AgentVariation v;
+  v.origin = originOf(e);
+  v.first = static_cast<int>(intAttr(e, "first", 0));
+  v.last = static_cast<int>(intAttr(e, "last", v.first));
+  if (v.last < v.first)
+    throw DocumentError(e.source, e.line, e.column, "<vary>: last (" + std::to_string(v.last) + ") is before first (" + std::to_string(v.first) + ")");
+  const std::string path = e.attributeOr("path", "");
+  const std::size_t dot = path.rfind('.');
+  std::string head = path.substr(0, dot);
+  v.parameter = dot == std::string::npos ? "" : path.substr(dot + 1);
+  if (head.starts_with("sensor[") && head.ends_with("]")) {
+    v.element = "sensor";
+    v.label = head.substr(7, head.size() - 8);
+  } else {
+    v.element = head;
+  }
+  if (v.parameter.empty() || (v.element != "sensor" && v.element != "controller" && v.element != "avoidance") ||
+      v.parameter == "plugin" || v.parameter == "label")
+    throw DocumentError(e.source, e.line, e.column,
+                        "<vary>: path must be controller.NAME, avoidance.NAME or sensor[LABEL].NAME, got '" + path + "'");
+  v.value = e.attributeOr("value", "");
+  return v;
+}
+
+Element variationElement(const AgentVariation& v) {
+  Element e;
+  e.name = "vary";
+  e.setAttribute("first", std::to_string(v.first));
+  e.setAttribute("last", std::to_string(v.last));
+  e.setAttribute("path", (v.element == "sensor" ? "sensor[" + v.label + "]" : v.element) + "." + v.parameter);
+  e.setAttribute("value", v.value);
+  return e;
+}
+
 }  // namespace
 
 PluginUse PluginUse::fromElement(const Element& e) { return pluginUse(e); }
@@ -84,6 +120,7 @@ Scenario Scenario::fromElement(const Element& root) {
         if (a.name == "controller") s.agents.controller = pluginUse(a);
         else if (a.name == "avoidance") s.agents.avoidance = pluginUse(a);
         else if (a.name == "sensor") s.agents.sensors.push_back(pluginUse(a));
+        else if (a.name == "vary") s.agents.variations.push_back(variation(a));
       }
     } else if (c.name == "render") {
       s.render = c;
@@ -121,6 +158,7 @@ Element Scenario::toElement() const {
   a.children.push_back(pluginElement(agents.controller));
   if (agents.avoidance) a.children.push_back(pluginElement(*agents.avoidance));
   for (const PluginUse& s : agents.sensors) a.children.push_back(pluginElement(s));
+  for (const AgentVariation& v : agents.variations) a.children.push_back(variationElement(v));
   root.children.push_back(std::move(a));
   if (render) root.children.push_back(*render);
   return root;

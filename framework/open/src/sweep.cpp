@@ -89,6 +89,20 @@ Sweep Sweep::fromElement(const Element& root) {
     s.axes.push_back(std::move(axis));
   }
   if (s.runCount() > 10000000) throw DocumentError(root.where(), "the sweep has more than 10,000,000 runs");
+  s.legacyRange = root.attributeOr("legacy-range", "");
+  s.legacyKept = root.attributeOr("legacy-kept", "");
+  if (!s.legacyKept.empty() && s.legacyRange.empty())
+    throw DocumentError(root.where(), "legacy-kept is given without legacy-range");
+  if (!s.legacyRange.empty()) {
+    int counts = 0, ranges = 0;
+    for (std::size_t k = 0; k < s.axes.size(); ++k) {
+      if (s.axes[k].path == "agents.count") s.countAxis = k, ++counts;
+      else if (s.axes[k].path.starts_with("agents.sensor[")) s.rangeAxis = k, ++ranges;
+    }
+    if (counts != 1 || ranges != 1)
+      throw DocumentError(root.where(), "legacy-range=\"" + s.legacyRange +
+                                            "\" needs one axis on agents.count and one on an agents.sensor[...] parameter");
+  }
   return s;
 }
 
@@ -150,6 +164,7 @@ std::string Sweep::id() const {
     for (const std::string& v : a.values) h = fnv1a("," + v, h);
   }
   h = fnv1a("|reps:" + std::to_string(repetitions) + "|seed:" + std::to_string(baseSeed), h);
+  if (!legacyRange.empty()) h = fnv1a("|legacy-range:" + legacyRange + "|kept:" + legacyKept, h);
   char buf[17];
   std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
   return buf;
@@ -165,6 +180,19 @@ Element Sweep::runScenario(const SweepRun& r) const {
   };
   for (std::size_t k = 0; k < axes.size(); ++k) set(axes[k].path, r.values[k]);
   set("run.seed", std::to_string(r.seed));
+  if (!legacyRange.empty() && r.values[rangeAxis] == axes[rangeAxis].values.front()) {
+    const long count = toInteger(r.values[countAxis]).value_or(1);
+    if (count >= 2) {
+      Element vary;
+      vary.name = "vary";
+      vary.setAttribute("first", "0");
+      vary.setAttribute("last", std::to_string(count - 2));
+      vary.setAttribute("path", axes[rangeAxis].path.substr(std::string_view("agents.").size()));
+      vary.setAttribute("value", legacyKept.empty() ? axes[rangeAxis].values.back() : legacyKept);
+      ParameterPath agents = ParameterPath::parse("agents.count");
+      if (Element* a = findElement(out, agents)) a->children.push_back(std::move(vary));
+    }
+  }
   return out;
 }
 

@@ -6,6 +6,8 @@
 #include <tbb/task_arena.h>
 
 #include <algorithm>
+#include <deque>
+#include <map>
 #include <optional>
 #include <set>
 #include <stdexcept>
@@ -111,10 +113,36 @@ struct Simulation::Parallel {
   tbb::task_arena arena;
 };
 
+// One agent's plugins, checked: the scenario's, or a variation's copy of them.
+struct Simulation::PluginSet {
+  std::vector<Prepared> sensors;
+  Prepared controller;
+  std::optional<Prepared> avoidance;
+};
+
+namespace {
+
+open::PluginUse varied(open::PluginUse use, const open::AgentVariation& v) {
+  use.origin = v.origin;  // errors in the new value point at the <vary>
+  for (auto& [k, val] : use.parameters)
+    if (k == v.parameter) {
+      val = v.value;
+      return use;
+    }
+  use.parameters.emplace_back(v.parameter, v.value);
+  return use;
+}
+
+bool targets(const open::AgentVariation& v, const open::PluginUse& use) {
+  return v.element == use.element && (v.element != "sensor" || v.label == use.label);
+}
+
+}  // namespace
+
 Simulation::Simulation(const open::Scenario& scenario, const Registry& registry) : scenario_(scenario) {
   // Check every label and parameter first: nothing is built for a bad scenario.
   Prepared world = prepare(registry, Kind::world, scenario_.world);
-  std::vector<Prepared> sensors;
+  PluginSet base;
   std::set<std::string> seen;
   for (const open::PluginUse& s : scenario_.agents.sensors) {
     if (s.label.empty())
@@ -122,11 +150,50 @@ Simulation::Simulation(const open::Scenario& scenario, const Registry& registry)
                                 "sensor (" + s.plugin + ") needs a label so controllers can find it");
     if (!seen.insert(s.label).second)
       throw open::DocumentError(s.origin.source, s.origin.line, s.origin.column, "duplicate sensor label '" + s.label + "'");
-    sensors.push_back(checked<Sensor>(registry, Kind::sensor, s));
+    base.sensors.push_back(checked<Sensor>(registry, Kind::sensor, s));
   }
-  Prepared controller = checked<Controller>(registry, Kind::controller, scenario_.agents.controller);
-  std::optional<Prepared> avoidance;
-  if (scenario_.agents.avoidance) avoidance = checked<Avoidance>(registry, Kind::avoidance, *scenario_.agents.avoidance);
+  base.controller = checked<Controller>(registry, Kind::controller, scenario_.agents.controller);
+  if (scenario_.agents.avoidance) base.avoidance = checked<Avoidance>(registry, Kind::avoidance, *scenario_.agents.avoidance);
+
+  // Agents that <vary> get their own checked copies, one per distinct set of
+  // variations that covers them.
+  const auto& vars = scenario_.agents.variations;
+  for (const open::AgentVariation& v : vars) {
+    auto fail = [&v](const std::string& m) { throw open::DocumentError(v.origin.source, v.origin.line, v.origin.column, "<vary>: " + m); };
+    if (v.last >= scenario_.agents.count)
+      fail("agent " + std::to_string(v.last) + " does not exist (there are " + std::to_string(scenario_.agents.count) +
+           " agents, numbered from 0)");
+    bool found = targets(v, scenario_.agents.controller) || (scenario_.agents.avoidance && targets(v, *scenario_.agents.avoidance));
+    for (const open::PluginUse& s : scenario_.agents.sensors) found = found || targets(v, s);
+    if (!found) fail(v.element == "sensor" ? "the agents have no sensor labelled '" + v.label + "'" : "the agents have no <" + v.element + ">");
+  }
+  std::map<std::vector<std::size_t>, std::size_t> setOf;
+  agentSet_.assign(static_cast<std::size_t>(scenario_.agents.count), 0);
+  sets_.push_back(std::make_unique<PluginSet>(std::move(base)));
+  for (int i = 0; i < scenario_.agents.count && !vars.empty(); ++i) {
+    std::vector<std::size_t> key;
+    for (std::size_t k = 0; k < vars.size(); ++k)
+      if (vars[k].first <= i && i <= vars[k].last) key.push_back(k);
+    if (key.empty()) continue;
+    auto [it, fresh] = setOf.emplace(key, sets_.size());
+    if (fresh) {
+      auto variant = [&](const open::PluginUse& use) -> const open::PluginUse& {
+        open::PluginUse u = use;
+        bool changed = false;
+        for (std::size_t k : key)
+          if (targets(vars[k], use)) u = varied(std::move(u), vars[k]), changed = true;
+        if (!changed) return use;
+        variedUses_.push_back(std::move(u));
+        return variedUses_.back();
+      };
+      auto set = std::make_unique<PluginSet>();
+      for (const open::PluginUse& s : scenario_.agents.sensors) set->sensors.push_back(checked<Sensor>(registry, Kind::sensor, variant(s)));
+      set->controller = checked<Controller>(registry, Kind::controller, variant(scenario_.agents.controller));
+      if (scenario_.agents.avoidance) set->avoidance = checked<Avoidance>(registry, Kind::avoidance, variant(*scenario_.agents.avoidance));
+      sets_.push_back(std::move(set));
+    }
+    agentSet_[static_cast<std::size_t>(i)] = it->second;
+  }
 
   worldPlugin_ = world.make<WorldPlugin>();
   const std::vector<std::string> takes = worldPlugin_->partNames();
@@ -152,13 +219,24 @@ Simulation::Simulation(const open::Scenario& scenario, const Registry& registry)
   agents_.reserve(bodies.size());
   for (std::size_t i = 0; i < bodies.size(); ++i) {
     Agent a(static_cast<int>(i), bodies[i]);
-    for (const Prepared& s : sensors) a.addSensor(s.use->label, s.make<Sensor>());
-    a.setController(controller.make<Controller>());
-    if (avoidance) a.setAvoidance(avoidance->make<Avoidance>());
+    const PluginSet& set = *sets_[i < agentSet_.size() ? agentSet_[i] : 0];
+    for (const Prepared& s : set.sensors) a.addSensor(s.use->label, s.make<Sensor>());
+    a.setController(set.controller.make<Controller>());
+    if (set.avoidance) a.setAvoidance(set.avoidance->make<Avoidance>());
     agents_.push_back(std::move(a));
   }
   worldPlugin_->bindAgents(agents_);
   for (Agent& a : agents_) {
+    const PluginSet& set = *sets_[static_cast<std::size_t>(a.index()) < agentSet_.size() ? agentSet_[static_cast<std::size_t>(a.index())] : 0];
+    for (std::size_t k = 0; k < set.sensors.size(); ++k) {
+      try {
+        a.sensors()[k].second->bind(a);
+      } catch (const open::DocumentError&) {
+        throw;
+      } catch (const std::exception& e) {
+        rethrowAt(*set.sensors[k].use, e);
+      }
+    }
     try {
       if (a.avoidance()) a.avoidance()->bind(a);
     } catch (const open::DocumentError&) {

@@ -21,6 +21,16 @@ void checkSweep(const open::Sweep& sweep, const open::DocumentReader& reader, co
       }
     }
   }
+  if (!sweep.legacyKept.empty()) {
+    const open::SweepAxis& axis = sweep.axes[sweep.rangeAxis];
+    try {
+      open::Element changed = sweep.scenario;
+      open::applyAssignment(reader, changed, axis.path + "=" + sweep.legacyKept);
+      Simulation check(open::Scenario::fromElement(changed), registry);
+    } catch (const open::DocumentError& e) {
+      throw open::DocumentError(axis.where, "legacy-kept " + sweep.legacyKept + " for " + axis.path + ": " + e.message());
+    }
+  }
 }
 
 }  // namespace ves::plugin

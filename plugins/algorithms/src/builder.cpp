@@ -28,6 +28,7 @@ class Builder final : public plugin::Controller {
         stallFrames_(static_cast<int>(p.integer("stall-frames"))),
         trapFrames_(static_cast<int>(p.integer("trap-frames"))),
         trapRadius_(p.real("trap-radius")),
+        searchFrames_(static_cast<int>(p.integer("search-frames"))),
         labels_{p.text("block-sensor"), p.text("site-sensor"), p.text("hold-sensor"), p.text("perimeter-sensor")} {}
 
   void bind(plugin::ControlContext& ctx) override {
@@ -42,6 +43,7 @@ class Builder final : public plugin::Controller {
     core::Rng rng = ctx.world.seeds().stream("builder.heading", static_cast<std::uint64_t>(a.index()));
     heading_ = core::fromAngle(rng.uniform(0, 2 * std::numbers::pi));
     escapeRng_ = ctx.world.seeds().stream("builder.escape", static_cast<std::uint64_t>(a.index()));
+    wanderRng_ = ctx.world.seeds().stream("builder.wander", static_cast<std::uint64_t>(a.index()));
     stallCheck_ = trapCentre_ = a.position(ctx.world);
   }
 
@@ -61,6 +63,9 @@ class Builder final : public plugin::Controller {
         det.reset();
       }
       a.mode = det ? "fetch" : "search";
+      if (det || !searching_) searchSince_ = ctx.world.frame(), wander_.reset();
+      searching_ = !det;
+      if (!det && wanders(ctx, pos)) return;
       if (det && det->distance <= closeBlock_ && touching(det->entity)) site_->requestPickUp(a.index(), det->entity);
       if (det && det->distance <= slowRadius_) {
         // Final approach: straight at the block. Obstacles beside it (the
@@ -72,6 +77,7 @@ class Builder final : public plugin::Controller {
       navigate(ctx, pos, det, 1.0, speed_);
       return;
     }
+    searching_ = false;
     auto det = sites_->detection();
     if (!building_ && det && det->distance <= closeSite_ && cooldown_ == 0) startBuilding(*det);
     if (building_) {
@@ -99,6 +105,30 @@ class Builder final : public plugin::Controller {
     ctx.agent.command.velocity = heading_ * speed;
   }
 
+  // A short-sighted searcher can circle the structure for ever: walls and
+  // structure balance on a closed orbit that never comes within sensor range
+  // of the blocks left. One that has seen no block for search-frames heads for
+  // a random point of the arena, and again from there, until it sees one.
+  bool wanders(plugin::ControlContext& ctx, Vec2 pos) {
+    if (searchFrames_ == 0) return false;
+    const std::uint64_t f = ctx.world.frame();
+    if (!wander_ && f - searchSince_ < static_cast<std::uint64_t>(searchFrames_)) return false;
+    if (!wander_ || (*wander_ - pos).length() < 1.5 || f - wanderSince_ > static_cast<std::uint64_t>(searchFrames_)) {
+      const core::WorldConfig& c = ctx.world.config();
+      const double m = 2.0;  // keep off the walls
+      wander_ = Vec2{wanderRng_.uniform(c.minX + m, c.maxX - m), wanderRng_.uniform(c.minY + m, c.maxY - m)};
+      wanderSince_ = f;
+    }
+    ctx.agent.mode = "wander";
+    plugin::SteerRequest q;
+    q.origin = pos;
+    q.heading = heading_;
+    q.target = *wander_;
+    heading_ = ctx.agent.avoidance()->steer(ctx.world, ctx.agent, q);
+    ctx.agent.command.velocity = heading_ * speed_;
+    return true;
+  }
+
   // Agents can jam one another (three loaded agents in one notch, each an
   // obstacle to the others). One that has hardly moved for stall-frames
   // leaves build mode and wanders off in a random direction for a while.
@@ -113,6 +143,9 @@ class Builder final : public plugin::Controller {
       plugin::SteerRequest q;
       q.origin = pos;
       q.heading = escapeHeading_;
+      // A point far along the escape heading: avoidance that, with no
+      // target, keeps the agent's actual course (vff mode 2008) still turns.
+      q.target = pos + escapeHeading_ * 1000.0;
       heading_ = ctx.agent.avoidance()->steer(ctx.world, ctx.agent, q);
       ctx.agent.command.velocity = heading_ * speed_;
       return true;
@@ -174,7 +207,11 @@ class Builder final : public plugin::Controller {
   int trapFrames_;
   double trapRadius_;
   std::uint64_t trapSince_ = 0;
-  core::Rng escapeRng_{0};
+  core::Rng escapeRng_{0}, wanderRng_{0};
+  int searchFrames_;
+  bool searching_ = false;
+  std::uint64_t searchSince_ = 0, wanderSince_ = 0;
+  std::optional<Vec2> wander_;
   EntityId fetching_ = kNoEntity;
   std::uint64_t fetchSince_ = 0;
   std::string labels_[4];
@@ -204,6 +241,7 @@ VES_PLUGIN(controller, Builder, "builder",
            ves::param::integer("give-up-frames", 1800, "frames to reach a target block before passing it over", 1),
            ves::param::integer("stall-frames", 240, "frames with hardly any movement after which the agent backs off", 2),
            ves::param::integer("trap-frames", 1200, "frames outside build mode within trap-radius after which the agent backs off (0: never)", 0),
+           ves::param::integer("search-frames", 3600, "frames searching without seeing a block after which the agent heads for random points of the arena (0: never)", 0),
            ves::param::real("trap-radius", 4.0, "ft", "radius of the circle an agent must leave to count as making headway", 0.0),
            ves::param::text("block-sensor", "block", "label of the free-block detector"),
            ves::param::text("site-sensor", "site", "label of the structure detector"),

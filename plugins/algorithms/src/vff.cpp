@@ -3,6 +3,18 @@
 // more than 90 degrees away from the target the agent is in a trap and follows
 // the obstacle instead, steering along the repulsion rotated by the
 // wall-follow angle, until it is heading within 90 degrees of the target again.
+//
+// Two readings of that rule (mode):
+//  2008: as the plugin that produced the thesis's data did it. With no target
+//    the agent pulls along the velocity the physics step left it (so a bump
+//    changes its course); in wall-follow mode the test compares the target
+//    with that actual velocity; the escape force is the repulsion itself
+//    rotated (its own magnitude); and with nothing in sonar range the agent
+//    keeps the velocity it has.
+//  thesis-text: as the thesis's Eq. 1-3 read: no target means the commanded
+//    heading, the wall-follow test uses the last commanded direction, and the
+//    escape force is a unit vector along the rotated repulsion times the
+//    attraction.
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -20,6 +32,9 @@ class VirtualForceField final : public plugin::Avoidance {
         repulsion_(p.real("repulsion")),
         alpha_(p.real("wall-follow-angle") * std::numbers::pi / 180),
         influence_(p.real("influence")) {
+    const std::string mode = p.text("mode");
+    if (mode == "thesis-text") textMode_ = true;
+    else if (mode != "2008") throw std::invalid_argument("mode must be '2008' or 'thesis-text', got '" + mode + "'");
     double deg = p.real("wall-follow-angle");
     if (deg <= 90 || deg >= 180) throw std::invalid_argument("wall-follow-angle must lie strictly between 90 and 180 degrees");
   }
@@ -28,15 +43,36 @@ class VirtualForceField final : public plugin::Avoidance {
     sonar_ = &agent.requireSensor<plugin::RaySetSensor>(sensorLabel_, "avoidance 'vff'");
   }
 
-  Vec2 steer(const core::World&, const plugin::Agent&, const plugin::SteerRequest& q) override {
+  Vec2 steer(const core::World& w, const plugin::Agent& agent, const plugin::SteerRequest& q) override {
     // Eq. 1: repulsion from every sonar hit except the target itself.
     Vec2 r;
+    bool seen = false;
     for (const plugin::RayReading& ray : sonar_->rays()) {
       if (!ray.hit || ray.hit.entity == q.targetEntity) continue;
       double d = std::max(ray.hit.distance, 0.05);
       if (influence_ > 0 && d > influence_) continue;
       r += ray.direction * (-repulsion_ / (d * d));
+      seen = true;
     }
+    return textMode_ ? steerAsText(r, q) : steerAs2008(r, seen, w.velocity(agent.body()), q);
+  }
+
+  bool wallFollowing() const { return wallFollowing_; }
+
+ private:
+  Vec2 steerAs2008(Vec2 r, bool seen, Vec2 velocity, const plugin::SteerRequest& q) {
+    const Vec2 moving = velocity.lengthSquared() > 1e-18 ? velocity.normalized() : q.heading;
+    if (!seen) return moving;  // avoidance does not run: keep the course
+    Vec2 t = q.target ? (*q.target - q.origin).normalized() * q.attraction : moving * q.attraction;
+    if (t.lengthSquared() == 0) t = moving * q.attraction;
+    const Vec2 force = wallFollowing_ ? velocity : r + t;
+    wallFollowing_ = force.lengthSquared() > 0 && angleBetween(force, t) > std::numbers::pi / 2;
+    if (wallFollowing_) t = r.rotated(alpha_);
+    const Vec2 res = r + t;
+    return res.lengthSquared() > 1e-18 ? res.normalized() : moving;
+  }
+
+  Vec2 steerAsText(Vec2 r, const plugin::SteerRequest& q) {
     Vec2 t = (q.target ? (*q.target - q.origin).normalized() : q.heading.normalized()) * q.attraction;
     if (t.lengthSquared() == 0) t = q.heading * q.attraction;
     const double quarter = std::numbers::pi / 2;
@@ -51,11 +87,9 @@ class VirtualForceField final : public plugin::Avoidance {
     return dir;
   }
 
-  bool wallFollowing() const { return wallFollowing_; }
-
- private:
   std::string sensorLabel_;
   double repulsion_, alpha_, influence_;
+  bool textMode_ = false;
   const plugin::RaySetSensor* sonar_ = nullptr;
   bool wallFollowing_ = false;
   Vec2 last_;
@@ -63,6 +97,7 @@ class VirtualForceField final : public plugin::Avoidance {
 
 VES_PLUGIN(avoidance, VirtualForceField, "vff",
            "Virtual Force Field obstacle avoidance with wall-following escape from traps (thesis Eq. 1-3).",
+           ves::param::text("mode", "2008", "2008: the rules of the plugin that made the thesis's data; thesis-text: Eq. 1-3 as the thesis words them"),
            ves::param::text("sensor", "obstacle", "label of the agent's ray-set sensor (sonar ring) to read"),
            ves::param::real("repulsion", 1.0, "", "repelling constant F_cr", 0.0),
            ves::param::real("wall-follow-angle", 145, "deg", "rotation of the repulsion in wall-follow mode, in (90, 180)"),

@@ -2,7 +2,11 @@
 // steps a frame, stopping at the first hit whose object has the wanted colour;
 // the next frame goes on from that angle. Once it has a target it stays on it
 // while it can see it; a target hidden for longer than hold-frames is dropped
-// and the sweep resumes, so no target sticks for ever.
+// and the sweep resumes, so no target sticks for ever. With sense-while it
+// senses only while (or, with '!', only while not) a binary sensor of the
+// same agent is on, as the 2008 builder swept its block detector only
+// empty-handed and its site detector only when carrying; in between it keeps
+// its angle and its target.
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -23,9 +27,20 @@ class ColourDetector final : public plugin::DetectorSensor {
         sweep_(p.real("rate")),
         step_(p.real("step") * std::numbers::pi / 180),
         height_(p.real("height")),
-        holdFrames_(p.integer("hold-frames")) {}
+        holdFrames_(p.integer("hold-frames")) {
+    std::string when = p.text("sense-while");
+    if (when == "always") return;
+    invert_ = when.starts_with('!');
+    gateLabel_ = invert_ ? when.substr(1) : when;
+    if (gateLabel_.empty()) throw std::invalid_argument("sense-while must be 'always', LABEL or !LABEL");
+  }
+
+  void bind(const plugin::Agent& agent) override {
+    if (!gateLabel_.empty()) gate_ = &agent.requireSensor<plugin::BinarySensor>(gateLabel_, "sense-while");
+  }
 
   void sense(const plugin::SenseContext& ctx) override {
+    if (gate_ && gate_->active() == invert_) return;
     const core::World& w = ctx.world;
     const core::Vec2 o = ctx.agent.position(w);
     if (target_) track(w, o, ctx.agent.body());
@@ -104,6 +119,9 @@ class ColourDetector final : public plugin::DetectorSensor {
   float tolerance_;
   double range_, sweep_, step_, height_;
   std::int64_t holdFrames_;
+  std::string gateLabel_;
+  bool invert_ = false;
+  const plugin::BinarySensor* gate_ = nullptr;
   double angle_ = 0;
   std::optional<plugin::Detection> target_;
   std::uint64_t lastSeen_ = 0;
@@ -119,6 +137,7 @@ VES_PLUGIN(sensor, ColourDetector, "colour-detector",
            ves::param::real("rate", 0.2, "rad/frame", "angle swept per frame", 0.0),
            ves::param::real("step", 1.12, "deg", "angle between successive rays of the sweep", 0.01, 360.0),
            ves::param::real("height", 0.5, "ft", "height of the ray above the floor", 0.0),
-           ves::param::integer("hold-frames", 300, "frames a hidden target is remembered (-1: until it is gone)", -1))
+           ves::param::integer("hold-frames", 300, "frames a hidden target is remembered (-1: until it is gone)", -1),
+           ves::param::text("sense-while", "always", "sense only while the binary sensor LABEL is on (LABEL) or off (!LABEL); 'always'"))
 
 }  // namespace ves::plugins::sensors

@@ -48,6 +48,8 @@ class Physics {
   void setSpin(int body, double radiansPerSecond);  // about z (a body that rotates)
   void setPose(int body, double x, double y, double yaw);
   Pose pose(int body) const;
+  // Linear velocity in the plane as the last step left it (after contacts).
+  void velocity(int body, double& vx, double& vy) const;
   bool awake(int body) const;
   void step();
 

@@ -54,6 +54,9 @@ class World {
   void place(EntityId id, double x, double y, double yaw, double z0, double z1);
   void setVelocity(EntityId id, Vec2 v);
   void setSpin(EntityId id, double radiansPerSecond);
+  // Planar velocity of a body as the last physics step left it (zero for
+  // entities without a body). A read: safe from the sense and control phases.
+  Vec2 velocity(EntityId id) const;
 
   using System = std::function<void(World&)>;
   void addSystem(Phase phase, std::string name, System system);

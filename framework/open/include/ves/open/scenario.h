@@ -37,6 +37,19 @@ struct RunSettings {
   bool operator==(const RunSettings&) const = default;
 };
 
+// A few agents configured differently from the rest: agents first..last get
+// one parameter of one of their plugins set to another value (e.g. the
+// original sweep driver's newest agent with a shorter sensor range).
+struct AgentVariation {
+  int first = 0, last = 0;  // agent indices, inclusive
+  std::string element;      // "controller", "avoidance" or "sensor"
+  std::string label;        // the sensor's label (sensors only)
+  std::string parameter;
+  std::string value;
+  Origin origin;
+  bool operator==(const AgentVariation&) const = default;
+};
+
 struct AgentSettings {
   int count = 1;
   double size = 1.0;
@@ -44,6 +57,7 @@ struct AgentSettings {
   PluginUse controller;
   std::optional<PluginUse> avoidance;
   std::vector<PluginUse> sensors;
+  std::vector<AgentVariation> variations;  // in document order; later ones win
   bool operator==(const AgentSettings&) const = default;
 };
 

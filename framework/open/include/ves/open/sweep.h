@@ -33,6 +33,14 @@ struct Sweep {
   std::uint64_t baseSeed = 1;
   std::string database;
   double runTimeoutSeconds = 600;
+  // "newest-agent": ranges as the thesis's own sweep driver assigned them. It
+  // stepped the range axis for a fixed agent count, then went back to the
+  // first range and added one agent, and only that agent got the first range:
+  // at the first range value, agents 0..N-2 keep the last one. "" = every
+  // agent gets the point's range.
+  std::string legacyRange;
+  std::string legacyKept;  // the range older agents keep (default: the axis's last value)
+  std::size_t countAxis = 0, rangeAxis = 0;  // with legacyRange: which axes those are
 
   // From a schema-valid <sweep> whose scenario is inline. Throws DocumentError
   // for an empty axis or a missing scenario.

@@ -19,6 +19,9 @@ struct SenseContext {
 
 class Sensor : public Plugin {
  public:
+  // Once, after all of the agent's sensors exist and before the first frame:
+  // look up sibling sensors here (they sense in declaration order).
+  virtual void bind(const Agent& agent) { (void)agent; }
   virtual void sense(const SenseContext& ctx) = 0;
 };
 

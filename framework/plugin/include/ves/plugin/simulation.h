@@ -2,6 +2,7 @@
 // The plugin host: turns a Scenario into a running World. Every plugin label
 // and parameter is checked before anything is built, so a bad scenario fails
 // with one clear error before the first frame.
+#include <deque>
 #include <memory>
 #include <span>
 #include <vector>
@@ -44,6 +45,10 @@ class Simulation {
   std::unique_ptr<core::World> world_;
   std::vector<Agent> agents_;
   std::vector<std::uint8_t> spinning_;  // by agent: spin was set last frame
+  struct PluginSet;
+  std::vector<std::unique_ptr<PluginSet>> sets_;  // [0]: the scenario's; others: <vary> copies
+  std::vector<std::size_t> agentSet_;             // by agent: index into sets_
+  std::deque<open::PluginUse> variedUses_;        // the copies' plugin uses (stable addresses)
   struct Parallel;  // oneTBB stays out of this header
   std::unique_ptr<Parallel> parallel_;
 };

@@ -1,0 +1,72 @@
+#include "report_cells.h"
+
+#include <cmath>
+#include <filesystem>
+#include <stdexcept>
+
+#include "database.h"
+#include "ves/open/document_error.h"
+
+namespace ves::cli {
+using results::asDouble;
+using results::asText;
+
+SweepCells loadSweepCells(const std::string& dbPath, const std::string& sweep) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (!fs::exists(dbPath, ec)) throw open::DocumentError(dbPath, "no such database");
+  if (!fs::is_regular_file(dbPath, ec)) throw open::DocumentError(dbPath, "is not a file");
+  results::Database db(dbPath, results::Database::Mode::readOnly);
+  // A file that is not SQLite, or SQLite without VES's tables, is named as such
+  // instead of surfacing SQLite's words.
+  try {
+    auto tables = db.query("SELECT COUNT(*) FROM sqlite_master WHERE type = 'table' AND name IN ('sweeps', 'runs')");
+    if (std::get<std::int64_t>(tables.at(0).at(0)) != 2) throw std::runtime_error("no VES tables");
+  } catch (const std::exception&) {
+    throw open::DocumentError(dbPath, "is not a VES results database (made by ves sweep)");
+  }
+  // Which sweep: the one asked for (id or name), else the latest submitted.
+  auto sweeps = db.query(
+      "SELECT id, name, axes, runs FROM sweeps WHERE ? = '' OR id = ? OR name = ? ORDER BY submitted DESC, rowid DESC",
+      {sweep, sweep, sweep});
+  if (sweeps.empty())
+    throw open::DocumentError(dbPath, sweep.empty() ? "the database holds no sweep" : "no sweep " + sweep + " in it");
+  const std::string id = asText(sweeps[0][0]), name = asText(sweeps[0][1]), axesText = asText(sweeps[0][2]);
+  std::vector<std::string> axes;
+  for (std::size_t at = 0; !axesText.empty() && at <= axesText.size();) {
+    std::size_t comma = axesText.find(',', at);
+    if (comma == std::string::npos) comma = axesText.size();
+    axes.push_back(axesText.substr(at, comma - at));
+    at = comma + 1;
+  }
+  if (axes.empty()) throw open::DocumentError(dbPath, "sweep " + name + " has no axes to tabulate");
+  const std::string x = results::quoteIdentifier(axes[0]);
+  const std::string y = axes.size() > 1 ? results::quoteIdentifier(axes[1]) : "0";
+  // Mean and standard deviation over completed runs; runs that hit the frame
+  // limit or failed are counted but not averaged.
+  auto rows = db.query("SELECT " + x + ", " + y +
+                           ", COUNT(*), SUM(completed), AVG(CASE WHEN completed=1 THEN frames END),"
+                           " SUM(CASE WHEN completed=1 THEN frames*1.0*frames END),"
+                           " SUM(CASE WHEN completed=1 THEN 1 ELSE 0 END)"
+                           " FROM runs WHERE sweep_id = ? GROUP BY 1, 2 ORDER BY 1, 2",
+                       {id});
+  if (rows.empty()) throw open::DocumentError(dbPath, "sweep " + name + " has no runs yet");
+  SweepCells out;
+  out.id = id;
+  out.name = name;
+  out.xName = axes[0];
+  out.yName = axes.size() > 1 ? axes[1] : "";
+  for (const auto& r : rows) {
+    ReportCell c{asDouble(r[0]), asDouble(r[1]), std::get<std::int64_t>(r[2]), std::get<std::int64_t>(r[6]), 0, 0};
+    if (c.completed > 0) {
+      c.mean = asDouble(r[4]);
+      const double n = static_cast<double>(c.completed);
+      c.sd = c.completed > 1 ? std::sqrt(std::max(0.0, (asDouble(r[5]) - n * c.mean * c.mean) / (n - 1))) : 0;
+    }
+    out.cells.push_back(c);
+  }
+
+  return out;
+}
+
+}  // namespace ves::cli
