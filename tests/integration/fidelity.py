@@ -55,7 +55,7 @@ def with_vary(vary, count=3, rng=10):
     text = text.replace('range="70" rate', f'range="{rng}" rate')
     text = text.replace("  </agents>", f"    {vary}\n  </agents>")
     path = os.path.join(tmp, f"vary-{abs(hash(vary))}.xml")
-    open(path, "w").write(text.replace('file="diamond-3.shape"', f'file="{a.source}/share/shapes/diamond-3.shape"'))
+    open(path, "w").write(text)
     return path
 
 
