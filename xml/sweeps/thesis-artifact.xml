@@ -7,7 +7,7 @@
      (every agent gets the point's range; the same seeds). Ten runs a point, as the
      original driver ran:
          ves sweep thesis-artifact.xml && ves sweep thesis-artifact-fixed.xml
-         ves report thesis-artifact-fixed.sqlite thesis-artifact.sqlite --out artifact -->
+         ves report thesis-artifact-fixed.sqlite thesis-artifact.sqlite (with the out option) -->
 <sweep name="thesis-artifact" scenario="../scenarios/thesis-testcase.xml" repetitions="10" base-seed="1"
        database="thesis-artifact.sqlite" legacy-range="newest-agent" legacy-kept="70">
   <axis path="agents.count" from="1" to="8" step="1"/>

@@ -11,7 +11,7 @@ const char* phaseName(Phase p) {
 
 World::World(const WorldConfig& config)
     : config_(config),
-      physics_(config.timestep, config.bodies),
+      physics_(config.timestep, config.bodies, config.broadphase),
       grid_(config.minX, config.minY, config.maxX, config.maxY, config.cellSize),
       seeds_(config.seed) {
   physics_.addGround(0);

@@ -208,6 +208,7 @@ Simulation::Simulation(const open::Scenario& scenario, const Registry& registry)
   core::WorldConfig config = worldPlugin_->configure(scenario_, registry);
   config.seed = scenario_.run.seed;
   config.timestep = scenario_.run.timestep;
+  config.broadphase = scenario_.run.broadphase == "dynamic-tree" ? core::Broadphase::dynamicTree : core::Broadphase::sized;
   if (config.bodies > core::WorldConfig::kMaxBodies)
     throw open::DocumentError(scenario_.world.origin.source, scenario_.world.origin.line, scenario_.world.origin.column,
                               "this world would hold " + std::to_string(config.bodies) + " bodies; VES supports at most " +

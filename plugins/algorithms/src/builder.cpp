@@ -29,6 +29,7 @@ class Builder final : public plugin::Controller {
         trapFrames_(static_cast<int>(p.integer("trap-frames"))),
         trapRadius_(p.real("trap-radius")),
         searchFrames_(static_cast<int>(p.integer("search-frames"))),
+        dockTries_(static_cast<int>(p.integer("dock-tries"))),
         labels_{p.text("block-sensor"), p.text("site-sensor"), p.text("hold-sensor"), p.text("perimeter-sensor")} {}
 
   void bind(plugin::ControlContext& ctx) override {
@@ -54,6 +55,8 @@ class Builder final : public plugin::Controller {
     if (escaping(ctx, pos)) return;
     if (!hold_->active()) {
       building_ = false;
+      noHeadway(std::nullopt, ctx.world.frame());
+      docks_ = 0;
       auto det = blocks_->detection();
       // No target sticks for ever: one not reached in time is passed over.
       if (det && det->entity != fetching_) fetching_ = det->entity, fetchSince_ = ctx.world.frame();
@@ -79,13 +82,23 @@ class Builder final : public plugin::Controller {
     }
     searching_ = false;
     auto det = sites_->detection();
+    // Docking at the same block again and again without an attach (free
+    // blocks lying against the structure can cut every tour from there short):
+    // try another part of the structure.
+    if (!building_ && det && dockTries_ > 0 && docks_ >= dockTries_) {
+      sites_->forget(static_cast<std::uint64_t>(giveUpFrames_));
+      docks_ = 0;
+      det.reset();
+    }
     if (!building_ && det && det->distance <= closeSite_ && cooldown_ == 0) startBuilding(*det);
     if (building_) {
+      noHeadway(std::nullopt, ctx.world.frame());
       a.mode = "build";
       build(ctx, pos);
       return;
     }
     a.mode = "carry";
+    if (noHeadway(det, ctx.world.frame())) return startEscape(ctx.world.frame(), pos);
     double gain = det ? 1.0 + siteGain_ / std::max(det->distance * det->distance, 1e-6) : 1.0;
     navigate(ctx, pos, det, gain, det && det->distance <= slowRadius_ ? slowSpeed_ : speed_);
   }
@@ -158,12 +171,30 @@ class Builder final : public plugin::Controller {
       stallCheck_ = pos;
     }
     if (!stalled && !trapped) return false;
+    startEscape(f, pos);
+    return false;
+  }
+
+  void startEscape(std::uint64_t f, Vec2 pos) {
     trapCentre_ = pos;
     trapSince_ = f;
     stopBuilding(0);
     escape_ = stallFrames_ / 2;
     escapeHeading_ = core::fromAngle(escapeRng_.uniform(0, 2 * std::numbers::pi));
-    return false;
+  }
+
+  // Carrying, VFF can also swing an agent to and fro on a line toward the
+  // site, wider than trap-radius, never closer than a few feet: one that has
+  // not got 0.5 ft nearer to the site for trap-frames backs off too.
+  bool noHeadway(const std::optional<plugin::Detection>& det, std::uint64_t f) {
+    if (trapFrames_ == 0 || !det) {
+      closest_ = 1e18, closestSince_ = f;
+      return false;
+    }
+    if (det->distance < closest_ - 0.5) closest_ = det->distance, closestSince_ = f;
+    if (f - closestSince_ < static_cast<std::uint64_t>(trapFrames_)) return false;
+    closest_ = 1e18, closestSince_ = f;
+    return true;
   }
 
   bool touching(EntityId e) const {
@@ -174,6 +205,7 @@ class Builder final : public plugin::Controller {
 
   void startBuilding(const plugin::Detection& target) {
     building_ = true;
+    ++docks_;
     follower_.start(target.entity);
   }
 
@@ -212,12 +244,15 @@ class Builder final : public plugin::Controller {
   bool searching_ = false;
   std::uint64_t searchSince_ = 0, wanderSince_ = 0;
   std::optional<Vec2> wander_;
+  double closest_ = 1e18;
+  int dockTries_, docks_ = 0;
+  std::uint64_t closestSince_ = 0;
   EntityId fetching_ = kNoEntity;
   std::uint64_t fetchSince_ = 0;
   std::string labels_[4];
   vc::Site* site_ = nullptr;
   plugin::DetectorSensor* blocks_ = nullptr;
-  const plugin::DetectorSensor* sites_ = nullptr;
+  plugin::DetectorSensor* sites_ = nullptr;
   const plugin::BinarySensor* hold_ = nullptr;
   const plugin::RaySetSensor* perimeter_ = nullptr;
   Vec2 heading_{1, 0};
@@ -242,6 +277,7 @@ VES_PLUGIN(controller, Builder, "builder",
            ves::param::integer("stall-frames", 240, "frames with hardly any movement after which the agent backs off", 2),
            ves::param::integer("trap-frames", 1200, "frames outside build mode within trap-radius after which the agent backs off (0: never)", 0),
            ves::param::integer("search-frames", 3600, "frames searching without seeing a block after which the agent heads for random points of the arena (0: never)", 0),
+           ves::param::integer("dock-tries", 4, "build-mode starts at one site target without an attach after which the site detector looks for another (0: never)", 0),
            ves::param::real("trap-radius", 4.0, "ft", "radius of the circle an agent must leave to count as making headway", 0.0),
            ves::param::text("block-sensor", "block", "label of the free-block detector"),
            ves::param::text("site-sensor", "site", "label of the structure detector"),

@@ -31,6 +31,7 @@ struct WorldConfig {
   // Bodies the world will hold, the ground included: Bullet's broadphase is
   // sized for them once, so world plugins say how many they will add.
   std::size_t bodies = 1024;
+  Broadphase broadphase = Broadphase::sized;
   static constexpr std::size_t kMaxBodies = 1'000'000;
 };
 

@@ -34,6 +34,7 @@ struct RunSettings {
   // Threads for the sense and control phases; 0: every core. Results do not
   // depend on it (the same seed gives the same frames for any count).
   int threads = 0;
+  std::string broadphase = "sized";  // sized | dynamic-tree (Bullet's broadphase)
   bool operator==(const RunSettings&) const = default;
 };
 
