@@ -1,10 +1,12 @@
-"""VFF can hold a loaded agent in a local minimum near the site: jittering among
-free blocks, or leaving build mode at a free block and starting it again in the
-same spot, for ever, without ever stalling. These runs, found by the full thesis
-sweep, never completed before the builder's trap escape (trap-frames /
-trap-radius): with it each completes and builds the shape correctly; with it
-switched off (trap-frames=0) each still reaches the frame limit, so the test
-exercises the escape and not luck."""
+"""VFF can hold an agent where it never stalls: a loaded agent jittering near
+the site, or swinging to and fro on a line toward it (wider than trap-radius),
+or one docking at the same block again and again while free blocks lying
+against the structure cut every perimeter tour short. These runs, found by the
+full thesis sweep and a search with the escapes off, never complete without
+the builder's escape for each: with it each completes and builds the shape
+correctly; with just that escape switched off (trap-frames=0 / dock-tries=0)
+each reaches the frame limit, so the test exercises the escape and not luck."""
+import concurrent.futures
 import json
 import os
 import tempfile
@@ -16,20 +18,29 @@ scenario = os.path.join(a.source, "xml/scenarios/thesis-testcase.xml")
 shape = read_shape(os.path.join(a.source, "share/shapes/diamond-3.shape"))
 checks = Checks("builder_traps")
 tmp = tempfile.mkdtemp(prefix="ves-traps-")
-# (agents, block-sensor range, seed) from the sweep's database
-cases = [(1, 20, 251327681956411580), (1, 44, 6405624636289690915), (1, 68, 83412864472676941),
-         (2, 48, 1854149698758333027)]
-for agents, rng, seed in cases:
-    tag = f"agents={agents} range={rng} seed={seed}"
+# (agents, block-sensor range, seed, the escape that frees it)
+cases = [(1, 48, 2855393171732734008, "trap-frames"), (1, 54, 1792796935943427684, "trap-frames"),
+         (1, 30, 17, "trap-frames"), (1, 48, 5363461478919573378, "dock-tries")]
+
+
+def both(case):
+    agents, rng, seed, escape = case
     common = ["run", scenario, "--json", "--seed", str(seed), "--set", f"agents.count={agents}",
               "--set", f"agents.sensor[block].range={rng}"]
     out = os.path.join(tmp, f"p-{seed}.csv")
-    r = run(a.ves, *common, "--placements", out)
-    checks.check(r.returncode == 0, f"{tag}: completes with the trap escape: {r.stdout.strip()[:200]}")
-    if r.returncode == 0:
-        filled, problems = check_build_order(shape, read_placements(out))
-        checks.check(filled == shape and not problems, f"{tag}: builds the shape: {problems[:3]}")
-    r = run(a.ves, *common, "--set", "agents.controller.trap-frames=0")
-    j = json.loads(r.stdout) if r.stdout.strip() else {}
-    checks.check(r.returncode == 1 and not j.get("completed", True), f"{tag}: stuck without it (exit {r.returncode})")
+    with_it = run(a.ves, *common, "--placements", out)
+    without = run(a.ves, *common, "--set", f"agents.controller.{escape}=0", "--frames-max", "120000")
+    return case, out, with_it, without
+
+
+with concurrent.futures.ThreadPoolExecutor(max_workers=2) as pool:
+    for (agents, rng, seed, escape), out, r, r0 in pool.map(both, cases):
+        tag = f"agents={agents} range={rng} seed={seed}"
+        checks.check(r.returncode == 0, f"{tag}: completes with the {escape} escape: {r.stdout.strip()[:200]}")
+        if r.returncode == 0:
+            filled, problems = check_build_order(shape, read_placements(out))
+            checks.check(filled == shape and not problems, f"{tag}: builds the shape: {problems[:3]}")
+        j = json.loads(r0.stdout) if r0.stdout.strip() else {}
+        checks.check(r0.returncode == 1 and not j.get("completed", True),
+                     f"{tag}: stuck without it ({escape}=0: exit {r0.returncode}, {j.get('blocks_placed')} placed)")
 checks.done()

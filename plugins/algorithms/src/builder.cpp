@@ -261,7 +261,8 @@ class Builder final : public plugin::Controller {
 };
 
 VES_PLUGIN(controller, Builder, "builder",
-           "Communicating Blocks builder (thesis Fig. 13-14): fetch a block, find the site, follow the perimeter, attach.",
+           "Communicating Blocks builder (thesis Fig. 13-14): fetch a block, find the site, follow the perimeter, attach; "
+           "with escapes the 2008 builder lacked (stall, trap, headway, dock-tries, wander; share/doc/fidelity.md).",
            ves::param::real("speed", 4.0, "ft/s", "travel speed", 0.0),
            ves::param::real("follow-speed", 2.0, "ft/s", "speed while following the perimeter", 0.0),
            ves::param::real("slow-speed", 1.0, "ft/s", "speed when holding a block near the site", 0.0),

@@ -96,7 +96,8 @@ class VirtualForceField final : public plugin::Avoidance {
 };
 
 VES_PLUGIN(avoidance, VirtualForceField, "vff",
-           "Virtual Force Field obstacle avoidance with wall-following escape from traps (thesis Eq. 1-3).",
+           "Virtual Force Field obstacle avoidance with wall-following escape from traps (thesis Eq. 1-3); "
+           "mode 2008 (default) follows the plugin that made the thesis's data, thesis-text the thesis's wording.",
            ves::param::text("mode", "2008", "2008: the rules of the plugin that made the thesis's data; thesis-text: Eq. 1-3 as the thesis words them"),
            ves::param::text("sensor", "obstacle", "label of the agent's ray-set sensor (sonar ring) to read"),
            ves::param::real("repulsion", 1.0, "", "repelling constant F_cr", 0.0),

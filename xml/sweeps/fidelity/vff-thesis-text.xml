@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- share/doc/fidelity.md, vff-thesis-text: VFF as the thesis's Eq. 1-3 word it, detectors sweeping every frame: VES before issue 12.
+<!-- share/doc/fidelity.md, vff-thesis-text: VFF as the thesis's Eq. 1-3 word it, detectors sweeping every frame: VES before issue 12, with today's escapes.
      Agents x block-sensor range x 10 runs; compare with base.xml:
          ves report fidelity-base.sqlite fidelity-vff-thesis-text.sqlite (with the out option) -->
 <sweep name="fidelity-vff-thesis-text" scenario="../../scenarios/thesis-testcase.xml" repetitions="10" base-seed="12"
