@@ -9,7 +9,7 @@ endforeach()
 add_custom_target(ves_shapes ALL DEPENDS ${copied})
 # The report's plotting scripts, beside the shapes in the build tree's share/ves.
 set(scripts)
-foreach(n plots.py compare_plots.py)
+foreach(n plots.py fits.py compare_plots.py)
   set(dst ${CMAKE_BINARY_DIR}/${VES_SHARE_SUBDIR}/analysis/${n})
   add_custom_command(OUTPUT ${dst} COMMAND ${CMAKE_COMMAND} -E copy ${CMAKE_CURRENT_SOURCE_DIR}/analysis/${n} ${dst}
                      DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/analysis/${n})

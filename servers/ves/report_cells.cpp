@@ -27,7 +27,7 @@ SweepCells loadSweepCells(const std::string& dbPath, const std::string& sweep) {
   }
   // Which sweep: the one asked for (id or name), else the latest submitted.
   auto sweeps = db.query(
-      "SELECT id, name, axes, runs FROM sweeps WHERE ? = '' OR id = ? OR name = ? ORDER BY submitted DESC, rowid DESC",
+      "SELECT id, name, axes, runs, document FROM sweeps WHERE ? = '' OR id = ? OR name = ? ORDER BY submitted DESC, rowid DESC",
       {sweep, sweep, sweep});
   if (sweeps.empty())
     throw open::DocumentError(dbPath, sweep.empty() ? "the database holds no sweep" : "no sweep " + sweep + " in it");
@@ -56,6 +56,7 @@ SweepCells loadSweepCells(const std::string& dbPath, const std::string& sweep) {
   out.name = name;
   out.xName = axes[0];
   out.yName = axes.size() > 1 ? axes[1] : "";
+  out.document = asText(sweeps[0][4]);
   for (const auto& r : rows) {
     ReportCell c{asDouble(r[0]), asDouble(r[1]), std::get<std::int64_t>(r[2]), std::get<std::int64_t>(r[6]), 0, 0};
     if (c.completed > 0) {

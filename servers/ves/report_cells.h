@@ -15,6 +15,7 @@ struct ReportCell {
 
 struct SweepCells {
   std::string id, name, xName, yName;  // yName empty for a one-axis sweep
+  std::string document;                // the <sweep> as submitted (empty in hand-made databases)
   std::vector<ReportCell> cells;       // ordered by x, then y
 };
 

@@ -16,7 +16,7 @@
 #include "database.h"
 #include "report_cells.h"
 #include "report_compare.h"
-#include "report_fit.h"
+#include "report_labels.h"
 #include "ves/open/document_error.h"
 #include "ves/open/install_layout.h"
 
@@ -67,7 +67,7 @@ int runAnalysisScript(const std::string& name, const fs::path& dir, const std::v
 
 namespace {
 
-int report(const ReportArgs& a) {
+int report(const ReportArgs& a, CliContext& ctx) {
   std::error_code ec;
   const fs::path outParent = fs::path(a.out).parent_path().empty() ? fs::path(".") : fs::path(a.out).parent_path();
   if (fs::exists(a.out, ec) && !fs::is_directory(a.out, ec))
@@ -96,7 +96,7 @@ int report(const ReportArgs& a) {
   const std::string &xName = loaded.xName, &yName = loaded.yName;
   {
     std::ofstream csv(tmp / "table.csv");
-    csv << "x,y,runs,completed,mean_frames,sd_frames\n";
+    csv << xName << ',' << (yName.empty() ? "(none)" : yName) << ",runs,completed,mean_frames,sd_frames\n";
     for (const ReportCell& c : cells)
       csv << num(c.x, 12) << ',' << num(c.y, 12) << ',' << c.runs << ',' << c.completed << ','
           << (c.completed ? num(c.mean, 10) : "") << ',' << (c.completed ? num(c.sd, 10) : "") << '\n';
@@ -131,45 +131,42 @@ int report(const ReportArgs& a) {
       md << '\n';
     }
   }
-  // Figure 19: per y (sensor range), T(N) over the first axis.
-  std::map<double, std::pair<std::vector<double>, std::vector<double>>> series;
-  for (const ReportCell& c : cells)
-    if (c.completed) {
-      series[c.y].first.push_back(c.x);
-      series[c.y].second.push_back(c.mean);
-    }
-  {
-    std::ofstream fits(tmp / "fits.csv");
-    fits << "y,A,T1,K,R2,points\n";
-    for (const auto& [yv, pts] : series) {
-      const ExponentialFit f = fitExponential(pts.first, pts.second);
-      if (!f.ok) continue;
-      fits << num(yv, 12) << ',' << num(f.a, 10) << ',' << num(f.t1, 10) << ',' << num(f.k, 10) << ','
-           << num(f.r2, 10) << ',' << pts.first.size() << '\n';
-    }
-  }
   moveOut();
+  std::string written = "table.csv table.md";
+  auto listing = [&] { return "report of " + name + " (" + id + "): " + std::to_string(cells.size()) + " cells from " + a.db + " in " + a.out + ": "; };
+  // The fits of T(N) = A + T1 exp(-K N) are scipy's (fits.py); one that fails
+  // or finds too few values leaves the tables.
+  fs::copy_file(fs::path(a.out) / "table.csv", tmp / "table.csv");
+  if (runAnalysisScript("fits.py", tmp, {}) != 0) {
+    std::cout << listing() << written << "\n";
+    throw std::runtime_error("the fitting script failed (" + python() +
+                             ", needs python3-scipy), so there are no fits or plots; the tables are written");
+  }
+  const bool fitted = fs::exists(tmp / "fits.csv");
+  if (fitted) {
+    fs::copy_file(tmp / "fits.csv", fs::path(a.out) / "fits.csv");
+    written += " fits.csv";
+  }
   if (a.plots) {
-    for (const char* table : {"table.csv", "fits.csv"}) fs::copy_file(fs::path(a.out) / table, tmp / table);
-    if (runAnalysisScript("plots.py", tmp, {xName, yName}) != 0) {
-      std::cout << "report of " << name << " (" << id << "): tables written in " << a.out
-                << ": table.csv table.md fits.csv\n";
+    const ReportLabels labels = reportLabels(xName, yName, loaded.document, ctx.reader(), ctx.registry());
+    if (runAnalysisScript("plots.py", tmp, {labels.x, labels.y, labels.time}) != 0) {
+      std::cout << listing() << written << "\n";
       throw std::runtime_error("the plotting script failed, so there are no plots (" + python() +
                                ", needs python3-matplotlib); the tables are written");
     }
-    fs::remove(tmp / "table.csv");
-    fs::remove(tmp / "fits.csv");
-    moveOut();
   }
-  std::cout << "report of " << name << " (" << id << "): " << cells.size() << " cells from " << a.db << " in "
-            << a.out << ": table.csv table.md fits.csv" << (a.plots ? " contour.png side-views.png fits.png" : "")
-            << "\n";
+  fs::remove(tmp / "table.csv");
+  fs::remove(tmp / "fits.csv");
+  for (const char* png : {"contour.png", "side-views.png", "fits.png"})
+    if (fs::exists(tmp / png)) written += std::string(" ") + png;
+  moveOut();
+  std::cout << listing() << written << "\n";
   return kOk;
 }
 
 }  // namespace
 
-void addReportCommand(CLI::App& app, CliContext&, int& result) {
+void addReportCommand(CLI::App& app, CliContext& ctx, int& result) {
   auto a = std::make_shared<ReportArgs>();
   auto* cmd = app.add_subcommand("report", "Tables, contour plots and exponential fits of a sweep's results");
   cmd->add_option("database", a->dbs,
@@ -181,12 +178,12 @@ void addReportCommand(CLI::App& app, CliContext&, int& result) {
   cmd->add_option("--sweep", a->sweep, "sweep id or name (default: the latest in the database; with two, of A)");
   cmd->add_option("--sweep-b", a->sweepB, "with two databases: sweep id or name of B (default: the latest)");
   cmd->add_flag("!--no-plots", a->plots, "write only the CSV and Markdown tables");
-  cmd->callback([&result, a] {
+  cmd->callback([&result, &ctx, a] {
     result = guarded([&] {
-      if (a->dbs.size() == 2) return compareReport({a->dbs[0], a->dbs[1], a->out, a->sweep, a->sweepB, a->plots});
+      if (a->dbs.size() == 2) return compareReport({a->dbs[0], a->dbs[1], a->out, a->sweep, a->sweepB, a->plots}, ctx.reader(), ctx.registry());
       if (!a->sweepB.empty()) throw open::DocumentError("--sweep-b", "needs two databases");
       a->db = a->dbs[0];
-      return report(*a);
+      return report(*a, ctx);
     });
   });
 }

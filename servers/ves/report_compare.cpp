@@ -12,6 +12,7 @@
 
 #include "report_cells.h"
 #include "report_compare.h"
+#include "report_labels.h"
 #include "ves/open/document_error.h"
 
 namespace ves::cli {
@@ -51,7 +52,7 @@ struct Pair {
 
 }  // namespace
 
-int compareReport(const CompareArgs& args) {
+int compareReport(const CompareArgs& args, const open::DocumentReader& reader, const plugin::Registry& registry) {
   const SweepCells a = loadSweepCells(args.a, args.sweepA);
   const SweepCells b = loadSweepCells(args.b, args.sweepB);
   if (a.xName != b.xName || a.yName != b.yName)
@@ -86,7 +87,8 @@ int compareReport(const CompareArgs& args) {
 
   {
     std::ofstream csv(tmp / "comparison.csv");
-    csv << "x,y,runs_a,completed_a,mean_a,sd_a,runs_b,completed_b,mean_b,sd_b,difference,ci95\n";
+    csv << a.xName << ',' << (a.yName.empty() ? "(none)" : a.yName)
+        << ",runs_a,completed_a,mean_a,sd_a,runs_b,completed_b,mean_b,sd_b,difference,ci95\n";
     for (const auto& [k, p] : at) {
       if (!p.a || !p.b) continue;
       auto side = [](const ReportCell& c) {
@@ -134,7 +136,8 @@ int compareReport(const CompareArgs& args) {
   bool plotted = false;
   if (args.plots) {
     fs::copy_file(out / "comparison.csv", tmp / "comparison.csv");
-    const int rc = runAnalysisScript("compare_plots.py", tmp, {a.xName, a.yName, a.name, b.name});
+    const ReportLabels labels = reportLabels(a.xName, a.yName, a.document, reader, registry);
+    const int rc = runAnalysisScript("compare_plots.py", tmp, {labels.x, labels.y, a.name, b.name, labels.time});
     fs::remove(tmp / "comparison.csv");
     if (rc != 0) {
       std::cout << "comparison of " << a.name << " and " << b.name << ": tables written in " << args.out

@@ -4,6 +4,9 @@
 #include <string>
 #include <vector>
 
+#include "ves/open/document_reader.h"
+#include "ves/plugin/registry.h"
+
 namespace ves::cli {
 
 struct CompareArgs {
@@ -11,7 +14,7 @@ struct CompareArgs {
   bool plots = true;
 };
 
-int compareReport(const CompareArgs& args);
+int compareReport(const CompareArgs& args, const open::DocumentReader& reader, const plugin::Registry& registry);
 
 // Runs share/analysis/SCRIPT DIR ARGS... with Debian's python3; its exit status.
 int runAnalysisScript(const std::string& script, const std::filesystem::path& dir, const std::vector<std::string>& args);

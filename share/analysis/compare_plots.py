@@ -3,7 +3,7 @@
 
 Only drawing happens here: means, differences and confidence intervals were
 computed by `ves report`. Usage:
-    compare_plots.py DIR XLABEL YLABEL NAME_A NAME_B
+    compare_plots.py DIR XLABEL YLABEL NAME_A NAME_B TIMELABEL
 Writes difference.png: left, B - A over both axes (a diverging map, white at
 no difference); right, mean frames of A and B against the first axis at the
 second axis's first value (the column a change usually shows up in), with
@@ -26,9 +26,12 @@ def number(text):
 
 
 def main():
-    out, xlabel, ylabel, name_a, name_b = sys.argv[1:6]
+    out, xlabel, ylabel, name_a, name_b, tlabel = sys.argv[1:7]
     with open(os.path.join(out, "comparison.csv"), newline="") as f:
         rows = list(csv.DictReader(f))
+    xkey, ykey = list(rows[0].keys())[:2] if rows else ("x", "y")
+    for r in rows:
+        r["x"], r["y"] = r[xkey], r[ykey]
     xs = sorted({float(r["x"]) for r in rows})
     ys = sorted({float(r["y"]) for r in rows})
     diff = {(float(r["x"]), float(r["y"])): number(r["difference"]) for r in rows}
@@ -43,7 +46,7 @@ def main():
     else:
         mesh = left.scatter([k[0] for k in diff], [k[1] for k in diff],
                             c=[v if v is not None else math.nan for v in diff.values()], cmap="RdBu_r", norm=norm, s=120)
-    fig.colorbar(mesh, ax=left, label=f"{name_b} − {name_a} (mean frames)")
+    fig.colorbar(mesh, ax=left, label=f"{name_b} − {name_a}: difference of mean frames")
     left.set_xlabel(xlabel)
     left.set_ylabel(ylabel or "(none)")
     left.set_title(f"{name_b} minus {name_a}")
@@ -58,7 +61,7 @@ def main():
         right.errorbar([p[0] for p in pts], [p[1] for p in pts], yerr=err, fmt="o-", ms=4, capsize=3,
                        color=colour, label=name)
     right.set_xlabel(xlabel)
-    right.set_ylabel("mean frames to completion")
+    right.set_ylabel(tlabel)
     right.set_title(f"at {ylabel} = {first:g} (bars: 95 % CI of the mean)" if ylabel else "mean frames")
     right.legend()
     fig.tight_layout()

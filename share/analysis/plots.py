@@ -1,11 +1,12 @@
 #!/usr/bin/env python3
 """Draws the figures of `ves report` from the CSVs it wrote into DIR.
 
-Only drawing happens here: every number (means, standard deviations, fitted
-A, T1, K, R^2) was computed by `ves report` from SQL. Usage:
-    plots.py DIR XLABEL YLABEL
-Writes contour.png (thesis Figure 17), side-views.png (Figure 18) and
-fits.png (Figure 19).
+Only drawing happens here: the cell means and standard deviations come from
+SQL (`ves report`), the fits from fits.py. Usage:
+    plots.py DIR XLABEL YLABEL TIMELABEL
+Writes contour.png (thesis Figure 17), side-views.png (Figure 18) and, when
+fits.csv exists, fits.png (Figure 19). Error bars are 95 % confidence
+intervals of the mean (Student's t over the completed runs).
 """
 import csv
 import math
@@ -16,84 +17,114 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+from scipy.stats import t as student  # noqa: E402
 
 
 def read(path):
     with open(path, newline="") as f:
-        return list(csv.DictReader(f))
+        reader = csv.reader(f)
+        header = next(reader)
+        return header, list(reader)
 
 
-def side_view(ax, along, lines, value, along_label, line_label):
-    """Mean frames against one axis, one line per value of the other."""
+def ci95(sd, n):
+    return student.ppf(0.975, n - 1) * sd / math.sqrt(n) if n > 1 else 0.0
+
+
+def round_levels(lo, hi, count=14):
+    """Contour levels at round numbers (1, 1.5, 2, 3, 4, 5, 6, 8 x 10^k), about
+    evenly spaced by ratio: frames fall steeply, then level off."""
+    if not hi > lo > 0:
+        return None
+    nice = sorted({m * 10 ** e for e in range(int(math.floor(math.log10(lo))) - 1, int(math.log10(hi)) + 2)
+                   for m in (1, 1.2, 1.5, 2, 2.5, 3, 4, 5, 6, 8)})
+    inside = [v for v in nice if lo <= v <= hi]
+    below = [v for v in nice if v < lo][-1:]
+    above = [v for v in nice if v > hi][:1]
+    levels = below + inside + above
+    step = max(1, round(len(levels) / count))
+    kept = levels[::step]
+    if kept[-1] < hi:
+        kept.append(above[0] if above else hi)
+    return kept
+
+
+def side_view(ax, along, lines, cell, along_label, line_label, time_label):
+    """Mean frames against one axis, one line per value of the other, with 95 % CIs."""
     cmap = plt.get_cmap("viridis")
-    for i, line in enumerate(lines):
-        pts = [(a, value(a, line)) for a in along if value(a, line) is not None]
-        ax.plot([p[0] for p in pts], [p[1] for p in pts], "o-", ms=3, color=cmap(i / max(1, len(lines) - 1)),
-                label=f"{line:g}")
+    shown = lines if len(lines) <= 12 else lines[:: max(1, len(lines) // 10)]
+    for i, line in enumerate(shown):
+        pts = [(a, cell(a, line)) for a in along if cell(a, line)]
+        ax.errorbar([p[0] for p in pts], [p[1][0] for p in pts], yerr=[ci95(p[1][1], p[1][2]) for p in pts],
+                    fmt="o-", ms=3, capsize=2, lw=1, color=cmap(i / max(1, len(shown) - 1)), label=f"{line:g}")
     ax.set_xlabel(along_label)
-    ax.set_ylabel("mean frames")
-    ax.set_title(f"against {along_label}, one line per {line_label}")
-    if len(lines) <= 12:
-        ax.legend(fontsize="small")
+    ax.set_ylabel(time_label)
+    ax.set_title(f"one line per {line_label}" + ("" if len(shown) == len(lines) else " (every few shown)"))
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize="small", title=line_label, title_fontsize="small")
 
 
 def main():
-    out, xlabel, ylabel = sys.argv[1], sys.argv[2], sys.argv[3] or "(none)"
-    cells = [r for r in read(os.path.join(out, "table.csv")) if r["mean_frames"]]
-    fits = read(os.path.join(out, "fits.csv"))
-    xs = sorted({float(r["x"]) for r in cells})
-    ys = sorted({float(r["y"]) for r in cells})
-    mean = {(float(r["x"]), float(r["y"])): float(r["mean_frames"]) for r in cells}
+    out, xlabel, ylabel, tlabel = sys.argv[1], sys.argv[2], sys.argv[3] or "(none)", sys.argv[4]
+    _, rows = read(os.path.join(out, "table.csv"))
+    cells = {(float(r[0]), float(r[1])): (float(r[4]), float(r[5] or 0), int(r[3])) for r in rows if r[4]}
+    xs = sorted({k[0] for k in cells})
+    ys = sorted({k[1] for k in cells})
+    mean = {k: v[0] for k, v in cells.items()}
 
-    # Figure 17: frames over agents x range.
-    fig, ax = plt.subplots(figsize=(7, 5))
-    if len(xs) >= 2 and len(ys) >= 2:
+    # Figure 17: frames over both axes.
+    fig, ax = plt.subplots(figsize=(7.5, 5.5))
+    values = [v for v in mean.values() if v > 0]
+    levels = round_levels(min(values), max(values)) if values else None
+    if len(xs) >= 2 and len(ys) >= 2 and levels:
         grid = [[mean.get((x, y), math.nan) for x in xs] for y in ys]
-        # Levels spaced by ratio: frames fall steeply then level off, and even
-        # steps would spend every level on the steep part.
-        values = [v for v in mean.values() if v > 0]
-        lo, hi = min(values), max(values)
-        levels = [lo * (hi / lo) ** (k / 14) for k in range(15)] if hi > lo else 14
         cs = ax.contourf(xs, ys, grid, levels=levels, cmap="viridis")
         ax.contour(xs, ys, grid, levels=levels, colors="k", linewidths=0.4)
-        fig.colorbar(cs, ax=ax, label="mean frames to completion")
+        bar = fig.colorbar(cs, ax=ax, label=tlabel, ticks=levels)
+        bar.ax.set_yticklabels([f"{v:,.0f}" for v in levels])
     else:
         sc = ax.scatter([c[0] for c in mean], [c[1] for c in mean], c=list(mean.values()), cmap="viridis", s=80)
-        fig.colorbar(sc, ax=ax, label="mean frames to completion")
+        fig.colorbar(sc, ax=ax, label=tlabel)
     ax.set_xlabel(xlabel)
     ax.set_ylabel(ylabel)
-    ax.set_title("Frames to completion")
+    ax.set_title("Mean time to completion")
     fig.tight_layout()
     fig.savefig(os.path.join(out, "contour.png"), dpi=100)
     plt.close(fig)
 
     # Figure 18: the two side views.
-    fig, (left, right) = plt.subplots(1, 2, figsize=(12, 5))
-    side_view(left, xs, ys, lambda along, line: mean.get((along, line)), xlabel, ylabel)
-    side_view(right, ys, xs, lambda along, line: mean.get((line, along)), ylabel, xlabel)
+    fig, (left, right) = plt.subplots(1, 2, figsize=(13, 5.5))
+    side_view(left, xs, ys, lambda along, line: cells.get((along, line)), xlabel, ylabel, tlabel)
+    side_view(right, ys, xs, lambda along, line: cells.get((line, along)), ylabel, xlabel, tlabel)
     fig.tight_layout()
     fig.savefig(os.path.join(out, "side-views.png"), dpi=100)
     plt.close(fig)
 
-    # Figure 19: data and fitted T(N) = A + T1 exp(-K N) per range.
+    # Figure 19: data and fitted T(N) = A + T1 exp(-K N) per value of the second axis.
+    fits_path = os.path.join(out, "fits.csv")
+    if not os.path.exists(fits_path):
+        return
+    _, fits = read(fits_path)
     cmap = plt.get_cmap("viridis")
-    fig, ax = plt.subplots(figsize=(7, 5))
+    fig, ax = plt.subplots(figsize=(8, 5.5))
     shown = fits if len(fits) <= 8 else fits[:: max(1, len(fits) // 8)]
     for i, f in enumerate(shown):
-        y = float(f["y"])
-        a, t1, k = float(f["A"]), float(f["T1"]), float(f["K"])
+        y = float(f[0])
+        a, t1, k, r2 = float(f[1]), float(f[2]), float(f[3]), float(f[4])
+        ea, et1, ek = float(f[6]), float(f[7]), float(f[8])
         color = cmap(i / max(1, len(shown) - 1))
-        pts = [(x, mean[(x, y)]) for x in xs if (x, y) in mean]
-        ax.plot([p[0] for p in pts], [p[1] for p in pts], "o", ms=4, color=color)
+        pts = [(x, cells[(x, y)]) for x in xs if (x, y) in cells]
+        ax.errorbar([p[0] for p in pts], [p[1][0] for p in pts], yerr=[ci95(p[1][1], p[1][2]) for p in pts],
+                    fmt="o", ms=4, capsize=2, color=color)
         lo, hi = min(xs), max(xs)
         grid = [lo + (hi - lo) * j / 200 for j in range(201)]
         ax.plot(grid, [a + t1 * math.exp(-k * n) for n in grid], "-", color=color,
-                label=f"{y:g}: A={a:.0f} T1={t1:.0f} K={k:.3f} R²={float(f['R2']):.3f}")
+                label=f"{y:g}: A={a:,.0f}±{ea:,.0f}  T1={t1:,.0f}±{et1:,.0f}  K={k:.3f}±{ek:.3f}  R²={r2:.3f}")
     ax.set_xlabel(xlabel)
-    ax.set_ylabel("mean frames")
-    ax.set_title("T(N) = A + T1·exp(−K·N)")
-    if shown:
-        ax.legend(fontsize="x-small")
+    ax.set_ylabel(tlabel)
+    ax.set_title("T(N) = A + T1·exp(−K·N), ± one standard error; bars: 95 % CI")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize="x-small", title=ylabel, title_fontsize="x-small")
     fig.tight_layout()
     fig.savefig(os.path.join(out, "fits.png"), dpi=100)
     plt.close(fig)

@@ -55,7 +55,8 @@ da, db = database("alpha", axes, A), database("beta", axes, B)
 out = os.path.join(tmp, "out")
 r = run(a.ves, "report", da, db, "--out", out)
 checks.check(r.returncode == 0 and "4 shared points" in r.stdout, f"report A B runs: {r.returncode} {r.stdout} {r.stderr}")
-rows = {(int(float(x["x"])), int(float(x["y"]))): x for x in csv.DictReader(open(os.path.join(out, "comparison.csv")))}
+rows = {(int(float(x["agents.count"])), int(float(x["agents.sensor[block].range"]))): x
+        for x in csv.DictReader(open(os.path.join(out, "comparison.csv")))}
 checks.check(sorted(rows) == [(1, 10), (1, 20), (2, 10), (2, 20)], f"only shared points: {sorted(rows)}")
 half = T975_8 * math.sqrt(250 / 5 + 250 / 5)
 for key, diff in (((1, 10), 5), ((1, 20), 0), ((2, 10), -4000), ((2, 20), 0)):

@@ -56,7 +56,7 @@ checks.check(r.returncode == 0 and "report of hand (abc)" in r.stdout, f"report 
 table = list(csv.DictReader(open(os.path.join(out, "table.csv"))))
 checks.check(len(table) == 12, f"12 cells: {len(table)}")
 for row in table:
-    key = (int(float(row["x"])), int(float(row["y"])))
+    key = (int(float(row["agents.count"])), int(float(row["agents.sensor[block].range"])))
     mean, sd = expected[key]
     checks.check(abs(float(row["mean_frames"]) - mean) < 1e-6 and abs(float(row["sd_frames"]) - sd) < 1e-6,
                  f"{key}: mean {row['mean_frames']} sd {row['sd_frames']} vs {mean} {sd}")
@@ -64,7 +64,9 @@ for row in table:
 md = open(os.path.join(out, "table.md")).read()
 checks.check("| 4 |" in md and f"{round(expected[(4, 50)][0])} ({round(expected[(4, 50)][1])}) [3/5]" in md,
              f"the Markdown table has the cell and its incomplete count: {md}")
-fits = {float(f["y"]): f for f in csv.DictReader(open(os.path.join(out, "fits.csv")))}
+checks.check(open(os.path.join(out, "table.csv")).readline().startswith("agents.count,agents.sensor[block].range,runs,"),
+             "table.csv's columns are named after the axis paths")
+fits = {float(f["agents.sensor[block].range"]): f for f in csv.DictReader(open(os.path.join(out, "fits.csv")))}
 f50 = fits.get(50.0)
 checks.check(f50 is not None and abs(float(f50["A"]) - A) / A < 0.01 and abs(float(f50["T1"]) - T1) / T1 < 0.01
              and abs(float(f50["K"]) - K) / K < 0.01 and float(f50["R2"]) > 0.9999,
@@ -84,10 +86,25 @@ env = dict(os.environ, VES_PYTHON="/bin/false")
 broken = os.path.join(tmp, "broken-plots")
 r = subprocess.run([a.ves, "report", db, "--out", broken], capture_output=True, text=True, env=env, timeout=120)
 lines = r.stderr.strip().splitlines()
-checks.check(r.returncode == 1 and len(lines) == 1 and "plotting script failed" in lines[0] and "tables are written" in lines[0],
-             f"a failing plot step is reported in one line: {r.returncode} {lines}")
+checks.check(r.returncode == 1 and len(lines) == 1 and "fitting script failed" in lines[0] and "tables are written" in lines[0],
+             f"a failing fit step (no Python) is reported in one line: {r.returncode} {lines}")
 left = sorted(os.listdir(broken)) if os.path.isdir(broken) else []
-checks.check(left == ["fits.csv", "table.csv", "table.md"], f"the tables survive a failing plot step, nothing else is left: {left}")
+checks.check(left == ["table.csv", "table.md"], f"the tables survive a failing fit step, nothing else is left: {left}")
+# Standard errors of the fit: the clean curve (range 50, +-10 frames around it) is pinned
+# down tightly, so each is small against its value and none is infinite.
+checks.check(f50 is not None and 0 < float(f50["A_se"]) < 0.01 * A and 0 < float(f50["K_se"]) < 0.01 * K,
+             f"standard errors of A and K are given and small for a clean curve: {f50}")
+# Too few values of the first axis to fit: a warning instead of an empty fits.csv.
+few = os.path.join(tmp, "few.sqlite")
+c = sqlite3.connect(few)
+for line in sqlite3.connect(db).iterdump():
+    if line.startswith(("CREATE TABLE", "INSERT INTO \"sweeps\"")) or (line.startswith("INSERT INTO \"runs\"") and ",1,20);" in line):
+        c.execute(line)
+c.commit()
+c.close()
+r = run(a.ves, "report", few, "--out", os.path.join(tmp, "few"))
+checks.check(r.returncode == 0 and "warning: no fit" in r.stderr and not os.path.exists(os.path.join(tmp, "few", "fits.csv"))
+             and "fits.csv" not in r.stdout, f"one agent count: a warning, no fits.csv: {r.returncode} {r.stdout} {r.stderr}")
 r = run(a.ves, "report", os.path.join(tmp, "nope.sqlite"))
 checks.check(r.returncode == 2 and "nope.sqlite: no such database" in r.stderr and not os.path.exists(os.path.join(tmp, "nope.sqlite")),
              f"a missing database is a clear error and is not created: {r.stderr}")
