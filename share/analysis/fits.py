@@ -5,8 +5,11 @@ second axis, with scipy's curve_fit. Usage:
     fits.py DIR
 Writes DIR/fits.csv: the second axis's value, A, T1, K, R^2 (1 - SSE/SST of
 the cell means), the number of points, and the standard errors of A, T1 and K
-(from the covariance of the fit, each point weighted by the standard error of
-its mean when every point has one). A series needs 3 or more distinct values
+(from the covariance of the fit, scaled by the residuals). The fit is
+unweighted, as the thesis fitted its means: weighting each mean by its
+standard error lets the many tight points of the plateau decide the curve,
+and the model, which has no term for the plateau's slow drift, then misses
+the steep part (R^2 0.75-0.97 instead of 0.98-0.99 on the full sweep). A series needs 3 or more distinct values
 of the first axis; when none has, there is nothing to fit: a warning says so
 and no fits.csv is written.
 """
@@ -35,13 +38,11 @@ def start(n, t):
     return best[1:]
 
 
-def fit(n, t, se):
+def fit(n, t):
     n, t = np.asarray(n, float), np.asarray(t, float)
     p0 = start(n, t)
-    weighted = all(s > 0 for s in se)
     try:
-        p, cov = curve_fit(model, n, t, p0=p0, sigma=np.asarray(se) if weighted else None,
-                           absolute_sigma=weighted, maxfev=20000)
+        p, cov = curve_fit(model, n, t, p0=p0, maxfev=20000)
     except (RuntimeError, ValueError):
         p, cov = np.asarray(p0), np.full((3, 3), np.inf)
     resid = t - model(n, *p)
@@ -60,14 +61,13 @@ def main():
     xname, yname = header[0], header[1]
     series = {}
     for r in rows:
-        completed, sd = int(r[3]), float(r[5])
-        series.setdefault(float(r[1]), []).append((float(r[0]), float(r[4]), sd / math.sqrt(completed) if completed > 1 else 0.0))
+        series.setdefault(float(r[1]), []).append((float(r[0]), float(r[4])))
     lines = []
     for y in sorted(series):
         pts = sorted(series[y])
         if len({p[0] for p in pts}) < 3:
             continue
-        (a, t1, k), (ea, et1, ek), r2 = fit([p[0] for p in pts], [p[1] for p in pts], [p[2] for p in pts])
+        (a, t1, k), (ea, et1, ek), r2 = fit([p[0] for p in pts], [p[1] for p in pts])
         lines.append([f"{y:.12g}", f"{a:.10g}", f"{t1:.10g}", f"{k:.10g}", f"{r2:.10g}", str(len(pts)),
                       f"{ea:.6g}", f"{et1:.6g}", f"{ek:.6g}"])
     if not lines:

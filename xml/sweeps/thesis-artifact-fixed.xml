@@ -4,7 +4,7 @@
      The counterpart of thesis-artifact.xml, with the same seeds, so the two
      differ only in the range-10 column's older agents:
          ves report thesis-artifact-fixed.sqlite thesis-artifact.sqlite (with the out option) -->
-<sweep name="thesis-artifact-fixed" scenario="../scenarios/thesis-testcase.xml" repetitions="10" base-seed="1"
+<sweep name="thesis-artifact-fixed" scenario="../scenarios/thesis-testcase.xml" repetitions="40" base-seed="1"
        database="thesis-artifact-fixed.sqlite">
   <axis path="agents.count" from="1" to="8" step="1"/>
   <axis path="agents.sensor[block].range" from="10" to="20" step="2"/>
