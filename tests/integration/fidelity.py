@@ -74,7 +74,8 @@ for vary, words in [('<vary first="2" last="3" path="sensor[block].range" value=
                     ('<vary first="0" path="sensor[block].range" value="far"/>', "range"),
                     ('<vary first="2" last="1" path="controller.speed" value="3"/>', "last (1) is before first (2)"),
                     ('<vary first="0" path="sensor[block].plugin" value="hold"/>', "path must be"),
-                    ('<vary first="0" path="body.speed" value="3"/>', "path")]:
+                    ('<vary first="0" path="body.speed" value="3"/>', "path"),
+                    ('<vary first="0" last="99999999999999" path="controller.speed" value="3"/>', "beyond any agent count")]:
     r = run(a.ves, "validate", with_vary(vary))
     lines = r.stderr.strip().splitlines()
     checks.check(r.returncode == 2 and len(lines) == 1 and words in lines[0] and ".xml:" in lines[0],

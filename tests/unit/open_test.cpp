@@ -11,6 +11,7 @@
 #include "ves/open/scenario.h"
 #include "ves/open/scenario_loader.h"
 #include "ves/open/state.h"
+#include "ves/open/sweep.h"
 #include "ves/open/xml_writer.h"
 
 using namespace ves::open;
@@ -53,6 +54,67 @@ TEST(Scenario, RoundTripsThroughXml) {
   EXPECT_EQ(s, back);
   back.agents.count = 3;
   EXPECT_FALSE(s == back);
+}
+
+TEST(Scenario, VariationsAndBroadphaseRoundTrip) {
+  std::string text = kMinimal;
+  text.replace(text.find("<run seed=\"3\"/>"), 15, "<run seed=\"3\" broadphase=\"dynamic-tree\"/>");
+  text.replace(text.find("</agents>"), 9,
+               "<vary first=\"0\" last=\"0\" path=\"sensor[block].range\" value=\"10\"/>"
+               "<vary first=\"0\" path=\"controller.speed\" value=\"3\"/></agents>");
+  Scenario s = Scenario::fromElement(reader().readString(text, "vary.xml"));
+  EXPECT_EQ(s.run.broadphase, "dynamic-tree");
+  ASSERT_EQ(s.agents.variations.size(), 2u);
+  EXPECT_EQ(s.agents.variations[0].element, "sensor");
+  EXPECT_EQ(s.agents.variations[0].label, "block");
+  EXPECT_EQ(s.agents.variations[0].parameter, "range");
+  EXPECT_EQ(s.agents.variations[1].element, "controller");
+  EXPECT_EQ(s.agents.variations[1].last, 0);  // last defaults to first
+  Scenario back = Scenario::fromElement(reader().readString(toXml(s.toElement()), "round-trip"));
+  EXPECT_EQ(s, back);
+  // The schema refuses a path that names no plugin element.
+  std::string bad = text;
+  bad.replace(bad.find("controller.speed"), 16, "body.speed");
+  EXPECT_NE(errorOf(bad).find("path"), std::string::npos) << errorOf(bad);
+}
+
+// legacy-range: at the range axis's first value, agents 0..N-2 keep the kept
+// range; elsewhere, and with one agent, the run is the plain sweep's.
+TEST(Sweep, LegacyRangeGivesOlderAgentsTheKeptRange) {
+  const std::string text = std::string("<sweep name=\"a\" legacy-range=\"newest-agent\" legacy-kept=\"70\">") + kMinimal +
+                           "<axis path=\"agents.count\"><value>1</value><value>3</value></axis>"
+                           "<axis path=\"agents.sensor[block].range\"><value>10</value><value>20</value></axis></sweep>";
+  std::string withSensor = text;
+  withSensor.replace(withSensor.find("</agents>"), 9, "<sensor label=\"block\" plugin=\"colour-detector\"/></agents>");
+  Sweep sw = Sweep::fromElement(reader().readString(withSensor, "legacy.xml"));
+  Sweep plain = sw;
+  plain.legacyRange.clear();
+  plain.legacyKept.clear();
+  int varied = 0;
+  for (const SweepRun& r : sw.expand()) {
+    const Scenario s = Scenario::fromElement(sw.runScenario(r));
+    const Scenario p = Scenario::fromElement(plain.runScenario(r));
+    if (r.values[0] == "3" && r.values[1] == "10") {
+      ++varied;
+      ASSERT_EQ(s.agents.variations.size(), 1u);
+      EXPECT_EQ(s.agents.variations[0].first, 0);
+      EXPECT_EQ(s.agents.variations[0].last, 1);
+      EXPECT_EQ(s.agents.variations[0].label, "block");
+      EXPECT_EQ(s.agents.variations[0].value, "70");
+    } else {
+      EXPECT_EQ(s, p) << r.values[0] << " agents, range " << r.values[1];
+    }
+  }
+  EXPECT_EQ(varied, 1);
+  EXPECT_NE(sw.id(), plain.id());  // the database keeps them apart
+  std::string noSensorAxis = withSensor;
+  noSensorAxis.replace(noSensorAxis.find("<axis path=\"agents.sensor"), std::string::npos, "</sweep>");
+  try {
+    Sweep::fromElement(reader().readString(noSensorAxis, "bad.xml"));
+    ADD_FAILURE() << "legacy-range without a sensor axis was accepted";
+  } catch (const DocumentError& e) {
+    EXPECT_NE(std::string(e.what()).find("needs one axis on agents.count and one on an agents.sensor"), std::string::npos) << e.what();
+  }
 }
 
 TEST(Scenario, SetPathsChangeAttributes) {

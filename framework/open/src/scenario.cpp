@@ -53,8 +53,12 @@ Element pluginElement(const PluginUse& use) {
 AgentVariation variation(const Element& e) {
   AgentVariation v;
   v.origin = originOf(e);
-  v.first = static_cast<int>(intAttr(e, "first", 0));
-  v.last = static_cast<int>(intAttr(e, "last", v.first));
+  const std::int64_t first = intAttr(e, "first", 0), last = intAttr(e, "last", first);
+  constexpr std::int64_t kMaxIndex = 2'000'000'000;  // agents.count is an int
+  if (first > kMaxIndex || last > kMaxIndex)
+    throw DocumentError(e.source, e.line, e.column, "<vary>: agent index " + std::to_string(std::max(first, last)) + " is beyond any agent count");
+  v.first = static_cast<int>(first);
+  v.last = static_cast<int>(last);
   if (v.last < v.first)
     throw DocumentError(e.source, e.line, e.column, "<vary>: last (" + std::to_string(v.last) + ") is before first (" + std::to_string(v.first) + ")");
   const std::string path = e.attributeOr("path", "");

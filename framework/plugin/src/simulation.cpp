@@ -167,32 +167,39 @@ Simulation::Simulation(const open::Scenario& scenario, const Registry& registry)
     for (const open::PluginUse& s : scenario_.agents.sensors) found = found || targets(v, s);
     if (!found) fail(v.element == "sensor" ? "the agents have no sensor labelled '" + v.label + "'" : "the agents have no <" + v.element + ">");
   }
+  // Between consecutive first/last+1 bounds every agent has the same
+  // variations: one segment each, so a billion agents cost nothing here.
   std::map<std::vector<std::size_t>, std::size_t> setOf;
-  agentSet_.assign(static_cast<std::size_t>(scenario_.agents.count), 0);
   sets_.push_back(std::make_unique<PluginSet>(std::move(base)));
-  for (int i = 0; i < scenario_.agents.count && !vars.empty(); ++i) {
+  std::set<int> bounds{0};
+  for (const open::AgentVariation& v : vars) bounds.insert(v.first), bounds.insert(v.last + 1);
+  for (int i : bounds) {
+    if (i >= scenario_.agents.count || vars.empty()) break;
     std::vector<std::size_t> key;
     for (std::size_t k = 0; k < vars.size(); ++k)
       if (vars[k].first <= i && i <= vars[k].last) key.push_back(k);
-    if (key.empty()) continue;
-    auto [it, fresh] = setOf.emplace(key, sets_.size());
-    if (fresh) {
-      auto variant = [&](const open::PluginUse& use) -> const open::PluginUse& {
-        open::PluginUse u = use;
-        bool changed = false;
-        for (std::size_t k : key)
-          if (targets(vars[k], use)) u = varied(std::move(u), vars[k]), changed = true;
-        if (!changed) return use;
-        variedUses_.push_back(std::move(u));
-        return variedUses_.back();
-      };
-      auto set = std::make_unique<PluginSet>();
-      for (const open::PluginUse& s : scenario_.agents.sensors) set->sensors.push_back(checked<Sensor>(registry, Kind::sensor, variant(s)));
-      set->controller = checked<Controller>(registry, Kind::controller, variant(scenario_.agents.controller));
-      if (scenario_.agents.avoidance) set->avoidance = checked<Avoidance>(registry, Kind::avoidance, variant(*scenario_.agents.avoidance));
-      sets_.push_back(std::move(set));
+    std::size_t set = 0;
+    if (!key.empty()) {
+      auto [it, fresh] = setOf.emplace(key, sets_.size());
+      if (fresh) {
+        auto variant = [&](const open::PluginUse& use) -> const open::PluginUse& {
+          open::PluginUse u = use;
+          bool changed = false;
+          for (std::size_t k : key)
+            if (targets(vars[k], use)) u = varied(std::move(u), vars[k]), changed = true;
+          if (!changed) return use;
+          variedUses_.push_back(std::move(u));
+          return variedUses_.back();
+        };
+        auto made = std::make_unique<PluginSet>();
+        for (const open::PluginUse& s : scenario_.agents.sensors) made->sensors.push_back(checked<Sensor>(registry, Kind::sensor, variant(s)));
+        made->controller = checked<Controller>(registry, Kind::controller, variant(scenario_.agents.controller));
+        if (scenario_.agents.avoidance) made->avoidance = checked<Avoidance>(registry, Kind::avoidance, variant(*scenario_.agents.avoidance));
+        sets_.push_back(std::move(made));
+      }
+      set = it->second;
     }
-    agentSet_[static_cast<std::size_t>(i)] = it->second;
+    segments_.emplace_back(i, set);
   }
 
   worldPlugin_ = world.make<WorldPlugin>();
@@ -220,7 +227,7 @@ Simulation::Simulation(const open::Scenario& scenario, const Registry& registry)
   agents_.reserve(bodies.size());
   for (std::size_t i = 0; i < bodies.size(); ++i) {
     Agent a(static_cast<int>(i), bodies[i]);
-    const PluginSet& set = *sets_[i < agentSet_.size() ? agentSet_[i] : 0];
+    const PluginSet& set = pluginsOf(static_cast<int>(i));
     for (const Prepared& s : set.sensors) a.addSensor(s.use->label, s.make<Sensor>());
     a.setController(set.controller.make<Controller>());
     if (set.avoidance) a.setAvoidance(set.avoidance->make<Avoidance>());
@@ -228,7 +235,7 @@ Simulation::Simulation(const open::Scenario& scenario, const Registry& registry)
   }
   worldPlugin_->bindAgents(agents_);
   for (Agent& a : agents_) {
-    const PluginSet& set = *sets_[static_cast<std::size_t>(a.index()) < agentSet_.size() ? agentSet_[static_cast<std::size_t>(a.index())] : 0];
+    const PluginSet& set = pluginsOf(a.index());
     for (std::size_t k = 0; k < set.sensors.size(); ++k) {
       try {
         a.sensors()[k].second->bind(a);
@@ -279,6 +286,13 @@ Simulation::Simulation(const open::Scenario& scenario, const Registry& registry)
       was = a.command.spin != 0;
     }
   });
+}
+
+const Simulation::PluginSet& Simulation::pluginsOf(int agent) const {
+  // The last segment starting at or before the agent.
+  auto it = std::upper_bound(segments_.begin(), segments_.end(), agent,
+                             [](int a, const std::pair<int, std::size_t>& seg) { return a < seg.first; });
+  return *sets_[it == segments_.begin() ? 0 : std::prev(it)->second];
 }
 
 int Simulation::threads() const { return parallel_->count; }

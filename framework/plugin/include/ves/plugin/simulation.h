@@ -47,7 +47,8 @@ class Simulation {
   std::vector<std::uint8_t> spinning_;  // by agent: spin was set last frame
   struct PluginSet;
   std::vector<std::unique_ptr<PluginSet>> sets_;  // [0]: the scenario's; others: <vary> copies
-  std::vector<std::size_t> agentSet_;             // by agent: index into sets_
+  std::vector<std::pair<int, std::size_t>> segments_;  // (first agent, index into sets_), ascending
+  const PluginSet& pluginsOf(int agent) const;
   std::deque<open::PluginUse> variedUses_;        // the copies' plugin uses (stable addresses)
   struct Parallel;  // oneTBB stays out of this header
   std::unique_ptr<Parallel> parallel_;
