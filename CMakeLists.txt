@@ -64,6 +64,7 @@ add_subdirectory(plugins)
 add_subdirectory(servers)
 add_subdirectory(xml)
 add_subdirectory(share)
+add_subdirectory(python)
 
 include(cmake/VesInstall.cmake)
 

@@ -1,5 +1,7 @@
 #include "ves/open/install_layout.h"
 
+#include <dlfcn.h>
+
 #include <system_error>
 
 namespace ves::open {
@@ -10,7 +12,18 @@ std::filesystem::path executablePath() {
   return ec ? std::filesystem::path() : p;
 }
 
-std::filesystem::path installPrefix() { return executablePath().parent_path().parent_path(); }
+// The prefix is the folder above the one this library lives in (<prefix>/lib),
+// not above the executable: a Python interpreter loading the ves module is
+// /usr/bin/python3, but libves_open is still VES's own.
+std::filesystem::path installPrefix() {
+  Dl_info info{};
+  if (dladdr(reinterpret_cast<void*>(&installPrefix), &info) && info.dli_fname && *info.dli_fname) {
+    std::error_code ec;
+    const auto lib = std::filesystem::canonical(info.dli_fname, ec);
+    if (!ec && lib.filename().string().starts_with("libves_open")) return lib.parent_path().parent_path();
+  }
+  return executablePath().parent_path().parent_path();
+}
 
 std::filesystem::path shareDir() { return installPrefix() / "share" / "ves"; }
 

@@ -1,0 +1,150 @@
+// The `ves` Python module (pybind11): a VES world in the interpreter's own
+// process. Scenarios load and validate exactly as for `ves run` (same reader,
+// same plugins, same seeds), so a Simulation stepped to its end gives the
+// frames and placements `ves run` gives.
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <memory>
+#include <optional>
+
+#include "ves/open/document_error.h"
+#include "ves/open/document_reader.h"
+#include "ves/open/scenario_loader.h"
+#include "ves/plugin/loader.h"
+#include "ves/plugin/registry.h"
+#include "ves/plugin/simulation.h"
+
+namespace py = pybind11;
+
+namespace ves::python {
+namespace {
+
+// A set= value as the text --set takes: Python numbers without float noise.
+std::string valueText(const py::handle& v) {
+  if (py::isinstance<py::bool_>(v)) return v.cast<bool>() ? "true" : "false";
+  if (py::isinstance<py::int_>(v)) return std::to_string(v.cast<long long>());
+  if (py::isinstance<py::float_>(v)) return py::str(py::repr(v)).cast<std::string>();
+  if (py::isinstance<py::str>(v)) return v.cast<std::string>();
+  throw py::type_error("set= values must be str, int, float or bool");
+}
+
+class PySimulation {
+ public:
+  PySimulation(const std::string& scenario, std::optional<std::uint64_t> seed, const py::dict& set,
+               std::optional<int> threads)
+      : reader_(std::make_unique<open::DocumentReader>(open::defaultSchemaFile())),
+        registry_(std::make_unique<plugin::Registry>()) {
+    plugin::Loader(plugin::Loader::defaultDirectories()).loadAll(*registry_);
+    std::vector<std::string> sets;
+    for (const auto& [k, v] : set) sets.push_back(py::str(k).cast<std::string>() + "=" + valueText(v));
+    if (seed) sets.push_back("run.seed=" + std::to_string(*seed));
+    if (threads) sets.push_back("run.threads=" + std::to_string(*threads));
+    open::Scenario s = open::loadScenario(*reader_, scenario, sets);
+    sim_ = std::make_unique<plugin::Simulation>(s, *registry_);
+  }
+
+  // Up to `frames` frames; stops early at completion or at the frame limit,
+  // as `ves run` does. Returns the frames run.
+  std::uint64_t step(std::uint64_t frames) {
+    py::gil_scoped_release free;  // a long step does not hold up other Python threads
+    std::uint64_t n = 0;
+    while (n < frames && !done()) sim_->step(), ++n;
+    return n;
+  }
+
+  bool run() {
+    step(framesMax() - std::min(framesMax(), sim_->frame()));
+    return sim_->completed();
+  }
+
+  std::uint64_t frame() const { return sim_->frame(); }
+  bool completed() const { return sim_->completed(); }
+  std::uint64_t framesMax() const { return sim_->scenario().run.framesMax; }
+  bool done() const { return sim_->completed() || sim_->frame() >= framesMax(); }
+
+  // frame, agent, block, cell_x, cell_y of every attach so far (--placements).
+  py::array_t<std::int64_t> placements() const {
+    std::vector<std::int64_t> flat;
+    for (const core::Event& e : sim_->world().log().events())
+      if (e.kind == "attach") flat.insert(flat.end(), {static_cast<std::int64_t>(e.frame), e.agent, static_cast<std::int64_t>(e.entity), e.cellX, e.cellY});
+    py::array_t<std::int64_t> out({static_cast<py::ssize_t>(flat.size() / 5), py::ssize_t{5}});
+    std::copy(flat.begin(), flat.end(), out.mutable_data());
+    return out;
+  }
+
+  // x, y, heading (rad) of every agent.
+  py::array_t<double> poses() const {
+    const auto agents = sim_->agents();
+    py::array_t<double> out({static_cast<py::ssize_t>(agents.size()), py::ssize_t{3}});
+    double* d = out.mutable_data();
+    for (const plugin::Agent& a : agents) {
+      const core::Vec2 p = a.position(sim_->world());
+      *d++ = p.x, *d++ = p.y, *d++ = a.heading(sim_->world());
+    }
+    return out;
+  }
+
+  std::vector<std::string> modes() const {
+    std::vector<std::string> out;
+    for (const plugin::Agent& a : sim_->agents()) out.push_back(a.mode);
+    return out;
+  }
+
+  // The values of the <state> document `ves ctl state` returns.
+  py::dict state() const {
+    const open::State s = sim_->state();
+    py::list agents;
+    for (const open::AgentState& a : s.agents)
+      agents.append(py::dict(py::arg("index") = a.index, py::arg("x") = a.x, py::arg("y") = a.y, py::arg("mode") = a.mode,
+                             py::arg("holding") = a.holding, py::arg("blocks_placed") = a.blocksPlaced));
+    return py::dict(py::arg("scenario") = s.scenario, py::arg("frame") = s.frame, py::arg("running") = s.running,
+                    py::arg("completed") = s.completed, py::arg("blocks_placed") = s.blocksPlaced,
+                    py::arg("blocks_total") = s.blocksTotal, py::arg("agents") = agents);
+  }
+
+  std::size_t agentCount() const { return sim_->agents().size(); }
+  std::string scenarioName() const { return sim_->scenario().name; }
+
+ private:
+  // The registry holds the plugins' code: it must outlive the simulation.
+  std::unique_ptr<open::DocumentReader> reader_;
+  std::unique_ptr<plugin::Registry> registry_;
+  std::unique_ptr<plugin::Simulation> sim_;
+};
+
+}  // namespace
+}  // namespace ves::python
+
+PYBIND11_MODULE(ves, m) {
+  using ves::python::PySimulation;
+  m.doc() = "VES in Python: load a scenario, step it, read its agents and placements as NumPy arrays.";
+  // Bad scenarios, paths and values: one line naming the file, line and column
+  // or the parameter, as on the command line.
+  static py::exception<ves::open::DocumentError> error(m, "Error");
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const ves::open::DocumentError& e) {
+      error(e.what());
+    }
+  });
+  py::class_<PySimulation>(m, "Simulation")
+      .def(py::init<const std::string&, std::optional<std::uint64_t>, const py::dict&, std::optional<int>>(),
+           py::arg("scenario"), py::arg("seed") = py::none(), py::arg("set") = py::dict(), py::arg("threads") = py::none(),
+           "Load and check a scenario file; set= is a dict of --set paths to values.")
+      .def("step", &PySimulation::step, py::arg("frames") = 1,
+           "Run up to `frames` frames, stopping at completion or the frame limit; returns the frames run.")
+      .def("run", &PySimulation::run, "Run to completion or the frame limit; returns whether it completed.")
+      .def_property_readonly("frame", &PySimulation::frame)
+      .def_property_readonly("completed", &PySimulation::completed)
+      .def_property_readonly("frames_max", &PySimulation::framesMax)
+      .def_property_readonly("agent_count", &PySimulation::agentCount)
+      .def_property_readonly("scenario", &PySimulation::scenarioName)
+      .def_property_readonly("placements", &PySimulation::placements,
+                             "int64 array, one row per attach: frame, agent, block, cell_x, cell_y")
+      .def_property_readonly("poses", &PySimulation::poses, "float64 array, one row per agent: x, y, heading (rad)")
+      .def_property_readonly("modes", &PySimulation::modes, "what each agent's controller says it is doing")
+      .def("state", &PySimulation::state, "the values of the <state> document, as a dict");
+}

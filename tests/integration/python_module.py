@@ -1,0 +1,111 @@
+#!/usr/bin/env python3
+"""The `ves` Python module in the build tree (PYTHONPATH=build/python) and
+installed into a prefix: a Simulation stepped to its end gives the frames and
+placements `ves run` gives for the same scenario and seed; step() stops at
+completion; poses, modes and state() describe the world; bad input raises
+ves.Error with the command line's one-line message; the parameter-study
+example runs and draws its figure."""
+import csv
+import json
+import os
+import subprocess
+import tempfile
+
+from common import Checks, args, png_pixels, run
+
+a = args()
+checks = Checks("python_module")
+tmp = tempfile.mkdtemp(prefix="ves-python-")
+scenario = os.path.join(a.source, "xml/scenarios/thesis-testcase.xml")
+build = a.build or os.path.dirname(os.path.dirname(a.ves))
+
+
+def py(code, pythonpath, *argv, timeout=300):
+    env = dict(os.environ, PYTHONPATH=pythonpath)
+    env.pop("DISPLAY", None)
+    return subprocess.run(["/usr/bin/python3", "-c", code, *argv], capture_output=True, text=True, env=env, timeout=timeout)
+
+
+PROBE = r"""
+import json, sys
+import numpy as np
+import ves
+scenario = sys.argv[1]
+sim = ves.Simulation(scenario, seed=7, set={"agents.count": 4, "agents.sensor[block].range": 40.0})
+out = {"start": sim.frame, "agents": sim.agent_count, "name": sim.scenario}
+out["stepped"] = sim.step(100)
+out["frame100"] = sim.frame
+p = sim.poses
+out["poses"] = [list(p.shape), str(p.dtype), bool(np.all(np.abs(p[:, :2]) < 25.5))]
+out["modes"] = sim.modes
+while not sim.completed and sim.frame < sim.frames_max:
+    sim.step(100)
+out["end"] = sim.frame
+out["completed"] = sim.completed
+out["after_end"] = sim.step(50)
+out["placements"] = sim.placements.tolist()
+st = sim.state()
+out["state"] = [st["frame"], st["completed"], st["blocks_placed"], len(st["agents"])]
+errors = []
+for kwargs in ({"set": {"agents.count": 0}}, {"set": {"agents.nothing": 3}}):
+    try:
+        ves.Simulation(scenario, **kwargs)
+        errors.append(None)
+    except ves.Error as e:
+        errors.append(str(e))
+try:
+    ves.Simulation(scenario + ".missing")
+    errors.append(None)
+except ves.Error as e:
+    errors.append(str(e))
+out["errors"] = errors
+print(json.dumps(out))
+"""
+
+r = py(PROBE, os.path.join(build, "python"), scenario)
+j = json.loads(r.stdout) if r.returncode == 0 else {}
+checks.check(r.returncode == 0, f"the probe runs: {r.stderr.strip()[-400:]}")
+if j:
+    placements = os.path.join(tmp, "p.csv")
+    cli = run(a.ves, "run", scenario, "--json", "--seed", "7", "--set", "agents.count=4", "--set",
+              "agents.sensor[block].range=40", "--placements", placements)
+    c = json.loads(cli.stdout)
+    checks.check(j["start"] == 0 and j["agents"] == 4 and j["name"] == "thesis-testcase", f"loaded: {j['start']} {j['agents']} {j['name']}")
+    checks.check(j["stepped"] == 100 and j["frame100"] == 100, f"step(100) runs 100 frames: {j['stepped']} {j['frame100']}")
+    checks.check(j["poses"] == [[4, 3], "float64", True], f"poses: 4 x (x, y, heading) inside the arena: {j['poses']}")
+    checks.check(len(j["modes"]) == 4 and all(m in ("search", "fetch", "carry", "build", "escape", "wander") for m in j["modes"]),
+                 f"modes: {j['modes']}")
+    checks.check(j["completed"] and j["end"] == c["frames"], f"run to the end = ves run: {j['end']} vs {c['frames']}")
+    checks.check(j["after_end"] == 0, f"step() after completion runs nothing: {j['after_end']}")
+    rows = [[int(x) for x in row] for row in list(csv.reader(open(placements)))[1:]]
+    checks.check(j["placements"] == rows, "placements equal ves run --placements, row for row")
+    checks.check(j["state"] == [c["frames"], True, 24, 4], f"state(): {j['state']}")
+    e = j["errors"]
+    checks.check(e[0] and "attribute 'count' of <agents> must be at least 1" in e[0] and "\n" not in e[0], f"a bad value: {e[0]}")
+    checks.check(e[1] and "agents.nothing" in e[1], f"a bad path: {e[1]}")
+    checks.check(e[2] and "thesis-testcase.xml.missing" in e[2], f"a missing file is named: {e[2]}")
+
+# The example, as a user runs it.
+png = os.path.join(tmp, "study.png")
+env = dict(os.environ, PYTHONPATH=os.path.join(build, "python"))
+env.pop("DISPLAY", None)
+r = subprocess.run(["/usr/bin/python3", os.path.join(a.source, "share/examples/python/parameter_study.py"), scenario, png],
+                   capture_output=True, text=True, env=env, timeout=600)
+means = [float(line.split()[2]) for line in r.stdout.splitlines() if "agents:" in line]
+checks.check(r.returncode == 0 and len(means) == 5 and means[0] > means[2] > means[4], f"parameter_study.py: {r.stdout} {r.stderr[-300:]}")
+if os.path.exists(png):
+    w, h, px = png_pixels(open(png, "rb").read())
+    checks.check(w > 300 and h > 200, f"its figure: {w}x{h}")
+else:
+    checks.check(False, "parameter_study.py wrote no figure")
+
+# Installed: the module in <prefix>/lib/python3/dist-packages finds the prefix's plugins.
+prefix = os.path.join(tmp, "prefix")
+r = subprocess.run(["cmake", "--install", build, "--prefix", prefix], capture_output=True, text=True, timeout=300)
+checks.check(r.returncode == 0, f"cmake --install: {r.stderr[-300:]}")
+r = py("import ves, sys; s = ves.Simulation(sys.argv[1], seed=3); print(s.run(), s.frame)",
+       os.path.join(prefix, "lib/python3/dist-packages"), scenario)
+cli = run(a.ves, "run", scenario, "--json", "--seed", "3")
+checks.check(r.returncode == 0 and r.stdout.split() == ["True", str(json.loads(cli.stdout)["frames"])],
+             f"the installed module runs the thesis case as ves run does: {r.stdout} {r.stderr[-300:]}")
+checks.done()
