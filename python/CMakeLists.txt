@@ -2,8 +2,8 @@
 # PYTHONPATH; cmake --install puts it in <prefix>/lib/python3/dist-packages.
 find_package(Python3 COMPONENTS Interpreter Development.Module REQUIRED)
 find_package(pybind11 CONFIG REQUIRED)
-pybind11_add_module(ves_python NO_EXTRAS ves_module.cpp)  # no LTO: slow on 2 cores, and nothing to gain
+pybind11_add_module(ves_python NO_EXTRAS ves_module.cpp remote.cpp)  # no LTO: slow on 2 cores, and nothing to gain
 set_target_properties(ves_python PROPERTIES OUTPUT_NAME ves LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python
                       BUILD_RPATH "$ORIGIN/../lib" INSTALL_RPATH "$ORIGIN/../..")
-target_link_libraries(ves_python PRIVATE ves_plugin ves_open ves_core)
+target_link_libraries(ves_python PRIVATE ves_plugin ves_corba ves_open ves_core)
 install(TARGETS ves_python LIBRARY DESTINATION lib/python3/dist-packages)

@@ -9,6 +9,9 @@
 #include <memory>
 #include <optional>
 
+#include "convert.h"
+#include "raise.h"
+#include "remote.h"
 #include "ves/open/document_error.h"
 #include "ves/open/document_reader.h"
 #include "ves/open/scenario_loader.h"
@@ -19,16 +22,26 @@
 namespace py = pybind11;
 
 namespace ves::python {
-namespace {
 
-// A set= value as the text --set takes: Python numbers without float noise.
 std::string valueText(const py::handle& v) {
   if (py::isinstance<py::bool_>(v)) return v.cast<bool>() ? "true" : "false";
   if (py::isinstance<py::int_>(v)) return std::to_string(v.cast<long long>());
   if (py::isinstance<py::float_>(v)) return py::str(py::repr(v)).cast<std::string>();
   if (py::isinstance<py::str>(v)) return v.cast<std::string>();
-  throw py::type_error("set= values must be str, int, float or bool");
+  throw py::type_error("values must be str, int, float or bool");
 }
+
+py::dict stateDict(const open::State& s) {
+  py::list agents;
+  for (const open::AgentState& a : s.agents)
+    agents.append(py::dict(py::arg("index") = a.index, py::arg("x") = a.x, py::arg("y") = a.y, py::arg("mode") = a.mode,
+                           py::arg("holding") = a.holding, py::arg("blocks_placed") = a.blocksPlaced));
+  return py::dict(py::arg("scenario") = s.scenario, py::arg("frame") = s.frame, py::arg("running") = s.running,
+                  py::arg("completed") = s.completed, py::arg("blocks_placed") = s.blocksPlaced,
+                  py::arg("blocks_total") = s.blocksTotal, py::arg("agents") = agents);
+}
+
+namespace {
 
 class PySimulation {
  public:
@@ -93,16 +106,7 @@ class PySimulation {
   }
 
   // The values of the <state> document `ves ctl state` returns.
-  py::dict state() const {
-    const open::State s = sim_->state();
-    py::list agents;
-    for (const open::AgentState& a : s.agents)
-      agents.append(py::dict(py::arg("index") = a.index, py::arg("x") = a.x, py::arg("y") = a.y, py::arg("mode") = a.mode,
-                             py::arg("holding") = a.holding, py::arg("blocks_placed") = a.blocksPlaced));
-    return py::dict(py::arg("scenario") = s.scenario, py::arg("frame") = s.frame, py::arg("running") = s.running,
-                    py::arg("completed") = s.completed, py::arg("blocks_placed") = s.blocksPlaced,
-                    py::arg("blocks_total") = s.blocksTotal, py::arg("agents") = agents);
-  }
+  py::dict state() const { return stateDict(sim_->state()); }
 
   std::size_t agentCount() const { return sim_->agents().size(); }
   std::string scenarioName() const { return sim_->scenario().name; }
@@ -120,16 +124,27 @@ class PySimulation {
 PYBIND11_MODULE(ves, m) {
   using ves::python::PySimulation;
   m.doc() = "VES in Python: load a scenario, step it, read its agents and placements as NumPy arrays.";
-  // Bad scenarios, paths and values: one line naming the file, line and column
-  // or the parameter, as on the command line.
-  static py::exception<ves::open::DocumentError> error(m, "Error");
+  // Bad scenarios, paths and values, and a session's refusals: ves.Error with
+  // the one-line message and code, line and column attributes (0 when none).
+  static py::exception<ves::python::VesError> error(m, "Error");
   py::register_exception_translator([](std::exception_ptr p) {
+    auto raise = [](const std::string& message, int code, int line, int column) {
+      py::object e = py::handle(error.ptr())(message);
+      e.attr("code") = code;
+      e.attr("message") = message;
+      e.attr("line") = line;
+      e.attr("column") = column;
+      PyErr_SetObject(error.ptr(), e.ptr());
+    };
     try {
       if (p) std::rethrow_exception(p);
+    } catch (const ves::python::VesError& e) {
+      raise(e.what(), e.code, e.line, e.column);
     } catch (const ves::open::DocumentError& e) {
-      error(e.what());
+      raise(e.what(), 1, e.line(), e.column());
     }
   });
+  ves::python::addRemote(m, error);
   py::class_<PySimulation>(m, "Simulation")
       .def(py::init<const std::string&, std::optional<std::uint64_t>, const py::dict&, std::optional<int>>(),
            py::arg("scenario"), py::arg("seed") = py::none(), py::arg("set") = py::dict(), py::arg("threads") = py::none(),

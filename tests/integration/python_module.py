@@ -4,14 +4,17 @@ installed into a prefix: a Simulation stepped to its end gives the frames and
 placements `ves run` gives for the same scenario and seed; step() stops at
 completion; poses, modes and state() describe the world; bad input raises
 ves.Error with the command line's one-line message; the parameter-study
-example runs and draws its figure."""
+example runs and draws its figure. Remote: ves.connect to a real session on
+127.0.0.1 steps, sets, renders, reads events until completion, reports the
+session's refusals as ves.Error with code, line and column, and the
+remote-control example runs against it."""
 import csv
 import json
 import os
 import subprocess
 import tempfile
 
-from common import Checks, args, png_pixels, run
+from common import Checks, args, free_port_base, png_pixels, run, start_session, wait_gone
 
 a = args()
 checks = Checks("python_module")
@@ -98,6 +101,70 @@ if os.path.exists(png):
     checks.check(w > 300 and h > 200, f"its figure: {w}x{h}")
 else:
     checks.check(False, "parameter_study.py wrote no figure")
+
+# Remote: a real session on loopback.
+REMOTE = r"""
+import json, sys
+import ves
+c = ves.connect(sys.argv[1])
+out = {"step": c.step(25)}
+out["state"] = c.state()["frame"]
+c.set("agents.count", 3)
+st = c.state()
+out["after_set"] = [st["frame"], len(st["agents"])]
+png = c.frame("top", (320, 240))
+out["png"] = [png[:8] == b"\x89PNG\r\n\x1a\n", len(png)]
+events = c.events()
+c.start()
+kinds = []
+for e in events:
+    kinds.append(e["kind"])
+    if e["kind"] == "completed":
+        out["completed_frame"] = int(e["frame"])
+        break
+out["kinds"] = sorted(set(kinds))
+out["wait"] = c.wait_complete(60)
+errors = []
+for f in (lambda: c.set("agents.count", 0), lambda: c.load(sys.argv[2]), lambda: ves.connect("corbaloc::127.0.0.1:1/Conductor")):
+    try:
+        f()
+        errors.append(None)
+    except ves.Error as e:
+        errors.append([e.code, e.line, e.column, str(e)])
+out["errors"] = errors
+out["still"] = c.state()["frame"]
+print(json.dumps(out))
+"""
+base = free_port_base(3)
+senv = dict(os.environ)
+senv.pop("DISPLAY", None)
+proc, info = start_session(a.ves, scenario, senv, base)
+conductor = f"corbaloc::127.0.0.1:{base}/Conductor"
+try:
+    r = py(REMOTE, os.path.join(build, "python"), conductor, os.path.join(a.data, "malformed.xml"))
+    j = json.loads(r.stdout) if r.returncode == 0 and r.stdout.strip() else {}
+    checks.check(bool(j), f"the remote probe runs: {r.stderr.strip()[-400:]}")
+    if j:
+        checks.check(j["step"] == 25 and j["state"] == 25, f"step(25) through the conductor: {j['step']} {j['state']}")
+        checks.check(j["after_set"] == [0, 3], f"set agents.count 3 resets to frame 0 with 3 agents: {j['after_set']}")
+        checks.check(j["png"][0] and j["png"][1] > 1000, f"frame() is a PNG: {j['png']}")
+        checks.check("attach" in j["kinds"] and j.get("completed_frame") == j["wait"],
+                     f"events until completed, attach events among them; wait_complete agrees: {j['kinds']} {j.get('completed_frame')} {j['wait']}")
+        e = j["errors"]
+        checks.check(e[0] and e[0][0] == 2 and "must be at least 1" in e[0][3], f"a refused set: code 2 and the message: {e[0]}")
+        checks.check(e[1] and e[1][0] == 1 and e[1][1] > 0 and e[1][2] > 0 and "malformed.xml" in e[1][3],
+                     f"a bad document: code 1 with its line and column: {e[1]}")
+        checks.check(e[2] and e[2][0] == 4 and "no conductor answering" in e[2][3], f"nobody at the address: code 4: {e[2]}")
+        checks.check(j["still"] == j["wait"], "the session still serves after the refusals")
+    png = os.path.join(tmp, "remote.png")
+    r = subprocess.run(["/usr/bin/python3", os.path.join(a.source, "share/examples/python/remote_control.py"), conductor, png],
+                       capture_output=True, text=True, env=dict(senv, PYTHONPATH=os.path.join(build, "python")), timeout=300)
+    checks.check(r.returncode == 0 and "completed at frame" in r.stdout and "blocks placed: 24 of 24" in r.stdout
+                 and os.path.getsize(png) > 1000, f"remote_control.py: {r.stdout} {r.stderr[-300:]}")
+finally:
+    r = run(a.ves, "ctl", "--conductor", conductor, "shutdown")
+    proc.wait(timeout=30)
+checks.check(proc.returncode is not None, "the session stopped")
 
 # Installed: the module in <prefix>/lib/python3/dist-packages finds the prefix's plugins.
 prefix = os.path.join(tmp, "prefix")

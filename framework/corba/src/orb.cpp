@@ -58,6 +58,12 @@ void Orb::activate(PortableServer::Servant servant, const std::string& key) {
   poa_->activate_object_with_id(id, servant);
 }
 
+void Orb::deactivate(const std::string& key) {
+  if (CORBA::is_nil(poa_)) return;
+  PortableServer::ObjectId_var id = PortableServer::string_to_ObjectId(key.c_str());
+  poa_->deactivate_object(id);
+}
+
 namespace {
 
 // "corbaname::HOST:PORT[#...]" -> "HOST:PORT"

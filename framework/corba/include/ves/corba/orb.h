@@ -30,6 +30,8 @@ class Orb {
   CORBA::ORB_ptr orb() const { return orb_.in(); }
   // Makes servant reachable at corbaloc::listen:port/key.
   void activate(PortableServer::Servant servant, const std::string& key);
+  // Undoes activate(): the servant gets no more calls and may be deleted.
+  void deactivate(const std::string& key);
   // corbaloc::listen:port/key, corbaname::HOST:PORT#key with a naming service,
   // or a stringified IOR when the port was picked by the system.
   std::string address(const std::string& key) const;
