@@ -133,6 +133,15 @@ for f in (lambda: c.set("agents.count", 0), lambda: c.load(sys.argv[2]), lambda:
         errors.append([e.code, e.line, e.column, str(e)])
 out["errors"] = errors
 out["still"] = c.state()["frame"]
+import time
+sid = c.submit(sys.argv[3])
+deadline = time.monotonic() + 120
+while time.monotonic() < deadline:
+    job = [j for j in c.jobs() if j["id"] == sid]
+    if job and job[0]["state"] == "done":
+        break
+    time.sleep(0.05)  # polling the engine's jobs document for progress
+out["job"] = [job[0]["state"], job[0]["total"], job[0]["done"]] if job else None
 print(json.dumps(out))
 """
 base = free_port_base(3)
@@ -141,7 +150,10 @@ senv.pop("DISPLAY", None)
 proc, info = start_session(a.ves, scenario, senv, base)
 conductor = f"corbaloc::127.0.0.1:{base}/Conductor"
 try:
-    r = py(REMOTE, os.path.join(build, "python"), conductor, os.path.join(a.data, "malformed.xml"))
+    sweep = os.path.join(tmp, "tiny.xml")
+    open(sweep, "w").write(f'<?xml version="1.0"?>\n<sweep name="tiny" scenario="{scenario}" repetitions="2" '
+                           f'database="tiny.sqlite"><axis path="agents.count"><value>8</value></axis></sweep>\n')
+    r = py(REMOTE, os.path.join(build, "python"), conductor, os.path.join(a.data, "malformed.xml"), sweep)
     j = json.loads(r.stdout) if r.returncode == 0 and r.stdout.strip() else {}
     checks.check(bool(j), f"the remote probe runs: {r.stderr.strip()[-400:]}")
     if j:
@@ -156,6 +168,8 @@ try:
                      f"a bad document: code 1 with its line and column: {e[1]}")
         checks.check(e[2] and e[2][0] == 4 and "no conductor answering" in e[2][3], f"nobody at the address: code 4: {e[2]}")
         checks.check(j["still"] == j["wait"], "the session still serves after the refusals")
+        checks.check(j["job"] == ["done", "2", "2"] and os.path.exists(os.path.join(tmp, "tiny.sqlite")),
+                     f"submit() runs a sweep on the session's engine, jobs() reports it done: {j['job']}")
     png = os.path.join(tmp, "remote.png")
     r = subprocess.run(["/usr/bin/python3", os.path.join(a.source, "share/examples/python/remote_control.py"), conductor, png],
                        capture_output=True, text=True, env=dict(senv, PYTHONPATH=os.path.join(build, "python")), timeout=300)
