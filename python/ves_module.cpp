@@ -6,6 +6,8 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <dlfcn.h>
+
 #include <memory>
 #include <optional>
 
@@ -18,6 +20,7 @@
 #include "ves/plugin/loader.h"
 #include "ves/plugin/registry.h"
 #include "ves/plugin/simulation.h"
+#include "ves/render/renderer.h"
 
 namespace py = pybind11;
 
@@ -108,6 +111,41 @@ class PySimulation {
   // The values of the <state> document `ves ctl state` returns.
   py::dict state() const { return stateDict(sim_->state()); }
 
+  // An off-screen picture of the world now (OSMesa), H x W x 3 uint8, top row
+  // first: the image `ves run --snapshot` writes at this frame.
+  py::array_t<std::uint8_t> render(const std::string& camera, std::pair<int, int> size, const std::string& overlays) {
+    const auto [w, h] = size;
+    if (w < 16 || h < 16 || w > 8192 || h > 8192)
+      raiseError(2, "size: expected (width, height) between (16, 16) and (8192, 8192), got (" + std::to_string(w) + ", " +
+                        std::to_string(h) + ")");
+    render::RenderOptions o;
+    try {
+      o.camera = render::CameraSpec::parse(camera);
+      o.parseOverlays(overlays);
+    } catch (const std::invalid_argument& e) {
+      raiseError(2, std::string("camera/overlays: ") + e.what());
+    }
+    if (o.camera.kind == render::CameraSpec::Kind::follow && o.camera.agent >= static_cast<int>(sim_->agents().size()))
+      raiseError(2, "camera " + camera + ": there are only " + std::to_string(sim_->agents().size()) + " agents");
+    o.width = w;
+    o.height = h;
+    const std::string key = camera + "|" + std::to_string(w) + "x" + std::to_string(h) + "|" + overlays;
+    if (!renderer_ || key != rendererKey_) renderer_ = std::make_unique<render::Renderer>(o), rendererKey_ = key;
+    const render::Image* img = nullptr;
+    {
+      py::gil_scoped_release free;
+      img = &renderer_->render(*sim_);
+    }
+    py::array_t<std::uint8_t> out({static_cast<py::ssize_t>(img->height), static_cast<py::ssize_t>(img->width), py::ssize_t{3}});
+    std::uint8_t* d = out.mutable_data();
+    for (int y = img->height - 1; y >= 0; --y)
+      for (int x = 0; x < img->width; ++x) {
+        const std::uint8_t* p = img->pixel(x, y);
+        *d++ = p[0], *d++ = p[1], *d++ = p[2];
+      }
+    return out;
+  }
+
   std::size_t agentCount() const { return sim_->agents().size(); }
   std::string scenarioName() const { return sim_->scenario().name; }
 
@@ -116,6 +154,8 @@ class PySimulation {
   std::unique_ptr<open::DocumentReader> reader_;
   std::unique_ptr<plugin::Registry> registry_;
   std::unique_ptr<plugin::Simulation> sim_;
+  std::unique_ptr<render::Renderer> renderer_;  // kept while the look stays the same
+  std::string rendererKey_;
 };
 
 }  // namespace
@@ -123,6 +163,10 @@ class PySimulation {
 
 PYBIND11_MODULE(ves, m) {
   using ves::python::PySimulation;
+  // Python loads extension modules with their libraries in a local scope, but
+  // OSG looks GL entry points up in the global one: put libOSMesa there, or
+  // pictures come out black.
+  dlopen(VES_OSMESA_LIBRARY_PATH, RTLD_NOW | RTLD_NOLOAD | RTLD_GLOBAL);
   m.doc() = "VES in Python: load a scenario, step it, read its agents and placements as NumPy arrays.";
   // Bad scenarios, paths and values, and a session's refusals: ves.Error with
   // the one-line message and code, line and column attributes (0 when none).
@@ -161,5 +205,9 @@ PYBIND11_MODULE(ves, m) {
                              "int64 array, one row per attach: frame, agent, block, cell_x, cell_y")
       .def_property_readonly("poses", &PySimulation::poses, "float64 array, one row per agent: x, y, heading (rad)")
       .def_property_readonly("modes", &PySimulation::modes, "what each agent's controller says it is doing")
-      .def("state", &PySimulation::state, "the values of the <state> document, as a dict");
+      .def("state", &PySimulation::state, "the values of the <state> document, as a dict")
+      .def("render", &PySimulation::render, py::arg("camera") = "top", py::arg("size") = std::pair<int, int>{640, 480},
+           py::arg("overlays") = "",
+           "an off-screen picture of the world now: H x W x 3 uint8, top row first; camera top | perspective | "
+           "follow[:N], overlays a comma list of dataline, rays, forces");
 }

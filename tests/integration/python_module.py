@@ -88,6 +88,44 @@ if j:
     checks.check(e[1] and "agents.nothing" in e[1], f"a bad path: {e[1]}")
     checks.check(e[2] and "thesis-testcase.xml.missing" in e[2], f"a missing file is named: {e[2]}")
 
+# sim.render(): the very image `ves run --snapshot` writes at that frame.
+RENDER = r"""
+import sys
+import numpy as np
+import ves
+sim = ves.Simulation(sys.argv[1], seed=7, set={"agents.count": 4})
+sim.step(500)
+img = sim.render("top", (320, 240), "dataline")
+np.save(sys.argv[2], img)
+errors = []
+for args in ((("top", (8, 8)), {}), (("sideways", (320, 240)), {}), (("follow:9", (320, 240)), {})):
+    try:
+        sim.render(*args[0])
+        errors.append(None)
+    except ves.Error as e:
+        errors.append([e.code, str(e)])
+print(repr(errors))
+"""
+npy = os.path.join(tmp, "render.npy")
+r = py(RENDER, os.path.join(build, "python"), scenario, npy)
+snap = os.path.join(tmp, "snap.png")
+cli = run(a.ves, "run", scenario, "--seed", "7", "--set", "agents.count=4", "--frames-max", "500", "--snapshot", snap,
+          "--size", "320x240", "--overlay", "dataline")
+checks.check(r.returncode == 0 and os.path.exists(snap), f"render() and --snapshot ran: {r.stderr[-300:]} {cli.stderr}")
+if r.returncode == 0 and os.path.exists(snap):
+    w, h, rows = png_pixels(open(snap, "rb").read())
+    flat = [list(row[i:i + 3]) for row in rows for i in range(0, w * 4, 4)]
+    diff = subprocess.run(["/usr/bin/python3", "-c",
+                           "import sys, json, numpy as np; a = np.load(sys.argv[1]); b = np.array(json.load(sys.stdin), dtype=np.uint8)"
+                           ".reshape(a.shape); print(a.shape, int((a != b).sum()), len(np.unique(a.reshape(-1, 3), axis=0)))", npy],
+                          input=json.dumps(flat), capture_output=True, text=True)
+    out = diff.stdout.split()
+    checks.check(diff.returncode == 0 and out[:3] == ["(240,", "320,", "3)"] and out[3] == "0" and int(out[4]) > 20,
+                 f"render() equals the --snapshot PNG pixel for pixel (and is not blank): {diff.stdout} {diff.stderr[-200:]}")
+    errs = eval(r.stdout.strip().splitlines()[-1])
+    checks.check(all(e and e[0] == 2 for e in errs) and "between (16, 16)" in errs[0][1] and "only 4 agents" in errs[2][1],
+                 f"bad sizes and cameras raise ves.Error code 2: {errs}")
+
 # The example, as a user runs it.
 png = os.path.join(tmp, "study.png")
 env = dict(os.environ, PYTHONPATH=os.path.join(build, "python"))
