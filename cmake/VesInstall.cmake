@@ -19,6 +19,8 @@ install(DIRECTORY ${PROJECT_SOURCE_DIR}/share/shapes/ DESTINATION ${VES_SHARE_SU
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/share/analysis/ DESTINATION ${VES_SHARE_SUBDIR}/analysis)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/share/doc/ DESTINATION ${VES_SHARE_SUBDIR}/doc)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/share/examples/ DESTINATION ${VES_SHARE_SUBDIR}/examples)
+# The CORBA surface, for clients in other languages (share/doc/corba-clients.md).
+install(FILES ${PROJECT_SOURCE_DIR}/framework/corba/idl/ves.idl DESTINATION ${VES_SHARE_SUBDIR}/idl)
 
 install(EXPORT VESTargets NAMESPACE VES:: DESTINATION lib/cmake/VES)
 # The installed package states the ABI that abi.h defines; a change there reconfigures.

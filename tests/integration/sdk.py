@@ -31,8 +31,15 @@ checks.check(r.returncode == 0, f"cmake --install: {r.stderr[-500:]}")
 ves = os.path.join(prefix, "bin", "ves")
 for f in ["bin/ves", "lib/libves_plugin.so", "lib/ves/plugins/ves-sensors.so", "include/ves/plugin/register.h",
           "include/ves/construction/perimeter_follower.h", "lib/cmake/VES/VESConfig.cmake", "share/ves/schema/ves.xsd",
-          "share/ves/shapes/diamond-3.shape", "share/ves/scenarios/thesis-testcase.xml", "share/ves/doc/plugin-authoring.md"]:
+          "share/ves/shapes/diamond-3.shape", "share/ves/scenarios/thesis-testcase.xml", "share/ves/doc/plugin-authoring.md",
+          "share/ves/idl/ves.idl", "share/ves/doc/corba-clients.md"]:
     checks.check(os.path.exists(os.path.join(prefix, f)), f"installed {f}")
+# The installed IDL is complete: omniidl makes a client's C++ stubs from it alone.
+stubs = os.path.join(work, "stubs")
+os.makedirs(stubs)
+r = sh(["omniidl", "-bcxx", "-C", stubs, os.path.join(prefix, "share/ves/idl/ves.idl")])
+checks.check(r.returncode == 0 and os.path.exists(os.path.join(stubs, "ves.hh")) and "class Conductor" in open(os.path.join(stubs, "ves.hh")).read(),
+             f"omniidl generates stubs from the installed IDL: {r.stderr[-300:]}")
 
 
 def build(src, out, flags=()):
