@@ -78,14 +78,6 @@ class EventQueue final : public ::POA_ves::Listener {
   std::deque<std::string> queue_;
 };
 
-std::string readText(const std::string& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw open::DocumentError(file, "cannot open for reading");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 class Conductor {
  public:
   explicit Conductor(std::string address)
@@ -107,7 +99,7 @@ class Conductor {
 
   void load(const std::string& file) {
     reader_.readFile(file, "scenario");  // file:line:col for local mistakes, as ves ctl load
-    const std::string text = readText(file);
+    const std::string text = open::readTextFile(file);
     call([&] { c_->load(text.c_str()); });
   }
   void start() { call([&] { c_->start(); }); }

@@ -26,14 +26,6 @@ std::string defaultConductor() {
   return env && *env ? env : "corbaloc::127.0.0.1:17400/Conductor";
 }
 
-std::string readText(const std::string& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw open::DocumentError(file, "cannot open for reading");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 struct CtlArgs {
   std::string conductor = defaultConductor();
   std::string file, path, value, camera = "top", size = "640x480", until;
@@ -101,7 +93,7 @@ void addCtlCommand(CLI::App& app, CliContext& ctx, int& result) {
   load->callback([&ctx, &result, a, run] {
     result = guarded([&] {
       if (!a->noCheck) ctx.reader().readFile(a->file, "scenario");  // file:line:col for local mistakes
-      const std::string text = readText(a->file);
+      const std::string text = open::readTextFile(a->file);
       return withConductor(*a, [&](::ves::Conductor_ptr c) { c->load(text.c_str()); return kOk; });
     });
   });
@@ -168,7 +160,7 @@ void addCtlCommand(CLI::App& app, CliContext& ctx, int& result) {
   raw->add_option("file", a->file)->required();
   raw->callback([&result, a] {
     result = guarded([&] {
-      const std::string text = readText(a->file);
+      const std::string text = open::readTextFile(a->file);
       return withConductor(*a, [&](::ves::Conductor_ptr c) {
         CORBA::String_var s = c->command(text.c_str());
         std::cout << s.in();

@@ -16,6 +16,7 @@
 #include "database.h"
 #include "report_cells.h"
 #include "report_compare.h"
+#include "report_folder.h"
 #include "report_labels.h"
 #include "ves/open/document_error.h"
 #include "ves/open/install_layout.h"
@@ -68,31 +69,15 @@ int runAnalysisScript(const std::string& name, const fs::path& dir, const std::v
 namespace {
 
 int report(const ReportArgs& a, CliContext& ctx) {
-  std::error_code ec;
-  const fs::path outParent = fs::path(a.out).parent_path().empty() ? fs::path(".") : fs::path(a.out).parent_path();
-  if (fs::exists(a.out, ec) && !fs::is_directory(a.out, ec))
-    throw open::DocumentError("--out " + a.out, "exists and is not a folder");
-  if (!fs::exists(a.out, ec) && !fs::is_directory(outParent, ec))
-    throw open::DocumentError("--out " + a.out, "folder '" + outParent.string() + "' does not exist");
+  ReportFolder::check(a.out);
   const SweepCells loaded = loadSweepCells(a.db, a.sweep);
   const std::vector<ReportCell>& cells = loaded.cells;
   const std::string &id = loaded.id, &name = loaded.name;
-  // Written into a hidden folder of this run's own, then moved into --out: the
-  // tables first, so a plotting failure loses only the plots.
-  if (!fs::exists(a.out)) fs::create_directory(a.out);
-  const fs::path tmp = fs::path(a.out) / (".report.partial-" + std::to_string(getpid()));
-  fs::create_directory(tmp);
-  struct RemoveTmp {
-    const fs::path& dir;
-    ~RemoveTmp() {
-      std::error_code e;
-      for (const auto& f : fs::directory_iterator(dir, e)) fs::remove(f.path(), e);
-      fs::remove(dir, e);
-    }
-  } removeTmp{tmp};
-  auto moveOut = [&] {
-    for (const auto& e : fs::directory_iterator(tmp)) fs::rename(e.path(), fs::path(a.out) / e.path().filename());
-  };
+  // Written into a staging folder, then moved into --out: the tables first, so
+  // a plotting failure loses only the plots.
+  const ReportFolder folder(a.out, "report");
+  const fs::path& tmp = folder.staging();
+  auto moveOut = [&] { folder.moveOut(); };
   const std::string &xName = loaded.xName, &yName = loaded.yName;
   {
     std::ofstream csv(tmp / "table.csv");

@@ -1,8 +1,6 @@
 // ves report A B: two sweeps over the same axes side by side. Per point: both
 // means, the difference B - A and its 95 % confidence interval (Welch), so a
 // change of model or of sweep driver is read as numbers, not by eye.
-#include <unistd.h>
-
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -12,6 +10,7 @@
 
 #include "report_cells.h"
 #include "report_compare.h"
+#include "report_folder.h"
 #include "report_labels.h"
 #include "ves/open/document_error.h"
 
@@ -53,6 +52,7 @@ struct Pair {
 }  // namespace
 
 int compareReport(const CompareArgs& args, const open::DocumentReader& reader, const plugin::Registry& registry) {
+  ReportFolder::check(args.out);
   const SweepCells a = loadSweepCells(args.a, args.sweepA);
   const SweepCells b = loadSweepCells(args.b, args.sweepB);
   if (a.xName != b.xName || a.yName != b.yName)
@@ -66,24 +66,9 @@ int compareReport(const CompareArgs& args, const open::DocumentReader& reader, c
   for (const auto& [k, p] : at) shared += p.a && p.b;
   if (shared == 0) throw open::DocumentError(args.b, "sweeps " + a.name + " and " + b.name + " share no points");
 
-  std::error_code ec;
-  const fs::path out = args.out;
-  if (fs::exists(out, ec) && !fs::is_directory(out, ec)) throw open::DocumentError("--out " + args.out, "exists and is not a folder");
-  const fs::path parent = out.parent_path().empty() ? fs::path(".") : out.parent_path();
-  if (!fs::exists(out, ec) && !fs::is_directory(parent, ec))
-    throw open::DocumentError("--out " + args.out, "folder '" + parent.string() + "' does not exist");
-  if (!fs::exists(out)) fs::create_directory(out);
-  // Written into a hidden folder of this run's own, then moved in.
-  const fs::path tmp = out / (".compare.partial-" + std::to_string(getpid()));
-  fs::create_directory(tmp);
-  struct RemoveTmp {
-    const fs::path& dir;
-    ~RemoveTmp() {
-      std::error_code e;
-      for (const auto& f : fs::directory_iterator(dir, e)) fs::remove(f.path(), e);
-      fs::remove(dir, e);
-    }
-  } removeTmp{tmp};
+  const ReportFolder folder(args.out, "compare");
+  const fs::path& out = folder.out();
+  const fs::path& tmp = folder.staging();
 
   {
     std::ofstream csv(tmp / "comparison.csv");
@@ -132,7 +117,7 @@ int compareReport(const CompareArgs& args, const open::DocumentReader& reader, c
       md << '\n';
     }
   }
-  for (const auto& e : fs::directory_iterator(tmp)) fs::rename(e.path(), out / e.path().filename());
+  folder.moveOut();
   bool plotted = false;
   if (args.plots) {
     fs::copy_file(out / "comparison.csv", tmp / "comparison.csv");
@@ -144,7 +129,7 @@ int compareReport(const CompareArgs& args, const open::DocumentReader& reader, c
                 << ": comparison.csv comparison.md\n";
       throw std::runtime_error("the plotting script failed, so there is no figure; the tables are written");
     }
-    for (const auto& e : fs::directory_iterator(tmp)) fs::rename(e.path(), out / e.path().filename());
+    folder.moveOut();
     plotted = true;
   }
   std::cout << "comparison of " << a.name << " (" << args.a << ") and " << b.name << " (" << args.b << "): " << shared

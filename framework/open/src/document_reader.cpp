@@ -364,6 +364,14 @@ Element DocumentReader::readString(std::string_view text, std::string_view sourc
   return root;
 }
 
+std::string readTextFile(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw DocumentError(file.string(), "cannot open for reading");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
 std::filesystem::path defaultSchemaFile() {
   if (const char* dir = std::getenv("VES_SCHEMA_DIR"); dir && *dir) return std::filesystem::path(dir) / "ves.xsd";
   return shareDir() / "schema" / "ves.xsd";

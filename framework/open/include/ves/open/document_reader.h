@@ -36,8 +36,12 @@ class DocumentReader {
   std::size_t sizeLimit_;
 };
 
-// The schema file shipped with VES, found relative to the running executable
+// The schema file shipped with VES, found relative to VES's own libraries
 // (<prefix>/share/ves/schema/ves.xsd), or VES_SCHEMA_DIR when set.
 std::filesystem::path defaultSchemaFile();
+
+// A whole file as text, unparsed (a document to send on as it is); throws
+// DocumentError naming the file when it cannot be read.
+std::string readTextFile(const std::filesystem::path& file);
 
 }  // namespace ves::open
