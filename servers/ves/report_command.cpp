@@ -18,6 +18,7 @@
 #include "report_compare.h"
 #include "report_folder.h"
 #include "report_labels.h"
+#include "report_table.h"
 #include "ves/open/document_error.h"
 #include "ves/open/install_layout.h"
 
@@ -35,11 +36,7 @@ struct ReportArgs {
   bool plots = true;
 };
 
-std::string num(double v, int digits = 6) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*g", digits, v);
-  return buf;
-}
+std::string num(double v, int digits = 6) { return reportNumber(v, digits); }
 
 std::string python() {
   if (const char* p = std::getenv("VES_PYTHON")) return p;
@@ -95,26 +92,15 @@ int report(const ReportArgs& a, CliContext& ctx) {
     std::ofstream md(tmp / "table.md");
     md << "# " << name << ": mean frames to completion (standard deviation)\n\n"
        << "Rows: " << xName << (yName.empty() ? "" : "; columns: " + yName) << ". Completed runs only; "
-       << "a cell with incomplete runs shows how many completed, e.g. [4/5].\n\n| " << xName << " |";
-    for (double v : ys) md << ' ' << (yName.empty() ? "frames" : num(v)) << " |";
-    md << "\n|---|";
-    for (std::size_t i = 0; i < ys.size(); ++i) md << "---|";
-    md << '\n';
-    for (double xv : xs) {
-      md << "| " << num(xv) << " |";
-      for (double yv : ys) {
-        auto it = at.find({xv, yv});
-        if (it == at.end() || !it->second->completed) {
-          md << " - |";
-          continue;
-        }
-        const ReportCell& c = *it->second;
-        md << ' ' << num(std::round(c.mean), 10) << " (" << num(std::round(c.sd), 10) << ")";
-        if (c.completed < c.runs) md << " [" << c.completed << '/' << c.runs << ']';
-        md << " |";
-      }
-      md << '\n';
-    }
+       << "a cell with incomplete runs shows how many completed, e.g. [4/5].\n\n";
+    writeMarkdownGrid(md, xName, yName, xs, ys, [&](double xv, double yv) -> std::optional<std::string> {
+      auto it = at.find({xv, yv});
+      if (it == at.end() || !it->second->completed) return std::nullopt;
+      const ReportCell& c = *it->second;
+      std::string text = num(std::round(c.mean), 10) + " (" + num(std::round(c.sd), 10) + ")";
+      if (c.completed < c.runs) text += " [" + std::to_string(c.completed) + '/' + std::to_string(c.runs) + ']';
+      return text;
+    });
   }
   moveOut();
   std::string written = "table.csv table.md";

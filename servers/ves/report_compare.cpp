@@ -12,17 +12,14 @@
 #include "report_compare.h"
 #include "report_folder.h"
 #include "report_labels.h"
+#include "report_table.h"
 #include "ves/open/document_error.h"
 
 namespace ves::cli {
 namespace {
 namespace fs = std::filesystem;
 
-std::string num(double v, int digits = 6) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*g", digits, v);
-  return buf;
-}
+std::string num(double v, int digits = 6) { return reportNumber(v, digits); }
 
 // Student's t quantile for 97.5 % (Cornish-Fisher from the normal's 1.96):
 // within 0.5 % of the table from 3 degrees of freedom on.
@@ -91,31 +88,19 @@ int compareReport(const CompareArgs& args, const open::DocumentReader& reader, c
        << "A = " << a.name << " (" << args.a << "), B = " << b.name << " (" << args.b << "). Each cell: mean of A, "
        << "mean of B, and B - A with its 95 % confidence interval (Welch); **bold** where the interval excludes 0. "
        << "Completed runs only; [c/n] where some runs did not complete.\n\nRows: " << a.xName
-       << (a.yName.empty() ? "" : "; columns: " + a.yName) << ".\n\n| " << a.xName << " |";
-    for (double v : ys) md << ' ' << (a.yName.empty() ? "frames" : num(v)) << " |";
-    md << "\n|---|";
-    for (std::size_t i = 0; i < ys.size(); ++i) md << "---|";
-    md << '\n';
-    for (double xv : xs) {
-      md << "| " << num(xv) << " |";
-      for (double yv : ys) {
-        auto it = at.find({xv, yv});
-        if (it == at.end() || !it->second.both()) {
-          md << " - |";
-          continue;
-        }
-        const Pair& p = it->second;
-        const double d = p.diff(), ci = p.ci();
-        const bool sure = ci > 0 && std::fabs(d) > ci;
-        md << ' ' << num(std::round(p.a->mean), 10) << " / " << num(std::round(p.b->mean), 10) << ": "
-           << (sure ? "**" : "") << (d >= 0 ? "+" : "") << num(std::round(d), 10) << " ± " << num(std::round(ci), 10)
-           << (sure ? "**" : "");
-        for (const ReportCell* c : {p.a, p.b})
-          if (c->completed < c->runs) md << " [" << c->completed << '/' << c->runs << ']';
-        md << " |";
-      }
-      md << '\n';
-    }
+       << (a.yName.empty() ? "" : "; columns: " + a.yName) << ".\n\n";
+    writeMarkdownGrid(md, a.xName, a.yName, xs, ys, [&](double xv, double yv) -> std::optional<std::string> {
+      auto it = at.find({xv, yv});
+      if (it == at.end() || !it->second.both()) return std::nullopt;
+      const Pair& p = it->second;
+      const double d = p.diff(), ci = p.ci();
+      const bool sure = ci > 0 && std::fabs(d) > ci;
+      std::string text = num(std::round(p.a->mean), 10) + " / " + num(std::round(p.b->mean), 10) + ": " + (sure ? "**" : "") +
+                         (d >= 0 ? "+" : "") + num(std::round(d), 10) + " ± " + num(std::round(ci), 10) + (sure ? "**" : "");
+      for (const ReportCell* c : {p.a, p.b})
+        if (c->completed < c->runs) text += " [" + std::to_string(c->completed) + '/' + std::to_string(c->runs) + ']';
+      return text;
+    });
   }
   folder.moveOut();
   bool plotted = false;
