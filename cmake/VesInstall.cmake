@@ -17,6 +17,7 @@ install(DIRECTORY ${PROJECT_SOURCE_DIR}/xml/scenarios/ DESTINATION ${VES_SHARE_S
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/xml/sweeps/ DESTINATION ${VES_SHARE_SUBDIR}/sweeps)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/share/shapes/ DESTINATION ${VES_SHARE_SUBDIR}/shapes)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/share/analysis/ DESTINATION ${VES_SHARE_SUBDIR}/analysis)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/share/web/ DESTINATION ${VES_SHARE_SUBDIR}/web PATTERN README.md EXCLUDE)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/share/doc/ DESTINATION ${VES_SHARE_SUBDIR}/doc)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/share/examples/ DESTINATION ${VES_SHARE_SUBDIR}/examples)
 # The CORBA surface, for clients in other languages (share/doc/corba-clients.md).

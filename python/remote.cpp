@@ -115,6 +115,25 @@ class Conductor {
     call([&] { c_->set(path.c_str(), v.c_str()); });
   }
   py::dict state() { return stateDict(stateNow()); }
+  // What set() accepts: one dict per parameter (path, owner, type, value,
+  // default, unit, min, max, choices, doc), the limits as numbers.
+  py::list parameters() {
+    std::string xml;
+    call([&] {
+      CORBA::String_var s = c_->parameters();
+      xml = s.in();
+    });
+    py::list out;
+    for (const open::Element& e : reader_.readString(xml, "parameters", "parameters").children) {
+      py::dict d = attributes(e);
+      for (const char* limit : {"min", "max"})
+        if (const std::string* v = e.attribute(limit)) d[limit] = std::stod(*v);
+      if (const std::string* v = e.attribute("choices")) d["choices"] = py::str(*v).attr("split")();
+      d["doc"] = e.text;
+      out.append(d);
+    }
+    return out;
+  }
   py::bytes frame(const std::string& camera, std::pair<int, int> size) {
     std::string png;
     call([&] {
@@ -231,6 +250,7 @@ void addRemote(py::module_& m, const py::object&) {
       .def("reset", &Conductor::reset)
       .def("set", &Conductor::set, py::arg("path"), py::arg("value"), "change one parameter (a --set path) and reset")
       .def("state", &Conductor::state, "the <state> document's values")
+      .def("parameters", &Conductor::parameters, "what set() accepts: path, type, value and limits of each parameter")
       .def("frame", &Conductor::frame, py::arg("camera") = "top", py::arg("size") = std::pair<int, int>{640, 480},
            "a PNG of the world now, as bytes")
       .def("wait_complete", &Conductor::waitComplete, py::arg("timeout") = 600.0, "wait for completion; its frame")

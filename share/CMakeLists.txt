@@ -16,3 +16,14 @@ foreach(n plots.py fits.py compare_plots.py)
   list(APPEND scripts ${dst})
 endforeach()
 add_custom_target(ves_analysis ALL DEPENDS ${scripts})
+# The web view's server and page (ves web), likewise.
+file(GLOB VES_WEB CONFIGURE_DEPENDS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/web
+  ${CMAKE_CURRENT_SOURCE_DIR}/web/*.py ${CMAKE_CURRENT_SOURCE_DIR}/web/static/*)
+set(web)
+foreach(n ${VES_WEB})
+  set(dst ${CMAKE_BINARY_DIR}/${VES_SHARE_SUBDIR}/web/${n})
+  add_custom_command(OUTPUT ${dst} COMMAND ${CMAKE_COMMAND} -E copy ${CMAKE_CURRENT_SOURCE_DIR}/web/${n} ${dst}
+                     DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/web/${n})
+  list(APPEND web ${dst})
+endforeach()
+add_custom_target(ves_web ALL DEPENDS ${web})

@@ -99,6 +99,9 @@ class ConductorServant final : public POA_ves::Conductor {
     cache_.put(epoch, s.in());
     return s._retn();
   }
+  char* parameters() override {
+    return forward([](::ves::Explorer_ptr e) { return e->parameters(); });
+  }
   ::ves::Bytes* frame(const char* camera, CORBA::Long w, CORBA::Long h) override {
     return forward([&](::ves::Explorer_ptr e) { return e->frame(camera, w, h); });
   }

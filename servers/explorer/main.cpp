@@ -33,6 +33,9 @@ class ExplorerServant final : public POA_ves::Explorer {
   char* state() override {
     return guarded([&] { return CORBA::string_dup(open::toXml(host_.state().toElement()).c_str()); });
   }
+  char* parameters() override {
+    return guarded([&] { return CORBA::string_dup(open::toXml(host_.parameters()).c_str()); });
+  }
   ::ves::Bytes* frame(const char* camera, CORBA::Long w, CORBA::Long h) override {
     return guarded([&] {
       std::vector<std::uint8_t> png = host_.framePng(camera, w, h);

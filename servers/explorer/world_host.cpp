@@ -2,12 +2,14 @@
 
 #include <malloc.h>
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "ves/open/document_error.h"
 #include "ves/open/event.h"
 #include "ves/open/scenario.h"
 #include "ves/open/scenario_loader.h"
+#include "ves/plugin/parameter_catalogue.h"
 #include "ves/open/xml_writer.h"
 
 namespace ves::servers {
@@ -125,6 +127,7 @@ void WorldHost::reset() {
     loaded();
     build(open::Element(tree_));
   });
+  publish_(open::eventXml("reset", 0));
 }
 
 void WorldHost::set(const std::string& path, const std::string& value) {
@@ -134,12 +137,20 @@ void WorldHost::set(const std::string& path, const std::string& value) {
     open::applyAssignment(reader_, tree, path + "=" + value);
     build(tree);  // checks plugins and parameters; on failure the old world stays
   });
+  publish_(open::eventXml("set", 0, {{"path", path}, {"value", value}}));
 }
 
 open::State WorldHost::state() {
   return onWorld([&] {
     if (!sim_) return open::State{};
     return sim_->state(running_);
+  });
+}
+
+open::Element WorldHost::parameters() {
+  return onWorld([&] {
+    loaded();
+    return plugin::parametersDocument(tree_.attributeOr("name", ""), plugin::settableParameters(tree_, registry_));
   });
 }
 
@@ -150,13 +161,23 @@ std::vector<std::uint8_t> WorldHost::framePng(const std::string& camera, int wid
   o.height = height;
   if (width < 16 || height < 16 || width > 4096 || height > 4096)
     throw std::invalid_argument("frame size must be between 16x16 and 4096x4096");
-  return onWorld([&] {
+  // Drawn on the world's thread (between frames, where the GL context lives);
+  // encoded here, so the world waits only for the drawing.
+  const render::Image image = onWorld([&] {
     plugin::Simulation& s = loaded();
     const std::string key = camera + "/" + std::to_string(width) + "x" + std::to_string(height);
-    auto& r = renderers_[key];
-    if (!r) r = std::make_unique<render::Renderer>(o);
-    return render::encodePng(r->render(s));
+    auto it = std::find_if(renderers_.begin(), renderers_.end(), [&](const auto& r) { return r.first == key; });
+    if (it == renderers_.end()) {
+      // A few views stay ready; a client asking for size after size must not
+      // pile up off-screen buffers (up to 64 MiB each).
+      if (renderers_.size() >= kKeptRenderers) renderers_.pop_back();
+      renderers_.emplace_front(key, std::make_unique<render::Renderer>(o));
+    } else if (it != renderers_.begin()) {
+      renderers_.splice(renderers_.begin(), renderers_, it);
+    }
+    return renderers_.front().second->render(s);
   });
+  return render::encodePng(image);
 }
 
 }  // namespace ves::servers

@@ -6,6 +6,7 @@
 #include <condition_variable>
 #include <deque>
 #include <functional>
+#include <list>
 #include <future>
 #include <map>
 #include <memory>
@@ -39,6 +40,7 @@ class WorldHost {
   void reset();
   void set(const std::string& path, const std::string& value);
   open::State state();
+  open::Element parameters();  // the <parameters> document of the loaded scenario
   std::vector<std::uint8_t> framePng(const std::string& camera, int width, int height);
 
  private:
@@ -54,7 +56,8 @@ class WorldHost {
   Publish publish_;
   open::Element tree_;
   std::unique_ptr<plugin::Simulation> sim_;
-  std::map<std::string, std::unique_ptr<render::Renderer>> renderers_;
+  static constexpr std::size_t kKeptRenderers = 4;
+  std::list<std::pair<std::string, std::unique_ptr<render::Renderer>>> renderers_;  // most recently used first
   bool running_ = false;
   bool completedSent_ = false;
 

@@ -18,6 +18,7 @@ void addBenchSoak(CLI::App& bench, CliContext& ctx, int& result);
 void addBenchScale(CLI::App& bench, CliContext& ctx, int& result);
 void addSweepCommand(CLI::App& app, CliContext& ctx, int& result);
 void addReportCommand(CLI::App& app, CliContext& ctx, int& result);
+void addWebCommand(CLI::App& app, CliContext& ctx, int& result);
 
 // Runs f, turning the errors users can cause into one line and an exit code.
 int guarded(const std::function<int()>& f);

@@ -115,6 +115,11 @@ void addCtlCommand(CLI::App& app, CliContext& ctx, int& result) {
     std::cout << s.in();
     return kOk;
   }));
+  cmd->add_subcommand("parameters", "print what set accepts: the <parameters> document")->callback(run([](auto c) {
+    CORBA::String_var s = c->parameters();
+    std::cout << s.in();
+    return kOk;
+  }));
   auto* frame = cmd->add_subcommand("frame", "write a PNG of the world now");
   frame->add_option("out", a->file)->required();
   frame->add_option("--camera", a->camera, "top | perspective | follow[:N]");

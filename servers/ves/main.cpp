@@ -35,6 +35,7 @@ int main(int argc, char** argv) {
   addSessionCommand(app, ctx, result);
   addSweepCommand(app, ctx, result);
   addReportCommand(app, ctx, result);
+  addWebCommand(app, ctx, result);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

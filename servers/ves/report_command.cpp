@@ -13,6 +13,7 @@
 #include <set>
 
 #include "commands.h"
+#include "python_interpreter.h"
 #include "database.h"
 #include "report_cells.h"
 #include "report_compare.h"
@@ -38,17 +39,11 @@ struct ReportArgs {
 
 std::string num(double v, int digits = 6) { return reportNumber(v, digits); }
 
-std::string python() {
-  if (const char* p = std::getenv("VES_PYTHON")) return p;
-  // Debian's interpreter is the one python3-matplotlib is installed for.
-  return fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
-}
-
 }  // namespace
 
 int runAnalysisScript(const std::string& name, const fs::path& dir, const std::vector<std::string>& args) {
   const fs::path script = open::shareDir() / "analysis" / name;
-  std::vector<std::string> argv{python(), script.string(), dir.string()};
+  std::vector<std::string> argv{pythonInterpreter(), script.string(), dir.string()};
   argv.insert(argv.end(), args.begin(), args.end());
   pid_t pid = fork();
   if (pid == 0) {
@@ -110,7 +105,7 @@ int report(const ReportArgs& a, CliContext& ctx) {
   fs::copy_file(fs::path(a.out) / "table.csv", tmp / "table.csv");
   if (runAnalysisScript("fits.py", tmp, {}) != 0) {
     std::cout << listing() << written << "\n";
-    throw std::runtime_error("the fitting script failed (" + python() +
+    throw std::runtime_error("the fitting script failed (" + pythonInterpreter() +
                              ", needs python3-scipy), so there are no fits or plots; the tables are written");
   }
   const bool fitted = fs::exists(tmp / "fits.csv");
@@ -122,7 +117,7 @@ int report(const ReportArgs& a, CliContext& ctx) {
     const ReportLabels labels = reportLabels(xName, yName, loaded.document, ctx.reader(), ctx.registry());
     if (runAnalysisScript("plots.py", tmp, {labels.x, labels.y, labels.time}) != 0) {
       std::cout << listing() << written << "\n";
-      throw std::runtime_error("the plotting script failed, so there are no plots (" + python() +
+      throw std::runtime_error("the plotting script failed, so there are no plots (" + pythonInterpreter() +
                                ", needs python3-matplotlib); the tables are written");
     }
   }

@@ -2,12 +2,16 @@
 
 #include <filesystem>
 #include <fstream>
+#include <map>
 
 #include "ves/open/document_error.h"
 #include "ves/plugin/abi.h"
 #include "ves/open/document_reader.h"
 #include "ves/open/scenario_loader.h"
+#include "ves/open/parameter_path.h"
+#include "ves/open/xml_writer.h"
 #include "ves/plugin/loader.h"
+#include "ves/plugin/parameter_catalogue.h"
 #include "ves/plugin/registry.h"
 #include "ves/plugin/simulation.h"
 
@@ -171,4 +175,30 @@ TEST(Simulation, BadColourNamesTheSensor) {
   } catch (const open::DocumentError& e) {
     EXPECT_NE(std::string(e.what()).find("sensor 'block' (colour-detector): colour 'octarine'"), std::string::npos) << e.what();
   }
+}
+
+// Every listed path addresses the attribute it names: setting each to a value
+// of its type changes exactly that attribute, and the scenario still builds.
+TEST(ParameterCatalogue, EveryPathSetsItsOwnAttribute) {
+  static open::DocumentReader reader(open::defaultSchemaFile());
+  const open::Element tree = reader.readFile(std::string(VES_SOURCE_DIR) + "/xml/scenarios/thesis-testcase.xml", "scenario");
+  const auto list = plugin::settableParameters(tree, registry());
+  std::map<std::string, std::string> byPath;
+  for (const auto& p : list) byPath[p.path] = p.value;
+  EXPECT_EQ(byPath.at("agents.count"), "24");
+  EXPECT_EQ(byPath.at("agents.sensor[block].range"), "70");
+  EXPECT_EQ(byPath.at("agents.sensor[obstacle].rays"), "18");
+  EXPECT_EQ(byPath.at("structure.hop-latency"), "0");
+  EXPECT_EQ(byPath.at("agents.avoidance.mode"), "2008");  // absent from the file: the plugin's default
+  EXPECT_EQ(byPath.size(), list.size()) << "a path listed twice";
+  for (const auto& p : list) {
+    open::Element changed = tree;
+    open::applyAssignment(reader, changed, p.path + "=" + p.value);
+    const open::Element* e = open::findElement(changed, open::ParameterPath::parse(p.path));
+    ASSERT_NE(e, nullptr) << p.path;
+    EXPECT_EQ(e->attributeOr(p.spec.name, ""), p.value) << p.path;
+    EXPECT_NO_THROW(plugin::Simulation(open::Scenario::fromElement(changed), registry())) << p.path;
+  }
+  const open::Element doc = plugin::parametersDocument("thesis-testcase", list);
+  EXPECT_NO_THROW(reader.readString(open::toXml(doc), "parameters", "parameters"));
 }

@@ -1,0 +1,76 @@
+"""What a browser may ask of `ves web`, checked before anything reaches the
+session: every message is a small JSON object whose "op" is one of the verbs
+below, with typed, bounded arguments. A bad message gets one line back and
+changes nothing; the conductor checks everything again."""
+import json
+import re
+
+MAX_MESSAGE = 4096          # bytes of one browser message
+MAX_STEP = 100000           # frames in one step request
+SIZES = (16, 1920)          # frame width and height, pixels
+CAMERA = re.compile(r"^(top|perspective|follow(:[0-9]{1,6})?)$")
+
+
+class BadRequest(Exception):
+    """A message refused; str() is the one line sent back."""
+
+
+def _integer(msg, key, lo, hi):
+    v = msg.get(key)
+    if isinstance(v, bool) or not isinstance(v, int):
+        raise BadRequest(f"{msg['op']}: '{key}' must be a whole number")
+    if not lo <= v <= hi:
+        raise BadRequest(f"{msg['op']}: '{key}' must be between {lo} and {hi}")
+    return v
+
+
+def _value_for(param, value):
+    """The text set() is sent for a parameter, after the declared type and limits."""
+    kind, path = param["type"], param["path"]
+    if kind == "boolean":
+        if not isinstance(value, bool):
+            raise BadRequest(f"set {path}: expected true or false")
+        return "true" if value else "false"
+    if kind == "text":
+        if not isinstance(value, str) or len(value) > 256:
+            raise BadRequest(f"set {path}: expected a text of at most 256 characters")
+        if param.get("choices") and value not in param["choices"]:
+            raise BadRequest(f"set {path}: expected one of {', '.join(param['choices'])}")
+        return value
+    if isinstance(value, bool) or not isinstance(value, (int, float)) or value != value:
+        raise BadRequest(f"set {path}: expected a number")
+    if kind == "integer" and value != int(value):
+        raise BadRequest(f"set {path}: expected a whole number")
+    lo, hi = param.get("min"), param.get("max")
+    if (lo is not None and value < lo) or (hi is not None and value > hi):
+        bounds = f"{'' if lo is None else lo} .. {'' if hi is None else hi}"
+        raise BadRequest(f"set {path}: {value} is outside {bounds}")
+    return str(int(value)) if kind == "integer" else repr(float(value))
+
+
+def parse(text, parameters):
+    """A checked request: (op, args). parameters: the session's list, by path."""
+    if len(text) > MAX_MESSAGE:
+        raise BadRequest(f"message longer than {MAX_MESSAGE} bytes")
+    try:
+        msg = json.loads(text)
+    except ValueError as e:
+        raise BadRequest(f"not JSON: {e}") from None
+    if not isinstance(msg, dict) or not isinstance(msg.get("op"), str):
+        raise BadRequest("expected an object with an 'op'")
+    op = msg["op"]
+    if op in ("start", "pause", "reset"):
+        return op, ()
+    if op == "step":
+        return op, (_integer(msg, "frames", 1, MAX_STEP),)
+    if op == "set":
+        path = msg.get("path")
+        if not isinstance(path, str) or path not in parameters:
+            raise BadRequest(f"set: unknown parameter {path!r}" if isinstance(path, str) else "set: 'path' must be text")
+        return op, (path, _value_for(parameters[path], msg.get("value")))
+    if op == "view":
+        camera = msg.get("camera")
+        if not isinstance(camera, str) or not CAMERA.match(camera):
+            raise BadRequest("view: camera must be top, perspective or follow:N")
+        return op, (camera, _integer(msg, "width", *SIZES), _integer(msg, "height", *SIZES))
+    raise BadRequest(f"unknown op {op[:40]!r}; known: start, pause, step, reset, set, view")

@@ -1,0 +1,142 @@
+// The page's side of `ves web`: requests go up the WebSocket as small JSON
+// objects (checked again by the server), status and pictures come down.
+"use strict";
+
+const $ = (id) => document.getElementById(id);
+const token = new URLSearchParams(location.search).get("token");
+const ws = new WebSocket(`${location.protocol === "https:" ? "wss" : "ws"}://${location.host}/ws` +
+                         (token ? `?token=${encodeURIComponent(token)}` : ""));
+ws.binaryType = "arraybuffer";
+
+let parameters = [];
+let history = [];
+let status = {};
+let shownUrl = null;
+const drawn = [];  // times pictures reached the screen, for frames/s
+window.vesLatencies = [];  // the last 200 frame-to-screen times (ms), for bench/web_view.py
+
+function send(request) {
+  if (ws.readyState === WebSocket.OPEN) ws.send(JSON.stringify(request));
+}
+function say(text, ok) {
+  $("message").textContent = text;
+  $("message").className = ok ? "ok" : "";
+}
+
+function showPicture(buffer) {
+  const head = new DataView(buffer, 0, 16);
+  const requested = head.getFloat64(0, true);
+  const frame = head.getFloat64(8, true);
+  const url = URL.createObjectURL(new Blob([buffer.slice(16)], { type: "image/png" }));
+  const img = $("view");
+  img.onload = () => {
+    const now = Date.now();
+    $("latency").textContent = Math.round(now - requested);
+    window.vesLatencies.push(now - requested);
+    if (window.vesLatencies.length > 200) window.vesLatencies.shift();
+    drawn.push(now);
+    window.vesShown = (window.vesShown || 0) + 1;
+    while (drawn.length && now - drawn[0] > 2000) drawn.shift();
+    $("fps").textContent = drawn.length > 1 ? (1000 * (drawn.length - 1) / (now - drawn[0])).toFixed(1) : "–";
+    img.dataset.frame = frame;
+    // Pictures come faster than status (10 a second): the newer frame number wins.
+    if (frame > (status.frame || 0) && !status.error) $("frame").textContent = frame;
+    if (shownUrl) URL.revokeObjectURL(shownUrl);
+    shownUrl = url;
+  };
+  img.src = url;
+}
+
+function showStatus(s) {
+  status = s;
+  $("scenario").textContent = s.scenario || "";
+  $("frame").textContent = s.frame;
+  $("blocks").textContent = `${s.blocks_placed} / ${s.blocks_total}`;
+  $("run-state").textContent = s.error ? "conductor not answering" : s.completed ? "completed" : s.running ? "running" : "paused";
+  $("follow").max = Math.max(0, (s.agents || 1) - 1);
+  if (s.error) say(s.error);
+  if (s.restart) history = [];
+  history.push(...s.history);
+  drawPlot();
+}
+
+function drawPlot() {
+  const c = $("plot"), g = c.getContext("2d"), pad = 28;
+  g.clearRect(0, 0, c.width, c.height);
+  const xMax = Math.max(status.frame || 1, 1), yMax = Math.max(status.blocks_total || 1, 1);
+  const x = (f) => pad + (c.width - pad - 6) * f / xMax, y = (b) => c.height - pad - (c.height - pad - 6) * b / yMax;
+  g.strokeStyle = "#889"; g.fillStyle = "#556"; g.font = "11px system-ui";
+  g.beginPath(); g.moveTo(pad, 6); g.lineTo(pad, c.height - pad); g.lineTo(c.width - 6, c.height - pad); g.stroke();
+  g.fillText(`${yMax}`, 4, 14); g.fillText("0", 14, c.height - pad);
+  g.fillText(`frame ${xMax}`, c.width - 80, c.height - 10);
+  g.strokeStyle = "#2060c0"; g.lineWidth = 2; g.beginPath();
+  let last = 0;
+  g.moveTo(x(0), y(0));
+  for (const [f, b] of history) { g.lineTo(x(f), y(last)); g.lineTo(x(f), y(b)); last = b; }
+  g.lineTo(x(status.frame || 0), y(last));
+  g.stroke();
+}
+
+function showParameters(list) {
+  const chosen = $("param-path").value;
+  parameters = list;
+  $("param-path").replaceChildren(...list.map((p) => new Option(`${p.path} = ${p.value}`, p.path)));
+  if (list.some((p) => p.path === chosen)) $("param-path").value = chosen;
+  showParameter();
+}
+
+function showParameter() {
+  const p = parameters.find((q) => q.path === $("param-path").value);
+  if (!p) return;
+  const limits = [p.min !== undefined ? `≥ ${p.min}` : "", p.max !== undefined ? `≤ ${p.max}` : ""].filter(Boolean).join(", ");
+  $("param-doc").textContent = `${p.doc} (${p.type}${p.unit ? ", " + p.unit : ""}${limits ? ", " + limits : ""}${p.default !== undefined ? "; default " + p.default : ""})`;
+  let input;
+  if (p.type === "boolean") {
+    input = document.createElement("input"); input.type = "checkbox"; input.checked = p.value === "true";
+  } else if (p.choices) {
+    input = document.createElement("select"); input.append(...p.choices.map((c) => new Option(c, c))); input.value = p.value;
+  } else if (p.type === "text") {
+    input = document.createElement("input"); input.value = p.value;
+  } else {
+    input = document.createElement("input"); input.type = "number"; input.value = p.value;
+    input.step = p.type === "integer" ? "1" : "any";
+    if (p.min !== undefined) input.min = p.min;
+    if (p.max !== undefined) input.max = p.max;
+  }
+  input.id = "param-value";
+  $("param-input").replaceChildren(input);
+}
+
+function view() {
+  const [width, height] = $("size").value.split("x").map(Number);
+  const camera = $("camera").value === "follow" ? `follow:${$("follow").value}` : $("camera").value;
+  $("view").width = width; $("view").height = height;
+  send({ op: "view", camera, width, height });
+}
+
+ws.onopen = () => { say("connected", true); view(); };
+ws.onclose = () => { $("run-state").textContent = "disconnected"; say("the web server closed the connection"); };
+ws.onmessage = (e) => {
+  if (e.data instanceof ArrayBuffer) return showPicture(e.data);
+  const m = JSON.parse(e.data);
+  if (m.type === "status") showStatus(m);
+  else if (m.type === "parameters") showParameters(m.list);
+  else if (m.type === "error") say(m.message);
+  else if (m.type === "ack") say(`done: ${m.op}`, true);
+};
+
+$("start").onclick = () => send({ op: "start" });
+$("pause").onclick = () => send({ op: "pause" });
+$("reset").onclick = () => send({ op: "reset" });
+$("step").onclick = () => send({ op: "step", frames: Number($("step-frames").value) });
+$("camera").onchange = view;
+$("follow").onchange = view;
+$("size").onchange = view;
+$("param-path").onchange = showParameter;
+$("param-set").onclick = () => {
+  const p = parameters.find((q) => q.path === $("param-path").value);
+  const input = $("param-value");
+  if (!p || !input) return;
+  const value = p.type === "boolean" ? input.checked : p.type === "text" ? input.value : Number(input.value);
+  send({ op: "set", path: p.path, value });
+};
