@@ -1,10 +1,12 @@
-find_package(OpenSceneGraph 3.6 REQUIRED COMPONENTS osgDB osgViewer osgUtil osgGA osgText)
+find_package(OpenSceneGraph 3.6 REQUIRED COMPONENTS osgDB osgViewer osgUtil osgGA osgText osgShadow)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET GLOBAL osmesa)
 find_library(VES_OSMESA_LIBRARY NAMES OSMesa HINTS ${OSMESA_LIBRARY_DIRS} REQUIRED)
 set(VES_OSMESA_LIBRARY ${VES_OSMESA_LIBRARY} CACHE FILEPATH "libOSMesa, linked first" FORCE)
 
-add_library(ves_render SHARED src/osmesa_context.cpp src/scene.cpp src/renderer.cpp src/png.cpp src/video_encoder.cpp)
+add_library(ves_render SHARED src/osmesa_context.cpp src/scene.cpp src/renderer.cpp src/png.cpp src/video_encoder.cpp
+  src/render_options.cpp src/camera_rig.cpp src/mode_palette.cpp src/unit_meshes.cpp src/shading.cpp src/overlay_lines.cpp
+  src/agent_labels.cpp src/screen_panels.cpp src/render_settings.cpp)
 target_include_directories(ves_render PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
 target_include_directories(ves_render PRIVATE ${OPENSCENEGRAPH_INCLUDE_DIRS} ${OSMESA_INCLUDE_DIRS})

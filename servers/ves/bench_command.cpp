@@ -119,11 +119,14 @@ int benchFrames(CliContext& ctx, const std::string& file, const std::vector<int>
 int benchRender(CliContext& ctx, const std::string& file, int frames) {
   open::Scenario s = open::loadScenario(ctx.reader(), file, {"agents.count=24"});
   std::cout << "render: thesis scene, 24 agents, llvmpipe via OSMesa, " << frames << " frames each\n";
-  auto measure = [&](int w, int h, bool record) {
+  auto measure = [&](int w, int h, bool record, const char* camera, int msaa, bool shadows) {
     plugin::Simulation sim(s, ctx.registry());
     render::RenderOptions o;
     o.width = w;
     o.height = h;
+    o.camera = render::CameraSpec::parse(camera);
+    o.msaa = msaa;
+    o.shadows = shadows;
     render::Renderer r(o);
     r.render(sim);  // the first frame compiles shaders; not counted
     std::unique_ptr<render::VideoEncoder> video;
@@ -145,9 +148,25 @@ int benchRender(CliContext& ctx, const std::string& file, int frames) {
     }
     return frames / seconds;
   };
-  std::cout << std::fixed << std::setprecision(0) << "  rendering  640x480:  " << measure(640, 480, false) << " frames/s\n"
-            << "  rendering 1280x720:  " << measure(1280, 720, false) << " frames/s\n"
-            << "  recording  640x480:  " << measure(640, 480, true) << " frames/s (rendered + H.264 encoded)\n";
+  struct Case {
+    const char* what;
+    int w, h;
+    bool record;
+    const char* camera;
+    int msaa;
+    bool shadows;
+  };
+  const Case cases[] = {
+      {"top          640x480, no anti-aliasing      ", 640, 480, false, "top", 0, false},
+      {"top          640x480, 4x anti-aliasing      ", 640, 480, false, "top", 4, false},
+      {"perspective  640x480, no AA, no shadows     ", 640, 480, false, "perspective", 0, false},
+      {"perspective  640x480, 4x AA and shadows     ", 640, 480, false, "perspective", 4, true},
+      {"top         1280x720, 4x anti-aliasing      ", 1280, 720, false, "top", 4, false},
+      {"recording    640x480, top, 4x AA, H.264     ", 640, 480, true, "top", 4, false},
+  };
+  for (const Case& c : cases)
+    std::cout << "  " << c.what << std::fixed << std::setprecision(0)
+              << measure(c.w, c.h, c.record, c.camera, c.msaa, c.shadows) << " frames/s\n";
   return kOk;
 }
 
@@ -178,7 +197,7 @@ void addBenchCommand(CLI::App& app, CliContext& ctx, int& result) {
   addBenchSoak(*cmd, ctx, result);
   addBenchScale(*cmd, ctx, result);
   auto* rd = cmd->add_subcommand("render", "rendered and recorded frames per second");
-  auto rframes = std::make_shared<int>(600);
+  auto rframes = std::make_shared<int>(300);
   rd->add_option("--scenario", *file, "scenario (default: thesis-testcase)");
   rd->add_option("--frames", *rframes, "frames per measurement")->check(wholeAtLeast(1));
   rd->callback([&ctx, &result, file, rframes] {

@@ -15,6 +15,7 @@
 #include "ves/open/scenario_loader.h"
 #include "ves/plugin/run.h"
 #include "ves/plugin/simulation.h"
+#include "ves/render/render_settings.h"
 #include "ves/render/renderer.h"
 #include "ves/render/video_encoder.h"
 
@@ -29,29 +30,49 @@ struct RunArgs {
   std::string placements, trace;
   std::uint64_t traceEvery = 1;
   // rendering
-  std::string snapshot, framesDir, record, camera = "top", size = "640x480", overlay;
-  std::uint64_t every = 1;
+  std::string snapshot, framesDir, record;
+  // Given on the command line, these override the scenario's <render>.
+  std::optional<std::string> camera, size, overlay, shadows;
+  std::optional<std::uint64_t> every;
+  std::optional<int> msaa;
+  bool legend = false;
   int fps = 30;
   bool overwrite = false;
   bool rendering() const { return !snapshot.empty() || !framesDir.empty() || !record.empty(); }
 };
 
-render::RenderOptions renderOptions(const RunArgs& a) {
-  render::RenderOptions o;
+// The scenario's <render> defaults, then the command line's options.
+render::RenderSettings renderOptions(const RunArgs& a, const open::Scenario& scenario) {
+  render::RenderSettings r = render::renderSettings(scenario);
+  render::RenderOptions& o = r.look;
   try {
-    o.camera = render::CameraSpec::parse(a.camera);
-    o.parseOverlays(a.overlay);
+    if (a.camera) o.camera = render::CameraSpec::parse(*a.camera);
+    if (a.overlay) {
+      render::RenderOptions fresh;
+      fresh.parseOverlays(*a.overlay);  // the command line's list replaces the scenario's
+      o.dataline = fresh.dataline, o.ids = fresh.ids, o.legend = fresh.legend;
+      o.rays = fresh.rays, o.forces = fresh.forces, o.trail = fresh.trail;
+    }
+    if (a.msaa) o.setMsaa(*a.msaa);
   } catch (const std::invalid_argument& e) {
-    throw open::DocumentError("--camera/--overlay", e.what());
+    throw open::DocumentError("--camera/--overlay/--msaa", e.what());
   }
-  int w = 0, h = 0;
-  char x = 0;
-  std::stringstream ss(a.size);
-  if (!(ss >> w >> x >> h) || x != 'x' || !ss.eof() || w < 16 || h < 16 || w > 8192 || h > 8192)
-    throw open::DocumentError("--size " + a.size, "expected WxH between 16x16 and 8192x8192, e.g. 640x480");
-  o.width = w;
-  o.height = h;
-  return o;
+  if (a.legend) o.legend = true;
+  if (a.shadows) {
+    if (*a.shadows != "on" && *a.shadows != "off") throw open::DocumentError("--shadows " + *a.shadows, "expected on or off");
+    o.shadows = *a.shadows == "on";
+  }
+  if (a.every) r.every = *a.every;
+  if (a.size) {
+    int w = 0, h = 0;
+    char x = 0;
+    std::stringstream ss(*a.size);
+    if (!(ss >> w >> x >> h) || x != 'x' || !ss.eof() || w < 16 || h < 16 || w > 8192 || h > 8192)
+      throw open::DocumentError("--size " + *a.size, "expected WxH between 16x16 and 8192x8192, e.g. 640x480");
+    o.width = w;
+    o.height = h;
+  }
+  return r;
 }
 
 void writePlacements(std::ostream& out, const core::EventLog& log) {
@@ -67,11 +88,16 @@ int run(CliContext& ctx, const RunArgs& a) {
   if (a.threads) sets.push_back("run.threads=" + std::to_string(*a.threads));
   open::Scenario scenario = open::loadScenario(ctx.reader(), a.scenario, sets);
   std::optional<render::RenderOptions> look;
-  if (a.rendering()) look = renderOptions(a);  // bad options fail before the run
+  std::uint64_t every = 1;
+  if (a.rendering()) {  // bad options fail before the run
+    const render::RenderSettings r = renderOptions(a, scenario);
+    look = r.look;
+    every = r.every;
+  }
   plugin::Simulation sim(scenario, ctx.registry());
   if (look && look->camera.kind == render::CameraSpec::Kind::follow &&
       look->camera.agent >= static_cast<int>(sim.agents().size()))
-    throw open::DocumentError("--camera " + a.camera, "there are only " + std::to_string(sim.agents().size()) + " agents");
+    throw open::DocumentError("--camera " + a.camera.value_or("(the scenario's)"), "there are only " + std::to_string(sim.agents().size()) + " agents");
 
   // Every output is checked before the run, so a mistake costs no simulation.
   for (const auto& [option, file] : {std::pair{"--placements", a.placements}, {"--trace", a.trace},
@@ -104,7 +130,7 @@ int run(CliContext& ctx, const RunArgs& a) {
     auto before = opt.afterFrame;
     opt.afterFrame = [&, before](const plugin::Simulation& s) {
       if (before) before(s);
-      if (s.frame() % a.every != 0 || (!video && !frames)) return;
+      if (s.frame() % every != 0 || (!video && !frames)) return;
       const render::Image& img = renderer->render(s);
       if (video) video->add(img);
       if (frames) render::writePng(img, frames->next(s.frame()));
@@ -172,9 +198,12 @@ void addRunCommand(CLI::App& app, CliContext& ctx, int& result) {
   cmd->add_option("--record", a->record, "write an H.264 video (MP4) of every K-th frame");
   cmd->add_option("--every", a->every, "render every K frames for --frames/--record")->check(wholeAtLeast(1));
   cmd->add_option("--fps", a->fps, "frame rate of the video")->check(wholeBetween(1, 240));
-  cmd->add_option("--camera", a->camera, "top | perspective | follow[:AGENT]");
+  cmd->add_option("--camera", a->camera, "top | perspective[:az=DEG,el=DEG,dist=LEN] | follow[:AGENT] (default: the scenario's <render>, else top)");
   cmd->add_option("--size", a->size, "image size WxH (default 640x480)");
-  cmd->add_option("--overlay", a->overlay, "comma list: dataline,rays,forces");
+  cmd->add_option("--overlay", a->overlay, "comma list: dataline, ids, legend, rays[:AGENT], forces[:AGENT], trails[:K]");
+  cmd->add_option("--msaa", a->msaa, "anti-aliasing samples per pixel: 0, 2, 4 (default) or 8");
+  cmd->add_option("--shadows", a->shadows, "on (default) | off: shadows in the 3-D views");
+  cmd->add_flag("--legend", a->legend, "draw the legend of behaviour modes and block states");
   cmd->callback([&ctx, &result, a] { result = guarded([&] { return run(ctx, *a); }); });
 }
 

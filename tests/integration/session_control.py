@@ -68,9 +68,10 @@ try:
     if os.path.exists(png):
         w, h, rows = png_pixels(open(png, "rb").read())
         checks.check((w, h) == (320, 200), f"PNG is 320x200: {w}x{h}")
-        reds = sum(1 for row in rows for i in range(0, len(row), 4) if row[i] > 180 and row[i + 1] < 80 and row[i + 2] < 80)
+        # Agents are the only saturated colour (each in its mode's) in a plain top view.
+        reds = sum(1 for row in rows for i in range(0, len(row), 4) if max(row[i:i + 3]) - min(row[i:i + 3]) > 50)
         darks = sum(1 for row in rows for i in range(0, len(row), 4) if max(row[i:i + 3]) < 70)
-        checks.check(reds > 24 and darks > 4, f"the picture shows agents ({reds} red px) and the seed ({darks} dark px)")
+        checks.check(reds > 24 and darks > 4, f"the picture shows agents ({reds} coloured px) and the seed ({darks} dark px)")
 
     # Placements of the session equal an in-process run with the same seed.
     checks.check(ctl("reset").returncode == 0 and state_frame() == 0, "reset to frame 0")

@@ -1,7 +1,7 @@
 """A session's pictures follow its world: after `ves ctl set agents.count 2`
 (a rebuilt world), `ves ctl frame` draws 2 agents, not the 24 of the world
 before (the explorer's scene once kept the old boxes and the old plugins'
-visual hooks). Agents are counted as red blobs in the top view."""
+visual hooks). Agents are counted as blobs of colour in the top view."""
 import os
 import tempfile
 
@@ -23,10 +23,11 @@ def ctl(*argv):
 
 
 def red_blobs(png):
-    """Connected groups of agent-red pixels."""
+    """Connected groups of agent pixels: agents are the only saturated colour
+    in a top view without overlays (each in its mode's colour)."""
     w, h, rows = png_pixels(open(png, "rb").read())
     red = {(x, y) for y in range(h) for x in range(w)
-           if rows[y][4 * x] > 140 and rows[y][4 * x + 1] < 90 and rows[y][4 * x + 2] < 90}
+           if max(rows[y][4 * x:4 * x + 3]) - min(rows[y][4 * x:4 * x + 3]) > 50}
     blobs, seen = 0, set()
     for p in red:
         if p in seen:

@@ -8,6 +8,7 @@
 #include "ves/open/scenario_loader.h"
 #include "ves/plugin/loader.h"
 #include "ves/plugin/simulation.h"
+#include "ves/render/mode_palette.h"
 #include "ves/render/renderer.h"
 
 using namespace ves;
@@ -40,6 +41,14 @@ struct Rgb {
   double r, g, b;
 };
 
+// The same hue as `want` whatever the light: each channel over the brightest
+// one agrees within 0.12.
+bool looksLike(Rgb c, const core::Colour& want) {
+  const double m = std::max({c.r, c.g, c.b}), n = std::max({double(want.r), double(want.g), double(want.b)});
+  if (m < 0.05) return false;
+  return std::abs(c.r / m - want.r / n) < 0.12 && std::abs(c.g / m - want.g / n) < 0.12 && std::abs(c.b / m - want.b / n) < 0.12;
+}
+
 Rgb at(const render::Image& img, core::Vec2 p) {
   const std::uint8_t* px = img.pixel(static_cast<int>(p.x), static_cast<int>(p.y));
   return {px[0] / 255.0, px[1] / 255.0, px[2] / 255.0};
@@ -64,21 +73,19 @@ TEST_F(RenderTest, TopViewShowsBlocksAgentsAndFloorInTheirColours) {
   int agents = 0, freeBlocks = 0;
   for (const plugin::Agent& a : sim->agents()) {
     const core::Footprint& f = w.entities()[a.body()].box;
-    const core::Vec2 back = core::Vec2{f.x, f.y} - a.command.velocity.normalized() * 0.3;  // off the heading tick
+    // Behind the nose (the white arrowhead), on the agent's top.
+    const core::Vec2 back = core::Vec2{f.x, f.y} - a.command.velocity.normalized() * 0.35;
     auto p = r.project(back.x, back.y, f.z1);
-    if (!p || p->y > img.height - 28) continue;  // not under the HUD line
-    Rgb c = at(img, *p);
-    EXPECT_GT(c.r, 0.6) << "agent " << a.index();
-    EXPECT_LT(c.g, 0.3) << "agent " << a.index();
-    EXPECT_LT(c.b, 0.3) << "agent " << a.index();
+    if (!p) continue;
+    EXPECT_TRUE(looksLike(at(img, *p), render::modeColour(a.mode))) << "agent " << a.index() << " in mode " << a.mode;
     ++agents;
   }
   const auto& store = w.entities();
   for (core::EntityId id = 0; id < store.size(); ++id) {
     const core::Entity& e = store[id];
     if (!(e.colour == core::Colour{1, 1, 1, 1}) || e.motion != core::Motion::Dynamic) continue;  // free blocks
-    auto p = r.project(e.box.x, e.box.y, e.box.z1);
-    if (!p || p->y > img.height - 28) continue;
+    auto p = r.project(e.box.x + 0.25, e.box.y + 0.25, e.box.z1);  // off the box's edge lines
+    if (!p) continue;
     Rgb c = at(img, *p);
     EXPECT_GT(std::min({c.r, c.g, c.b}), 0.75) << "free block " << id;
     ++freeBlocks;
@@ -93,9 +100,9 @@ TEST_F(RenderTest, TopViewShowsBlocksAgentsAndFloorInTheirColours) {
   // Empty shape cells are shaded lighter than the rest of the floor (Figure 15).
   Rgb shape = at(img, *r.project(2, 0, 0));
   Rgb floor = at(img, *r.project(-5.3, -7.1, 0));
-  EXPECT_GT(shape.r, floor.r + 0.15);
-  EXPECT_NEAR(floor.r, 0.45, 0.12);
-  EXPECT_NEAR(shape.r, 0.82, 0.12);
+  EXPECT_GT(shape.r, floor.r + 0.12);
+  EXPECT_NEAR(floor.r, 0.53, 0.1);
+  EXPECT_NEAR(shape.r, 0.72, 0.1);
 }
 
 TEST_F(RenderTest, AttachedBlocksAreDarkAndTheDataLineColoursFaces) {
@@ -179,13 +186,126 @@ TEST_F(RenderTest, OtherCamerasAndSizes) {
     render::Renderer r(o);
     const render::Image& img = r.render(*sim);
     const core::Vec2 a = sim->agents()[1].position(sim->world());
-    auto p = r.project(a.x - 0.3, a.y - 0.45, 0.5);  // its south face, which the camera looks at
+    auto p = r.project(a.x - 0.2, a.y - 0.5, 0.5);  // its south face, which the camera looks at
     ASSERT_TRUE(p);
-    Rgb c = at(img, *p);
-    EXPECT_GT(c.r, 0.35);
-    EXPECT_GT(c.r, 2 * c.g);
+    EXPECT_TRUE(looksLike(at(img, *p), render::modeColour(sim->agents()[1].mode))) << sim->agents()[1].mode;
   }
   EXPECT_THROW(render::CameraSpec::parse("side"), std::invalid_argument);
   render::RenderOptions bad;
   EXPECT_THROW(bad.parseOverlays("rays,smoke"), std::invalid_argument);
+}
+
+// From above, a carried block sits on its agent and both show: the block in
+// the middle, the agent's mode colour around it.
+TEST_F(RenderTest, ACarriedBlockAndItsAgentBothShowFromAbove) {
+  auto sim = thesis(6);
+  int carrier = -1;
+  for (int i = 0; i < 20000 && carrier < 0; ++i) {
+    sim->step();
+    for (const plugin::Agent& a : sim->agents())
+      if (sim->worldPlugin().agentHolding(a.index()) && a.mode == "carry") carrier = a.index();
+  }
+  ASSERT_GE(carrier, 0);
+  render::RenderOptions o;
+  o.setSize(800, 800);
+  render::Renderer r(o);
+  const render::Image& img = r.render(*sim);
+  const plugin::Agent& a = sim->agents()[static_cast<std::size_t>(carrier)];
+  const core::Footprint& f = sim->world().entities()[a.body()].box;
+  const core::Vec2 d = a.facing(sim->world()), side{-d.y, d.x};
+  Rgb block = at(img, *r.project(f.x - d.x * 0.15, f.y - d.y * 0.15, 2));
+  EXPECT_GT(std::min({block.r, block.g, block.b}), 0.7) << "the block on top";
+  // Beside it (off the nose, which points along the velocity): the agent.
+  const core::Vec2 v = a.command.velocity.normalized(), across{-v.y, v.x};
+  const core::Vec2 rim = core::Vec2{f.x, f.y} + across * 0.42 - v * 0.2;
+  EXPECT_TRUE(looksLike(at(img, *r.project(rim.x, rim.y, f.z1)), render::modeColour("carry")));
+  (void)side;
+}
+
+// No wall between the perspective camera and the arena: the floor in the
+// middle reads as floor (grey, not washed by a translucent pane).
+TEST_F(RenderTest, NoWallPaneBetweenTheCameraAndTheFloor) {
+  auto sim = thesis(2);
+  for (const char* cam : {"perspective", "perspective:az=150,el=20", "perspective:az=-90,el=60,dist=40"}) {
+    render::RenderOptions o;
+    o.camera = render::CameraSpec::parse(cam);
+    render::Renderer r(o);
+    const render::Image& img = r.render(*sim);
+    for (core::Vec2 q : {core::Vec2{6.2, -9.3}, core::Vec2{-10.1, 8.2}}) {
+      auto p = r.project(q.x, q.y, 0);
+      ASSERT_TRUE(p) << cam;
+      Rgb c = at(img, *p);
+      EXPECT_LT(std::max({c.r, c.g, c.b}) - std::min({c.r, c.g, c.b}), 0.08) << cam;  // grey
+      EXPECT_GT(c.r, 0.25) << cam;
+      EXPECT_LT(c.r, 0.7) << cam;
+    }
+  }
+}
+
+// Anti-aliasing: with 4 samples a pixel, edges have in-between shades; without, hardly any.
+TEST_F(RenderTest, EdgesAreAntiAliased) {
+  auto sim = thesis(1);
+  auto mixed = [&](int msaa) {
+    render::RenderOptions o;
+    o.setMsaa(msaa);
+    o.hud = false;
+    o.setSize(800, 800);
+    render::Renderer r(o);
+    const render::Image& img = r.render(*sim);
+    // Pixels on a ramp across a strong edge: well between both neighbours.
+    int between = 0;
+    for (int y = 0; y < img.height; ++y)
+      for (int x = 1; x + 1 < img.width; ++x) {
+        const int l = img.pixel(x - 1, y)[1], m = img.pixel(x, y)[1], r = img.pixel(x + 1, y)[1];
+        if (std::abs(l - r) > 40 && m > std::min(l, r) + 10 && m < std::max(l, r) - 10) ++between;
+      }
+    return between;
+  };
+  const int without = mixed(0), with = mixed(4);
+  EXPECT_GT(with, 2 * without + 50) << "without " << without << ", with " << with;
+}
+
+// The legend lists every mode shown and the world's things; rays:N draws one agent's rays.
+TEST_F(RenderTest, LegendAndOneAgentsRays) {
+  auto sim = thesis(6);
+  for (int i = 0; i < 60; ++i) sim->step();
+  auto countIn = [](const render::Image& img, int x0, int y0, int x1, int y1, auto pred) {
+    int n = 0;
+    for (int y = y0; y < y1; ++y)
+      for (int x = x0; x < x1; ++x) n += pred(img.pixel(x, y));
+    return n;
+  };
+  auto white = [](const std::uint8_t* p) { return p[0] > 225 && p[1] > 225 && p[2] > 225; };
+  render::RenderOptions o;
+  o.parseOverlays("legend");
+  render::Renderer r(o);
+  const render::Image& img = r.render(*sim);
+  const int light = countIn(img, 480, 380, 640, 480, white);
+  for (const plugin::Agent& a : sim->agents()) {  // a swatch of each mode shown
+    const core::Colour c = render::modeColour(a.mode);
+    const int swatch = countIn(img, 480, 300, 640, 480, [&](const std::uint8_t* p) {
+      return std::abs(p[0] / 255.0 - c.r) < 0.04 && std::abs(p[1] / 255.0 - c.g) < 0.04 && std::abs(p[2] / 255.0 - c.b) < 0.04;
+    });
+    EXPECT_GT(swatch, 60) << a.mode;
+  }
+  render::RenderOptions plain;
+  render::Renderer rp(plain);
+  EXPECT_GT(light, countIn(rp.render(*sim), 480, 380, 640, 480, white) + 3000) << "a light legend panel at the top right";
+
+  auto yellow = [](const std::uint8_t* p) { return p[0] > 200 && p[1] > 160 && p[2] < 60; };
+  auto raysOf = [&](const char* overlay) {
+    render::RenderOptions ro;
+    ro.parseOverlays(overlay);
+    render::Renderer rr(ro);
+    return countIn(rr.render(*sim), 0, 0, 640, 480, yellow);
+  };
+  const int none = raysOf(""), one = raysOf("rays:2"), all = raysOf("rays");
+  EXPECT_GT(one, none + 100);
+  EXPECT_GT(all, 2 * one);
+  render::RenderOptions bad;
+  EXPECT_THROW(bad.parseOverlays("rays:x"), std::invalid_argument);
+  EXPECT_THROW(bad.parseOverlays("trails:1"), std::invalid_argument);
+  EXPECT_THROW(bad.setMsaa(3), std::invalid_argument);
+  EXPECT_THROW(render::CameraSpec::parse("perspective:el=0"), std::invalid_argument);
+  EXPECT_THROW(render::CameraSpec::parse("perspective:zoom=2"), std::invalid_argument);
 }

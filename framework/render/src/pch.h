@@ -9,5 +9,7 @@
 #include <osg/MatrixTransform>
 #include <osg/StateSet>
 #include <osgDB/WriteFile>
+#include <osgShadow/ShadowMap>
+#include <osgShadow/ShadowedScene>
 #include <osgText/Text>
 #include <osgViewer/Viewer>

@@ -1,68 +1,107 @@
 #include "ves/render/renderer.h"
 
+#include <osg/Texture2D>
 #include <osgViewer/Viewer>
 
+#include <algorithm>
 #include <cstring>
 #include <sstream>
 #include <stdexcept>
 
 #include "osmesa_context.h"
+#include "camera_rig.h"
 #include "scene.h"
 
 namespace ves::render {
 
-CameraSpec CameraSpec::parse(const std::string& text) {
-  CameraSpec c;
-  if (text == "top") c.kind = Kind::top;
-  else if (text == "perspective") c.kind = Kind::perspective;
-  else if (text == "follow") c.kind = Kind::follow;
-  else if (text.rfind("follow:", 0) == 0 && text.size() > 7 && text.size() <= 16 &&
-           text.find_first_not_of("0123456789", 7) == std::string::npos) {  // at most 9 digits: fits an int
-    c.kind = Kind::follow;
-    c.agent = std::stoi(text.substr(7));
-  } else {
-    throw std::invalid_argument("camera '" + text + "' is not top, perspective, follow or follow:AGENT");
+namespace {
+
+// Reads the resolved colour texture back after the frame is drawn.
+struct ReadTexture : osg::Camera::DrawCallback {
+  ReadTexture(osg::Texture2D* t, osg::Image* i) : texture(t), image(i) {}
+  void operator()(osg::RenderInfo& info) const override {
+    osg::Texture::TextureObject* object = texture->getTextureObject(info.getContextID());
+    if (!object) return;
+    glBindTexture(GL_TEXTURE_2D, object->id());
+    glGetTexImage(GL_TEXTURE_2D, 0, GL_RGBA, GL_UNSIGNED_BYTE, image->data());
+    glBindTexture(GL_TEXTURE_2D, 0);
   }
-  return c;
+  osg::Texture2D* texture;
+  osg::Image* image;
+};
+
+// The average of each scale x scale block of src (RGBA rows, bottom first).
+void downsample(const unsigned char* src, int scale, Image& out) {
+  const std::size_t w = static_cast<std::size_t>(out.width), h = static_cast<std::size_t>(out.height);
+  out.rgba.resize(w * h * 4);
+  if (scale == 1) {
+    std::memcpy(out.rgba.data(), src, out.rgba.size());
+    return;
+  }
+  const std::size_t s = static_cast<std::size_t>(scale), rowIn = w * s * 4, n = s * s;
+  for (std::size_t y = 0; y < h; ++y) {
+    unsigned char* o = &out.rgba[y * w * 4];
+    for (std::size_t x = 0; x < w; ++x, o += 4) {
+      unsigned sum[4] = {0, 0, 0, 0};
+      for (std::size_t dy = 0; dy < s; ++dy) {
+        const unsigned char* p = src + (y * s + dy) * rowIn + x * s * 4;
+        for (std::size_t dx = 0; dx < s; ++dx, p += 4)
+          for (int c = 0; c < 4; ++c) sum[c] += p[c];
+      }
+      for (int c = 0; c < 4; ++c) o[c] = static_cast<unsigned char>((sum[c] + n / 2) / n);
+    }
+  }
 }
 
-void RenderOptions::parseOverlays(const std::string& list) {
-  std::stringstream ss(list);
-  std::string item;
-  while (std::getline(ss, item, ',')) {
-    if (item == "dataline") dataline = true;
-    else if (item == "rays") rays = true;
-    else if (item == "forces") forces = true;
-    else if (!item.empty()) throw std::invalid_argument("overlay '" + item + "' is not dataline, rays or forces");
-  }
-}
+}  // namespace
 
 struct Renderer::Impl {
   osg::ref_ptr<osgViewer::Viewer> viewer;
   osg::ref_ptr<OsmesaContext> context;
+  osg::ref_ptr<osg::Texture2D> texture;  // what the camera's framebuffer object resolves into
+  osg::ref_ptr<osg::Image> target;       // its pixels, read back after each frame
   std::unique_ptr<Scene> scene;
   Image image;
+  int scale = 1;  // supersampling: drawn at scale x the image size
   osg::Matrixd view, projection;
 };
 
 Renderer::Renderer(const RenderOptions& options) : impl_(std::make_unique<Impl>()), options_(options) {
-  if (options.width < 16 || options.height < 16 || options.width > 8192 || options.height > 8192)
-    throw std::invalid_argument("image size must be between 16x16 and 8192x8192");
-  impl_->context = new OsmesaContext(options.width, options.height);
-  impl_->scene = std::make_unique<Scene>(options, options.width, options.height);
+  RenderOptions checked = options;
+  checked.setSize(options.width, options.height);  // throws for a bad size or sample count
+  checked.setMsaa(options.msaa);
+  // Anti-aliasing by supersampling on an ordered grid: drawn at scale x
+  // scale the size and averaged down. (OSG's multisampled framebuffer object
+  // is refused by OSMesa's llvmpipe as an incomplete attachment.)
+  impl_->scale = options.msaa == 0 ? 1 : options.msaa <= 4 ? 2 : 3;
+  while (impl_->scale > 1 && impl_->scale * std::max(options.width, options.height) > 8192) --impl_->scale;
+  const int w = options.width * impl_->scale, h = options.height * impl_->scale;
+  impl_->context = new OsmesaContext(w, h);
+  impl_->scene = std::make_unique<Scene>(options, options.width, options.height, impl_->scale);
   impl_->viewer = new osgViewer::Viewer;
   osgViewer::Viewer& v = *impl_->viewer;
   v.setThreadingModel(osgViewer::Viewer::SingleThreaded);
   v.setKeyEventSetsDone(0);
   osg::Camera* cam = v.getCamera();
   cam->setGraphicsContext(impl_->context);
-  cam->setViewport(0, 0, options.width, options.height);
-  cam->setDrawBuffer(GL_FRONT);
-  cam->setReadBuffer(GL_FRONT);
+  cam->setViewport(0, 0, w, h);
+  cam->setRenderTargetImplementation(osg::Camera::FRAME_BUFFER_OBJECT);
+  impl_->target = new osg::Image;
+  impl_->target->allocateImage(w, h, 1, GL_RGBA, GL_UNSIGNED_BYTE);
+  impl_->texture = new osg::Texture2D;
+  impl_->texture->setTextureSize(w, h);
+  impl_->texture->setInternalFormat(GL_RGBA8);
+  impl_->texture->setSourceFormat(GL_RGBA);
+  impl_->texture->setSourceType(GL_UNSIGNED_BYTE);
+  impl_->texture->setFilter(osg::Texture::MIN_FILTER, osg::Texture::NEAREST);
+  impl_->texture->setFilter(osg::Texture::MAG_FILTER, osg::Texture::NEAREST);
+  cam->attach(osg::Camera::COLOR_BUFFER, impl_->texture.get());
+  cam->setFinalDrawCallback(new ReadTexture(impl_->texture.get(), impl_->target.get()));
   cam->setClearColor(osg::Vec4(0.93f, 0.93f, 0.95f, 1));
   cam->setComputeNearFarMode(osg::CullSettings::DO_NOT_COMPUTE_NEAR_FAR);
-  v.setLightingMode(osg::View::HEADLIGHT);
+  v.setLightingMode(osg::View::NO_LIGHT);  // the scene's key light instead of a headlight
   v.setSceneData(impl_->scene->root());
+  impl_->scene->attachShadows();
   v.realize();
   impl_->image.width = options.width;
   impl_->image.height = options.height;
@@ -71,48 +110,15 @@ Renderer::Renderer(const RenderOptions& options) : impl_(std::make_unique<Impl>(
 Renderer::~Renderer() = default;
 
 const Image& Renderer::render(const plugin::Simulation& sim) {
-  impl_->scene->update(sim);
-  const core::WorldConfig& cfg = sim.world().config();
-  const double cx = (cfg.minX + cfg.maxX) / 2, cy = (cfg.minY + cfg.maxY) / 2;
-  const double sx = cfg.maxX - cfg.minX, sy = cfg.maxY - cfg.minY, size = std::max(sx, sy);
-  const double aspect = double(options_.width) / options_.height;
+  const CameraPose pose = cameraPose(options_, sim);
+  impl_->scene->update(sim, pose.unitsPerPixel);
+  impl_->view = pose.view;
+  impl_->projection = pose.projection;
   osg::Camera* cam = impl_->viewer->getCamera();
-  switch (options_.camera.kind) {
-    case CameraSpec::Kind::top: {
-      // The whole arena, north up, square cells whatever the aspect; a strip
-      // above it keeps the HUD line off the picture.
-      const double hud = options_.hud ? 26.0 / options_.height : 0.0;
-      const double aw = sx * 1.02, ah = sy * 1.02;
-      double h = ah / (1 - hud), w = h * aspect;
-      if (w < aw) {
-        w = aw;
-        h = w / aspect;
-      }
-      const double bottom = -ah / 2 - (h * (1 - hud) - ah) / 2;  // arena centred below the strip
-      impl_->projection = osg::Matrixd::ortho(-w / 2, w / 2, bottom, bottom + h, 1, 4 * size);
-      impl_->view = osg::Matrixd::lookAt(osg::Vec3d(cx, cy, 2 * size), osg::Vec3d(cx, cy, 0), osg::Vec3d(0, 1, 0));
-      break;
-    }
-    case CameraSpec::Kind::perspective: {
-      const osg::Vec3d eye(cx - 0.55 * size, cy - 0.75 * size, 0.75 * size);
-      impl_->projection = osg::Matrixd::perspective(40, aspect, 1, 5 * size);
-      impl_->view = osg::Matrixd::lookAt(eye, osg::Vec3d(cx, cy, 0), osg::Vec3d(0, 0, 1));
-      break;
-    }
-    case CameraSpec::Kind::follow: {
-      if (options_.camera.agent < 0 || options_.camera.agent >= static_cast<int>(sim.agents().size()))
-        throw std::invalid_argument("follow camera: no agent " + std::to_string(options_.camera.agent));
-      const core::Vec2 p = sim.agents()[static_cast<std::size_t>(options_.camera.agent)].position(sim.world());
-      impl_->projection = osg::Matrixd::perspective(50, aspect, 0.3, 4 * size);
-      impl_->view = osg::Matrixd::lookAt(osg::Vec3d(p.x, p.y - 9, 7), osg::Vec3d(p.x, p.y, 0.5), osg::Vec3d(0, 0, 1));
-      break;
-    }
-  }
   cam->setProjectionMatrix(impl_->projection);
   cam->setViewMatrix(impl_->view);
   impl_->viewer->frame();
-  const auto& px = impl_->context->pixels();
-  impl_->image.rgba.assign(px.begin(), px.end());
+  downsample(impl_->target->data(), impl_->scale, impl_->image);
   return impl_->image;
 }
 

@@ -203,6 +203,10 @@ class ConstructionWorld final : public plugin::WorldPlugin, public vc::Site {
   // and on request the data line: each attached block's faces coloured by
   // side state (Figure 10) along its top edges.
   void visuals(const plugin::VisualRequest& request, plugin::Visuals& out) const override {
+    out.unit = "ft";
+    out.legend = {{"free block", kFree}, {"structure", kAttached}};
+    if (request.dataline)
+      out.legend.insert(out.legend.end(), {{"side: attachable", {0.1f, 0.85f, 0.1f, 1}}, {"side: forbidden", {0.9f, 0.1f, 0.1f, 1}}});
     const float h = static_cast<float>(blockSize_ / 2);
     for (vc::Cell c : shape_.cells())
       out.quads.push_back({cellCentre(c), {h * 0.96, h * 0.96}, 0.002, {0.82f, 0.82f, 0.86f, 1}});

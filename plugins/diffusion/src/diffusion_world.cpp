@@ -91,6 +91,8 @@ class DiffusionWorld final : public plugin::WorldPlugin {
   // A light floor, so dark obstacles and blue robots stand out in pictures.
   void visuals(const plugin::VisualRequest&, plugin::Visuals& out) const override {
     out.quads.push_back({{0, 0}, {width_ / 2, depth_ / 2}, 0.001, {0.9f, 0.89f, 0.85f, 1}});
+    out.unit = "m";
+    out.legend = {{"box obstacle", kBox}, {"cylinder obstacle", kCylinder}};
   }
 
   bool hasGoal() const override { return false; }

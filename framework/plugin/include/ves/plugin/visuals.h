@@ -25,9 +25,16 @@ struct VisualRequest {
   bool dataline = false;  // block-side states (thesis Figure 10)
 };
 
+struct VisualLegendEntry {  // a colour the world gives its things, and its name
+  std::string name;
+  core::Colour colour;
+};
+
 struct Visuals {
   std::vector<VisualQuad> quads;
   std::vector<VisualSegment> segments;
+  std::vector<VisualLegendEntry> legend;  // e.g. "free block" white, "structure" dark grey
+  std::string unit;                       // the world's length unit, for scale bars ("ft", "m")
 };
 
 }  // namespace ves::plugin

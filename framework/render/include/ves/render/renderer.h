@@ -8,24 +8,10 @@
 
 #include "ves/core/vec2.h"
 #include "ves/plugin/simulation.h"
+#include "ves/render/render_options.h"
 #include "ves/render/image.h"
 
 namespace ves::render {
-
-struct CameraSpec {
-  enum class Kind { top, perspective, follow } kind = Kind::top;
-  int agent = 0;  // for follow
-  // "top", "perspective", "follow" or "follow:N"; throws std::invalid_argument.
-  static CameraSpec parse(const std::string& text);
-};
-
-struct RenderOptions {
-  int width = 640, height = 480;
-  CameraSpec camera;
-  bool dataline = false, rays = false, forces = false, hud = true;
-  // "dataline,rays,forces" (any subset); throws std::invalid_argument.
-  void parseOverlays(const std::string& list);
-};
 
 class Renderer {
  public:

@@ -1,0 +1,40 @@
+#pragma once
+// What is drawn over the picture in pixels: the HUD (frame, simulated time,
+// blocks placed, agents) on a panel legible over any background, the legend
+// (behaviour modes and the world's things), and the top view's scale bar.
+#include <osg/Camera>
+#include <osg/Geode>
+#include <osg/Geometry>
+#include <osgText/Text>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "ves/plugin/simulation.h"
+#include "ves/plugin/visuals.h"
+#include "ves/render/render_options.h"
+
+namespace ves::render {
+
+class ScreenPanels {
+ public:
+  ScreenPanels(const RenderOptions& options, int width, int height);
+  osg::Camera* node() const { return camera_.get(); }
+  void update(const plugin::Simulation& sim, const plugin::Visuals& visuals, double unitsPerPixel,
+              const std::set<std::string>& modes);
+
+ private:
+  osgText::Text* text(const std::string& s, float x, float y, float size = 14.0f);
+  void quad(float x0, float y0, float x1, float y1, const osg::Vec4& colour);
+  void panelBehind(float x0, float y0, float x1, float y1);
+
+  RenderOptions options_;
+  int width_, height_;
+  osg::ref_ptr<osg::Camera> camera_;
+  osg::ref_ptr<osg::Geode> geode_;
+  osg::ref_ptr<osg::Geometry> quads_;
+  std::vector<osg::ref_ptr<osgText::Text>> texts_;
+  std::size_t used_ = 0;
+};
+
+}  // namespace ves::render
