@@ -53,8 +53,24 @@ r = run(a.ves, "run", scenario, "--set", "agents.count=2", "--frames-max", "100"
         "--camera", "perspective")
 checks.check(png_size(big) == (1280, 720), f"--size 1280x720 perspective: {png_size(big)} {r.stderr}")
 
+# A scenario's <render> sets the defaults; the command line overrides each.
+text = open(scenario).read()
+with_render = os.path.join(tmp, "with-render.xml")
+open(with_render, "w").write(text.replace("</scenario>", '  <render camera="perspective:az=90,el=30" width="320" height="200" '
+                                      'overlays="legend,ids" msaa="0" shadows="false"/>\n</scenario>'))
+for extra, size in [([], (320, 200)), (["--size", "160x100"], (160, 100))]:
+    out = os.path.join(tmp, f"render-{size[0]}.png")
+    r = run(a.ves, "run", with_render, "--frames-max", "30", "--snapshot", out, *extra)
+    checks.check(r.returncode in (0, 1) and png_size(out) == size, f"<render> defaults {extra}: {png_size(out)} {r.stderr}")
+bad_render = os.path.join(tmp, "bad-render.xml")
+open(bad_render, "w").write(open(with_render).read().replace('overlays="legend,ids"', 'overlays="smoke"'))
+r = run(a.ves, "run", bad_render, "--frames-max", "30", "--snapshot", os.path.join(tmp, "never.png"))
+checks.check(r.returncode == 2 and "bad-render.xml:" in r.stderr and "smoke" in r.stderr and not os.path.exists(os.path.join(tmp, "never.png")),
+             f"a bad <render> names its file and line: {r.stderr}")
+
 for bad, what in [(["--camera", "sideways"], "camera"), (["--size", "12x"], "--size"), (["--overlay", "smoke"], "overlay"),
-                  (["--camera", "follow:99"], "only 24 agents")]:
+                  (["--camera", "follow:99"], "only 24 agents"), (["--msaa", "3"], "msaa"), (["--shadows", "maybe"], "--shadows"),
+                  (["--camera", "perspective:el=0"], "el must be")]:
     out = os.path.join(tmp, "bad.png")
     r = run(a.ves, "run", scenario, "--snapshot", out, *bad)
     checks.check(r.returncode == 2 and what in r.stderr and len(r.stderr.strip().splitlines()) == 1, f"{bad}: {r.stderr}")
