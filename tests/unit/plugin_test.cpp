@@ -202,3 +202,31 @@ TEST(ParameterCatalogue, EveryPathSetsItsOwnAttribute) {
   const open::Element doc = plugin::parametersDocument("thesis-testcase", list);
   EXPECT_NO_THROW(reader.readString(open::toXml(doc), "parameters", "parameters"));
 }
+
+// Bullet's state saved and loaded back into the same world (every body out
+// and in again, the broadphase and contacts rebuilt from the bytes) steps on
+// exactly as the world that was left alone.
+TEST(PhysicsCheckpoint, ReloadedWorldStepsOnBitForBit) {
+  // A crowded world, where agents shove each other and the blocks all the time.
+  for (std::uint64_t frame : {300u, 777u, 1200u}) {
+    plugin::Simulation a(thesis({"run.seed=2", "agents.count=200"}), registry()), b(thesis({"run.seed=2", "agents.count=200"}), registry());
+    // From the frame on, the first moment bodies touch: contacts with their
+    // warm-start impulses must come back too.
+    std::uint64_t f = 0;
+    while (f < frame || a.world().physics().contactPoints() == 0) a.step(), b.step(), ++f;
+    ASSERT_LT(f, frame + 20000);
+    ASSERT_EQ(a.world().physics().checkpointProblem(), "");
+    const std::string bytes = a.world().physics().saveState();
+    a.world().physics().loadState(bytes);
+    EXPECT_EQ(a.world().physics().contactPoints(), b.world().physics().contactPoints());
+    EXPECT_TRUE(a.world().physics().saveState() == bytes) << "saved again at once: the same bytes";
+    for (int i = 0; i < 600; ++i) a.step(), b.step();
+    const auto& ea = a.world().entities();
+    const auto& eb = b.world().entities();
+    int differ = 0;
+    for (core::EntityId id = 0; id < ea.size(); ++id)
+      differ += ea[id].box.x != eb[id].box.x || ea[id].box.y != eb[id].box.y || ea[id].box.yaw != eb[id].box.yaw;
+    EXPECT_EQ(differ, 0) << "from frame " << frame;
+    EXPECT_EQ(a.worldPlugin().progress(), b.worldPlugin().progress());
+  }
+}

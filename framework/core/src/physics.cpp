@@ -1,58 +1,14 @@
 #include "ves/core/physics.h"
 
-#include <btBulletDynamicsCommon.h>
-
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "physics_impl.h"
+
 namespace ves::core {
-
-// Collision groups. Motion is planar (z locked by the linear factor), so floor
-// contacts would carry no information and cost a manifold per box; the floor is
-// a static body that boxes do not collide with, and floor friction acts as
-// linear damping on the boxes instead.
-enum : int { kGroupGround = 1 << 6, kGroupBox = 1 << 7, kGroupStatic = 1 << 8 };
-
-struct Physics::Impl {
-  btDefaultCollisionConfiguration config;
-  btCollisionDispatcher dispatcher{&config};
-  // Sweep and prune for worlds up to 8,192 bodies: motion is coherent
-  // (agents move a fraction of a foot a frame), so its sorted axes change
-  // little each step, where the dynamic tree rebuilt its leaves for every
-  // moving box every frame. Beyond, Bullet's dynamic AABB tree (its default).
-  // No ray accelerator: VES casts its rays on its own grid (Bullet rayTest still
-  // works, by testing every object, for the tests that compare with it).
-  std::unique_ptr<btBroadphaseInterface> broadphase;
-  btSequentialImpulseConstraintSolver solver;
-  std::unique_ptr<btDiscreteDynamicsWorld> worldPtr;
-  btDiscreteDynamicsWorld& world;
-
-  Impl(std::size_t capacity, Broadphase kind)
-      : broadphase(kind == Broadphase::dynamicTree ? std::make_unique<btDbvtBroadphase>() : makeBroadphase(capacity)),
-        worldPtr(std::make_unique<btDiscreteDynamicsWorld>(&dispatcher, broadphase.get(), &solver, &config)),
-        world(*worldPtr) {}
-  ~Impl() { worldPtr.reset(); }
-
-  static std::unique_ptr<btBroadphaseInterface> makeBroadphase(std::size_t capacity) {
-    const btVector3 lo(-4096, -4096, -64), hi(4096, 4096, 64);
-    // Measured (diffusion world, 1 thread): at 1,205 bodies sweep and prune
-    // ran 570 frames/s to the tree's 458; at 12,005 bodies the tree was ahead
-    // (23 to 21 frames/s) and built the world in a fraction of the time
-    // (inserting into sorted axes is linear per body).
-    constexpr std::size_t kShortHandles = 8192;
-    const std::size_t handles = std::max<std::size_t>(capacity, 1024);
-    if (handles <= kShortHandles)
-      return std::make_unique<btAxisSweep3>(lo, hi, static_cast<unsigned short>(handles), nullptr, true);
-    return std::make_unique<btDbvtBroadphase>();
-  }
-  std::vector<std::unique_ptr<btCollisionShape>> shapes;
-  std::vector<std::unique_ptr<btRigidBody>> bodies;
-  std::vector<bool> inWorld;
-  std::vector<BoxBody> specs;
-};
 
 static btTransform transformOf(double x, double y, double z, double yaw) {
   btTransform t;
@@ -112,6 +68,7 @@ int Physics::addBox(const BoxBody& s) {
   } else {
     impl_->world.addRigidBody(body.get(), kGroupStatic, kGroupBox);
   }
+  impl_->tensorFrom.emplace_back();
   impl_->shapes.push_back(std::move(shape));
   impl_->bodies.push_back(std::move(body));
   impl_->inWorld.push_back(true);
@@ -124,7 +81,9 @@ void Physics::addGround(double z) {
   auto shape = std::make_unique<btStaticPlaneShape>(btVector3(0, 0, 1), btScalar(z));
   btRigidBody::btRigidBodyConstructionInfo info(0, nullptr, shape.get());
   auto body = std::make_unique<btRigidBody>(info);
+  body->setUserIndex(static_cast<int>(impl_->bodies.size()));
   impl_->world.addRigidBody(body.get(), kGroupGround, 0);
+  impl_->tensorFrom.emplace_back();
   impl_->shapes.push_back(std::move(shape));
   impl_->bodies.push_back(std::move(body));
   impl_->inWorld.push_back(true);
@@ -149,6 +108,7 @@ void Physics::attachStatic(int id, double x, double y, double yaw) {
   btTransform t = transformOf(x, y, impl_->specs[i].z, yaw);
   b->setWorldTransform(t);
   b->updateInertiaTensor();
+  impl_->tensorFrom[i].reset();
   impl_->world.addRigidBody(b, kGroupStatic, kGroupBox);
   impl_->inWorld[i] = true;
 }
@@ -169,6 +129,10 @@ void Physics::setPose(int id, double x, double y, double yaw) {
   auto i = static_cast<std::size_t>(id);
   btRigidBody* b = impl_->bodies[i].get();
   btTransform t = transformOf(x, y, impl_->specs[i].z, yaw);
+  if (impl_->inWorld[i] && !b->isStaticObject() && !impl_->tensorFrom[i]) {
+    impl_->tensorFrom[i] = b->getWorldTransform();
+    impl_->staleTensors.push_back(id);
+  }
   b->setWorldTransform(t);
   b->setInterpolationWorldTransform(t);
   b->activate(true);
@@ -192,7 +156,16 @@ bool Physics::awake(int id) const {
   return impl_->inWorld[i] && impl_->bodies[i]->isActive() && !impl_->bodies[i]->isStaticObject();
 }
 
-void Physics::step() { impl_->world.stepSimulation(btScalar(timestep_), 0, btScalar(timestep_)); }
+void Physics::step() {
+  impl_->world.stepSimulation(btScalar(timestep_), 0, btScalar(timestep_));
+  // Bodies integrated in this step have a tensor of where they are now.
+  std::erase_if(impl_->staleTensors, [&](int id) {
+    const auto i = static_cast<std::size_t>(id);
+    if (impl_->inWorld[i] && !impl_->bodies[i]->isActive()) return false;
+    impl_->tensorFrom[i].reset();
+    return true;
+  });
+}
 
 Physics::RayResult Physics::rayTest(double x, double y, double z, double dx, double dy, double maxDistance) const {
   const btVector3 from{btScalar(x), btScalar(y), btScalar(z)};

@@ -4,6 +4,7 @@
 // parse them.
 #include <cstddef>
 #include <memory>
+#include <string>
 
 namespace ves::core {
 
@@ -65,6 +66,16 @@ class Physics {
   RayResult rayTest(double x, double y, double z, double dx, double dy, double maxDistance) const;
 
   double timestep() const { return timestep_; }
+
+  // Checkpoints: Bullet's whole state as bytes (bodies, the sweep-and-prune
+  // axes and handles, the pair cache in its order, every contact manifold with
+  // its points), so that a world rebuilt from the same scenario and given
+  // them steps exactly as the saved one would have. Empty: it can be saved;
+  // else why not (the dynamic tree broadphase, round bodies).
+  std::string checkpointProblem() const;
+  int contactPoints() const;  // points in all contact manifolds now (tests look for worlds in contact)
+  std::string saveState() const;
+  void loadState(const std::string& bytes);  // throws std::runtime_error for a state of another world
 
  private:
   struct Impl;
