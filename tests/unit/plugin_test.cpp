@@ -10,6 +10,7 @@
 #include "ves/open/scenario_loader.h"
 #include "ves/open/parameter_path.h"
 #include "ves/open/xml_writer.h"
+#include "ves/plugin/checkpoint.h"
 #include "ves/plugin/loader.h"
 #include "ves/plugin/parameter_catalogue.h"
 #include "ves/plugin/registry.h"
@@ -228,5 +229,37 @@ TEST(PhysicsCheckpoint, ReloadedWorldStepsOnBitForBit) {
       differ += ea[id].box.x != eb[id].box.x || ea[id].box.y != eb[id].box.y || ea[id].box.yaw != eb[id].box.yaw;
     EXPECT_EQ(differ, 0) << "from frame " << frame;
     EXPECT_EQ(a.worldPlugin().progress(), b.worldPlugin().progress());
+  }
+}
+
+// A world restored from a checkpoint at frame F continues exactly as the one
+// that was never stopped: every entity's pose and the event log, at the end.
+TEST(Checkpoint, RestoredWorldContinuesExactly) {
+  static open::DocumentReader reader(open::defaultSchemaFile());
+  for (const char* file : {"thesis-testcase.xml", "cross-41.xml"}) {
+    const open::Scenario sc = open::loadScenario(reader, std::string(VES_SOURCE_DIR) + "/xml/scenarios/" + file, {"run.seed=3"});
+    for (std::uint64_t f : {1u, 700u, 2100u}) {
+      plugin::Simulation a(sc, registry());
+      for (std::uint64_t i = 0; i < f; ++i) a.step();
+      ASSERT_EQ(plugin::checkpointProblem(a), "");
+      const open::Element doc = plugin::saveCheckpoint(a, sc.toElement());
+      const open::Element parsed = reader.readString(open::toXml(doc), "checkpoint", "checkpoint");
+      open::Scenario again = open::Scenario::fromElement(plugin::checkpointScenario(parsed));
+      again.directory = sc.directory;
+      plugin::Simulation b(again, registry());
+      plugin::restoreCheckpoint(b, parsed);
+      EXPECT_EQ(b.frame(), f);
+      for (int i = 0; i < 3000 && !a.completed(); ++i) a.step(), b.step();
+      EXPECT_EQ(a.frame(), b.frame()) << file << " from " << f;
+      int differ = 0;
+      for (core::EntityId id = 0; id < a.world().entities().size(); ++id) {
+        const auto &ea = a.world().entities()[id].box, &eb = b.world().entities()[id].box;
+        differ += ea.x != eb.x || ea.y != eb.y || ea.yaw != eb.yaw;
+      }
+      EXPECT_EQ(differ, 0) << file << " from " << f;
+      ASSERT_EQ(a.world().log().events().size(), b.world().log().events().size()) << file << " from " << f;
+      for (std::size_t k = 0; k < a.world().log().events().size(); ++k)
+        EXPECT_EQ(a.world().log().events()[k].frame, b.world().log().events()[k].frame);
+    }
   }
 }

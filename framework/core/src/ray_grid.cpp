@@ -1,6 +1,7 @@
 #include "ves/core/ray_grid.h"
 
 #include <algorithm>
+#include <stdexcept>
 #include <cmath>
 #include <limits>
 
@@ -66,6 +67,16 @@ void RayGrid::insert(EntityId id, const Footprint& box) {
   listed_.push_back(id);
   spans_[id] = spanOf(box);
   add(id, spans_[id]);
+}
+
+void RayGrid::restoreCells(const EntityStore& store, std::vector<std::vector<EntityId>> cells) {
+  if (cells.size() != cells_.size()) throw std::runtime_error("the saved ray grid has another number of cells");
+  for (const auto& list : cells)
+    for (EntityId id : list)
+      if (id >= spans_.size()) throw std::runtime_error("the saved ray grid lists an entity that does not exist");
+  ++generation_;
+  cells_ = std::move(cells);
+  for (EntityId id : listed_) spans_[id] = spanOf(store[id].box);
 }
 
 void RayGrid::update(EntityId id, const Footprint& box) {

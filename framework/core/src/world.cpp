@@ -1,6 +1,9 @@
 #include "ves/core/world.h"
 
 #include <algorithm>
+#include <stdexcept>
+
+#include "physics_state.h"
 
 namespace ves::core {
 
@@ -101,6 +104,89 @@ void World::step() {
     }
     for (Named& s : systems_[static_cast<std::size_t>(p)]) s.run(*this);
   }
+}
+
+namespace {
+constexpr std::uint32_t kWorldMagic = 0x56455357;  // "VESW"
+
+void putText(ByteWriter& w, const std::string& s) {
+  w.put(static_cast<std::uint32_t>(s.size()));
+  w.putBytes(s.data(), s.size());
+}
+std::string getText(ByteReader& r) {
+  const auto n = r.get<std::uint32_t>();
+  if (n > (1u << 26)) throw std::runtime_error("a saved text is impossibly long");
+  std::string s(n, '\0');
+  r.getBytes(s.data(), n);
+  return s;
+}
+}  // namespace
+
+std::string World::saveState() const {
+  ByteWriter w;
+  w.put(kWorldMagic);
+  w.put(frame_);
+  w.put(static_cast<std::uint32_t>(entities_.size()));
+  for (const Entity& e : entities_) w.put(e);
+  w.put(static_cast<std::uint32_t>(dynamic_.size()));
+  for (EntityId id : dynamic_) w.put(id);
+  const auto& cells = grid_.cellLists();
+  w.put(static_cast<std::uint32_t>(cells.size()));
+  for (const auto& list : cells) {
+    w.put(static_cast<std::uint32_t>(list.size()));
+    for (EntityId id : list) w.put(id);
+  }
+  w.put(static_cast<std::uint32_t>(log_.events().size()));
+  for (const Event& e : log_.events()) {
+    w.put(e.frame);
+    putText(w, e.kind);
+    w.put(e.agent);
+    w.put(e.entity);
+    w.put(e.cellX);
+    w.put(e.cellY);
+    putText(w, e.detail);
+  }
+  putText(w, physics_.saveState());
+  return std::move(w.bytes());
+}
+
+void World::loadState(const std::string& bytes) {
+  ByteReader r(bytes);
+  if (r.get<std::uint32_t>() != kWorldMagic) throw std::runtime_error("not a VES world state");
+  const auto frame = r.get<std::uint64_t>();
+  if (r.get<std::uint32_t>() != entities_.size()) throw std::runtime_error("the saved world has another number of entities");
+  for (EntityId id = 0; id < entities_.size(); ++id) {
+    const Entity e = r.get<Entity>();
+    if (e.body != entities_[id].body) throw std::runtime_error("the saved world's entities do not match this scenario's");
+    entities_[id] = e;
+  }
+  std::vector<EntityId> dynamic(r.get<std::uint32_t>());
+  for (EntityId& id : dynamic) {
+    id = r.get<EntityId>();
+    if (id >= entities_.size()) throw std::runtime_error("the saved world names an entity that does not exist");
+  }
+  std::vector<std::vector<EntityId>> cells(r.get<std::uint32_t>());
+  for (auto& list : cells) {
+    list.resize(r.get<std::uint32_t>());
+    for (EntityId& id : list) id = r.get<EntityId>();
+  }
+  std::vector<Event> events(r.get<std::uint32_t>());
+  for (Event& e : events) {
+    e.frame = r.get<std::uint64_t>();
+    e.kind = getText(r);
+    e.agent = r.get<int>();
+    e.entity = r.get<EntityId>();
+    e.cellX = r.get<int>();
+    e.cellY = r.get<int>();
+    e.detail = getText(r);
+  }
+  const std::string physics = getText(r);
+  if (!r.done()) throw std::runtime_error("the saved world has bytes left over");
+  grid_.restoreCells(entities_, std::move(cells));
+  physics_.loadState(physics);
+  dynamic_ = std::move(dynamic);
+  log_.replace(std::move(events));
+  frame_ = frame;
 }
 
 }  // namespace ves::core

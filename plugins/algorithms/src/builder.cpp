@@ -8,6 +8,7 @@
 
 #include "ves/construction/perimeter_follower.h"
 #include "ves/construction/site.h"
+#include "ves/plugin/plugin_state.h"
 #include "ves/plugin/register.h"
 
 namespace ves::plugins::algorithms {
@@ -101,6 +102,53 @@ class Builder final : public plugin::Controller {
     if (noHeadway(det, ctx.world.frame())) return startEscape(ctx.world.frame(), pos);
     double gain = det ? 1.0 + siteGain_ / std::max(det->distance * det->distance, 1e-6) : 1.0;
     navigate(ctx, pos, det, gain, det && det->distance <= slowRadius_ ? slowSpeed_ : speed_);
+  }
+
+  bool savesState() const override { return true; }
+  void saveState(plugin::PluginState& s) const override {
+    follower_.saveState(s);
+    s.put("escape", escape_);
+    s.put("escape-heading", escapeHeading_);
+    s.put("stall-check", stallCheck_);
+    s.put("trap-centre", trapCentre_);
+    s.put("trap-since", trapSince_);
+    s.put("escape-rng", escapeRng_);
+    s.put("wander-rng", wanderRng_);
+    s.put("searching", searching_);
+    s.put("search-since", searchSince_);
+    s.put("wander-since", wanderSince_);
+    if (wander_) s.put("wander", *wander_);
+    s.put("closest", closest_);
+    s.put("docks", docks_);
+    s.put("closest-since", closestSince_);
+    s.put("fetching", static_cast<std::uint64_t>(fetching_));
+    s.put("fetch-since", fetchSince_);
+    s.put("heading", heading_);
+    s.put("building", building_);
+    s.put("cooldown", cooldown_);
+  }
+  void loadState(const plugin::PluginState& s) override {
+    follower_.loadState(s);
+    escape_ = static_cast<int>(s.integer("escape"));
+    escapeHeading_ = s.vec2("escape-heading");
+    stallCheck_ = s.vec2("stall-check");
+    trapCentre_ = s.vec2("trap-centre");
+    trapSince_ = s.natural("trap-since");
+    s.rng("escape-rng", escapeRng_);
+    s.rng("wander-rng", wanderRng_);
+    searching_ = s.boolean("searching");
+    searchSince_ = s.natural("search-since");
+    wanderSince_ = s.natural("wander-since");
+    wander_.reset();
+    if (s.has("wander")) wander_ = s.vec2("wander");
+    closest_ = s.real("closest");
+    docks_ = static_cast<int>(s.integer("docks"));
+    closestSince_ = s.natural("closest-since");
+    fetching_ = static_cast<EntityId>(s.natural("fetching"));
+    fetchSince_ = s.natural("fetch-since");
+    heading_ = s.vec2("heading");
+    building_ = s.boolean("building");
+    cooldown_ = static_cast<int>(s.integer("cooldown"));
   }
 
  private:

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "ves/construction/structure.h"
+#include "ves/plugin/plugin_state.h"
 #include "ves/plugin/register.h"
 
 namespace ves::plugins::algorithms {
@@ -69,6 +70,54 @@ class CommunicatingBlocks final : public vc::Structure {
     int i = blockIndex(block);
     if (i < 0) return vc::SideState::notAttachable;
     return blocks_[static_cast<std::size_t>(i)].sides[static_cast<int>(face)];
+  }
+
+  bool savesState() const override { return true; }
+  void saveState(plugin::PluginState& s) const override {
+    s.put("blocks", static_cast<std::uint64_t>(blocks_.size()));
+    for (std::size_t i = 0; i < blocks_.size(); ++i) {
+      const Block& b = blocks_[i];
+      const std::string k = "block" + std::to_string(i) + ".";
+      s.put(k + "cell-x", b.cell.x);
+      s.put(k + "cell-y", b.cell.y);
+      std::string known(b.known.begin(), b.known.end());
+      for (char& c : known) c = c ? '1' : '0';
+      s.put(k + "known", known);
+      for (int f = 0; f < 4; ++f) s.put(k + "side" + std::to_string(f), static_cast<int>(b.sides[f]));
+    }
+    s.put("messages", static_cast<std::uint64_t>(messages_.size()));
+    for (std::size_t i = 0; i < messages_.size(); ++i) {
+      const Message& m = messages_[i];
+      const std::string k = "message" + std::to_string(i) + ".";
+      s.put(k + "to", m.to);
+      s.put(k + "from", m.from);
+      s.put(k + "cell", m.cell);
+      s.put(k + "due", m.due);
+    }
+  }
+  void loadState(const plugin::PluginState& s) override {
+    blocks_.clear();
+    blockAt_.assign(static_cast<std::size_t>(shape_.boxCells()), -1);
+    const std::uint64_t n = s.natural("blocks");
+    for (std::uint64_t i = 0; i < n; ++i) {
+      const std::string k = "block" + std::to_string(i) + ".";
+      Block b;
+      b.cell = {static_cast<int>(s.integer(k + "cell-x")), static_cast<int>(s.integer(k + "cell-y"))};
+      const std::string& known = s.text(k + "known");
+      if (known.size() != static_cast<std::size_t>(shape_.boxCells()) || shape_.index(b.cell) < 0)
+        throw std::runtime_error("state of block " + std::to_string(i) + " does not fit the shape");
+      for (char ch : known) b.known.push_back(ch == '1');
+      for (int f = 0; f < 4; ++f) b.sides[f] = static_cast<vc::SideState>(s.integer(k + "side" + std::to_string(f)));
+      blockAt_[static_cast<std::size_t>(shape_.index(b.cell))] = static_cast<int>(blocks_.size());
+      blocks_.push_back(std::move(b));
+    }
+    messages_.clear();
+    const std::uint64_t m = s.natural("messages");
+    for (std::uint64_t i = 0; i < m; ++i) {
+      const std::string k = "message" + std::to_string(i) + ".";
+      messages_.push_back({static_cast<int>(s.integer(k + "to")), static_cast<int>(s.integer(k + "from")),
+                           static_cast<int>(s.integer(k + "cell")), s.natural(k + "due")});
+    }
   }
 
  private:

@@ -20,6 +20,7 @@
 #include <stdexcept>
 
 #include "ves/plugin/agent.h"
+#include "ves/plugin/plugin_state.h"
 #include "ves/plugin/register.h"
 
 namespace ves::plugins::algorithms {
@@ -87,6 +88,17 @@ class VirtualForceField final : public plugin::Avoidance {
     return dir;
   }
 
+  bool savesState() const override { return true; }
+  void saveState(plugin::PluginState& s) const override {
+    s.put("wall-following", wallFollowing_);
+    s.put("last", last_);
+  }
+  void loadState(const plugin::PluginState& s) override {
+    wallFollowing_ = s.boolean("wall-following");
+    last_ = s.vec2("last");
+  }
+
+ private:
   std::string sensorLabel_;
   double repulsion_, alpha_, influence_;
   bool textMode_ = false;

@@ -1,6 +1,8 @@
 // The construction world of the thesis: a walled arena, unit blocks, agents,
 // a seed block and a target shape. It owns the rules of the world: what a
 // pick-up or an attach needs, how a carried block rides, when the run is done.
+#include <algorithm>
+#include <cstdio>
 #include <charconv>
 #include <cmath>
 #include <fstream>
@@ -16,6 +18,7 @@
 #include "ves/construction/structure.h"
 #include "ves/open/document_error.h"
 #include "ves/open/install_layout.h"
+#include "ves/plugin/plugin_state.h"
 #include "ves/plugin/arena.h"
 #include "ves/plugin/register.h"
 #include "ves/plugin/registry.h"
@@ -249,6 +252,53 @@ class ConstructionWorld final : public plugin::WorldPlugin, public vc::Site {
   }
 
   Vec2 cellCentre(vc::Cell c) const { return {c.x * blockSize_, c.y * blockSize_}; }
+
+  // The structure plugin's state goes with the world's (keys "structure.").
+  bool savesState() const override { return structure_->savesState(); }
+  void saveState(plugin::PluginState& s) const override {
+    for (std::size_t e = 0; e < roles_.size(); ++e) s.put("role" + std::to_string(e), static_cast<int>(roles_[e]));
+    s.put("roles", static_cast<std::uint64_t>(roles_.size()));
+    std::vector<std::pair<EntityId, vc::Cell>> cells(cellOfEntity_.begin(), cellOfEntity_.end());
+    std::sort(cells.begin(), cells.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    std::string text;
+    for (const auto& [e, c] : cells) text += (text.empty() ? "" : " ") + std::to_string(e) + ":" + std::to_string(c.x) + "," + std::to_string(c.y);
+    s.put("cells", text);
+    s.put("filled", plugin::idList(filled_));
+    s.put("filled-count", filledCount_);
+    s.put("carrying", plugin::idList(carrying_));
+    std::string scores;
+    for (int v : score_) scores += (scores.empty() ? "" : " ") + std::to_string(v);
+    s.put("scores", scores);
+    plugin::PluginState inner;
+    structure_->saveState(inner);
+    for (const auto& [k, v] : inner.entries()) s.put("structure." + k, v);
+  }
+  void loadState(const plugin::PluginState& s) override {
+    const std::uint64_t n = s.natural("roles");
+    roles_.assign(n, Role::none);
+    for (std::size_t e = 0; e < n; ++e) roles_[e] = static_cast<Role>(s.integer("role" + std::to_string(e)));
+    cellOfEntity_.clear();
+    std::istringstream cells(s.text("cells"));
+    for (std::string item; cells >> item;) {
+      unsigned long e = 0;
+      int x = 0, y = 0;
+      if (std::sscanf(item.c_str(), "%lu:%d,%d", &e, &x, &y) != 3) throw std::runtime_error("state value 'cells' is malformed");
+      cellOfEntity_[static_cast<EntityId>(e)] = {x, y};
+    }
+    const auto filled = plugin::idList(s.text("filled")), carrying = plugin::idList(s.text("carrying"));
+    if (filled.size() != filled_.size() || carrying.size() != carrying_.size())
+      throw std::runtime_error("the world state is for another shape or agent count");
+    filled_ = filled;
+    carrying_ = carrying;
+    filledCount_ = static_cast<int>(s.integer("filled-count"));
+    std::istringstream scores(s.text("scores"));
+    for (int& v : score_)
+      if (!(scores >> v)) throw std::runtime_error("state value 'scores' is malformed");
+    plugin::PluginState inner;
+    for (const auto& [k, v] : s.entries())
+      if (k.rfind("structure.", 0) == 0) inner.setEntry(k.substr(10), v);
+    structure_->loadState(inner);
+  }
 
  private:
   struct PickUp { int agent; EntityId block; };

@@ -96,4 +96,21 @@ PerimeterFollower::Step PerimeterFollower::step(const core::World& w, Site& site
   return out;
 }
 
+void PerimeterFollower::saveState(plugin::PluginState& s) const {
+  s.put("follow.dock-target", static_cast<std::uint64_t>(dockTarget_));
+  s.put("follow.had-contact", hadContact_);
+  s.put("follow.lost", lost_);
+  s.put("follow.face", static_cast<int>(face_));
+  s.put("follow.asked", static_cast<std::uint64_t>(asked_.first));
+  s.put("follow.asked-face", static_cast<int>(asked_.second));
+}
+
+void PerimeterFollower::loadState(const plugin::PluginState& s) {
+  dockTarget_ = static_cast<core::EntityId>(s.natural("follow.dock-target"));
+  hadContact_ = s.boolean("follow.had-contact");
+  lost_ = static_cast<int>(s.integer("follow.lost"));
+  face_ = static_cast<Face>(s.integer("follow.face"));
+  asked_ = {static_cast<core::EntityId>(s.natural("follow.asked")), static_cast<Face>(s.integer("follow.asked-face"))};
+}
+
 }  // namespace ves::construction

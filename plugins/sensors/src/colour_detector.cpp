@@ -13,6 +13,7 @@
 #include <stdexcept>
 
 #include "colour.h"
+#include "ves/plugin/plugin_state.h"
 #include "ves/plugin/agent.h"
 #include "ves/plugin/register.h"
 
@@ -53,6 +54,27 @@ class ColourDetector final : public plugin::DetectorSensor {
   }
 
   std::optional<plugin::Detection> detection() const override { return target_; }
+  bool savesState() const override { return true; }
+  void saveState(plugin::PluginState& s) const override {
+    s.put("angle", angle_);
+    if (target_) {
+      s.put("target", static_cast<std::uint64_t>(target_->entity));
+      s.put("target-position", target_->position);
+      s.put("target-distance", target_->distance);
+    }
+    s.put("last-seen", lastSeen_);
+    s.put("ignored", static_cast<std::uint64_t>(ignored_));
+    s.put("ignore-until", ignoreUntil_);
+  }
+  void loadState(const plugin::PluginState& s) override {
+    angle_ = s.real("angle");
+    target_.reset();
+    if (s.has("target"))
+      target_ = plugin::Detection{static_cast<core::EntityId>(s.natural("target")), s.vec2("target-position"), s.real("target-distance")};
+    lastSeen_ = s.natural("last-seen");
+    ignored_ = static_cast<core::EntityId>(s.natural("ignored"));
+    ignoreUntil_ = s.natural("ignore-until");
+  }
   void forget(std::uint64_t ignoreFrames) override {
     if (target_ && ignoreFrames) {
       ignored_ = target_->entity;

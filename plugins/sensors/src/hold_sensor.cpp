@@ -1,5 +1,6 @@
 // Hold: one short ray straight up from the agent's centre; anything there
 // means the agent is holding a block.
+#include "ves/plugin/plugin_state.h"
 #include "ves/plugin/agent.h"
 #include "ves/plugin/register.h"
 
@@ -22,6 +23,9 @@ class HoldSensor final : public plugin::BinarySensor {
   }
 
   bool active() const override { return active_; }
+  bool savesState() const override { return true; }
+  void saveState(plugin::PluginState& s) const override { s.put("active", active_); }
+  void loadState(const plugin::PluginState& s) override { active_ = s.boolean("active"); }
 
  private:
   double length_;

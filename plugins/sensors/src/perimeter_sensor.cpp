@@ -4,6 +4,7 @@
 // 1 north, 2 west, 3 south).
 #include <algorithm>
 
+#include "ves/plugin/plugin_state.h"
 #include "ves/plugin/agent.h"
 #include "ves/plugin/register.h"
 
@@ -58,6 +59,15 @@ class PerimeterSensor final : public plugin::RaySetSensor {
   }
 
   std::span<const plugin::RayReading> rays() const override { return rays_; }
+  bool savesState() const override { return true; }
+  void saveState(plugin::PluginState& s) const override {
+    plugin::saveRays(s, rays_);
+    s.put("near", plugin::idList(near_));
+  }
+  void loadState(const plugin::PluginState& s) override {
+    plugin::loadRays(s, rays_);
+    near_ = plugin::idList(s.text("near"));
+  }
 
  private:
   double length_, inset_, height_;

@@ -2,6 +2,7 @@
 // single range finder. Agents do not rotate, so the angle is in world axes.
 #include <numbers>
 
+#include "ves/plugin/plugin_state.h"
 #include "ves/plugin/agent.h"
 #include "ves/plugin/register.h"
 
@@ -20,6 +21,9 @@ class RayProximity final : public plugin::RaySetSensor {
   }
 
   std::span<const plugin::RayReading> rays() const override { return {&ray_, 1}; }
+  bool savesState() const override { return true; }
+  void saveState(plugin::PluginState& s) const override { plugin::saveRays(s, {&ray_, 1}); }
+  void loadState(const plugin::PluginState& s) override { plugin::loadRays(s, {&ray_, 1}); }
 
  private:
   double height_;

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "ves/plugin/plugin_state.h"
 #include "ves/plugin/agent.h"
 #include "ves/plugin/register.h"
 
@@ -35,6 +36,11 @@ class SonarRing final : public plugin::RaySetSensor {
   }
 
   std::span<const plugin::RayReading> rays() const override { return rays_; }
+  // Readings are made anew each frame before anyone reads them; they are kept
+  // all the same, so a restored world's first picture shows them.
+  bool savesState() const override { return true; }
+  void saveState(plugin::PluginState& s) const override { plugin::saveRays(s, rays_); }
+  void loadState(const plugin::PluginState& s) override { plugin::loadRays(s, rays_); }
 
  private:
   double range_, height_;

@@ -26,6 +26,7 @@ class EventLog {
     events_.push_back(std::move(e));
   }
   const std::vector<Event>& events() const { return events_; }
+  void replace(std::vector<Event> events) { events_ = std::move(events); }  // a checkpoint's, listeners not told
   void listen(std::function<void(const Event&)> f) { listeners_.push_back(std::move(f)); }
 
  private:

@@ -78,6 +78,11 @@ class RayGrid {
         for (EntityId id : cells_[static_cast<std::size_t>(cy * nx_ + cx)]) f(id);
   }
 
+  // Checkpoints: each cell's list in its order (rays meeting two entities at
+  // one distance take the first listed), and giving them back, with every
+  // entity's cells found again from the store's boxes.
+  const std::vector<std::vector<EntityId>>& cellLists() const { return cells_; }
+  void restoreCells(const EntityStore& store, std::vector<std::vector<EntityId>> cells);
   double cellSize() const { return cell_; }
   int columns() const { return nx_; }
   int rows() const { return ny_; }

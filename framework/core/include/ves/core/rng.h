@@ -2,6 +2,7 @@
 // Seeded random numbers. One root seed per run; every consumer draws from its
 // own stream derived from (root, purpose, index), so adding a sensor or an
 // agent never shifts the numbers another consumer sees.
+#include <array>
 #include <cstdint>
 #include <string_view>
 
@@ -16,6 +17,10 @@ class Rng {
   double uniform();                      // [0, 1)
   double uniform(double lo, double hi);  // [lo, hi)
   std::uint64_t below(std::uint64_t n);  // [0, n), unbiased
+
+  // The stream's whole state, for checkpoints.
+  std::array<std::uint64_t, 4> state() const { return {s_[0], s_[1], s_[2], s_[3]}; }
+  void setState(const std::array<std::uint64_t, 4>& s) { s_[0] = s[0], s_[1] = s[1], s_[2] = s[2], s_[3] = s[3]; }
 
   static constexpr result_type min() { return 0; }
   static constexpr result_type max() { return ~result_type(0); }

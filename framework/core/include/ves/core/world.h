@@ -73,10 +73,18 @@ class World {
   EntityStore& entities() { return entities_; }
   const EntityStore& entities() const { return entities_; }
   Physics& physics() { return physics_; }
+  const Physics& physics() const { return physics_; }
   const RayGrid& grid() const { return grid_; }
   const SeedSequence& seeds() const { return seeds_; }
   EventLog& log() { return log_; }
   const EventLog& log() const { return log_; }
+
+  // Checkpoints: everything the kernel keeps (frame, entity records, the
+  // grid's lists, the event log, Bullet's state) as bytes, and back into a
+  // world built from the same scenario. Throws std::runtime_error for bytes
+  // of another world or cut short.
+  std::string saveState() const;
+  void loadState(const std::string& bytes);
 
   RayHit cast(Vec2 origin, Vec2 direction, double maxDistance, double height, EntityId ignoreA = kNoEntity,
               EntityId ignoreB = kNoEntity) const {

@@ -34,6 +34,9 @@ class Simulation {
   WorldPlugin& worldPlugin() { return *worldPlugin_; }
   const WorldPlugin& worldPlugin() const { return *worldPlugin_; }
   const open::Scenario& scenario() const { return scenario_; }
+  // For checkpoints: which agents had a spin set last frame.
+  const std::vector<std::uint8_t>& spinning() const { return spinning_; }
+  void setSpinning(std::vector<std::uint8_t> s) { spinning_ = std::move(s); }
 
   open::State state(bool running = false) const;
   int threads() const;  // threads the sense and control phases run on

@@ -10,6 +10,7 @@
 
 #include "ves/construction/site.h"
 #include "ves/core/world.h"
+#include "ves/plugin/plugin_state.h"
 #include "ves/plugin/sensor.h"
 
 namespace ves::construction {
@@ -42,6 +43,9 @@ class PerimeterFollower {
   // One frame, from the agent's position and its perimeter rays (group = face).
   Step step(const core::World& world, Site& site, int agent, core::Vec2 position,
             std::span<const plugin::RayReading> perimeter);
+  // For the owning controller's checkpoint (keys prefixed "follow.").
+  void saveState(plugin::PluginState& s) const;
+  void loadState(const plugin::PluginState& s);
 
  private:
   Step move(Face f, double gap) const;

@@ -1,0 +1,59 @@
+#pragma once
+// What a plugin keeps between frames, as named values a checkpoint stores and
+// gives back exactly (reals as hexadecimal floating point, so every bit
+// survives). A plugin that keeps state overrides Plugin::saveState and
+// loadState; one that does not makes `save` refuse (see plugin-authoring.md).
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "ves/core/rng.h"
+#include "ves/core/vec2.h"
+
+namespace ves::plugin {
+
+class PluginState {
+ public:
+  void put(std::string_view key, double v);
+  void put(std::string_view key, std::int64_t v);
+  void put(std::string_view key, std::uint64_t v);
+  void put(std::string_view key, int v) { put(key, static_cast<std::int64_t>(v)); }
+  void put(std::string_view key, std::uint32_t v) { put(key, static_cast<std::uint64_t>(v)); }
+  void put(std::string_view key, bool v);
+  void put(std::string_view key, const std::string& v);
+  void put(std::string_view key, core::Vec2 v);
+  void put(std::string_view key, const core::Rng& v);
+
+  // Each throws std::runtime_error naming the key when it is missing or not of its type.
+  double real(std::string_view key) const;
+  std::int64_t integer(std::string_view key) const;
+  std::uint64_t natural(std::string_view key) const;
+  bool boolean(std::string_view key) const;
+  const std::string& text(std::string_view key) const;
+  core::Vec2 vec2(std::string_view key) const;
+  void rng(std::string_view key, core::Rng& into) const;
+  bool has(std::string_view key) const;
+
+  // As stored in a checkpoint document.
+  const std::vector<std::pair<std::string, std::string>>& entries() const { return entries_; }
+  void setEntry(std::string key, std::string value) { entries_.emplace_back(std::move(key), std::move(value)); }
+
+ private:
+  const std::string& raw(std::string_view key) const;
+  std::vector<std::pair<std::string, std::string>> entries_;
+};
+
+struct RayReading;
+
+// Helpers for what many plugins keep: a sensor's ray readings, entity lists.
+void saveRays(PluginState& s, std::span<const RayReading> rays);
+void loadRays(const PluginState& s, std::span<RayReading> rays);  // as many as were saved, or throws
+std::string idList(const std::vector<std::uint32_t>& ids);
+std::vector<std::uint32_t> idList(const std::string& text);
+
+}  // namespace ves::plugin

@@ -1,0 +1,209 @@
+#include "ves/plugin/checkpoint.h"
+
+#include <array>
+#include <stdexcept>
+
+#include "ves/open/xml_writer.h"
+#include "ves/plugin/abi.h"
+#include "ves/plugin/agent.h"
+#include "ves/plugin/avoidance.h"
+#include "ves/plugin/controller.h"
+#include "ves/plugin/plugin_state.h"
+
+namespace ves::plugin {
+namespace {
+
+constexpr char kAlphabet[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+
+std::string base64(const std::string& in) {
+  std::string out;
+  out.reserve((in.size() + 2) / 3 * 4);
+  for (std::size_t i = 0; i < in.size(); i += 3) {
+    const unsigned a = static_cast<unsigned char>(in[i]);
+    const unsigned b = i + 1 < in.size() ? static_cast<unsigned char>(in[i + 1]) : 0;
+    const unsigned c = i + 2 < in.size() ? static_cast<unsigned char>(in[i + 2]) : 0;
+    const unsigned v = a << 16 | b << 8 | c;
+    out += kAlphabet[v >> 18 & 63];
+    out += kAlphabet[v >> 12 & 63];
+    out += i + 1 < in.size() ? kAlphabet[v >> 6 & 63] : '=';
+    out += i + 2 < in.size() ? kAlphabet[v & 63] : '=';
+  }
+  return out;
+}
+
+std::string unbase64(const std::string& in) {
+  std::array<int, 256> value;
+  value.fill(-1);
+  for (int i = 0; i < 64; ++i) value[static_cast<unsigned char>(kAlphabet[i])] = i;
+  std::string out;
+  unsigned acc = 0;
+  int bits = 0;
+  for (char ch : in) {
+    if (ch == '=' || ch == ' ' || ch == '\n' || ch == '\r' || ch == '\t') continue;
+    const int v = value[static_cast<unsigned char>(ch)];
+    if (v < 0) throw std::runtime_error("the kernel state is not base64");
+    acc = acc << 6 | static_cast<unsigned>(v);
+    bits += 6;
+    if (bits >= 8) {
+      bits -= 8;
+      out += static_cast<char>(acc >> bits & 0xff);
+    }
+  }
+  return out;
+}
+
+std::string hex(double v) {
+  char b[40];
+  std::snprintf(b, sizeof b, "%a", v);
+  return b;
+}
+
+// Every plugin of the simulation with where it sits, in a fixed order.
+struct Part {
+  const Plugin* plugin;
+  std::string of, part, label, name;
+  int agent = -1;
+};
+
+std::vector<Part> partsOf(const Simulation& sim) {
+  std::vector<Part> parts;
+  parts.push_back({&sim.worldPlugin(), "world", "world", "", "world '" + sim.scenario().world.plugin + "'"});
+  for (const Agent& a : sim.agents()) {
+    const std::string who = "agent " + std::to_string(a.index()) + "'s ";
+    parts.push_back({a.controller(), "agent", "controller", "", who + "controller", a.index()});
+    if (a.avoidance()) parts.push_back({a.avoidance(), "agent", "avoidance", "", who + "avoidance", a.index()});
+    for (const auto& [label, s] : a.sensors()) parts.push_back({s.get(), "agent", "sensor", label, who + "sensor '" + label + "'", a.index()});
+  }
+  return parts;
+}
+
+open::Element stateElement(const Part& p) {
+  PluginState s;
+  p.plugin->saveState(s);
+  open::Element e;
+  e.name = "state";
+  e.setAttribute("of", p.of);
+  if (p.agent >= 0) e.setAttribute("agent", std::to_string(p.agent));
+  e.setAttribute("part", p.part);
+  if (!p.label.empty()) e.setAttribute("label", p.label);
+  for (const auto& [k, v] : s.entries()) {
+    open::Element value;
+    value.name = "value";
+    value.setAttribute("key", k);
+    value.text = v;
+    e.children.push_back(std::move(value));
+  }
+  return e;
+}
+
+}  // namespace
+
+const char* vesVersion() { return VES_VERSION; }
+
+std::string checkpointProblem(const Simulation& sim) {
+  if (std::string why = sim.world().physics().checkpointProblem(); !why.empty()) return why;
+  for (const Part& p : partsOf(sim))
+    if (!p.plugin->savesState()) return "the " + p.name + " (plugin " + p.part + ") cannot be checkpointed: it does not save its state";
+  return "";
+}
+
+open::Element saveCheckpoint(const Simulation& sim, const open::Element& scenarioTree) {
+  if (std::string why = checkpointProblem(sim); !why.empty()) throw std::runtime_error(why);
+  open::Element doc;
+  doc.name = "checkpoint";
+  doc.setAttribute("ves", vesVersion());
+  doc.setAttribute("abi", std::to_string(VES_PLUGIN_ABI));
+  doc.setAttribute("frame", std::to_string(sim.frame()));
+  doc.children.push_back(scenarioTree);
+  open::Element core;
+  core.name = "core";
+  core.setAttribute("encoding", "base64");
+  core.text = base64(sim.world().saveState());
+  doc.children.push_back(std::move(core));
+  const core::World& w = sim.world();
+  for (const Agent& a : sim.agents()) {
+    open::Element e;
+    e.name = "agent";
+    e.setAttribute("index", std::to_string(a.index()));
+    e.setAttribute("mode", a.mode);
+    e.setAttribute("vx", hex(a.command.velocity.x));
+    e.setAttribute("vy", hex(a.command.velocity.y));
+    e.setAttribute("spin", hex(a.command.spin));
+    e.setAttribute("spinning", std::to_string(int(sim.spinning()[static_cast<std::size_t>(a.index())])));
+    doc.children.push_back(std::move(e));
+  }
+  // Poses and velocities for people and tools; the exact state is in <core>.
+  for (core::EntityId id = 0; id < w.entities().size(); ++id) {
+    const core::Entity& en = w.entities()[id];
+    if (en.motion != core::Motion::Dynamic) continue;
+    const core::Vec2 v = w.velocity(id);
+    open::Element b;
+    b.name = "body";
+    b.setAttribute("entity", std::to_string(id));
+    b.setAttribute("x", open::formatDouble(en.box.x));
+    b.setAttribute("y", open::formatDouble(en.box.y));
+    b.setAttribute("yaw", open::formatDouble(en.box.yaw));
+    b.setAttribute("vx", open::formatDouble(v.x));
+    b.setAttribute("vy", open::formatDouble(v.y));
+    doc.children.push_back(std::move(b));
+  }
+  for (const Part& p : partsOf(sim)) doc.children.push_back(stateElement(p));
+  return doc;
+}
+
+open::Element checkpointScenario(const open::Element& checkpoint) {
+  const std::string ves = checkpoint.attributeOr("ves", ""), abi = checkpoint.attributeOr("abi", "");
+  if (ves != vesVersion() || abi != std::to_string(VES_PLUGIN_ABI))
+    throw std::runtime_error("the checkpoint was made by VES " + ves + " (plugin ABI " + abi + "); this is VES " + vesVersion() +
+                             " (ABI " + std::to_string(VES_PLUGIN_ABI) + ")");
+  const open::Element* s = checkpoint.child("scenario");
+  if (!s) throw std::runtime_error("the checkpoint holds no scenario");
+  return *s;
+}
+
+void restoreCheckpoint(Simulation& sim, const open::Element& doc) {
+  checkpointScenario(doc);
+  if (std::string why = checkpointProblem(sim); !why.empty()) throw std::runtime_error(why);
+  const open::Element* core = doc.child("core");
+  if (!core) throw std::runtime_error("the checkpoint holds no kernel state");
+  sim.world().loadState(unbase64(core->text));
+  if (std::to_string(sim.frame()) != doc.attributeOr("frame", ""))
+    throw std::runtime_error("the checkpoint's frame does not match its kernel state");
+  std::vector<std::uint8_t> spinning = sim.spinning();
+  std::size_t agentsSeen = 0;
+  for (const open::Element* e : doc.childrenNamed("agent")) {
+    const int i = std::stoi(e->attributeOr("index", "-1"));
+    if (i < 0 || i >= static_cast<int>(sim.agents().size())) throw std::runtime_error("the checkpoint names agent " + std::to_string(i) + ", which does not exist");
+    Agent& a = sim.agents()[static_cast<std::size_t>(i)];
+    a.mode = e->attributeOr("mode", "");
+    a.command.velocity = {std::strtod(e->attributeOr("vx", "0").c_str(), nullptr), std::strtod(e->attributeOr("vy", "0").c_str(), nullptr)};
+    a.command.spin = std::strtod(e->attributeOr("spin", "0").c_str(), nullptr);
+    spinning[static_cast<std::size_t>(i)] = e->attributeOr("spinning", "0") == "1";
+    ++agentsSeen;
+  }
+  if (agentsSeen != sim.agents().size()) throw std::runtime_error("the checkpoint has another number of agents");
+  sim.setSpinning(std::move(spinning));
+  // Each part's state, matched by where it sits.
+  const std::vector<open::Element> states = [&] {
+    std::vector<open::Element> v;
+    for (const open::Element* e : doc.childrenNamed("state")) v.push_back(*e);
+    return v;
+  }();
+  for (const Part& p : partsOf(sim)) {
+    const open::Element* found = nullptr;
+    for (const open::Element& e : states)
+      if (e.attributeOr("of", "") == p.of && e.attributeOr("part", "") == p.part && e.attributeOr("label", "") == p.label &&
+          (p.agent < 0 || e.attributeOr("agent", "") == std::to_string(p.agent)))
+        found = &e;
+    if (!found) throw std::runtime_error("the checkpoint has no state for the " + p.name);
+    PluginState s;
+    for (const open::Element& v : found->children) s.setEntry(v.attributeOr("key", ""), v.text);
+    try {
+      const_cast<Plugin*>(p.plugin)->loadState(s);
+    } catch (const std::exception& x) {
+      throw std::runtime_error("the " + p.name + ": " + x.what());
+    }
+  }
+}
+
+}  // namespace ves::plugin

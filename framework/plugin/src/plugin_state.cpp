@@ -1,0 +1,148 @@
+#include "ves/plugin/plugin_state.h"
+
+#include "ves/plugin/sensor.h"
+
+#include <cerrno>
+#include <cinttypes>
+#include <cstdio>
+#include <cstdlib>
+#include <sstream>
+#include <stdexcept>
+
+namespace ves::plugin {
+namespace {
+
+std::string hex(double v) {
+  char b[40];
+  std::snprintf(b, sizeof b, "%a", v);
+  return b;
+}
+
+[[noreturn]] void bad(std::string_view key, const char* what) {
+  throw std::runtime_error("state value '" + std::string(key) + "' is not " + what);
+}
+
+double parseReal(std::string_view key, const std::string& s) {
+  char* end = nullptr;
+  errno = 0;
+  const double v = std::strtod(s.c_str(), &end);
+  if (s.empty() || *end != '\0' || errno == ERANGE) bad(key, "a real number");
+  return v;
+}
+
+}  // namespace
+
+void PluginState::put(std::string_view key, double v) { entries_.emplace_back(key, hex(v)); }
+void PluginState::put(std::string_view key, std::int64_t v) { entries_.emplace_back(key, std::to_string(v)); }
+void PluginState::put(std::string_view key, std::uint64_t v) { entries_.emplace_back(key, std::to_string(v)); }
+void PluginState::put(std::string_view key, bool v) { entries_.emplace_back(key, v ? "true" : "false"); }
+void PluginState::put(std::string_view key, const std::string& v) { entries_.emplace_back(key, v); }
+void PluginState::put(std::string_view key, core::Vec2 v) { entries_.emplace_back(key, hex(v.x) + " " + hex(v.y)); }
+void PluginState::put(std::string_view key, const core::Rng& r) {
+  std::string s;
+  for (std::uint64_t w : r.state()) s += (s.empty() ? "" : " ") + std::to_string(w);
+  entries_.emplace_back(key, s);
+}
+
+const std::string& PluginState::raw(std::string_view key) const {
+  for (const auto& [k, v] : entries_)
+    if (k == key) return v;
+  throw std::runtime_error("state value '" + std::string(key) + "' is missing");
+}
+
+bool PluginState::has(std::string_view key) const {
+  for (const auto& [k, v] : entries_)
+    if (k == key) return true;
+  return false;
+}
+
+double PluginState::real(std::string_view key) const { return parseReal(key, raw(key)); }
+
+std::int64_t PluginState::integer(std::string_view key) const {
+  const std::string& s = raw(key);
+  char* end = nullptr;
+  errno = 0;
+  const long long v = std::strtoll(s.c_str(), &end, 10);
+  if (s.empty() || *end != '\0' || errno == ERANGE) bad(key, "a whole number");
+  return v;
+}
+
+std::uint64_t PluginState::natural(std::string_view key) const {
+  const std::string& s = raw(key);
+  char* end = nullptr;
+  errno = 0;
+  const unsigned long long v = std::strtoull(s.c_str(), &end, 10);
+  if (s.empty() || s[0] == '-' || *end != '\0' || errno == ERANGE) bad(key, "a natural number");
+  return v;
+}
+
+bool PluginState::boolean(std::string_view key) const {
+  const std::string& s = raw(key);
+  if (s == "true") return true;
+  if (s == "false") return false;
+  bad(key, "true or false");
+}
+
+const std::string& PluginState::text(std::string_view key) const { return raw(key); }
+
+core::Vec2 PluginState::vec2(std::string_view key) const {
+  const std::string& s = raw(key);
+  const auto sp = s.find(' ');
+  if (sp == std::string::npos) bad(key, "two real numbers");
+  return {parseReal(key, s.substr(0, sp)), parseReal(key, s.substr(sp + 1))};
+}
+
+void PluginState::rng(std::string_view key, core::Rng& into) const {
+  std::istringstream in(raw(key));
+  std::array<std::uint64_t, 4> w{};
+  for (auto& x : w)
+    if (!(in >> x)) bad(key, "a random stream's state");
+  into.setState(w);
+}
+
+void saveRays(PluginState& s, std::span<const RayReading> rays) {
+  s.put("rays", static_cast<std::uint64_t>(rays.size()));
+  for (std::size_t i = 0; i < rays.size(); ++i) {
+    const RayReading& r = rays[i];
+    const std::string k = "ray" + std::to_string(i) + ".";
+    s.put(k + "origin", r.origin);
+    s.put(k + "direction", r.direction);
+    s.put(k + "range", r.range);
+    s.put(k + "hit", static_cast<std::uint64_t>(r.hit.entity));
+    s.put(k + "distance", r.hit.distance);
+    s.put(k + "point", r.hit.point);
+    s.put(k + "group", r.group);
+  }
+}
+
+void loadRays(const PluginState& s, std::span<RayReading> rays) {
+  if (s.natural("rays") != rays.size()) throw std::runtime_error("state value 'rays' does not match the sensor's ray count");
+  for (std::size_t i = 0; i < rays.size(); ++i) {
+    RayReading& r = rays[i];
+    const std::string k = "ray" + std::to_string(i) + ".";
+    r.origin = s.vec2(k + "origin");
+    r.direction = s.vec2(k + "direction");
+    r.range = s.real(k + "range");
+    r.hit.entity = static_cast<core::EntityId>(s.natural(k + "hit"));
+    r.hit.distance = s.real(k + "distance");
+    r.hit.point = s.vec2(k + "point");
+    r.group = static_cast<int>(s.integer(k + "group"));
+  }
+}
+
+std::string idList(const std::vector<std::uint32_t>& ids) {
+  std::string out;
+  for (std::uint32_t id : ids) out += (out.empty() ? "" : " ") + std::to_string(id);
+  return out;
+}
+
+std::vector<std::uint32_t> idList(const std::string& text) {
+  std::vector<std::uint32_t> out;
+  std::istringstream in(text);
+  std::uint64_t v = 0;
+  while (in >> v) out.push_back(static_cast<std::uint32_t>(v));
+  if (!in.eof()) throw std::runtime_error("a list of entities is not whole numbers");
+  return out;
+}
+
+}  // namespace ves::plugin
