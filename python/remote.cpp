@@ -115,6 +115,27 @@ class Conductor {
     call([&] { c_->set(path.c_str(), v.c_str()); });
   }
   py::dict state() { return stateDict(stateNow()); }
+  // A checkpoint of the world now, written to path (whole or not at all).
+  void save(const std::string& path) {
+    std::string xml;
+    call([&] {
+      CORBA::String_var s = c_->save();
+      xml = s.in();
+    });
+    const std::string partial = path + ".partial";
+    {
+      std::ofstream out(partial, std::ios::binary | std::ios::trunc);
+      out << xml;
+      if (!out.flush()) raiseError(1, path + ": cannot write");
+    }
+    std::filesystem::rename(partial, path);
+  }
+  // Loads a checkpoint file: its scenario, at its frame, paused.
+  void restore(const std::string& path) {
+    reader_.readFile(path, "checkpoint");  // file:line:col for local mistakes, as load
+    const std::string text = open::readTextFile(path);
+    call([&] { c_->restore(text.c_str()); });
+  }
   // What set() accepts: one dict per parameter (path, owner, type, value,
   // default, unit, min, max, choices, doc), the limits as numbers.
   py::list parameters() {
@@ -250,6 +271,8 @@ void addRemote(py::module_& m, const py::object&) {
       .def("reset", &Conductor::reset)
       .def("set", &Conductor::set, py::arg("path"), py::arg("value"), "change one parameter (a --set path) and reset")
       .def("state", &Conductor::state, "the <state> document's values")
+      .def("save", &Conductor::save, py::arg("path"), "write a checkpoint of the world now to path")
+      .def("restore", &Conductor::restore, py::arg("path"), "load a checkpoint: its scenario, at its frame, paused")
       .def("parameters", &Conductor::parameters, "what set() accepts: path, type, value and limits of each parameter")
       .def("frame", &Conductor::frame, py::arg("camera") = "top", py::arg("size") = std::pair<int, int>{640, 480},
            "a PNG of the world now, as bytes")

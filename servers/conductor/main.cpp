@@ -18,6 +18,7 @@
 #include "ves/corba/serve.h"
 #include "ves/corba/world_commands.h"
 #include "ves/open/document_reader.h"
+#include "ves/open/xml_writer.h"
 
 namespace ves::servers {
 using corba::ErrorCode;
@@ -98,6 +99,22 @@ class ConductorServant final : public POA_ves::Conductor {
     CORBA::String_var s = forward([](::ves::Explorer_ptr e) { return e->state(); });
     cache_.put(epoch, s.in());
     return s._retn();
+  }
+  char* save() override {
+    return forward([](::ves::Explorer_ptr e) { return e->save(); });
+  }
+  void restore(const char* xml) override {
+    guarded([&] { reader_.readString(xml, "restore request", "checkpoint"); });
+    {
+      Changing c(cache_);
+      forward([&](::ves::Explorer_ptr e) { e->restore(xml); });
+    }
+    cache_.setRunning(false);
+    // A restarted explorer gets the checkpoint's scenario back, from frame 0.
+    const open::Element doc = reader_.readString(xml, "restore request", "checkpoint");
+    std::lock_guard<std::mutex> l(m_);
+    if (const open::Element* s = doc.child("scenario")) scenario_ = open::toXml(*s);
+    sets_.clear();
   }
   char* parameters() override {
     return forward([](::ves::Explorer_ptr e) { return e->parameters(); });

@@ -33,6 +33,10 @@ class ExplorerServant final : public POA_ves::Explorer {
   char* state() override {
     return guarded([&] { return CORBA::string_dup(open::toXml(host_.state().toElement()).c_str()); });
   }
+  char* save() override {
+    return guarded([&] { return CORBA::string_dup(host_.save().c_str()); });
+  }
+  void restore(const char* xml) override { guarded([&] { host_.restore(xml); }); }
   char* parameters() override {
     return guarded([&] { return CORBA::string_dup(open::toXml(host_.parameters()).c_str()); });
   }

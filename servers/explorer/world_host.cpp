@@ -9,6 +9,8 @@
 #include "ves/open/event.h"
 #include "ves/open/scenario.h"
 #include "ves/open/scenario_loader.h"
+#include "ves/open/xml_writer.h"
+#include "ves/plugin/checkpoint.h"
 #include "ves/plugin/parameter_catalogue.h"
 #include "ves/open/xml_writer.h"
 
@@ -70,8 +72,9 @@ void WorldHost::advance() {
   }
 }
 
-void WorldHost::build(const open::Element& tree) {
+void WorldHost::build(const open::Element& tree, const std::function<void(plugin::Simulation&)>& prepare) {
   auto sim = std::make_unique<plugin::Simulation>(open::Scenario::fromElement(tree), registry_);
+  if (prepare) prepare(*sim);
   sim->world().log().listen([this](const core::Event& e) {
     if (e.kind == "attach")
       publish_(open::eventXml("attach", e.frame, {{"agent", std::to_string(e.agent)}, {"cell-x", std::to_string(e.cellX)},
@@ -145,6 +148,36 @@ open::State WorldHost::state() {
     if (!sim_) return open::State{};
     return sim_->state(running_);
   });
+}
+
+std::string WorldHost::save() {
+  return onWorld([&] {
+    plugin::Simulation& s = loaded();
+    if (std::string why = plugin::checkpointProblem(s); !why.empty()) throw std::invalid_argument(why);
+    return open::toXml(plugin::saveCheckpoint(s, tree_));
+  });
+}
+
+void WorldHost::restore(const std::string& xml) {
+  // Checked on the caller's thread, as load is.
+  const open::Element doc = reader_.readString(xml, "restore request", "checkpoint");
+  open::Element tree;
+  try {
+    tree = plugin::checkpointScenario(doc);
+  } catch (const std::runtime_error& e) {
+    throw std::invalid_argument(e.what());
+  }
+  onWorld([&] {
+    build(tree, [&](plugin::Simulation& s) {
+      try {
+        plugin::restoreCheckpoint(s, doc);
+      } catch (const std::runtime_error& e) {
+        throw std::invalid_argument(std::string("checkpoint: ") + e.what());
+      }
+    });
+    completedSent_ = sim_->completed();
+  });
+  publish_(open::eventXml("loaded", 0));
 }
 
 open::Element WorldHost::parameters() {

@@ -41,13 +41,17 @@ class WorldHost {
   void set(const std::string& path, const std::string& value);
   open::State state();
   open::Element parameters();  // the <parameters> document of the loaded scenario
+  std::string save();                      // a <checkpoint> document
+  void restore(const std::string& checkpointXml);
   std::vector<std::uint8_t> framePng(const std::string& camera, int width, int height);
 
  private:
   template <class F>
   auto onWorld(F f) -> decltype(f());
   void loop();
-  void build(const open::Element& tree);  // world thread
+  // World thread. prepare (e.g. a checkpoint's restore) runs on the new world
+  // before it replaces the old one; if it throws, the old world stays.
+  void build(const open::Element& tree, const std::function<void(plugin::Simulation&)>& prepare = {});
   plugin::Simulation& loaded();           // world thread; throws when nothing is loaded
   void advance();                         // one frame, with events
 

@@ -1,7 +1,7 @@
 add_executable(ves main.cpp cli_context.cpp run_command.cpp validate_command.cpp plugins_command.cpp bench_command.cpp
   ctl_command.cpp session_command.cpp bench_ctl.cpp bench_soak.cpp bench_scale.cpp slurm_job.cpp child_process.cpp sweep_command.cpp sweep_progress.cpp
   report_command.cpp report_cells.cpp report_compare.cpp report_folder.cpp report_labels.cpp report_table.cpp name_server.cpp frame_folder.cpp output_path.cpp cli_checks.cpp
-  python_interpreter.cpp web_command.cpp)
+  python_interpreter.cpp web_command.cpp checkpoint_folder.cpp)
 target_compile_definitions(ves PRIVATE VES_VERSION="${PROJECT_VERSION}")
 # libOSMesa ahead of everything: see framework/render/README.md.
 target_link_libraries(ves PRIVATE "$<LINK_LIBRARY:VES_KEEP,${VES_OSMESA_LIBRARY}>" ves_render ves_corba ves_results ves_plugin ves_open ves_core nlohmann_json::nlohmann_json)

@@ -13,6 +13,8 @@
 #include "ves/open/install_layout.h"
 #include "ves/open/scenario_loader.h"
 #include "ves/plugin/simulation.h"
+#include "ves/open/xml_writer.h"
+#include "ves/plugin/checkpoint.h"
 #include "ves/render/renderer.h"
 #include "ves/render/video_encoder.h"
 
@@ -170,6 +172,36 @@ int benchRender(CliContext& ctx, const std::string& file, int frames) {
   return kOk;
 }
 
+// Save and restore of the thesis world (24 agents, after 1,000 frames): the
+// document written to text and read back with schema validation, the world
+// built from its scenario and given the state. Medians of 20.
+int benchCheckpoint(CliContext& ctx, const std::string& file) {
+  open::Scenario s = open::loadScenario(ctx.reader(), file, {"agents.count=24"});
+  plugin::Simulation sim(s, ctx.registry());
+  for (int i = 0; i < 1000; ++i) sim.step();
+  const open::Element tree = s.toElement();
+  std::vector<double> saves, restores;
+  std::string text;
+  for (int rep = 0; rep < 20; ++rep) {
+    auto t0 = Clock::now();
+    text = open::toXml(plugin::saveCheckpoint(sim, tree));
+    saves.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+    t0 = Clock::now();
+    const open::Element doc = ctx.reader().readString(text, "checkpoint", "checkpoint");
+    open::Scenario again = open::Scenario::fromElement(plugin::checkpointScenario(doc));
+    again.directory = s.directory;
+    plugin::Simulation back(again, ctx.registry());
+    plugin::restoreCheckpoint(back, doc);
+    restores.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+  }
+  std::sort(saves.begin(), saves.end());
+  std::sort(restores.begin(), restores.end());
+  std::cout << "checkpoint: thesis world, 24 agents, frame 1000, " << text.size() / 1024 << " KiB document; medians of 20\n"
+            << std::fixed << std::setprecision(1) << "  save (state to XML text):                       " << saves[10] << " ms\n"
+            << "  restore (parse + validate, build, load state):  " << restores[10] << " ms\n";
+  return kOk;
+}
+
 }  // namespace
 
 void addBenchCommand(CLI::App& app, CliContext& ctx, int& result) {
@@ -196,6 +228,11 @@ void addBenchCommand(CLI::App& app, CliContext& ctx, int& result) {
   addBenchCtl(*cmd, result);
   addBenchSoak(*cmd, ctx, result);
   addBenchScale(*cmd, ctx, result);
+  auto* ck = cmd->add_subcommand("checkpoint", "milliseconds to save and to restore the thesis world");
+  ck->add_option("--scenario", *file, "scenario (default: thesis-testcase)");
+  ck->callback([&ctx, &result, file] {
+    result = guarded([&] { return benchCheckpoint(ctx, file->empty() ? defaultScenario() : *file); });
+  });
   auto* rd = cmd->add_subcommand("render", "rendered and recorded frames per second");
   auto rframes = std::make_shared<int>(300);
   rd->add_option("--scenario", *file, "scenario (default: thesis-testcase)");

@@ -115,6 +115,32 @@ void addCtlCommand(CLI::App& app, CliContext& ctx, int& result) {
     std::cout << s.in();
     return kOk;
   }));
+  auto* save = cmd->add_subcommand("save", "write a checkpoint of the world now");
+  save->add_option("file", a->file)->required();
+  save->callback([&result, a] {
+    result = guarded([&] {
+      checkOutputFile("save", a->file);
+      return withConductor(*a, [&](::ves::Conductor_ptr c) {
+        CORBA::String_var s = c->save();
+        OutputFile out(a->file);
+        out.stream() << s.in();
+        out.commit();
+        return kOk;
+      });
+    });
+  });
+  auto* restore = cmd->add_subcommand("restore", "load a checkpoint: its scenario, at its frame, paused");
+  restore->add_option("file", a->file)->required();
+  restore->callback([&ctx, &result, a] {
+    result = guarded([&] {
+      ctx.reader().readFile(a->file, "checkpoint");  // file:line:col for local mistakes, as load
+      const std::string text = open::readTextFile(a->file);
+      return withConductor(*a, [&](::ves::Conductor_ptr c) {
+        c->restore(text.c_str());
+        return kOk;
+      });
+    });
+  });
   cmd->add_subcommand("parameters", "print what set accepts: the <parameters> document")->callback(run([](auto c) {
     CORBA::String_var s = c->parameters();
     std::cout << s.in();

@@ -7,12 +7,14 @@
 #include <cstdio>
 #include "ves/open/document_error.h"
 
+#include "checkpoint_folder.h"
 #include "cli_checks.h"
 #include "commands.h"
 #include "frame_folder.h"
 #include "output_file.h"
 #include "output_path.h"
 #include "ves/open/scenario_loader.h"
+#include "ves/plugin/checkpoint.h"
 #include "ves/plugin/run.h"
 #include "ves/plugin/simulation.h"
 #include "ves/render/render_settings.h"
@@ -28,6 +30,8 @@ struct RunArgs {
   std::optional<std::uint64_t> seed, framesMax, threads;
   bool json = false;
   std::string placements, trace;
+  std::string restore, checkpointDir;
+  std::uint64_t checkpointEvery = 0;
   std::uint64_t traceEvery = 1;
   // rendering
   std::string snapshot, framesDir, record;
@@ -94,7 +98,34 @@ int run(CliContext& ctx, const RunArgs& a) {
     look = r.look;
     every = r.every;
   }
+  // A checkpoint to start from: schema-checked, of this VES, of this very scenario.
+  std::optional<open::Element> restoreFrom;
+  if (!a.restore.empty()) {
+    restoreFrom = ctx.reader().readFile(a.restore, "checkpoint");
+    try {
+      if (!(open::Scenario::fromElement(plugin::checkpointScenario(*restoreFrom)) == scenario))
+        throw std::runtime_error("it was made from another scenario (or other --set values) than " + a.scenario);
+    } catch (const std::runtime_error& e) {
+      throw open::DocumentError(a.restore, e.what());
+    }
+  }
+  std::optional<CheckpointFolder> checkpoints;
+  if (a.checkpointEvery > 0 || !a.checkpointDir.empty()) {
+    if (a.checkpointEvery == 0 || a.checkpointDir.empty())
+      throw open::DocumentError("--checkpoint-every/--checkpoint", "give both: how often (frames) and the folder");
+  }
   plugin::Simulation sim(scenario, ctx.registry());
+  if (restoreFrom) {
+    try {
+      plugin::restoreCheckpoint(sim, *restoreFrom);
+    } catch (const std::runtime_error& e) {
+      throw open::DocumentError(a.restore, e.what());
+    }
+  }
+  if (a.checkpointEvery > 0) {
+    if (std::string why = plugin::checkpointProblem(sim); !why.empty()) throw open::DocumentError("--checkpoint-every", why);
+    checkpoints.emplace(a.checkpointDir);
+  }
   if (look && look->camera.kind == render::CameraSpec::Kind::follow &&
       look->camera.agent >= static_cast<int>(sim.agents().size()))
     throw open::DocumentError("--camera " + a.camera.value_or("(the scenario's)"), "there are only " + std::to_string(sim.agents().size()) + " agents");
@@ -119,6 +150,14 @@ int run(CliContext& ctx, const RunArgs& a) {
         trace->stream() << s.frame() << ',' << ag.index() << ',' << p.x << ',' << p.y << ',' << ag.mode << ','
                         << (s.worldPlugin().agentHolding(ag.index()) ? 1 : 0) << '\n';
       }
+    };
+  }
+  if (checkpoints) {
+    auto before = opt.afterFrame;
+    const open::Element tree = scenario.toElement();
+    opt.afterFrame = [&, before, tree](const plugin::Simulation& s) {
+      if (before) before(s);
+      if (s.frame() % a.checkpointEvery == 0) checkpoints->write(s.frame(), plugin::saveCheckpoint(s, tree));
     };
   }
   // Rendering only reads the world, so it never changes what happens in it.
@@ -192,6 +231,9 @@ void addRunCommand(CLI::App& app, CliContext& ctx, int& result) {
   cmd->add_option("--placements", a->placements, "write frame,agent,block,cell_x,cell_y CSV");
   cmd->add_option("--trace", a->trace, "write per-frame agent poses and modes (CSV)");
   cmd->add_option("--trace-every", a->traceEvery, "trace every K frames")->check(wholeAtLeast(1));
+  cmd->add_option("--checkpoint-every", a->checkpointEvery, "write a checkpoint every N frames (with --checkpoint)")->check(wholeAtLeast(1));
+  cmd->add_option("--checkpoint", a->checkpointDir, "folder for checkpoint-FRAME.xml files (new, or holding only checkpoints)");
+  cmd->add_option("--restore", a->restore, "start from this checkpoint (of the same scenario and --set values) instead of frame 0");
   cmd->add_option("--snapshot", a->snapshot, "write the final frame as a PNG (off-screen, no display needed)");
   cmd->add_option("--frames", a->framesDir, "write a PNG every K frames into this new or empty folder");
   cmd->add_flag("--overwrite", a->overwrite, "--frames may name a folder with files in it; only its frame-*.png are replaced");

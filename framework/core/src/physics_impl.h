@@ -4,6 +4,7 @@
 #include <btBulletDynamicsCommon.h>
 
 #include <functional>
+#include <stdexcept>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -63,7 +64,10 @@ class CheckpointSweep : public btAxisSweep3 {
     }
     for (int axis = 0; axis < 3; ++axis) r.getBytes(m_pEdges[axis], sizeof(Edge) * (m_maxHandles * 2u));
   }
-  btBroadphaseProxy* handle(int index) { return &m_pHandles[index]; }
+  btBroadphaseProxy* handle(int index) {
+    if (index < 0 || index >= int(m_maxHandles)) throw std::runtime_error("the physics state names a broadphase handle that does not exist");
+    return &m_pHandles[index];
+  }
 };
 
 struct Physics::Impl {

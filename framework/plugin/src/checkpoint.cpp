@@ -3,6 +3,7 @@
 #include <array>
 #include <stdexcept>
 
+#include "ves/core/rng.h"
 #include "ves/open/xml_writer.h"
 #include "ves/plugin/abi.h"
 #include "ves/plugin/agent.h"
@@ -67,7 +68,7 @@ struct Part {
 
 std::vector<Part> partsOf(const Simulation& sim) {
   std::vector<Part> parts;
-  parts.push_back({&sim.worldPlugin(), "world", "world", "", "world '" + sim.scenario().world.plugin + "'"});
+  parts.push_back({&sim.worldPlugin(), "world", "world", "", "world plugin '" + sim.scenario().world.plugin + "'"});
   for (const Agent& a : sim.agents()) {
     const std::string who = "agent " + std::to_string(a.index()) + "'s ";
     parts.push_back({a.controller(), "agent", "controller", "", who + "controller", a.index()});
@@ -103,7 +104,7 @@ const char* vesVersion() { return VES_VERSION; }
 std::string checkpointProblem(const Simulation& sim) {
   if (std::string why = sim.world().physics().checkpointProblem(); !why.empty()) return why;
   for (const Part& p : partsOf(sim))
-    if (!p.plugin->savesState()) return "the " + p.name + " (plugin " + p.part + ") cannot be checkpointed: it does not save its state";
+    if (!p.plugin->savesState()) return p.name + " cannot be checkpointed: its plugin does not save its state";
   return "";
 }
 
@@ -118,7 +119,9 @@ open::Element saveCheckpoint(const Simulation& sim, const open::Element& scenari
   open::Element core;
   core.name = "core";
   core.setAttribute("encoding", "base64");
-  core.text = base64(sim.world().saveState());
+  const std::string bytes = sim.world().saveState();
+  core.setAttribute("digest", std::to_string(core::hashString(bytes)));  // a damaged copy is refused before it is loaded
+  core.text = base64(bytes);
   doc.children.push_back(std::move(core));
   const core::World& w = sim.world();
   for (const Agent& a : sim.agents()) {
@@ -166,7 +169,10 @@ void restoreCheckpoint(Simulation& sim, const open::Element& doc) {
   if (std::string why = checkpointProblem(sim); !why.empty()) throw std::runtime_error(why);
   const open::Element* core = doc.child("core");
   if (!core) throw std::runtime_error("the checkpoint holds no kernel state");
-  sim.world().loadState(unbase64(core->text));
+  const std::string bytes = unbase64(core->text);
+  if (std::to_string(core::hashString(bytes)) != core->attributeOr("digest", ""))
+    throw std::runtime_error("the kernel state is damaged (its digest does not match)");
+  sim.world().loadState(bytes);
   if (std::to_string(sim.frame()) != doc.attributeOr("frame", ""))
     throw std::runtime_error("the checkpoint's frame does not match its kernel state");
   std::vector<std::uint8_t> spinning = sim.spinning();
@@ -195,13 +201,13 @@ void restoreCheckpoint(Simulation& sim, const open::Element& doc) {
       if (e.attributeOr("of", "") == p.of && e.attributeOr("part", "") == p.part && e.attributeOr("label", "") == p.label &&
           (p.agent < 0 || e.attributeOr("agent", "") == std::to_string(p.agent)))
         found = &e;
-    if (!found) throw std::runtime_error("the checkpoint has no state for the " + p.name);
+    if (!found) throw std::runtime_error("the checkpoint has no state for " + p.name);
     PluginState s;
     for (const open::Element& v : found->children) s.setEntry(v.attributeOr("key", ""), v.text);
     try {
       const_cast<Plugin*>(p.plugin)->loadState(s);
     } catch (const std::exception& x) {
-      throw std::runtime_error("the " + p.name + ": " + x.what());
+      throw std::runtime_error(p.name + ": " + x.what());
     }
   }
 }
