@@ -103,7 +103,10 @@ int run(CliContext& ctx, const RunArgs& a) {
   if (!a.restore.empty()) {
     restoreFrom = ctx.reader().readFile(a.restore, "checkpoint");
     try {
-      if (!(open::Scenario::fromElement(plugin::checkpointScenario(*restoreFrom)) == scenario))
+      // Threads change nothing in a run, so they may differ.
+      open::Scenario saved = open::Scenario::fromElement(plugin::checkpointScenario(*restoreFrom)), now = scenario;
+      saved.run.threads = now.run.threads = 0;
+      if (!(saved == now))
         throw std::runtime_error("it was made from another scenario (or other --set values) than " + a.scenario);
     } catch (const std::runtime_error& e) {
       throw open::DocumentError(a.restore, e.what());

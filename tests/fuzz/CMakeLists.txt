@@ -27,3 +27,10 @@ foreach(t scenario sweep command state shape parameter_path set_value)
                                                VES_FUZZ_SCENARIO="${top}/xml/scenarios/thesis-testcase.xml")
 endforeach()
 target_link_libraries(fuzz_shape PRIVATE fuzz_shape_lib)
+
+# The kernel's checkpoint state: the core's sources and Bullet.
+find_package(Bullet REQUIRED)
+file(GLOB core_sources ${top}/framework/core/src/*.cpp)
+add_executable(fuzz_world_state fuzz_world_state.cpp ${core_sources})
+target_include_directories(fuzz_world_state PRIVATE ${top}/framework/core/include ${top}/framework/core/src ${BULLET_INCLUDE_DIRS})
+target_link_libraries(fuzz_world_state PRIVATE fuzz_open ${BULLET_LIBRARIES})

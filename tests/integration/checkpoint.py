@@ -46,6 +46,20 @@ for name, seed in (("thesis-testcase.xml", "3"), ("cross-41.xml", "5")):
 ck = os.path.join(tmp, "thesis-testcase.xml", "ck", "checkpoint-000001400.xml")
 text = open(ck).read()
 
+# The same run on two threads writes the same checkpoints (but for the scenario's
+# threads attribute), and either restores on any thread count.
+ck2 = os.path.join(tmp, "ck-threads")
+r = run(a.ves, "run", scen("thesis-testcase.xml"), "--seed", "3", "--threads", "2",
+        "--checkpoint-every", "1400", "--checkpoint", ck2)
+other = open(os.path.join(ck2, "checkpoint-000001400.xml")).read() if r.returncode in (0, 1) else ""
+strip = lambda t: "\n".join(l for l in t.splitlines() if "<run " not in l)
+checks.check(other and strip(other) == strip(text), "two threads: the same checkpoint, byte for byte")
+p2 = os.path.join(tmp, "p-threads.csv")
+r = run(a.ves, "run", scen("thesis-testcase.xml"), "--seed", "3", "--threads", "1", "--restore",
+        os.path.join(ck2, "checkpoint-000001400.xml"), "--placements", p2)
+checks.check(r.returncode == 0 and open(p2).read() == open(os.path.join(tmp, "thesis-testcase.xml", "full.csv")).read(),
+             f"a two-thread checkpoint restored on one thread: the same placements {r.stderr}")
+
 
 def write(name, content):
     path = os.path.join(tmp, name)

@@ -125,6 +125,7 @@ void Physics::loadState(const std::string& bytes) {
     const btTransform t = r.get<btTransform>(), ti = r.get<btTransform>();
     const btVector3 v = r.get<btVector3>(), w = r.get<btVector3>(), vi = r.get<btVector3>(), wi = r.get<btVector3>();
     const int activation = r.get<int>();
+    if (activation < ACTIVE_TAG || activation > DISABLE_SIMULATION) throw std::runtime_error("the physics state has a body in an unknown activation state");
     const btScalar deactivation = r.get<btScalar>(), hit = r.get<btScalar>();
     const bool stale = r.get<std::uint8_t>() != 0;
     const btTransform tensorAt = stale ? r.get<btTransform>() : t;
@@ -170,8 +171,11 @@ void Physics::loadState(const std::string& bytes) {
     if (body < 0 || static_cast<std::size_t>(body) >= m.bodies.size()) throw std::runtime_error("the physics state names a body that does not exist");
     return m.bodies[static_cast<std::size_t>(body)].get();
   });
-  for (std::size_t i = 0; i < m.bodies.size(); ++i)
-    m.bodies[i]->setBroadphaseHandle(saved[i].in && saved[i].handle >= 0 ? m.sweep->handle(saved[i].handle) : nullptr);
+  for (std::size_t i = 0; i < m.bodies.size(); ++i) {
+    if (saved[i].in && (!m.sweep->live(saved[i].handle) || m.sweep->handle(saved[i].handle)->m_clientObject != m.bodies[i].get()))
+      throw std::runtime_error("the physics state's broadphase does not hold the bodies it says are in the world");
+    m.bodies[i]->setBroadphaseHandle(saved[i].in ? m.sweep->handle(saved[i].handle) : nullptr);
+  }
   struct ManifoldSaved {
     int body0, body1, points;
     btScalar breaking, processing;
@@ -191,6 +195,7 @@ void Physics::loadState(const std::string& bytes) {
   std::vector<int> pairOfManifold(manifolds.size(), -1);
   for (int k = 0; k < pairCount; ++k) {
     const int h0 = r.get<int>(), h1 = r.get<int>(), manifold = r.get<int>();
+    if (!m.sweep->live(h0) || !m.sweep->live(h1) || h0 == h1) throw std::runtime_error("the physics state pairs a body that is not in the world");
     btBroadphasePair* p = cache->addOverlappingPair(m.sweep->handle(h0), m.sweep->handle(h1));
     if (!p) throw std::runtime_error("the physics state has a pair the filters refuse");
     if (manifold >= 0) {

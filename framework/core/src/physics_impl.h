@@ -63,6 +63,43 @@ class CheckpointSweep : public btAxisSweep3 {
       x.m_dbvtProxy = nullptr;
     }
     for (int axis = 0; axis < 3; ++axis) r.getBytes(m_pEdges[axis], sizeof(Edge) * (m_maxHandles * 2u));
+    validate();
+  }
+  // A checkpoint is input: its axes must be what Bullet itself could have
+  // left (sorted edges naming live handles that name them back, a free list
+  // that ends), or stepping would read out of bounds.
+  void validate() const {
+    auto fail = [] { throw std::runtime_error("the physics state's broadphase is inconsistent"); };
+    const unsigned edges = 2u * m_numHandles + 2u;
+    if (m_numHandles >= m_maxHandles || edges > 2u * m_maxHandles) fail();
+    std::vector<char> live(m_maxHandles, 0);
+    for (int axis = 0; axis < 3; ++axis) {
+      const Edge* e = m_pEdges[axis];
+      if (e[0].m_handle != 0 || e[edges - 1].m_handle != 0) fail();
+      for (unsigned i = 1; i < edges; ++i) {
+        if (e[i].m_pos < e[i - 1].m_pos) fail();
+        if (i + 1 < edges) {
+          const unsigned h = e[i].m_handle;
+          if (h == 0 || h >= m_maxHandles) fail();
+          const Handle& x = m_pHandles[h];
+          const bool isMax = e[i].IsMax() != 0;
+          if ((isMax ? x.m_maxEdges[axis] : x.m_minEdges[axis]) != i) fail();
+          live[h] = 1;
+        }
+      }
+    }
+    std::size_t count = 0;
+    for (unsigned h = 1; h < m_maxHandles; ++h) count += live[h];
+    if (count != m_numHandles) fail();
+    for (unsigned h = 1; h < m_maxHandles; ++h)
+      if (live[h] && !m_pHandles[h].m_clientObject) fail();
+    unsigned steps = 0;
+    for (unsigned f = m_firstFreeHandle; f != 0; f = m_pHandles[f].GetNextFree()) {
+      if (f >= m_maxHandles || live[f] || ++steps > m_maxHandles) fail();
+    }
+  }
+  bool live(int index) const {
+    return index > 0 && index < int(m_maxHandles) && m_pHandles[index].m_clientObject != nullptr;
   }
   btBroadphaseProxy* handle(int index) {
     if (index < 0 || index >= int(m_maxHandles)) throw std::runtime_error("the physics state names a broadphase handle that does not exist");

@@ -1,6 +1,8 @@
 #include "ves/core/world.h"
 
 #include <algorithm>
+#include <cmath>
+#include <cstring>
 #include <stdexcept>
 
 #include "physics_state.h"
@@ -122,12 +124,44 @@ std::string getText(ByteReader& r) {
 }
 }  // namespace
 
+// Field by field: a struct's padding would put stray bytes in the file.
+static void putEntity(ByteWriter& w, const Entity& e) {
+  const Footprint& f = e.box;
+  for (double v : {f.x, f.y, f.yaw, f.hx, f.hy, f.z0, f.z1, f.cosYaw, f.sinYaw}) w.put(v);
+  w.put(static_cast<std::uint8_t>(f.round));
+  for (float c : {e.colour.r, e.colour.g, e.colour.b, e.colour.a}) w.put(c);
+  w.put(static_cast<std::uint8_t>(e.motion));
+  w.put(e.body);
+  w.put(e.tag);
+  w.put(static_cast<std::uint8_t>(e.inGrid));
+}
+
+static Entity getEntity(ByteReader& r) {
+  Entity e;
+  Footprint& f = e.box;
+  for (double* v : {&f.x, &f.y, &f.yaw, &f.hx, &f.hy, &f.z0, &f.z1, &f.cosYaw, &f.sinYaw}) *v = r.get<double>();
+  const auto round = r.get<std::uint8_t>();
+  for (float* c : {&e.colour.r, &e.colour.g, &e.colour.b, &e.colour.a}) *c = r.get<float>();
+  const auto motion = r.get<std::uint8_t>();
+  e.body = r.get<int>();
+  e.tag = r.get<std::uint32_t>();
+  const auto inGrid = r.get<std::uint8_t>();
+  if (round > 1 || inGrid > 1 || motion > static_cast<std::uint8_t>(Motion::Detached))
+    throw std::runtime_error("the saved world has an entity in an impossible state");
+  for (double v : {f.x, f.y, f.yaw, f.hx, f.hy, f.z0, f.z1, f.cosYaw, f.sinYaw})
+    if (!std::isfinite(v)) throw std::runtime_error("the saved world has an entity in an impossible state");
+  f.round = round == 1;
+  e.inGrid = inGrid == 1;
+  e.motion = static_cast<Motion>(motion);
+  return e;
+}
+
 std::string World::saveState() const {
   ByteWriter w;
   w.put(kWorldMagic);
   w.put(frame_);
   w.put(static_cast<std::uint32_t>(entities_.size()));
-  for (const Entity& e : entities_) w.put(e);
+  for (const Entity& e : entities_) putEntity(w, e);
   w.put(static_cast<std::uint32_t>(dynamic_.size()));
   for (EntityId id : dynamic_) w.put(id);
   const auto& cells = grid_.cellLists();
@@ -156,7 +190,7 @@ void World::loadState(const std::string& bytes) {
   const auto frame = r.get<std::uint64_t>();
   if (r.get<std::uint32_t>() != entities_.size()) throw std::runtime_error("the saved world has another number of entities");
   for (EntityId id = 0; id < entities_.size(); ++id) {
-    const Entity e = r.get<Entity>();
+    const Entity e = getEntity(r);
     if (e.body != entities_[id].body) throw std::runtime_error("the saved world's entities do not match this scenario's");
     entities_[id] = e;
   }
