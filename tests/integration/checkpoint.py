@@ -82,6 +82,11 @@ bad = {
     "a world that cannot be saved": ([scen("diffusion-100.xml"), "--checkpoint-every", "10", "--checkpoint",
                                       os.path.join(tmp, "never")], "round bodies"),
 }
+import re
+crafted = {"an entity that does not exist": (re.sub(r'key="fetching">[0-9]+<', 'key="fetching">999999<', text, count=1), "entity of this world"),
+           "a face that does not exist": (re.sub(r'key="follow.face">[0-9]+<', 'key="follow.face">9<', text, count=1), "not a face")}
+for what, (content, expect) in crafted.items():
+    bad[what] = ([scen("thesis-testcase.xml"), "--seed", "3", "--restore", write(what.replace(" ", "-") + ".xml", content)], expect)
 os.makedirs(os.path.join(tmp, "foreign"))
 open(os.path.join(tmp, "foreign", "notes.txt"), "w").write("mine")
 bad["a folder VES did not make"] = ([scen("thesis-testcase.xml"), "--checkpoint-every", "10", "--checkpoint",

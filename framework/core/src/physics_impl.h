@@ -3,6 +3,7 @@
 // physics_checkpoint.cpp (its exact state). Bullet headers stay in core/src.
 #include <btBulletDynamicsCommon.h>
 
+#include <algorithm>
 #include <functional>
 #include <stdexcept>
 #include <memory>
@@ -43,63 +44,95 @@ class CheckpointSweep : public btAxisSweep3 {
     }
     for (int axis = 0; axis < 3; ++axis) w.putBytes(m_pEdges[axis], sizeof(Edge) * (m_maxHandles * 2u));
   }
-  // clientOf(body index) gives the object a handle belongs to.
-  void load(ByteReader& r, const std::function<void*(int)>& clientOf) {
-    const auto n = r.get<unsigned short>(), free = r.get<unsigned short>(), max = r.get<unsigned short>();
-    if (max != m_maxHandles) throw std::runtime_error("the physics state is for a world of another size");
-    m_numHandles = n;
-    m_firstFreeHandle = free;
-    for (unsigned h = 0; h < m_maxHandles; ++h) {
-      Handle& x = m_pHandles[h];
-      r.getBytes(x.m_minEdges, sizeof x.m_minEdges);
-      r.getBytes(x.m_maxEdges, sizeof x.m_maxEdges);
-      x.m_collisionFilterGroup = r.get<int>();
-      x.m_collisionFilterMask = r.get<int>();
-      x.m_uniqueId = r.get<int>();
-      x.m_aabbMin = r.get<btVector3>();
-      x.m_aabbMax = r.get<btVector3>();
-      const int body = r.get<int>();
-      x.m_clientObject = body >= 0 ? clientOf(body) : nullptr;
-      x.m_dbvtProxy = nullptr;
-    }
-    for (int axis = 0; axis < 3; ++axis) r.getBytes(m_pEdges[axis], sizeof(Edge) * (m_maxHandles * 2u));
-    validate();
-  }
+  // A saved sweep read and checked, not yet applied.
+  struct Saved {
+    struct HandleSaved {
+      unsigned short minEdges[3], maxEdges[3];
+      int group = 0, mask = 0, uid = 0, body = -1;
+      btVector3 aabbMin, aabbMax;
+    };
+    unsigned short numHandles = 0, firstFree = 0;
+    std::vector<HandleSaved> handles;
+    std::vector<Edge> edges[3];
+    std::vector<char> isLive;
+    bool live(int h) const { return h > 0 && h < int(isLive.size()) && isLive[static_cast<std::size_t>(h)]; }
+  };
   // A checkpoint is input: its axes must be what Bullet itself could have
   // left (sorted edges naming live handles that name them back, a free list
   // that ends), or stepping would read out of bounds.
-  void validate() const {
+  Saved read(ByteReader& r) const {
     auto fail = [] { throw std::runtime_error("the physics state's broadphase is inconsistent"); };
-    const unsigned edges = 2u * m_numHandles + 2u;
-    if (m_numHandles >= m_maxHandles || edges > 2u * m_maxHandles) fail();
-    std::vector<char> live(m_maxHandles, 0);
+    Saved s;
+    s.numHandles = r.get<unsigned short>();
+    s.firstFree = r.get<unsigned short>();
+    if (r.get<unsigned short>() != m_maxHandles) throw std::runtime_error("the physics state is for a world of another size");
+    s.handles.resize(m_maxHandles);
+    for (auto& x : s.handles) {
+      r.getBytes(x.minEdges, sizeof x.minEdges);
+      r.getBytes(x.maxEdges, sizeof x.maxEdges);
+      x.group = r.get<int>();
+      x.mask = r.get<int>();
+      x.uid = r.get<int>();
+      x.aabbMin = r.get<btVector3>();
+      x.aabbMax = r.get<btVector3>();
+      x.body = r.get<int>();
+    }
+    for (auto& e : s.edges) {
+      e.resize(m_maxHandles * 2u);
+      r.getBytes(e.data(), sizeof(Edge) * e.size());
+    }
+    const unsigned edges = 2u * s.numHandles + 2u;
+    if (s.numHandles >= m_maxHandles || edges > 2u * m_maxHandles) fail();
+    s.isLive.assign(m_maxHandles, 0);
     for (int axis = 0; axis < 3; ++axis) {
-      const Edge* e = m_pEdges[axis];
+      const std::vector<Edge>& e = s.edges[axis];
       if (e[0].m_handle != 0 || e[edges - 1].m_handle != 0) fail();
       for (unsigned i = 1; i < edges; ++i) {
         if (e[i].m_pos < e[i - 1].m_pos) fail();
-        if (i + 1 < edges) {
-          const unsigned h = e[i].m_handle;
-          if (h == 0 || h >= m_maxHandles) fail();
-          const Handle& x = m_pHandles[h];
-          const bool isMax = e[i].IsMax() != 0;
-          if ((isMax ? x.m_maxEdges[axis] : x.m_minEdges[axis]) != i) fail();
-          live[h] = 1;
-        }
+        if (i + 1 == edges) break;
+        const unsigned h = e[i].m_handle;
+        if (h == 0 || h >= m_maxHandles) fail();
+        const auto& x = s.handles[h];
+        if ((e[i].IsMax() ? x.maxEdges[axis] : x.minEdges[axis]) != i) fail();
+        s.isLive[h] = 1;
       }
     }
     std::size_t count = 0;
-    for (unsigned h = 1; h < m_maxHandles; ++h) count += live[h];
-    if (count != m_numHandles) fail();
-    for (unsigned h = 1; h < m_maxHandles; ++h)
-      if (live[h] && !m_pHandles[h].m_clientObject) fail();
-    unsigned steps = 0;
-    for (unsigned f = m_firstFreeHandle; f != 0; f = m_pHandles[f].GetNextFree()) {
-      if (f >= m_maxHandles || live[f] || ++steps > m_maxHandles) fail();
+    for (unsigned h = 1; h < m_maxHandles; ++h) {
+      if (!s.isLive[h]) continue;
+      ++count;
+      if (s.handles[h].uid != int(h)) fail();
+      for (int axis = 0; axis < 3; ++axis)
+        if (s.handles[h].minEdges[axis] == 0 || s.handles[h].maxEdges[axis] >= edges - 1 ||
+            s.handles[h].minEdges[axis] >= s.handles[h].maxEdges[axis])
+          fail();
     }
+    if (count != s.numHandles) fail();
+    unsigned steps = 0;
+    for (unsigned f = s.firstFree; f != 0; f = s.handles[f].minEdges[0]) {  // the free list runs through minEdges[0]
+      if (f >= m_maxHandles || s.isLive[f] || ++steps > m_maxHandles) fail();
+    }
+    return s;
   }
-  bool live(int index) const {
-    return index > 0 && index < int(m_maxHandles) && m_pHandles[index].m_clientObject != nullptr;
+  // clientOf(body index) gives the object a handle names (bodies checked by the caller).
+  void apply(const Saved& s, const std::function<void*(int)>& clientOf) {
+    m_numHandles = s.numHandles;
+    m_firstFreeHandle = s.firstFree;
+    for (unsigned h = 0; h < m_maxHandles; ++h) {
+      Handle& x = m_pHandles[h];
+      const auto& y = s.handles[h];
+      std::copy(std::begin(y.minEdges), std::end(y.minEdges), x.m_minEdges);
+      std::copy(std::begin(y.maxEdges), std::end(y.maxEdges), x.m_maxEdges);
+      x.m_collisionFilterGroup = y.group;
+      x.m_collisionFilterMask = y.mask;
+      x.m_uniqueId = y.uid;
+      x.m_aabbMin = y.aabbMin;
+      x.m_aabbMax = y.aabbMax;
+      // Free handles keep the body they last held, as Bullet leaves them.
+      x.m_clientObject = y.body >= 0 ? clientOf(y.body) : nullptr;
+      x.m_dbvtProxy = nullptr;
+    }
+    for (int axis = 0; axis < 3; ++axis) std::copy(s.edges[axis].begin(), s.edges[axis].end(), m_pEdges[axis]);
   }
   btBroadphaseProxy* handle(int index) {
     if (index < 0 || index >= int(m_maxHandles)) throw std::runtime_error("the physics state names a broadphase handle that does not exist");

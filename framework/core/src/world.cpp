@@ -189,22 +189,34 @@ void World::loadState(const std::string& bytes) {
   if (r.get<std::uint32_t>() != kWorldMagic) throw std::runtime_error("not a VES world state");
   const auto frame = r.get<std::uint64_t>();
   if (r.get<std::uint32_t>() != entities_.size()) throw std::runtime_error("the saved world has another number of entities");
+  std::vector<Entity> entities;
+  entities.reserve(entities_.size());
   for (EntityId id = 0; id < entities_.size(); ++id) {
-    const Entity e = getEntity(r);
-    if (e.body != entities_[id].body) throw std::runtime_error("the saved world's entities do not match this scenario's");
-    entities_[id] = e;
+    entities.push_back(getEntity(r));
+    if (entities.back().body != entities_[id].body) throw std::runtime_error("the saved world's entities do not match this scenario's");
   }
   std::vector<EntityId> dynamic(r.get<std::uint32_t>());
+  if (dynamic.size() > entities_.size()) throw std::runtime_error("the saved world has too many moving entities");
   for (EntityId& id : dynamic) {
     id = r.get<EntityId>();
-    if (id >= entities_.size()) throw std::runtime_error("the saved world names an entity that does not exist");
+    if (id >= entities_.size() || entities[id].motion != Motion::Dynamic)
+      throw std::runtime_error("the saved world names a moving entity that does not exist");
   }
-  std::vector<std::vector<EntityId>> cells(r.get<std::uint32_t>());
+  const auto cellCount = r.get<std::uint32_t>();
+  if (cellCount != grid_.cellLists().size()) throw std::runtime_error("the saved ray grid has another number of cells");
+  std::vector<std::vector<EntityId>> cells(cellCount);
   for (auto& list : cells) {
-    list.resize(r.get<std::uint32_t>());
-    for (EntityId& id : list) id = r.get<EntityId>();
+    const auto size = r.get<std::uint32_t>();
+    if (size > entities_.size()) throw std::runtime_error("the saved ray grid lists too many entities in a cell");
+    list.resize(size);
+    for (EntityId& id : list) {
+      id = r.get<EntityId>();
+      if (id >= entities_.size()) throw std::runtime_error("the saved ray grid lists an entity that does not exist");
+    }
   }
-  std::vector<Event> events(r.get<std::uint32_t>());
+  const auto eventCount = r.get<std::uint32_t>();
+  if (eventCount > bytes.size()) throw std::runtime_error("the saved world has too many events");
+  std::vector<Event> events(eventCount);
   for (Event& e : events) {
     e.frame = r.get<std::uint64_t>();
     e.kind = getText(r);
@@ -216,8 +228,11 @@ void World::loadState(const std::string& bytes) {
   }
   const std::string physics = getText(r);
   if (!r.done()) throw std::runtime_error("the saved world has bytes left over");
-  grid_.restoreCells(entities_, std::move(cells));
+  // Bullet's state is checked whole before it changes anything; if it is
+  // refused, this world is left as it was.
   physics_.loadState(physics);
+  for (EntityId id = 0; id < entities_.size(); ++id) entities_[id] = entities[id];
+  grid_.restoreCells(entities_, std::move(cells));
   dynamic_ = std::move(dynamic);
   log_.replace(std::move(events));
   frame_ = frame;

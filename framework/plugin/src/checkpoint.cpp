@@ -203,6 +203,7 @@ void restoreCheckpoint(Simulation& sim, const open::Element& doc) {
         found = &e;
     if (!found) throw std::runtime_error("the checkpoint has no state for " + p.name);
     PluginState s;
+    s.setEntityCount(static_cast<std::uint32_t>(sim.world().entities().size()));
     for (const open::Element& v : found->children) s.setEntry(v.attributeOr("key", ""), v.text);
     try {
       const_cast<Plugin*>(p.plugin)->loadState(s);

@@ -1,5 +1,6 @@
 #include "ves/plugin/plugin_state.h"
 
+#include "ves/core/entity.h"
 #include "ves/plugin/sensor.h"
 
 #include <cerrno>
@@ -85,6 +86,12 @@ bool PluginState::boolean(std::string_view key) const {
 
 const std::string& PluginState::text(std::string_view key) const { return raw(key); }
 
+std::uint32_t PluginState::entity(std::string_view key) const {
+  const std::uint64_t v = natural(key);
+  if (v != core::kNoEntity && v >= entities_) bad(key, "an entity of this world");
+  return static_cast<std::uint32_t>(v);
+}
+
 core::Vec2 PluginState::vec2(std::string_view key) const {
   const std::string& s = raw(key);
   const auto sp = s.find(' ');
@@ -115,6 +122,13 @@ void saveRays(PluginState& s, std::span<const RayReading> rays) {
   }
 }
 
+std::vector<std::uint32_t> entityList(const PluginState& s, std::string_view key) {
+  std::vector<std::uint32_t> ids = idList(s.text(key));
+  for (std::uint32_t id : ids)
+    if (id != core::kNoEntity && id >= s.entityCount()) bad(key, "a list of this world's entities");
+  return ids;
+}
+
 void loadRays(const PluginState& s, std::span<RayReading> rays) {
   if (s.natural("rays") != rays.size()) throw std::runtime_error("state value 'rays' does not match the sensor's ray count");
   for (std::size_t i = 0; i < rays.size(); ++i) {
@@ -123,7 +137,7 @@ void loadRays(const PluginState& s, std::span<RayReading> rays) {
     r.origin = s.vec2(k + "origin");
     r.direction = s.vec2(k + "direction");
     r.range = s.real(k + "range");
-    r.hit.entity = static_cast<core::EntityId>(s.natural(k + "hit"));
+    r.hit.entity = s.entity(k + "hit");
     r.hit.distance = s.real(k + "distance");
     r.hit.point = s.vec2(k + "point");
     r.group = static_cast<int>(s.integer(k + "group"));

@@ -144,7 +144,7 @@ class Builder final : public plugin::Controller {
     closest_ = s.real("closest");
     docks_ = static_cast<int>(s.integer("docks"));
     closestSince_ = s.natural("closest-since");
-    fetching_ = static_cast<EntityId>(s.natural("fetching"));
+    fetching_ = s.entity("fetching");
     fetchSince_ = s.natural("fetch-since");
     heading_ = s.vec2("heading");
     building_ = s.boolean("building");

@@ -107,7 +107,11 @@ class CommunicatingBlocks final : public vc::Structure {
       if (known.size() != static_cast<std::size_t>(shape_.boxCells()) || shape_.index(b.cell) < 0)
         throw std::runtime_error("state of block " + std::to_string(i) + " does not fit the shape");
       for (char ch : known) b.known.push_back(ch == '1');
-      for (int f = 0; f < 4; ++f) b.sides[f] = static_cast<vc::SideState>(s.integer(k + "side" + std::to_string(f)));
+      for (int f = 0; f < 4; ++f) {
+        const std::int64_t side = s.integer(k + "side" + std::to_string(f));
+        if (side < 0 || side > 2) throw std::runtime_error("state of block " + std::to_string(i) + " has an unknown side state");
+        b.sides[f] = static_cast<vc::SideState>(side);
+      }
       blockAt_[static_cast<std::size_t>(shape_.index(b.cell))] = static_cast<int>(blocks_.size());
       blocks_.push_back(std::move(b));
     }
@@ -115,8 +119,11 @@ class CommunicatingBlocks final : public vc::Structure {
     const std::uint64_t m = s.natural("messages");
     for (std::uint64_t i = 0; i < m; ++i) {
       const std::string k = "message" + std::to_string(i) + ".";
-      messages_.push_back({static_cast<int>(s.integer(k + "to")), static_cast<int>(s.integer(k + "from")),
-                           static_cast<int>(s.integer(k + "cell")), s.natural(k + "due")});
+      const std::int64_t to = s.integer(k + "to"), from = s.integer(k + "from"), cell = s.integer(k + "cell");
+      const auto blocks = static_cast<std::int64_t>(blocks_.size());
+      if (to < 0 || to >= blocks || from < -1 || from >= blocks || cell < 0 || cell >= shape_.boxCells())
+        throw std::runtime_error("state of message " + std::to_string(i) + " names a block or cell that does not exist");
+      messages_.push_back({static_cast<int>(to), static_cast<int>(from), static_cast<int>(cell), s.natural(k + "due")});
     }
   }
 

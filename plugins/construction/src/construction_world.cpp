@@ -275,19 +275,27 @@ class ConstructionWorld final : public plugin::WorldPlugin, public vc::Site {
   }
   void loadState(const plugin::PluginState& s) override {
     const std::uint64_t n = s.natural("roles");
-    roles_.assign(n, Role::none);
-    for (std::size_t e = 0; e < n; ++e) roles_[e] = static_cast<Role>(s.integer("role" + std::to_string(e)));
-    cellOfEntity_.clear();
-    std::istringstream cells(s.text("cells"));
-    for (std::string item; cells >> item;) {
+    if (n > s.entityCount()) throw std::runtime_error("state value 'roles' is more than the world's entities");
+    std::vector<Role> roles(n, Role::none);
+    for (std::size_t e = 0; e < n; ++e) {
+      const std::int64_t r = s.integer("role" + std::to_string(e));
+      if (r < 0 || r > static_cast<int>(Role::agent)) throw std::runtime_error("state value 'role" + std::to_string(e) + "' is not a role");
+      roles[e] = static_cast<Role>(r);
+    }
+    std::unordered_map<EntityId, vc::Cell> cells;
+    std::istringstream cellText(s.text("cells"));
+    for (std::string item; cellText >> item;) {
       unsigned long e = 0;
       int x = 0, y = 0;
-      if (std::sscanf(item.c_str(), "%lu:%d,%d", &e, &x, &y) != 3) throw std::runtime_error("state value 'cells' is malformed");
-      cellOfEntity_[static_cast<EntityId>(e)] = {x, y};
+      if (std::sscanf(item.c_str(), "%lu:%d,%d", &e, &x, &y) != 3 || e >= s.entityCount() || !shape_.contains({x, y}))
+        throw std::runtime_error("state value 'cells' is malformed");
+      cells[static_cast<EntityId>(e)] = {x, y};
     }
-    const auto filled = plugin::idList(s.text("filled")), carrying = plugin::idList(s.text("carrying"));
+    const auto filled = plugin::entityList(s, "filled"), carrying = plugin::entityList(s, "carrying");
     if (filled.size() != filled_.size() || carrying.size() != carrying_.size())
       throw std::runtime_error("the world state is for another shape or agent count");
+    roles_ = std::move(roles);
+    cellOfEntity_ = std::move(cells);
     filled_ = filled;
     carrying_ = carrying;
     filledCount_ = static_cast<int>(s.integer("filled-count"));
@@ -295,6 +303,7 @@ class ConstructionWorld final : public plugin::WorldPlugin, public vc::Site {
     for (int& v : score_)
       if (!(scores >> v)) throw std::runtime_error("state value 'scores' is malformed");
     plugin::PluginState inner;
+    inner.setEntityCount(s.entityCount());
     for (const auto& [k, v] : s.entries())
       if (k.rfind("structure.", 0) == 0) inner.setEntry(k.substr(10), v);
     structure_->loadState(inner);

@@ -106,11 +106,13 @@ void PerimeterFollower::saveState(plugin::PluginState& s) const {
 }
 
 void PerimeterFollower::loadState(const plugin::PluginState& s) {
-  dockTarget_ = static_cast<core::EntityId>(s.natural("follow.dock-target"));
+  dockTarget_ = s.entity("follow.dock-target");
   hadContact_ = s.boolean("follow.had-contact");
   lost_ = static_cast<int>(s.integer("follow.lost"));
-  face_ = static_cast<Face>(s.integer("follow.face"));
-  asked_ = {static_cast<core::EntityId>(s.natural("follow.asked")), static_cast<Face>(s.integer("follow.asked-face"))};
+  const std::int64_t face = s.integer("follow.face"), askedFace = s.integer("follow.asked-face");
+  if (face < 0 || face > 3 || askedFace < 0 || askedFace > 3) throw std::runtime_error("state value 'follow.face' is not a face");
+  face_ = static_cast<Face>(face);
+  asked_ = {s.entity("follow.asked"), static_cast<Face>(askedFace)};
 }
 
 }  // namespace ves::construction

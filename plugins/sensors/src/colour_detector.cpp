@@ -70,9 +70,10 @@ class ColourDetector final : public plugin::DetectorSensor {
     angle_ = s.real("angle");
     target_.reset();
     if (s.has("target"))
-      target_ = plugin::Detection{static_cast<core::EntityId>(s.natural("target")), s.vec2("target-position"), s.real("target-distance")};
+      target_ = plugin::Detection{s.entity("target"), s.vec2("target-position"), s.real("target-distance")};
+    if (target_ && target_->entity == core::kNoEntity) target_.reset();
     lastSeen_ = s.natural("last-seen");
-    ignored_ = static_cast<core::EntityId>(s.natural("ignored"));
+    ignored_ = s.entity("ignored");
     ignoreUntil_ = s.natural("ignore-until");
   }
   void forget(std::uint64_t ignoreFrames) override {

@@ -66,7 +66,7 @@ class PerimeterSensor final : public plugin::RaySetSensor {
   }
   void loadState(const plugin::PluginState& s) override {
     plugin::loadRays(s, rays_);
-    near_ = plugin::idList(s.text("near"));
+    near_ = plugin::entityList(s, "near");
   }
 
  private:

@@ -38,6 +38,11 @@ class PluginState {
   core::Vec2 vec2(std::string_view key) const;
   void rng(std::string_view key, core::Rng& into) const;
   bool has(std::string_view key) const;
+  // An entity of the world being restored, or core::kNoEntity; anything else
+  // throws, so a damaged checkpoint cannot make a plugin index past the store.
+  std::uint32_t entity(std::string_view key) const;
+  void setEntityCount(std::uint32_t n) { entities_ = n; }
+  std::uint32_t entityCount() const { return entities_; }
 
   // As stored in a checkpoint document.
   const std::vector<std::pair<std::string, std::string>>& entries() const { return entries_; }
@@ -46,6 +51,7 @@ class PluginState {
  private:
   const std::string& raw(std::string_view key) const;
   std::vector<std::pair<std::string, std::string>> entries_;
+  std::uint32_t entities_ = 0;
 };
 
 struct RayReading;
@@ -55,5 +61,7 @@ void saveRays(PluginState& s, std::span<const RayReading> rays);
 void loadRays(const PluginState& s, std::span<RayReading> rays);  // as many as were saved, or throws
 std::string idList(const std::vector<std::uint32_t>& ids);
 std::vector<std::uint32_t> idList(const std::string& text);
+// As idList, each an entity of the world being restored or core::kNoEntity.
+std::vector<std::uint32_t> entityList(const PluginState& s, std::string_view key);
 
 }  // namespace ves::plugin
