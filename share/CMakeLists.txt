@@ -1,29 +1,29 @@
-file(GLOB VES_SHAPES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/shapes/*.shape)
-set(out ${CMAKE_BINARY_DIR}/${VES_SHARE_SUBDIR}/shapes)
-set(copied)
-foreach(f ${VES_SHAPES})
-  get_filename_component(n ${f} NAME)
-  add_custom_command(OUTPUT ${out}/${n} COMMAND ${CMAKE_COMMAND} -E copy ${f} ${out}/${n} DEPENDS ${f})
-  list(APPEND copied ${out}/${n})
-endforeach()
-add_custom_target(ves_shapes ALL DEPENDS ${copied})
-# The report's plotting scripts, beside the shapes in the build tree's share/ves.
+# What VES reads from share/ves at run time, copied into the build tree's
+# share/ves so binaries find it exactly as they would in an install prefix.
+
+# Copies each of `names` (paths below from_dir) to share/ves/<subdir>/, and
+# appends the copies to the list named by out.
+function(ves_copy_into_share out from_dir subdir)
+  set(copies ${${out}})
+  foreach(n ${ARGN})
+    set(dst ${CMAKE_BINARY_DIR}/${VES_SHARE_SUBDIR}/${subdir}/${n})
+    add_custom_command(OUTPUT ${dst} COMMAND ${CMAKE_COMMAND} -E copy ${from_dir}/${n} ${dst} DEPENDS ${from_dir}/${n})
+    list(APPEND copies ${dst})
+  endforeach()
+  set(${out} ${copies} PARENT_SCOPE)
+endfunction()
+
+file(GLOB VES_SHAPES CONFIGURE_DEPENDS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/shapes ${CMAKE_CURRENT_SOURCE_DIR}/shapes/*.shape)
+set(shapes)
+ves_copy_into_share(shapes ${CMAKE_CURRENT_SOURCE_DIR}/shapes shapes ${VES_SHAPES})
+add_custom_target(ves_shapes ALL DEPENDS ${shapes})
+# The report's plotting scripts.
 set(scripts)
-foreach(n plots.py fits.py compare_plots.py)
-  set(dst ${CMAKE_BINARY_DIR}/${VES_SHARE_SUBDIR}/analysis/${n})
-  add_custom_command(OUTPUT ${dst} COMMAND ${CMAKE_COMMAND} -E copy ${CMAKE_CURRENT_SOURCE_DIR}/analysis/${n} ${dst}
-                     DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/analysis/${n})
-  list(APPEND scripts ${dst})
-endforeach()
+ves_copy_into_share(scripts ${CMAKE_CURRENT_SOURCE_DIR}/analysis analysis plots.py fits.py compare_plots.py)
 add_custom_target(ves_analysis ALL DEPENDS ${scripts})
-# The web view's server and page (ves web), likewise.
+# The web view's server and page (ves web).
 file(GLOB VES_WEB CONFIGURE_DEPENDS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/web
   ${CMAKE_CURRENT_SOURCE_DIR}/web/*.py ${CMAKE_CURRENT_SOURCE_DIR}/web/static/*)
 set(web)
-foreach(n ${VES_WEB})
-  set(dst ${CMAKE_BINARY_DIR}/${VES_SHARE_SUBDIR}/web/${n})
-  add_custom_command(OUTPUT ${dst} COMMAND ${CMAKE_COMMAND} -E copy ${CMAKE_CURRENT_SOURCE_DIR}/web/${n} ${dst}
-                     DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/web/${n})
-  list(APPEND web ${dst})
-endforeach()
+ves_copy_into_share(web ${CMAKE_CURRENT_SOURCE_DIR}/web web ${VES_WEB})
 add_custom_target(ves_web ALL DEPENDS ${web})

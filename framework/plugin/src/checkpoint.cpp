@@ -53,12 +53,6 @@ std::string unbase64(const std::string& in) {
   return out;
 }
 
-std::string hex(double v) {
-  char b[40];
-  std::snprintf(b, sizeof b, "%a", v);
-  return b;
-}
-
 // Every plugin of the simulation with where it sits, in a fixed order.
 struct Part {
   const Plugin* plugin;
@@ -129,9 +123,9 @@ open::Element saveCheckpoint(const Simulation& sim, const open::Element& scenari
     e.name = "agent";
     e.setAttribute("index", std::to_string(a.index()));
     e.setAttribute("mode", a.mode);
-    e.setAttribute("vx", hex(a.command.velocity.x));
-    e.setAttribute("vy", hex(a.command.velocity.y));
-    e.setAttribute("spin", hex(a.command.spin));
+    e.setAttribute("vx", exactReal(a.command.velocity.x));
+    e.setAttribute("vy", exactReal(a.command.velocity.y));
+    e.setAttribute("spin", exactReal(a.command.spin));
     e.setAttribute("spinning", std::to_string(int(sim.spinning()[static_cast<std::size_t>(a.index())])));
     doc.children.push_back(std::move(e));
   }
@@ -182,8 +176,8 @@ void restoreCheckpoint(Simulation& sim, const open::Element& doc) {
     if (i < 0 || i >= static_cast<int>(sim.agents().size())) throw std::runtime_error("the checkpoint names agent " + std::to_string(i) + ", which does not exist");
     Agent& a = sim.agents()[static_cast<std::size_t>(i)];
     a.mode = e->attributeOr("mode", "");
-    a.command.velocity = {std::strtod(e->attributeOr("vx", "0").c_str(), nullptr), std::strtod(e->attributeOr("vy", "0").c_str(), nullptr)};
-    a.command.spin = std::strtod(e->attributeOr("spin", "0").c_str(), nullptr);
+    a.command.velocity = {parseExactReal("vx", e->attributeOr("vx", "")), parseExactReal("vy", e->attributeOr("vy", ""))};
+    a.command.spin = parseExactReal("spin", e->attributeOr("spin", ""));
     spinning[static_cast<std::size_t>(i)] = e->attributeOr("spinning", "0") == "1";
     ++agentsSeen;
   }

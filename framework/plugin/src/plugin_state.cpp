@@ -13,32 +13,32 @@
 namespace ves::plugin {
 namespace {
 
-std::string hex(double v) {
+[[noreturn]] void bad(std::string_view key, const char* what) {
+  throw std::runtime_error("state value '" + std::string(key) + "' is not " + what);
+}
+
+}  // namespace
+
+std::string exactReal(double v) {
   char b[40];
   std::snprintf(b, sizeof b, "%a", v);
   return b;
 }
 
-[[noreturn]] void bad(std::string_view key, const char* what) {
-  throw std::runtime_error("state value '" + std::string(key) + "' is not " + what);
-}
-
-double parseReal(std::string_view key, const std::string& s) {
+double parseExactReal(std::string_view what, const std::string& s) {
   char* end = nullptr;
   errno = 0;
   const double v = std::strtod(s.c_str(), &end);
-  if (s.empty() || *end != '\0' || errno == ERANGE) bad(key, "a real number");
+  if (s.empty() || *end != '\0' || errno == ERANGE) bad(what, "a real number");
   return v;
 }
 
-}  // namespace
-
-void PluginState::put(std::string_view key, double v) { entries_.emplace_back(key, hex(v)); }
+void PluginState::put(std::string_view key, double v) { entries_.emplace_back(key, exactReal(v)); }
 void PluginState::put(std::string_view key, std::int64_t v) { entries_.emplace_back(key, std::to_string(v)); }
 void PluginState::put(std::string_view key, std::uint64_t v) { entries_.emplace_back(key, std::to_string(v)); }
 void PluginState::put(std::string_view key, bool v) { entries_.emplace_back(key, v ? "true" : "false"); }
 void PluginState::put(std::string_view key, const std::string& v) { entries_.emplace_back(key, v); }
-void PluginState::put(std::string_view key, core::Vec2 v) { entries_.emplace_back(key, hex(v.x) + " " + hex(v.y)); }
+void PluginState::put(std::string_view key, core::Vec2 v) { entries_.emplace_back(key, exactReal(v.x) + " " + exactReal(v.y)); }
 void PluginState::put(std::string_view key, const core::Rng& r) {
   std::string s;
   for (std::uint64_t w : r.state()) s += (s.empty() ? "" : " ") + std::to_string(w);
@@ -57,7 +57,7 @@ bool PluginState::has(std::string_view key) const {
   return false;
 }
 
-double PluginState::real(std::string_view key) const { return parseReal(key, raw(key)); }
+double PluginState::real(std::string_view key) const { return parseExactReal(key, raw(key)); }
 
 std::int64_t PluginState::integer(std::string_view key) const {
   const std::string& s = raw(key);
@@ -96,7 +96,7 @@ core::Vec2 PluginState::vec2(std::string_view key) const {
   const std::string& s = raw(key);
   const auto sp = s.find(' ');
   if (sp == std::string::npos) bad(key, "two real numbers");
-  return {parseReal(key, s.substr(0, sp)), parseReal(key, s.substr(sp + 1))};
+  return {parseExactReal(key, s.substr(0, sp)), parseExactReal(key, s.substr(sp + 1))};
 }
 
 void PluginState::rng(std::string_view key, core::Rng& into) const {

@@ -54,6 +54,12 @@ class PluginState {
   std::uint32_t entities_ = 0;
 };
 
+// A real written so that reading it back gives every bit (hexadecimal
+// floating point), and read back; parseExactReal throws std::runtime_error
+// naming `what` for text that is not a real.
+std::string exactReal(double v);
+double parseExactReal(std::string_view what, const std::string& text);
+
 struct RayReading;
 
 // Helpers for what many plugins keep: a sensor's ray readings, entity lists.
