@@ -19,7 +19,7 @@ ves_copy_into_share(shapes ${CMAKE_CURRENT_SOURCE_DIR}/shapes shapes ${VES_SHAPE
 add_custom_target(ves_shapes ALL DEPENDS ${shapes})
 # The report's plotting scripts.
 set(scripts)
-ves_copy_into_share(scripts ${CMAKE_CURRENT_SOURCE_DIR}/analysis analysis plots.py fits.py compare_plots.py)
+ves_copy_into_share(scripts ${CMAKE_CURRENT_SOURCE_DIR}/analysis analysis plots.py fits.py compare_plots.py categories.py)
 add_custom_target(ves_analysis ALL DEPENDS ${scripts})
 # The web view's server and page (ves web).
 file(GLOB VES_WEB CONFIGURE_DEPENDS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/web

@@ -1,5 +1,5 @@
 # Construction types shared by the world, the algorithms and users' plugins.
-add_library(ves_construction SHARED src/shape.cpp src/perimeter_follower.cpp)
+add_library(ves_construction SHARED src/shape.cpp src/perimeter_follower.cpp src/build_order.cpp)
 target_include_directories(ves_construction PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
 target_link_libraries(ves_construction PUBLIC ves_plugin ves_core)

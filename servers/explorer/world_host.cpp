@@ -65,10 +65,16 @@ void WorldHost::advance() {
   const std::uint64_t f = sim_->frame();
   if (f % 600 == 0)
     publish_(open::eventXml("progress", f, {{"blocks-placed", std::to_string(sim_->worldPlugin().progress())}}));
-  if (sim_->completed() && !completedSent_) {
+  if (completedSent_) return;
+  if (sim_->completed()) {
     completedSent_ = true;
     running_ = false;
     publish_(open::eventXml("completed", f));
+  } else if (auto why = sim_->cannotComplete()) {
+    // A run that can no longer finish stops, as ves run's does, and says why.
+    completedSent_ = true;
+    running_ = false;
+    publish_(open::eventXml("cannot-complete", f, {{"reason", *why}}));
   }
 }
 

@@ -15,6 +15,7 @@
 #include "commands.h"
 #include "python_interpreter.h"
 #include "database.h"
+#include "report_categories.h"
 #include "report_cells.h"
 #include "report_compare.h"
 #include "report_folder.h"
@@ -62,6 +63,7 @@ namespace {
 
 int report(const ReportArgs& a, CliContext& ctx) {
   ReportFolder::check(a.out);
+  if (hasCategoryAxis(a.db, a.sweep)) return categoryReport({a.db, a.out, a.sweep, a.plots}, ctx);
   const SweepCells loaded = loadSweepCells(a.db, a.sweep);
   const std::vector<ReportCell>& cells = loaded.cells;
   const std::string &id = loaded.id, &name = loaded.name;

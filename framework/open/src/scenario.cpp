@@ -127,6 +127,15 @@ Scenario Scenario::fromElement(const Element& root) {
         else if (a.name == "sensor") s.agents.sensors.push_back(pluginUse(a));
         else if (a.name == "vary") s.agents.variations.push_back(variation(a));
       }
+    } else if (c.name == "faults") {
+      FaultSettings f;
+      f.origin = originOf(c);
+      f.agentFailure = realAttr(c, "agent-failure", 0);
+      f.pauseRate = realAttr(c, "pause-rate", 0);
+      f.pauseSeconds = realAttr(c, "pause-seconds", 10);
+      f.messageLoss = realAttr(c, "message-loss", 0);
+      f.misread = realAttr(c, "misread", 0);
+      s.faults = f;
     } else if (c.name == "render") {
       s.render = c;
     } else {
@@ -166,6 +175,16 @@ Element Scenario::toElement() const {
   for (const PluginUse& s : agents.sensors) a.children.push_back(pluginElement(s));
   for (const AgentVariation& v : agents.variations) a.children.push_back(variationElement(v));
   root.children.push_back(std::move(a));
+  if (faults) {
+    Element f;
+    f.name = "faults";
+    f.setAttribute("agent-failure", formatDouble(faults->agentFailure));
+    f.setAttribute("pause-rate", formatDouble(faults->pauseRate));
+    f.setAttribute("pause-seconds", formatDouble(faults->pauseSeconds));
+    f.setAttribute("message-loss", formatDouble(faults->messageLoss));
+    f.setAttribute("misread", formatDouble(faults->misread));
+    root.children.push_back(std::move(f));
+  }
   if (render) root.children.push_back(*render);
   return root;
 }
@@ -182,7 +201,7 @@ bool Scenario::operator==(const Scenario& o) const {
          worldParts.size() == o.worldParts.size() &&
          std::equal(worldParts.begin(), worldParts.end(), o.worldParts.begin(),
                     [](const Element& x, const Element& y) { return x.sameContent(y); }) &&
-         agents == o.agents &&
+         agents == o.agents && faults == o.faults &&
          render.has_value() == o.render.has_value() && (!render || render->sameContent(*o.render));
 }
 

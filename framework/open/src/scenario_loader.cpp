@@ -41,8 +41,9 @@ void applyAssignment(const DocumentReader& reader, Element& root, const std::str
   auto [path, value] = parseAssignment(assignment);
   Element* target = findElement(root, path);
   if (!target) throw DocumentError(where, siblingsHint(root, path));
-  if (path.attribute == "plugin" || path.attribute == "label")
-    throw DocumentError(where, "'" + path.attribute + "' cannot be changed with --set");
+  // Labels are what other elements refer to; a plugin may be swapped (its
+  // parameters are checked against the new plugin's when the run is built).
+  if (path.attribute == "label") throw DocumentError(where, "'label' cannot be changed with --set");
   Element changed = root;
   findElement(changed, path)->setAttribute(path.attribute, value);
   try {

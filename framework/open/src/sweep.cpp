@@ -72,6 +72,7 @@ Sweep Sweep::fromElement(const Element& root) {
     SweepAxis axis;
     axis.path = a->attributeOr("path", "");
     axis.where = a->where();
+    axis.sharedSeeds = a->attributeOr("seeds", "own") == "shared";
     const bool range = a->attribute("from") || a->attribute("to");
     const auto listed = a->childrenNamed("value");
     if (range && !listed.empty())
@@ -150,7 +151,13 @@ std::vector<SweepRun> Sweep::expand() const {
       r.values[k] = axes[k].values[rest % axes[k].values.size()];
       rest /= axes[k].values.size();
     }
-    r.seed = runSeed(baseSeed, paths, r.values, r.repetition);
+    // An axis with shared seeds is left out of the seed, so that, e.g.,
+    // every block kind meets the same placements. Without one, seeds are as
+    // they always were.
+    std::vector<std::string> seedPaths, seedValues;
+    for (std::size_t k = 0; k < axes.size(); ++k)
+      if (!axes[k].sharedSeeds) seedPaths.push_back(paths[k]), seedValues.push_back(r.values[k]);
+    r.seed = runSeed(baseSeed, seedPaths, seedValues, r.repetition);
     runs.push_back(std::move(r));
   }
   return runs;
@@ -160,7 +167,7 @@ std::string Sweep::id() const {
   std::uint64_t h = fnv1a(name);
   h = fnv1a(toXml(scenario), h);
   for (const SweepAxis& a : axes) {
-    h = fnv1a("|axis:" + a.path, h);
+    h = fnv1a("|axis:" + a.path + (a.sharedSeeds ? "(shared seeds)" : ""), h);
     for (const std::string& v : a.values) h = fnv1a("," + v, h);
   }
   h = fnv1a("|reps:" + std::to_string(repetitions) + "|seed:" + std::to_string(baseSeed), h);

@@ -13,8 +13,13 @@ open::Result runToEnd(Simulation& sim, const RunOptions& o) {
   };
   snapshot(checkpoint);
   previous = checkpoint;
+  std::optional<std::string> hopeless;
   while (!sim.completed() && sim.frame() < o.framesMax) {
     sim.step();
+    if ((hopeless = sim.cannotComplete())) {
+      if (o.afterFrame) o.afterFrame(sim);
+      break;
+    }
     if (o.afterFrame) o.afterFrame(sim);
     if (o.stuckWindow && sim.frame() % o.stuckWindow == 0) {
       previous = checkpoint;
@@ -28,7 +33,10 @@ open::Result runToEnd(Simulation& sim, const RunOptions& o) {
   r.completed = sim.completed() || (!sim.worldPlugin().hasGoal() && sim.frame() >= o.framesMax);
   r.blocksPlaced = sim.worldPlugin().progress();
   r.blocksTotal = sim.worldPlugin().total();
-  if (!r.completed)
+  if (!r.completed && hopeless)
+    r.reason = *hopeless + " (frame " + std::to_string(r.frames) + ", " + std::to_string(sim.worldPlugin().progress()) + " of " +
+               std::to_string(sim.worldPlugin().total()) + " blocks placed)";
+  else if (!r.completed)
     r.reason = "frame limit " + std::to_string(o.framesMax) + " reached with " + std::to_string(r.blocksPlaced) + " of " +
                std::to_string(r.blocksTotal) + " blocks placed";
   for (std::size_t i = 0; i < n; ++i) {

@@ -1,5 +1,7 @@
 #include "ves/plugin/simulation.h"
 
+#include "fault_schedule.h"
+
 #include <tbb/blocked_range.h>
 #include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
@@ -263,20 +265,39 @@ Simulation::Simulation(const open::Scenario& scenario, const Registry& registry)
   }
 
   parallel_ = std::make_unique<Parallel>(scenario_.run.threads);
+  failed_.assign(agents_.size(), 0);
+  if (scenario_.faults && (scenario_.faults->agentFailure > 0 || scenario_.faults->pauseRate > 0))
+    faults_ = std::make_unique<FaultSchedule>(*scenario_.faults, world_->seeds(), static_cast<int>(agents_.size()),
+                                              scenario_.run.timestep);
+  // A failed or paused agent neither senses nor decides; it stands still.
   world_->addSystem(core::Phase::sense, "sensors", [this](core::World& w) {
-    parallel_->overAgents(agents_, [&w](Agent& a) {
+    parallel_->overAgents(agents_, [this, &w](Agent& a) {
+      if (faults_ && down(a.index(), w.frame())) return;
       SenseContext sc{w, a};
       for (const auto& [label, s] : a.sensors()) s->sense(sc);
     });
   });
   world_->addSystem(core::Phase::control, "controllers", [this](core::World& w) {
     parallel_->overAgents(agents_, [this, &w](Agent& a) {
+      if (faults_ && down(a.index(), w.frame())) {
+        a.mode = failed_[static_cast<std::size_t>(a.index())] || faults_->failed(a.index(), w.frame()) ? "failed" : "paused";
+        a.command = {};
+        return;
+      }
       ControlContext cc{w, a, *worldPlugin_};
       a.controller()->control(cc);
     });
   });
   spinning_.assign(agents_.size(), 0);
   world_->addSystem(core::Phase::act, "velocities", [this](core::World& w) {
+    if (faults_)
+      for (Agent& a : agents_) {
+        auto& f = failed_[static_cast<std::size_t>(a.index())];
+        if (f || !faults_->failed(a.index(), w.frame())) continue;
+        f = 1;
+        ++failedCount_;
+        w.log().add({w.frame(), "agent-failed", a.index(), core::kNoEntity, 0, 0, {}});
+      }
     for (Agent& a : agents_) {
       w.setVelocity(a.body(), a.command.velocity);
       // Spin is set only for agents that use it (and once more to stop), so
@@ -296,6 +317,16 @@ const Simulation::PluginSet& Simulation::pluginsOf(int agent) const {
 }
 
 int Simulation::threads() const { return parallel_->count; }
+
+bool Simulation::down(int agent, std::uint64_t frame) const {
+  return faults_->failed(agent, frame) || faults_->paused(agent, frame);
+}
+
+std::optional<std::string> Simulation::cannotComplete() const {
+  if (failedCount_ > 0 && failedCount_ == static_cast<int>(agents_.size()))
+    return "all " + std::to_string(agents_.size()) + " agents have failed";
+  return worldPlugin_->cannotComplete(failed_);
+}
 
 Simulation::~Simulation() {
   agents_.clear();  // plugins before the world they point into

@@ -5,7 +5,9 @@
 // block knows, with the separation rule: no block may join a row (or column)
 // in which it would leave an empty shape cell between itself and a block
 // further along, since that gap could only be filled by sliding a block into a
-// one-wide slot.
+// one-wide slot. With <faults message-loss> each message is lost with that
+// chance (its own random stream), and a block that never hears of a
+// neighbour's news can answer from a stale map.
 #include <deque>
 #include <optional>
 #include <stdexcept>
@@ -22,8 +24,10 @@ class CommunicatingBlocks final : public vc::Structure {
  public:
   explicit CommunicatingBlocks(const plugin::Params& p) : latency_(static_cast<std::uint64_t>(p.integer("hop-latency"))) {}
 
-  void start(const vc::Shape& shape) override {
-    shape_ = shape;
+  void start(const vc::StructureStart& start) override {
+    shape_ = start.shape;
+    loss_ = start.messageLoss;
+    lossRng_ = start.seeds.stream("faults.message-loss");
     blockAt_.assign(static_cast<std::size_t>(shape_.boxCells()), -1);
     blocks_.clear();
     messages_.clear();
@@ -34,7 +38,7 @@ class CommunicatingBlocks final : public vc::Structure {
     add(std::move(seed));
   }
 
-  void attached(vc::Cell cell, std::uint64_t frame) override {
+  void attached(vc::Cell cell, std::uint64_t frame, int) override {
     // Learn the shape and the structure from an attached neighbour.
     std::optional<int> from;
     for (vc::Face f : vc::kFaces)
@@ -85,6 +89,7 @@ class CommunicatingBlocks final : public vc::Structure {
       s.put(k + "known", known);
       for (int f = 0; f < 4; ++f) s.put(k + "side" + std::to_string(f), static_cast<int>(b.sides[f]));
     }
+    s.put("loss-rng", lossRng_);
     s.put("messages", static_cast<std::uint64_t>(messages_.size()));
     for (std::size_t i = 0; i < messages_.size(); ++i) {
       const Message& m = messages_[i];
@@ -116,6 +121,7 @@ class CommunicatingBlocks final : public vc::Structure {
       blocks_.push_back(std::move(b));
     }
     messages_.clear();
+    s.rng("loss-rng", lossRng_);
     const std::uint64_t m = s.natural("messages");
     for (std::uint64_t i = 0; i < m; ++i) {
       const std::string k = "message" + std::to_string(i) + ".";
@@ -152,6 +158,7 @@ class CommunicatingBlocks final : public vc::Structure {
   }
 
   void send(int to, int from, int cell, std::uint64_t due) {
+    if (loss_ > 0 && lossRng_.uniform() < loss_) return;
     // Keep the queue ordered by due frame; equal dues stay in send order.
     auto it = messages_.end();
     while (it != messages_.begin() && std::prev(it)->due > due) --it;
@@ -181,6 +188,8 @@ class CommunicatingBlocks final : public vc::Structure {
   }
 
   std::uint64_t latency_;
+  double loss_ = 0;
+  core::Rng lossRng_{0};
   vc::Shape shape_;
   std::vector<Block> blocks_;
   std::vector<int> blockAt_;  // by shape index

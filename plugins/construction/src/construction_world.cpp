@@ -107,7 +107,17 @@ class ConstructionWorld final : public plugin::WorldPlugin, public vc::Site {
     } catch (const std::invalid_argument& e) {
       throw fail(std::string("shape: ") + e.what());
     }
-    if (auto why = shape_.problem()) throw fail("shape cannot be built: " + *why);
+    const open::PluginUse& su = spec_.structure;
+    const plugin::PluginInfo& info = registry.require(plugin::Kind::structure, su.plugin, su.origin);
+    auto params = plugin::Params::resolve(info.params, su, "structure (" + su.plugin + ")");
+    std::unique_ptr<plugin::Plugin> made = info.create(params);
+    auto* st = dynamic_cast<vc::Structure*>(made.get());
+    if (!st) throw open::DocumentError(su.origin.source, su.origin.line, su.origin.column, "structure (" + su.plugin + ") is not a structure plugin");
+    made.release();
+    structure_.reset(st);
+    if (auto why = shape_.problem(structure_->acceptsHoles()))
+      throw fail("shape cannot be built: " + *why +
+                 (why->find("hole") != std::string::npos ? " (structure 'ordered-holes' builds shapes with holes)" : ""));
     const BlockSettings& blocks = spec_.blocks;
     if (blocks.count < shape_.size() - 1)
       throw fail("the shape needs " + std::to_string(shape_.size() - 1) + " free blocks besides the seed; <blocks count> is " +
@@ -118,14 +128,6 @@ class ConstructionWorld final : public plugin::WorldPlugin, public vc::Site {
       if (std::fabs(p.x) + blockSize_ / 2 > width_ / 2 - blockSize_ || std::fabs(p.y) + blockSize_ / 2 > depth_ / 2 - blockSize_)
         throw fail("shape cell " + vc::cellText(c) + " lies outside the arena or against its wall");
     }
-    const open::PluginUse& su = spec_.structure;
-    const plugin::PluginInfo& info = registry.require(plugin::Kind::structure, su.plugin, su.origin);
-    auto params = plugin::Params::resolve(info.params, su, "structure (" + su.plugin + ")");
-    std::unique_ptr<plugin::Plugin> made = info.create(params);
-    auto* st = dynamic_cast<vc::Structure*>(made.get());
-    if (!st) throw open::DocumentError(su.origin.source, su.origin.line, su.origin.column, "structure (" + su.plugin + ") is not a structure plugin");
-    made.release();
-    structure_.reset(st);
 
     core::WorldConfig c = plugin::arenaConfig(arena(), cellSize_, s.world.origin);
     // ground, four walls, the seed and the free blocks, the agents
@@ -156,7 +158,13 @@ class ConstructionWorld final : public plugin::WorldPlugin, public vc::Site {
     filled_.assign(static_cast<std::size_t>(shape_.boxCells()), kNoEntity);
     filled_[static_cast<std::size_t>(shape_.index({0, 0}))] = seedId;
     filledCount_ = 1;
-    structure_->start(shape_);
+    const open::FaultSettings faults = s.faults.value_or(open::FaultSettings{});
+    try {
+      structure_->start({shape_, w.seeds(), s.agents.count, faults.messageLoss, faults.misread});
+    } catch (const std::runtime_error& e) {
+      const open::Origin& at = spec_.structure.origin;
+      throw open::DocumentError(at.source, at.line, at.column, "structure (" + spec_.structure.plugin + "): " + e.what());
+    }
 
     vc::Cell lo = shape_.min(), hi = shape_.max();
     Keepout keep{cellCentre(lo).x - hb - clearance_, cellCentre(lo).y - hb - clearance_,
@@ -170,6 +178,7 @@ class ConstructionWorld final : public plugin::WorldPlugin, public vc::Site {
         b.colour = kFree;
         remember(w.addBox(b), Role::freeBlock);
       }
+      freeCount_ = blocks.count;
       std::vector<EntityId> agents;
       const double ha = s.agents.size / 2;
       for (int i = 0; i < s.agents.count; ++i) {
@@ -197,6 +206,17 @@ class ConstructionWorld final : public plugin::WorldPlugin, public vc::Site {
   }
 
   bool completed() const override { return filledCount_ == shape_.size(); }
+  std::optional<std::string> cannotComplete(std::span<const std::uint8_t> failed) const override {
+    if (!broken_.empty()) return broken_;
+    int usable = freeCount_, lost = 0;
+    for (std::size_t a = 0; a < carrying_.size(); ++a)
+      if (carrying_[a] != kNoEntity) (a < failed.size() && failed[a] ? lost : usable) += 1;
+    const int needed = shape_.size() - filledCount_;
+    if (usable < needed)
+      return "only " + std::to_string(usable) + " blocks are left for the " + std::to_string(needed) + " cells still empty (" +
+             std::to_string(lost) + " on failed agents)";
+    return std::nullopt;
+  }
   int progress() const override { return filledCount_ - 1; }
   int total() const override { return shape_.size() - 1; }
   int agentScore(int a) const override { return score_[static_cast<std::size_t>(a)]; }
@@ -236,6 +256,13 @@ class ConstructionWorld final : public plugin::WorldPlugin, public vc::Site {
     if (!isStructure(block)) return vc::SideState::notAttachable;
     return structure_->side(cellOfEntity_.at(block), f);
   }
+  vc::SideState side(int agent, EntityId block, vc::Face f) const override {
+    if (!isStructure(block)) return vc::SideState::notAttachable;
+    return structure_->side(agent, cellOfEntity_.at(block), f);
+  }
+  void touch(int agent, EntityId block) override {
+    if (isStructure(block)) structure_->touch(agent, cellOfEntity_.at(block), world_->frame());
+  }
   bool hasNeighbour(EntityId block, vc::Face f) const override {
     if (!isStructure(block)) return false;
     int i = shape_.index(cellOfEntity_.at(block) + vc::offset(f));
@@ -265,6 +292,8 @@ class ConstructionWorld final : public plugin::WorldPlugin, public vc::Site {
     s.put("cells", text);
     s.put("filled", plugin::idList(filled_));
     s.put("filled-count", filledCount_);
+    s.put("free-count", freeCount_);
+    s.put("broken", broken_);
     s.put("carrying", plugin::idList(carrying_));
     std::string scores;
     for (int v : score_) scores += (scores.empty() ? "" : " ") + std::to_string(v);
@@ -299,6 +328,8 @@ class ConstructionWorld final : public plugin::WorldPlugin, public vc::Site {
     filled_ = filled;
     carrying_ = carrying;
     filledCount_ = static_cast<int>(s.integer("filled-count"));
+    freeCount_ = static_cast<int>(s.integer("free-count"));
+    broken_ = s.text("broken");
     std::istringstream scores(s.text("scores"));
     for (int& v : score_)
       if (!(scores >> v)) throw std::runtime_error("state value 'scores' is malformed");
@@ -329,6 +360,7 @@ class ConstructionWorld final : public plugin::WorldPlugin, public vc::Site {
         if ((centre(r.block) - centre(agentBodies_[a])).length() > reach_) continue;
         world_->detach(r.block);
         remember(r.block, Role::carried);
+        --freeCount_;
         carrying_[a] = r.block;
         ride(r.agent);
         world_->log().add({world_->frame(), "pick-up", r.agent, r.block, 0, 0, {}});
@@ -361,6 +393,24 @@ class ConstructionWorld final : public plugin::WorldPlugin, public vc::Site {
     return clear;
   }
 
+  // The separation rule, checked on the world's own map: a block that leaves
+  // an empty shape cell between itself and a block further along its row or
+  // column makes the structure impossible to finish (the gap could only be
+  // filled by sliding a block into a one-wide slot). Only stale or wrong
+  // knowledge (faults, hop latency) can do it.
+  std::string gapBeside(vc::Cell c) const {
+    for (vc::Face f : vc::kFaces) {
+      const vc::Cell step = vc::offset(f);
+      if (!shape_.contains(c + step) || isFilled(c + step)) continue;
+      for (vc::Cell n = c + step + step; shape_.contains(n); n = n + step)
+        if (isFilled(n))
+          return "the block at " + vc::cellText(c) + " left shape cell " + vc::cellText(c + step) + " empty between it and " +
+                 vc::cellText(n) + " (separation rule broken)";
+    }
+    return {};
+  }
+  bool isFilled(vc::Cell c) const { return filled_[static_cast<std::size_t>(shape_.index(c))] != kNoEntity; }
+
   void post() {
     for (auto& slot : attachRequests_) {
       for (const Attach& r : slot) {
@@ -369,7 +419,7 @@ class ConstructionWorld final : public plugin::WorldPlugin, public vc::Site {
         if (block == kNoEntity || !isStructure(r.neighbour)) continue;
         vc::Cell cell = cellOfEntity_.at(r.neighbour) + vc::offset(r.face);
         if (!shape_.contains(cell) || filled_[static_cast<std::size_t>(shape_.index(cell))] != kNoEntity) continue;
-        if (structure_->side(cellOfEntity_.at(r.neighbour), r.face) != vc::SideState::attachable) continue;
+        if (structure_->side(r.agent, cellOfEntity_.at(r.neighbour), r.face) != vc::SideState::attachable) continue;
         if (!cellClear(cell, r.agent)) continue;
         Vec2 p = cellCentre(cell);
         world_->makeStatic(block, p.x, p.y, 0);
@@ -383,7 +433,8 @@ class ConstructionWorld final : public plugin::WorldPlugin, public vc::Site {
         // The agent was standing in the cell; it steps back out of it.
         Vec2 back = cellCentre(cell + vc::offset(r.face));
         world_->place(agentBodies_[a], back.x, back.y, 0, 0, agentTop_);
-        structure_->attached(cell, world_->frame());
+        structure_->attached(cell, world_->frame(), r.agent);
+        if (broken_.empty()) broken_ = gapBeside(cell);
         // News due now (all of it, with no hop latency) reaches the structure
         // before the next request of this frame is judged: two agents must not
         // both be allowed one row's two ends in the same frame.
@@ -408,6 +459,8 @@ class ConstructionWorld final : public plugin::WorldPlugin, public vc::Site {
   std::unordered_map<EntityId, vc::Cell> cellOfEntity_;
   std::vector<EntityId> filled_;  // by shape index
   int filledCount_ = 0;
+  int freeCount_ = 0;
+  std::string broken_;  // why the separation rule no longer holds, once it does not
   std::vector<EntityId> agentBodies_;
   std::vector<EntityId> carrying_;
   std::vector<int> score_;

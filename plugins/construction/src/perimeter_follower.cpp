@@ -69,6 +69,9 @@ PerimeterFollower::Step PerimeterFollower::step(const core::World& w, Site& site
   }
   hadContact_ = true;
   lost_ = 0;
+  for (const auto& pair : touched)
+    for (EntityId b : pair)
+      if (b != kNoEntity) site.touch(agent, b);
   if (!contact[static_cast<int>(face_)])
     for (Face f : kFaces)
       if (contact[static_cast<int>(f)]) {
@@ -90,7 +93,7 @@ PerimeterFollower::Step PerimeterFollower::step(const core::World& w, Site& site
     const Face toward = opposite(face_);
     if (asked_.first == b && asked_.second == toward) continue;  // once per pass
     asked_ = {b, toward};
-    if (site.side(b, toward) == SideState::attachable) site.requestAttach(agent, b, toward);
+    if (site.side(agent, b, toward) == SideState::attachable) site.requestAttach(agent, b, toward);
   }
   if (!aligned) asked_ = {kNoEntity, Face::east};
   return out;

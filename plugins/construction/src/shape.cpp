@@ -85,27 +85,8 @@ int Shape::index(Cell c) const {
 
 Cell Shape::cellAt(int i) const { return {min_.x + i % width_, min_.y + i / width_}; }
 
-std::optional<std::string> Shape::problem() const {
-  // 4-connected from the seed.
-  std::vector<char> seen(mask_.size(), 0);
-  std::deque<Cell> q{Cell{0, 0}};
-  seen[static_cast<std::size_t>(index({0, 0}))] = 1;
-  while (!q.empty()) {
-    Cell c = q.front();
-    q.pop_front();
-    for (Face f : kFaces) {
-      Cell n = c + offset(f);
-      int i = index(n);
-      if (i >= 0 && mask_[static_cast<std::size_t>(i)] && !seen[static_cast<std::size_t>(i)]) {
-        seen[static_cast<std::size_t>(i)] = 1;
-        q.push_back(n);
-      }
-    }
-  }
-  for (Cell c : cells_)
-    if (!seen[static_cast<std::size_t>(index(c))]) return "cell " + cellText(c) + " is not 4-connected to the seed";
-
-  // No holes: every empty cell of the bounding box reaches the outside.
+std::vector<Cell> Shape::holes() const {
+  // Flood the empty cells from the bounding box's border; what is left is enclosed.
   std::vector<char> outside(mask_.size(), 0);
   std::deque<Cell> e;
   for (int i = 0; i < static_cast<int>(mask_.size()); ++i) {
@@ -128,9 +109,34 @@ std::optional<std::string> Shape::problem() const {
       }
     }
   }
+  std::vector<Cell> enclosed;
   for (int i = 0; i < static_cast<int>(mask_.size()); ++i)
-    if (!mask_[static_cast<std::size_t>(i)] && !outside[static_cast<std::size_t>(i)])
-      return "the shape has a hole at cell " + cellText(cellAt(i));
+    if (!mask_[static_cast<std::size_t>(i)] && !outside[static_cast<std::size_t>(i)]) enclosed.push_back(cellAt(i));
+  return enclosed;
+}
+
+std::optional<std::string> Shape::problem(bool holesAllowed) const {
+  // 4-connected from the seed.
+  std::vector<char> seen(mask_.size(), 0);
+  std::deque<Cell> q{Cell{0, 0}};
+  seen[static_cast<std::size_t>(index({0, 0}))] = 1;
+  while (!q.empty()) {
+    Cell c = q.front();
+    q.pop_front();
+    for (Face f : kFaces) {
+      Cell n = c + offset(f);
+      int i = index(n);
+      if (i >= 0 && mask_[static_cast<std::size_t>(i)] && !seen[static_cast<std::size_t>(i)]) {
+        seen[static_cast<std::size_t>(i)] = 1;
+        q.push_back(n);
+      }
+    }
+  }
+  for (Cell c : cells_)
+    if (!seen[static_cast<std::size_t>(index(c))]) return "cell " + cellText(c) + " is not 4-connected to the seed";
+
+  if (!holesAllowed)
+    if (const std::vector<Cell> h = holes(); !h.empty()) return "the shape has a hole at cell " + cellText(h.front());
 
   // Concavities at least two cells wide: no single empty cell between two
   // shape cells in a row or a column (an agent could not slot a block there).

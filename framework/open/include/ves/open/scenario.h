@@ -62,6 +62,22 @@ struct AgentSettings {
   bool operator==(const AgentSettings&) const = default;
 };
 
+// <faults>: failure injection. Each kind of fault draws from random streams
+// of its own, so turning faults on changes nothing else in a run.
+struct FaultSettings {
+  double agentFailure = 0;   // failures per agent per simulated minute; a failed agent stops for good
+  double pauseRate = 0;      // pauses per agent per simulated minute
+  double pauseSeconds = 10;  // how long a pause lasts
+  double messageLoss = 0;    // chance a block-to-block message is lost (communicating-blocks)
+  double misread = 0;        // chance a robot misreads a block's label (labelled, relabelable)
+  Origin origin;
+  bool any() const { return agentFailure > 0 || pauseRate > 0 || messageLoss > 0 || misread > 0; }
+  bool operator==(const FaultSettings& o) const {
+    return agentFailure == o.agentFailure && pauseRate == o.pauseRate && pauseSeconds == o.pauseSeconds &&
+           messageLoss == o.messageLoss && misread == o.misread;
+  }
+};
+
 struct Scenario {
   std::string name;
   std::string description;
@@ -72,6 +88,7 @@ struct Scenario {
   // fragment and reads them into its own settings.
   std::vector<Element> worldParts;
   AgentSettings agents;
+  std::optional<FaultSettings> faults;
   std::optional<Element> render;  // read by framework/render; carried through as is
   std::filesystem::path directory;  // where relative files are looked up; not serialised
 

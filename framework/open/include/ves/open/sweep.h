@@ -16,6 +16,9 @@ struct SweepAxis {
   std::string path;                 // a --set path, e.g. agents.sensor[block].range
   std::vector<std::string> values;  // as text, in order
   std::string where;                // file:line:col of the <axis>
+  // Common random numbers: runs that differ only in this axis get the same
+  // seeds (e.g. every block kind meets the same placements).
+  bool sharedSeeds = false;
 };
 
 struct SweepRun {

@@ -5,5 +5,5 @@
 // a core::RayRing; the grid's per-view arrays changed; 3: Sensor::bind). The line below is read
 // by the install step: keep it a bare number.
 #ifndef VES_PLUGIN_ABI
-#define VES_PLUGIN_ABI 4
+#define VES_PLUGIN_ABI 5
 #endif

@@ -4,6 +4,8 @@
 // with one clear error before the first frame.
 #include <deque>
 #include <memory>
+#include <optional>
+#include <string>
 #include <span>
 #include <vector>
 
@@ -16,6 +18,8 @@
 
 namespace ves::plugin {
 
+class FaultSchedule;
+
 class Simulation {
  public:
   Simulation(const open::Scenario& scenario, const Registry& registry);  // throws open::DocumentError
@@ -26,6 +30,9 @@ class Simulation {
   void step();
   std::uint64_t frame() const { return world_->frame(); }
   bool completed() const { return worldPlugin_->completed(); }
+  // Why the run can no longer complete (every agent failed, the world says
+  // so), or nothing.
+  std::optional<std::string> cannotComplete() const;
 
   core::World& world() { return *world_; }
   const core::World& world() const { return *world_; }
@@ -53,6 +60,10 @@ class Simulation {
   std::vector<std::pair<int, std::size_t>> segments_;  // (first agent, index into sets_), ascending
   const PluginSet& pluginsOf(int agent) const;
   std::deque<open::PluginUse> variedUses_;        // the copies' plugin uses (stable addresses)
+  std::unique_ptr<FaultSchedule> faults_;  // null without <faults> agent faults
+  std::vector<std::uint8_t> failed_;      // by agent, as of the last act phase
+  int failedCount_ = 0;
+  bool down(int agent, std::uint64_t frame) const;
   struct Parallel;  // oneTBB stays out of this header
   std::unique_ptr<Parallel> parallel_;
 };

@@ -1,6 +1,8 @@
 #pragma once
 // A world plugin builds the arena and everything in it from the scenario, and
 // owns the world's rules (what an agent may do, when the run is complete).
+#include <cstdint>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -39,6 +41,13 @@ class WorldPlugin : public Plugin {
   // reaching it is a complete run.
   virtual bool hasGoal() const { return true; }
   virtual bool completed() const = 0;
+  // Why the goal can no longer be reached (e.g. a broken rule, blocks lost
+  // with failed agents), or nothing; `failed` flags agents that failed for
+  // good. The run then ends, not complete, with this reason.
+  virtual std::optional<std::string> cannotComplete(std::span<const std::uint8_t> failed) const {
+    (void)failed;
+    return std::nullopt;
+  }
   virtual int progress() const = 0;  // units of work done (blocks placed)
   virtual int total() const = 0;     // units of work in all
   virtual int agentScore(int agentIndex) const { (void)agentIndex; return 0; }

@@ -44,8 +44,11 @@ class Shape {
   int boxCells() const { return width_ * height_; }
 
   // Why the shape cannot be built by Communicating Blocks, or nothing:
-  // 4-connected, no holes, every concavity at least two cells wide.
-  std::optional<std::string> problem() const;
+  // 4-connected, no holes (unless allowed: a structure plugin that orders
+  // its cells for holes), every concavity at least two cells wide.
+  std::optional<std::string> problem(bool holesAllowed = false) const;
+  // The empty cells of the bounding box that the outside cannot reach.
+  std::vector<Cell> holes() const;
 
  private:
   Cell min_, max_;

@@ -20,6 +20,12 @@ class Site {
   virtual bool isStructure(core::EntityId e) const = 0;  // attached, the seed included
   // Ask attached block `block` about one of its faces.
   virtual SideState side(core::EntityId block, Face face) const = 0;
+  // The same question from agent `agent` beside that face: for block kinds
+  // that cannot compute, the answer comes from what this agent has learned.
+  virtual SideState side(int agent, core::EntityId block, Face face) const = 0;
+  // Agent `agent` touches attached block `block` (its perimeter rays hit it)
+  // this frame; the structure plugin decides what the agent learns from it.
+  virtual void touch(int agent, core::EntityId block) = 0;
   virtual bool hasNeighbour(core::EntityId block, Face face) const = 0;
   virtual core::EntityId carriedBy(int agent) const = 0;  // kNoEntity when empty-handed
 

@@ -1,0 +1,25 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!-- Failure injection on the block-kinds diamond (kinds-diamond.xml) with 30 free
+     blocks for the 24 cells, so that a block lost on a failed agent need not end
+     the run. Rates are per agent per simulated minute (share/doc/block-kinds.md). -->
+<scenario name="kinds-faults">
+  <description>Werfel's four block kinds, same robots, same blueprint, same separation rule.</description>
+  <run seed="1" timestep="0.016666666666666666" frames-max="300000"/>
+  <world plugin="construction" arena-width="51" arena-depth="51" wall-height="51" friction="0.5"
+         clearance="1.6" spacing="1.1"/>
+  <blocks count="30" size="1" mass="1" friction="0.5" restitution="0"/>
+  <shape file="diamond-3.shape" seed="0,3"/>
+  <structure plugin="communicating-blocks"/>
+  <agents count="12" size="1" mass="1">
+    <controller plugin="builder" speed="4" follow-speed="2" slow-speed="1"/>
+    <avoidance plugin="vff" sensor="obstacle" repulsion="1" wall-follow-angle="145"/>
+    <sensor label="hold" plugin="hold" length="1.6"/>
+    <sensor label="block" plugin="colour-detector" colour="white" range="70" rate="0.2" step="1.12"
+            sense-while="!hold"/>
+    <sensor label="site" plugin="colour-detector" colour="dark-grey" range="36.06" rate="0.2" step="1.12" hold-frames="600"
+            sense-while="hold"/>
+    <sensor label="obstacle" plugin="sonar-ring" rays="18" range="72.12"/>
+    <sensor label="perimeter" plugin="perimeter" length="0.2"/>
+  </agents>
+  <faults agent-failure="0" pause-rate="0" pause-seconds="10" message-loss="0" misread="0"/>
+</scenario>
