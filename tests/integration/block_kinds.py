@@ -17,6 +17,7 @@
 import concurrent.futures
 import csv
 import json
+import math
 import os
 import re
 import tempfile
@@ -34,10 +35,13 @@ diamond_tip = shape_from_rows(diamond_rows, seed=(0, 3))
 cross_rows = [".....##.....", ".....##.....", ".....##.....", "....####....", "############",
               "############", "....####....", "....####....", ".....##.....", ".....##....."]
 cross = shape_from_rows(cross_rows, seed=(0, 5))
+# The thesis case names communicating-blocks' hop-latency, which the other kinds do not take.
+thesis = os.path.join(tmp, "thesis-testcase.xml")
+open(thesis, "w").write(open(os.path.join(src, "xml/scenarios/thesis-testcase.xml")).read().replace(' hop-latency="0"', ""))
 worlds = {
     "kinds-diamond": (os.path.join(src, "xml/scenarios/kinds-diamond.xml"), diamond_tip, KINDS),
     "kinds-cross": (os.path.join(src, "xml/scenarios/kinds-cross.xml"), cross, KINDS),
-    "thesis-testcase": (os.path.join(src, "xml/scenarios/thesis-testcase.xml"), diamond, KINDS[1:]),
+    "thesis-testcase": (thesis, diamond, KINDS[1:]),
 }
 for hole in ("ring", "frame-two-holes", "letter-a"):
     worlds[f"holes-{hole}"] = (os.path.join(src, f"xml/scenarios/holes-{hole}.xml"),
@@ -115,18 +119,21 @@ trace = os.path.join(tmp, "failed-trace.csv")
 r, j, _ = faulty("structure.plugin=labelled", "faults.agent-failure=3", trace=trace)
 checks.check(j is not None and not j["completed"] and j["frames"] < 300000 and j.get("reason"),
              f"agent failures end the run with a reason: {r.stdout[-300:]}")
-rows = list(csv.DictReader(open(trace)))
-where = {}
-moved_after_failing = 0
-for row in rows:
+where, farthest, dropped = {}, {}, 0
+for row in csv.DictReader(open(trace)):
     k = row["agent"]
-    if row["mode"] == "failed":
-        if k in where and where[k] != (row["x"], row["y"], row["holding"]):
-            moved_after_failing += 1
-        where.setdefault(k, (row["x"], row["y"], row["holding"]))
+    if row["mode"] != "failed":
+        continue
+    p = (float(row["x"]), float(row["y"]))
+    if k not in where:
+        where[k] = (p, row["holding"])
+    farthest[k] = max(farthest.get(k, 0.0), math.dist(where[k][0], p))
+    dropped += row["holding"] != where[k][1]
 checks.check(len(where) >= 6, f"most of the 12 agents failed at 3 failures a minute ({len(where)})")
-checks.check(moved_after_failing == 0, f"failed agents stand still and keep what they carry ({moved_after_failing} moves)")
-checks.check(any(v[2] == "1" for v in where.values()) or "blocks are left" not in (j or {}).get("reason", ""),
+# A failed agent stops where it is and stays an obstacle (others may jostle it a little).
+checks.check(where and max(farthest.values()) < 1.5, f"failed agents stay where they failed: {farthest}")
+checks.check(dropped == 0, f"failed agents keep what they carry ({dropped} changes)")
+checks.check(any(v[1] == "1" for v in where.values()) or "blocks are left" not in (j or {}).get("reason", ""),
              "a run that ran out of blocks had blocks on failed agents")
 
 # Pauses: agents stop for a while and go on; the run still completes.

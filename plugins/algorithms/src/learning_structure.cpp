@@ -1,6 +1,7 @@
 #include "learning_structure.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <cstdlib>
 #include <stdexcept>
 
@@ -82,7 +83,10 @@ void LearningStructure::touch(int agent, Cell block, std::uint64_t frame) {
   t.touching = true;
   t.last = frame;
   for (const auto& [at, taken] : t.read)
-    if (at == block) return;  // read once a tour
+    if (at == block) {  // read once a tour
+      t.previous = taken;
+      return;
+    }
   Cell believed = block;
   if (can_.labels) {
     if (misread_ > 0 && t.misreadRng.uniform() < misread_) {
@@ -93,10 +97,11 @@ void LearningStructure::touch(int agent, Cell block, std::uint64_t frame) {
         believed = c == block ? shape_.cells().back() : c;
       }
     }
-    // Blocks read one after another along the perimeter are at most one cell
-    // apart (diagonally at a corner): a label that does not fit the last one
-    // means one of them is wrong, and the robot starts learning again.
-    if (t.hasPrevious && std::max(std::abs(believed.x - t.previous.x), std::abs(believed.y - t.previous.y)) > 1) newTour(t);
+    // Blocks touched one after another are at most two cells apart (one
+    // on each side of a robot in a notch): a label that does not fit the
+    // last block touched means one of them is wrong, and the robot starts
+    // learning again.
+    if (t.hasPrevious && std::max(std::abs(believed.x - t.previous.x), std::abs(believed.y - t.previous.y)) > 2) newTour(t);
   } else {
     // Inert blocks: only the seed can be told apart. Until it reaches the
     // seed a robot does not know where it is; from there on it counts its
