@@ -59,6 +59,16 @@ ReportLabels reportLabels(const std::string& xPath, const std::string& yPath, co
   }
   auto label = [&](const std::string& path) {
     if (path.empty()) return std::string();
+    // Elements of the scenario itself, not plugin parameters: their own words and units.
+    static const std::pair<const char*, const char*> kOwn[] = {
+        {"structure.plugin", "block kind (structure plugin)"},
+        {"faults.agent-failure", "agent failures (per agent per simulated minute)"},
+        {"faults.pause-rate", "pauses (per agent per simulated minute)"},
+        {"faults.pause-seconds", "pause length (s)"},
+        {"faults.message-loss", "block messages lost (chance)"},
+        {"faults.misread", "labels misread (chance)"}};
+    for (const auto& [p, words] : kOwn)
+      if (path == p) return std::string(words);
     const std::string unit = unitOf(path, scenario, registry);
     return words(path) + (unit.empty() ? "" : " (" + unit + ")");
   };

@@ -55,6 +55,7 @@ def main():
         right.errorbar([m[0] for m in mine], share,
                        yerr=[[s - lh[0] for s, lh in zip(share, lo_hi)], [lh[1] - s for s, lh in zip(share, lo_hi)]],
                        fmt="o-", ms=4, capsize=3, lw=1.2, color=colour, label=name)
+    left.set_ylim(bottom=0)  # a mean of two runs can have an interval reaching below 0
     left.set_xlabel(xlabel)
     left.set_ylabel(tlabel)
     left.set_title("Mean time to completion (completed runs; bars: 95 % CI)")

@@ -169,6 +169,30 @@ for seed in (1, 2, 3):
     r, j, p = faulty("structure.plugin=labelled", "faults.misread=0.2", seed=seed)
     checks.check(j is not None and (j["completed"] or j.get("reason")), f"misread seed {seed}: {r.stdout[-200:]}")
 
+# Checkpoints: every kind's state (tours, records, fault streams) restores exactly.
+for scenario, sets in ((worlds["kinds-diamond"][0], ["structure.plugin=inert"]),
+                       (worlds["kinds-diamond"][0], ["structure.plugin=relabelable"]),
+                       (worlds["holes-ring"][0], []),
+                       (faults, ["structure.plugin=labelled", "faults.agent-failure=0.3", "faults.misread=0.05",
+                                 "faults.pause-rate=1"]),
+                       (faults, ["structure.plugin=communicating-blocks", "faults.message-loss=0.2"])):
+    d = tempfile.mkdtemp(dir=tmp)
+    argv = ["run", scenario, "--json", "--seed", "4"] + [x for v in sets for x in ("--set", v)]
+    full = os.path.join(d, "full.csv")
+    r = run(a.ves, *argv, "--checkpoint-every", "1500", "--checkpoint", os.path.join(d, "ck"), "--placements", full)
+    files = sorted(os.listdir(os.path.join(d, "ck"))) if os.path.isdir(os.path.join(d, "ck")) else []
+    tag = f"{os.path.basename(scenario)} {sets}"
+    if not r.stdout.startswith("{") or len(files) < 2:
+        checks.check(False, f"{tag}: run with checkpoints: {r.stderr} {files}")
+        continue
+    j = json.loads(r.stdout)
+    again = os.path.join(d, "again.csv")
+    r2 = run(a.ves, *argv, "--restore", os.path.join(d, "ck", files[1]), "--placements", again)
+    j2 = json.loads(r2.stdout) if r2.stdout.startswith("{") else {}
+    checks.check(open(full).read() == open(again).read() and j2.get("frames") == j["frames"] and
+                 j2.get("reason") == j.get("reason"),
+                 f"{tag}: restored at {files[1]} ends as the run did ({j['frames']} vs {j2.get('frames')}) {r2.stderr}")
+
 # Bad <faults> values: one line with file:line:col, exit 2, for ves run and ves validate.
 for attr, value in (("misread", "2"), ("agent-failure", "-1"), ("pause-seconds", "0"), ("message-loss", "x")):
     text = re.sub(f' {attr}="[^"]*"', f' {attr}="{value}"', open(faults).read(), count=1)
