@@ -16,6 +16,7 @@ ves_unit_test(core_test unit/core_test.cpp)
 target_include_directories(core_test PRIVATE ${BULLET_INCLUDE_DIRS})
 ves_unit_test(plugin_test unit/plugin_test.cpp)
 ves_unit_test(construction_test unit/construction_test.cpp)
+ves_unit_test(camera_test unit/camera_test.cpp)
 ves_unit_test(render_test unit/render_test.cpp)
 target_link_libraries(render_test PRIVATE "$<LINK_LIBRARY:VES_KEEP,${VES_OSMESA_LIBRARY}>" ves_render)
 

@@ -15,6 +15,7 @@
 #include "ves/plugin/simulation.h"
 #include "ves/open/xml_writer.h"
 #include "ves/plugin/checkpoint.h"
+#include "ves/render/eye_view.h"
 #include "ves/render/renderer.h"
 #include "ves/render/video_encoder.h"
 
@@ -169,6 +170,27 @@ int benchRender(CliContext& ctx, const std::string& file, int frames) {
   for (const Case& c : cases)
     std::cout << "  " << c.what << std::fixed << std::setprecision(0)
               << measure(c.w, c.h, c.record, c.camera, c.msaa, c.shadows) << " frames/s\n";
+  // The camera sensor's pictures: each agent's own view in turn, 64 x 48,
+  // 60 degrees, things in flat id colours read back (what the sensor does,
+  // less its blob count).
+  {
+    plugin::Simulation sim(s, ctx.registry());
+    for (int i = 0; i < 600; ++i) sim.step();
+    render::EyeView eye(64, 48, 60, 70);
+    const int views = frames * 20;
+    double seconds = 0;
+    for (int i = 0; i < views; ++i) {
+      const plugin::Agent& a = sim.agents()[static_cast<std::size_t>(i) % sim.agents().size()];
+      const core::Vec2 p = a.position(sim.world());
+      const render::EyePose pose{p.x, p.y, 0.5, i * 0.7, -0.09};
+      auto t0 = Clock::now();
+      eye.render(sim.world(), pose, a.body());
+      seconds += std::chrono::duration<double>(Clock::now() - t0).count();
+      if (i % 24 == 23 && !sim.completed()) sim.step();
+    }
+    std::cout << "  camera sensor 64x48 agent views (flat colours) " << std::fixed << std::setprecision(0) << views / seconds
+              << " views/s\n";
+  }
   return kOk;
 }
 

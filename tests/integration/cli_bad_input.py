@@ -61,7 +61,7 @@ checks.check(p.returncode == 0, "ves plugins runs")
 for kind, label in [("world", "construction"), ("sensor", "sonar-ring"), ("sensor", "colour-detector"), ("sensor", "hold"),
                     ("sensor", "perimeter"), ("sensor", "ray-proximity"), ("structure", "communicating-blocks"),
                     ("structure", "inert"), ("structure", "labelled"), ("structure", "relabelable"),
-                    ("structure", "ordered-holes"), ("avoidance", "vff"), ("controller", "builder")]:
+                    ("structure", "ordered-holes"), ("sensor", "camera"), ("avoidance", "vff"), ("controller", "builder")]:
     checks.check(re.search(rf"^{kind} {label} — \S", p.stdout, re.M) is not None, f"ves plugins lists {kind} {label}")
 checks.check(re.search(r"^    range \(real, default 72.12 ft\) ", p.stdout, re.M) is not None, "parameters with type, default and unit")
 one = run(a.ves, "plugins", "vff")
@@ -71,7 +71,7 @@ xml_file = os.path.join(tmp, "plugins.xml")
 open(xml_file, "w").write(x.stdout)
 v = run(a.ves, "validate", xml_file)
 checks.check(x.returncode == 0 and v.returncode == 0 and "ok (plugins)" in v.stdout, f"ves plugins --xml is a valid document: {v.stderr}")
-checks.check(x.stdout.count("<plugin ") == 16 and 'name="range" type="real" default="72.12" unit="ft"' in x.stdout, "--xml lists every plugin and parameter")
+checks.check(x.stdout.count("<plugin ") == 17 and 'name="range" type="real" default="72.12" unit="ft"' in x.stdout, "--xml lists every plugin and parameter")
 os.remove(xml_file)
 none = run(a.ves, "plugins", "warp-drive")
 checks.check(none.returncode == 2, "ves plugins with an unknown label fails")

@@ -8,6 +8,7 @@
 #include "ves/open/scenario_loader.h"
 #include "ves/plugin/loader.h"
 #include "ves/plugin/simulation.h"
+#include "ves/render/eye_view.h"
 #include "ves/render/mode_palette.h"
 #include "ves/render/renderer.h"
 
@@ -308,4 +309,30 @@ TEST_F(RenderTest, LegendAndOneAgentsRays) {
   EXPECT_THROW(bad.setMsaa(3), std::invalid_argument);
   EXPECT_THROW(render::CameraSpec::parse("perspective:el=0"), std::invalid_argument);
   EXPECT_THROW(render::CameraSpec::parse("perspective:zoom=2"), std::invalid_argument);
+}
+
+TEST_F(RenderTest, TheEyeViewSeesWhatIsInFrontAndNothingBehind) {
+  core::World w(core::WorldConfig{});
+  core::BoxEntity eye, block, behind;
+  eye.body = {0, 0, 0.5, 0, 0.5, 0.5, 0.5, 1, 0.5, 0, 0, 0, false};
+  block.body = {4, 0.3, 0.5, 0, 0.5, 0.5, 0.5, 1, 0.5, 0, 0, 0, false};
+  const core::EntityId self = w.addBox(eye), b = w.addBox(block);
+  render::EyeView view(64, 48, 60, 100);
+  const auto& east = view.render(w, {0, 0, 0.5, 0, 0}, self);
+  // A 1 ft block 4 ft ahead fills about 2 * atan(0.5 / 3.5) / 60 deg of 64 pixels: ~9 columns.
+  int pixels = 0;
+  for (core::EntityId id : east) pixels += id == b;
+  EXPECT_GT(pixels, 40);
+  EXPECT_EQ(east[24 * 64 + 32 - 3], b) << "the middle row, a little left of the centre (looking east, +y is to the left)";
+  EXPECT_EQ(east[24 * 64 + 2], core::kNoEntity) << "the left edge sees nothing";
+  const auto& west = view.render(w, {0, 0, 0.5, M_PI, 0}, self);
+  for (core::EntityId id : west) EXPECT_NE(id, b);
+  // Another thing in between hides it.
+  behind.body = {2, 0.3, 0.5, 0, 0.5, 1.5, 0.8, 1, 0.5, 0, 0, 0, false};
+  const core::EntityId wall = w.addBox(behind);
+  const auto& hidden = view.render(w, {0, 0, 0.5, 0, 0}, self);
+  int still = 0, wallPixels = 0;
+  for (core::EntityId id : hidden) still += id == b, wallPixels += id == wall;
+  EXPECT_EQ(still, 0);
+  EXPECT_GT(wallPixels, pixels);
 }
