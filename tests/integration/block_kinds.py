@@ -193,6 +193,16 @@ for scenario, sets in ((worlds["kinds-diamond"][0], ["structure.plugin=inert"]),
                  j2.get("reason") == j.get("reason"),
                  f"{tag}: restored at {files[1]} ends as the run did ({j['frames']} vs {j2.get('frames')}) {r2.stderr}")
 
+# Agents touch blocks in parallel (each in its own slot): placements are the same on 1, 2 and 4 threads.
+for kind, extra in (("relabelable", ["--set", "faults.misread=0.05"]), ("inert", ["--set", "faults.pause-rate=1"])):
+    outs = []
+    for threads in (1, 2, 4):
+        out = os.path.join(tmp, f"threads-{kind}-{threads}.csv")
+        r = run(a.ves, "run", faults, "--seed", "6", "--threads", str(threads), "--set", f"structure.plugin={kind}",
+                "--set", "agents.count=24", *extra, "--placements", out)
+        outs.append(open(out).read() if os.path.exists(out) else f"missing: {r.stderr}")
+    checks.check(outs[0] == outs[1] == outs[2] and outs[0].count("\n") > 5, f"{kind}: same placements on 1, 2 and 4 threads")
+
 # Bad <faults> values: one line with file:line:col, exit 2, for ves run and ves validate.
 for attr, value in (("misread", "2"), ("agent-failure", "-1"), ("pause-seconds", "0"), ("message-loss", "x")):
     text = re.sub(f' {attr}="[^"]*"', f' {attr}="{value}"', open(faults).read(), count=1)
