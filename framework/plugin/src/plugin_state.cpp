@@ -107,6 +107,21 @@ void PluginState::rng(std::string_view key, core::Rng& into) const {
   into.setState(w);
 }
 
+void PluginState::putFlags(std::string_view key, const std::vector<char>& flags) {
+  std::string text(flags.size(), '0');
+  for (std::size_t i = 0; i < flags.size(); ++i) text[i] = flags[i] ? '1' : '0';
+  put(key, text);
+}
+
+std::vector<char> PluginState::flags(std::string_view key, std::size_t count) const {
+  const std::string& text = raw(key);
+  if (text.size() != count || text.find_first_not_of("01") != std::string::npos)
+    bad(key, (std::to_string(count) + " flags (0 or 1)").c_str());
+  std::vector<char> out(count);
+  for (std::size_t i = 0; i < count; ++i) out[i] = text[i] == '1';
+  return out;
+}
+
 void saveRays(PluginState& s, std::span<const RayReading> rays) {
   s.put("rays", static_cast<std::uint64_t>(rays.size()));
   for (std::size_t i = 0; i < rays.size(); ++i) {

@@ -84,9 +84,7 @@ class CommunicatingBlocks final : public vc::Structure {
       const std::string k = "block" + std::to_string(i) + ".";
       s.put(k + "cell-x", b.cell.x);
       s.put(k + "cell-y", b.cell.y);
-      std::string known(b.known.begin(), b.known.end());
-      for (char& c : known) c = c ? '1' : '0';
-      s.put(k + "known", known);
+      s.putFlags(k + "known", b.known);
       for (int f = 0; f < 4; ++f) s.put(k + "side" + std::to_string(f), static_cast<int>(b.sides[f]));
     }
     s.put("loss-rng", lossRng_);
@@ -108,10 +106,8 @@ class CommunicatingBlocks final : public vc::Structure {
       const std::string k = "block" + std::to_string(i) + ".";
       Block b;
       b.cell = {static_cast<int>(s.integer(k + "cell-x")), static_cast<int>(s.integer(k + "cell-y"))};
-      const std::string& known = s.text(k + "known");
-      if (known.size() != static_cast<std::size_t>(shape_.boxCells()) || shape_.index(b.cell) < 0)
-        throw std::runtime_error("state of block " + std::to_string(i) + " does not fit the shape");
-      for (char ch : known) b.known.push_back(ch == '1');
+      if (shape_.index(b.cell) < 0) throw std::runtime_error("state of block " + std::to_string(i) + " does not fit the shape");
+      b.known = s.flags(k + "known", static_cast<std::size_t>(shape_.boxCells()));
       for (int f = 0; f < 4; ++f) {
         const std::int64_t side = s.integer(k + "side" + std::to_string(f));
         if (side < 0 || side > 2) throw std::runtime_error("state of block " + std::to_string(i) + " has an unknown side state");

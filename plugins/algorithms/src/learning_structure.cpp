@@ -147,17 +147,6 @@ SideState LearningStructure::side(Cell block, vc::Face face) const {
 }
 
 namespace {
-std::string bits(const std::vector<char>& v) {
-  std::string s(v.size(), '0');
-  for (std::size_t i = 0; i < v.size(); ++i) s[i] = v[i] ? '1' : '0';
-  return s;
-}
-std::vector<char> unbits(const std::string& s, std::size_t size, const std::string& key) {
-  if (s.size() != size) throw std::runtime_error("state value '" + key + "' does not fit the shape");
-  std::vector<char> v(size);
-  for (std::size_t i = 0; i < size; ++i) v[i] = s[i] == '1';
-  return v;
-}
 std::string cells(const std::vector<std::pair<Cell, Cell>>& read) {
   std::string s;
   for (const auto& [a, b] : read)
@@ -167,16 +156,16 @@ std::string cells(const std::vector<std::pair<Cell, Cell>>& read) {
 }  // namespace
 
 void LearningStructure::saveState(plugin::PluginState& s) const {
-  s.put("filled", bits(filled_));
+  s.putFlags("filled", filled_);
   for (std::size_t i = 0; i < records_.size(); ++i)
-    if (!records_[i].empty()) s.put("record" + std::to_string(i), bits(records_[i]));
+    if (!records_[i].empty()) s.putFlags("record" + std::to_string(i), records_[i]);
   for (std::size_t a = 0; a < tours_.size(); ++a) {
     const Tour& t = tours_[a];
     const std::string k = "tour" + std::to_string(a) + ".";
     s.put(k + "last", t.last);
     s.put(k + "touching", t.touching);
     s.put(k + "located", t.located);
-    s.put(k + "known", bits(t.known));
+    s.putFlags(k + "known", t.known);
     s.put(k + "read", cells(t.read));
     s.put(k + "previous-x", t.previous.x);
     s.put(k + "previous-y", t.previous.y);
@@ -190,10 +179,10 @@ void LearningStructure::saveState(plugin::PluginState& s) const {
 
 void LearningStructure::loadState(const plugin::PluginState& s) {
   const std::size_t size = filled_.size();
-  filled_ = unbits(s.text("filled"), size, "filled");
+  filled_ = s.flags("filled", size);
   for (std::size_t i = 0; i < records_.size(); ++i) {
     const std::string key = "record" + std::to_string(i);
-    records_[i] = s.has(key) ? unbits(s.text(key), size, key) : std::vector<char>{};
+    records_[i] = s.has(key) ? s.flags(key, size) : std::vector<char>{};
   }
   for (std::size_t a = 0; a < tours_.size(); ++a) {
     Tour& t = tours_[a];
@@ -201,7 +190,7 @@ void LearningStructure::loadState(const plugin::PluginState& s) {
     t.last = s.natural(k + "last");
     t.touching = s.boolean(k + "touching");
     t.located = s.boolean(k + "located");
-    t.known = unbits(s.text(k + "known"), size, k + "known");
+    t.known = s.flags(k + "known", size);
     t.read.clear();
     std::string text = s.text(k + "read");
     for (std::size_t at = 0; at < text.size();) {

@@ -47,16 +47,8 @@ class OrderedHoles final : public vc::Structure {
   }
 
   bool savesState() const override { return true; }
-  void saveState(plugin::PluginState& s) const override {
-    std::string bits(filled_.size(), '0');
-    for (std::size_t i = 0; i < filled_.size(); ++i) bits[i] = filled_[i] ? '1' : '0';
-    s.put("filled", bits);
-  }
-  void loadState(const plugin::PluginState& s) override {
-    const std::string& bits = s.text("filled");
-    if (bits.size() != filled_.size()) throw std::runtime_error("state value 'filled' does not fit the shape");
-    for (std::size_t i = 0; i < bits.size(); ++i) filled_[i] = bits[i] == '1';
-  }
+  void saveState(plugin::PluginState& s) const override { s.putFlags("filled", filled_); }
+  void loadState(const plugin::PluginState& s) override { filled_ = s.flags("filled", filled_.size()); }
 
  private:
   struct Hole {

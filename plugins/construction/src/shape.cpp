@@ -85,30 +85,38 @@ int Shape::index(Cell c) const {
 
 Cell Shape::cellAt(int i) const { return {min_.x + i % width_, min_.y + i / width_}; }
 
-std::vector<Cell> Shape::holes() const {
-  // Flood the empty cells from the bounding box's border; what is left is enclosed.
-  std::vector<char> outside(mask_.size(), 0);
-  std::deque<Cell> e;
-  for (int i = 0; i < static_cast<int>(mask_.size()); ++i) {
-    Cell c = cellAt(i);
-    bool border = c.x == min_.x || c.x == max_.x || c.y == min_.y || c.y == max_.y;
-    if (border && !mask_[static_cast<std::size_t>(i)]) {
-      outside[static_cast<std::size_t>(i)] = 1;
-      e.push_back(c);
-    }
+// Cells of the bounding box reached from `from` through cells whose mask is
+// `filled` (shape cells, or empty ones), by index.
+std::vector<char> Shape::flood(std::vector<Cell> from, bool filled) const {
+  std::vector<char> reached(mask_.size(), 0);
+  std::deque<Cell> q;
+  for (Cell c : from) {
+    reached[static_cast<std::size_t>(index(c))] = 1;
+    q.push_back(c);
   }
-  while (!e.empty()) {
-    Cell c = e.front();
-    e.pop_front();
+  while (!q.empty()) {
+    const Cell c = q.front();
+    q.pop_front();
     for (Face f : kFaces) {
-      Cell n = c + offset(f);
-      int i = index(n);
-      if (i >= 0 && !mask_[static_cast<std::size_t>(i)] && !outside[static_cast<std::size_t>(i)]) {
-        outside[static_cast<std::size_t>(i)] = 1;
-        e.push_back(n);
+      const Cell n = c + offset(f);
+      const int i = index(n);
+      if (i >= 0 && bool(mask_[static_cast<std::size_t>(i)]) == filled && !reached[static_cast<std::size_t>(i)]) {
+        reached[static_cast<std::size_t>(i)] = 1;
+        q.push_back(n);
       }
     }
   }
+  return reached;
+}
+
+std::vector<Cell> Shape::holes() const {
+  // Flood the empty cells from the bounding box's border; what is left is enclosed.
+  std::vector<Cell> border;
+  for (int i = 0; i < static_cast<int>(mask_.size()); ++i) {
+    const Cell c = cellAt(i);
+    if ((c.x == min_.x || c.x == max_.x || c.y == min_.y || c.y == max_.y) && !mask_[static_cast<std::size_t>(i)]) border.push_back(c);
+  }
+  const std::vector<char> outside = flood(border, false);
   std::vector<Cell> enclosed;
   for (int i = 0; i < static_cast<int>(mask_.size()); ++i)
     if (!mask_[static_cast<std::size_t>(i)] && !outside[static_cast<std::size_t>(i)]) enclosed.push_back(cellAt(i));
@@ -117,21 +125,7 @@ std::vector<Cell> Shape::holes() const {
 
 std::optional<std::string> Shape::problem(bool holesAllowed) const {
   // 4-connected from the seed.
-  std::vector<char> seen(mask_.size(), 0);
-  std::deque<Cell> q{Cell{0, 0}};
-  seen[static_cast<std::size_t>(index({0, 0}))] = 1;
-  while (!q.empty()) {
-    Cell c = q.front();
-    q.pop_front();
-    for (Face f : kFaces) {
-      Cell n = c + offset(f);
-      int i = index(n);
-      if (i >= 0 && mask_[static_cast<std::size_t>(i)] && !seen[static_cast<std::size_t>(i)]) {
-        seen[static_cast<std::size_t>(i)] = 1;
-        q.push_back(n);
-      }
-    }
-  }
+  const std::vector<char> seen = flood({Cell{0, 0}}, true);
   for (Cell c : cells_)
     if (!seen[static_cast<std::size_t>(index(c))]) return "cell " + cellText(c) + " is not 4-connected to the seed";
 

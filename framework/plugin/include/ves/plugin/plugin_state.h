@@ -28,6 +28,8 @@ class PluginState {
   void put(std::string_view key, const std::string& v);
   void put(std::string_view key, core::Vec2 v);
   void put(std::string_view key, const core::Rng& v);
+  // A map of yes/no flags (e.g. which cells a block knows filled) as one "0101" text.
+  void putFlags(std::string_view key, const std::vector<char>& flags);
 
   // Each throws std::runtime_error naming the key when it is missing or not of its type.
   double real(std::string_view key) const;
@@ -37,6 +39,8 @@ class PluginState {
   const std::string& text(std::string_view key) const;
   core::Vec2 vec2(std::string_view key) const;
   void rng(std::string_view key, core::Rng& into) const;
+  // Flags written by putFlags; throws unless there are exactly `count` of them.
+  std::vector<char> flags(std::string_view key, std::size_t count) const;
   bool has(std::string_view key) const;
   // An entity of the world being restored, or core::kNoEntity; anything else
   // throws, so a damaged checkpoint cannot make a plugin index past the store.

@@ -51,6 +51,8 @@ class Shape {
   std::vector<Cell> holes() const;
 
  private:
+  std::vector<char> flood(std::vector<Cell> from, bool filled) const;
+
   Cell min_, max_;
   int width_ = 0, height_ = 0;
   std::vector<char> mask_;
