@@ -47,7 +47,7 @@ foreach(t block_kinds cli_bad_input fidelity report_compare python_module web_vi
            --ves $<TARGET_FILE:ves> --source ${PROJECT_SOURCE_DIR} --data ${CMAKE_CURRENT_SOURCE_DIR}/data)
 endforeach()
 set_tests_properties(thesis_matrix sweeps PROPERTIES TIMEOUT 900)
-# The swarm-sized diamond with every block kind: about 25 minutes, so only with VES_LONG_TESTS=1.
+# The swarm-sized diamond with every block kind: hours, so only with VES_LONG_TESTS=1.
 add_test(NAME block_kinds_large COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/integration/block_kinds_large.py
          --ves $<TARGET_FILE:ves> --source ${PROJECT_SOURCE_DIR} --data ${CMAKE_CURRENT_SOURCE_DIR}/data)
 set_tests_properties(block_kinds_large PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 7200 LABELS long)

@@ -1,6 +1,7 @@
 """The block kinds on the swarm-sized diamond (841 cells): every kind at 1, 4, 12
 and 24 agents x seeds 1-5 completes, and the independent checker finds every
-placement connected and no separation-rule gap. About 25 minutes on two cores,
+placement connected and no separation-rule gap. Hours on two cores (inert with
+24 agents: about 6 minutes a run, 400,000 frames),
 so it runs only with VES_LONG_TESTS=1 (skipped otherwise, exit 77)."""
 import concurrent.futures
 import json

@@ -3,7 +3,7 @@
      cells, share/shapes/diamond-20.shape) with its seed on the west tip, 840 free
      blocks in a 101 x 101 ft arena, shorter sensor ranges. Kinds: set
      structure.plugin. tests/integration/block_kinds_large.py builds it with every
-     kind (VES_LONG_TESTS=1; about 25 minutes on two cores). -->
+     kind (VES_LONG_TESTS=1; hours on two cores). -->
 <scenario name="kinds-diamond-20">
   <run seed="1" frames-max="10000000"/>
   <world plugin="construction" arena-width="101" arena-depth="101" wall-height="10"/>
