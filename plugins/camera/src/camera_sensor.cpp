@@ -12,6 +12,7 @@
 #include <stdexcept>
 
 #include "../../sensors/src/colour.h"
+#include "../../sensors/src/sense_while.h"
 #include "eye_library.h"
 #include "ves/plugin/agent.h"
 #include "ves/plugin/plugin_state.h"
@@ -33,22 +34,17 @@ class CameraSensor final : public plugin::DetectorSensor {
         height_(static_cast<int>(p.integer("height-pixels"))),
         every_(static_cast<std::uint64_t>(p.integer("every"))),
         minPixels_(static_cast<int>(p.integer("min-pixels"))),
-        holdFrames_(p.integer("hold-frames")) {
-    std::string when = p.text("sense-while");
-    if (when == "always") return;
-    invert_ = when.starts_with('!');
-    gateLabel_ = invert_ ? when.substr(1) : when;
-    if (gateLabel_.empty()) throw std::invalid_argument("sense-while must be 'always', LABEL or !LABEL");
-  }
+        holdFrames_(p.integer("hold-frames")),
+        senseWhile_(p.text("sense-while")) {}
 
   void bind(const plugin::Agent& agent) override {
-    if (!gateLabel_.empty()) gate_ = &agent.requireSensor<plugin::BinarySensor>(gateLabel_, "sense-while");
+    senseWhile_.bind(agent);
     phase_ = static_cast<std::uint64_t>(agent.index()) % every_;  // spread the agents' pictures over the frames
     eye_ = std::make_unique<Eye>(width_, height_, fov_, kFarthest);
   }
 
   void sense(const plugin::SenseContext& ctx) override {
-    if (gate_ && gate_->active() == invert_) return;
+    if (!senseWhile_.allows()) return;
     const core::World& w = ctx.world;
     const core::Vec2 o = ctx.agent.position(w);
     if (target_) {
@@ -144,9 +140,7 @@ class CameraSensor final : public plugin::DetectorSensor {
   std::uint64_t every_, phase_ = 0;
   int minPixels_;
   std::int64_t holdFrames_;
-  std::string gateLabel_;
-  bool invert_ = false;
-  const plugin::BinarySensor* gate_ = nullptr;
+  sensors::SenseWhile senseWhile_;
   std::unique_ptr<Eye> eye_;
   double angle_ = 0;
   std::optional<plugin::Detection> target_;

@@ -13,6 +13,7 @@
 #include <stdexcept>
 
 #include "colour.h"
+#include "sense_while.h"
 #include "ves/plugin/plugin_state.h"
 #include "ves/plugin/agent.h"
 #include "ves/plugin/register.h"
@@ -28,20 +29,15 @@ class ColourDetector final : public plugin::DetectorSensor {
         sweep_(p.real("rate")),
         step_(p.real("step") * std::numbers::pi / 180),
         height_(p.real("height")),
-        holdFrames_(p.integer("hold-frames")) {
-    std::string when = p.text("sense-while");
-    if (when == "always") return;
-    invert_ = when.starts_with('!');
-    gateLabel_ = invert_ ? when.substr(1) : when;
-    if (gateLabel_.empty()) throw std::invalid_argument("sense-while must be 'always', LABEL or !LABEL");
-  }
+        holdFrames_(p.integer("hold-frames")),
+        senseWhile_(p.text("sense-while")) {}
 
   void bind(const plugin::Agent& agent) override {
-    if (!gateLabel_.empty()) gate_ = &agent.requireSensor<plugin::BinarySensor>(gateLabel_, "sense-while");
+    senseWhile_.bind(agent);
   }
 
   void sense(const plugin::SenseContext& ctx) override {
-    if (gate_ && gate_->active() == invert_) return;
+    if (!senseWhile_.allows()) return;
     const core::World& w = ctx.world;
     const core::Vec2 o = ctx.agent.position(w);
     if (target_) track(w, o, ctx.agent.body());
@@ -142,9 +138,7 @@ class ColourDetector final : public plugin::DetectorSensor {
   float tolerance_;
   double range_, sweep_, step_, height_;
   std::int64_t holdFrames_;
-  std::string gateLabel_;
-  bool invert_ = false;
-  const plugin::BinarySensor* gate_ = nullptr;
+  SenseWhile senseWhile_;
   double angle_ = 0;
   std::optional<plugin::Detection> target_;
   std::uint64_t lastSeen_ = 0;
