@@ -6,7 +6,7 @@
      Density as diffusion_1000: ~1 robot per m^2, 0.1 boxes and 0.1 cylinders a robot. -->
 <scenario name="diffusion-10k">
   <description>Foot-bot diffusion: drive straight, turn away from whatever the proximity ring sees.</description>
-  <run seed="1" timestep="0.1" frames-max="1000"/>
+  <run seed="1" timestep="0.1" frames-max="1000" physics-regions="8"/>
   <world plugin="diffusion" arena-width="101.193" arena-depth="101.193" boxes="1000" box-size="0.3"
          cylinders="1000" cylinder-radius="0.15"/>
   <agents count="10000" size="0.17" mass="1.6">

@@ -7,7 +7,7 @@
      within 20 ft, the structure within 40 ft, obstacles within 8 ft. -->
 <scenario name="swarm-10k">
   <description>10,000 Communicating Blocks builders with VFF/WFM avoidance in a large arena.</description>
-  <run seed="1" timestep="0.016666666666666666" frames-max="2000"/>
+  <run seed="1" timestep="0.016666666666666666" frames-max="2000" physics-regions="8"/>
   <world plugin="construction" arena-width="600" arena-depth="600" wall-height="4" friction="0.5"
          clearance="1.6" spacing="1.1" grid-cell="2"/>
   <blocks count="10000" size="1" mass="1" friction="0.5" restitution="0"/>

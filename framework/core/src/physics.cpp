@@ -7,35 +7,36 @@
 #include <vector>
 
 #include "physics_impl.h"
+#include "physics_regions.h"
 
 namespace ves::core {
 
-static btTransform transformOf(double x, double y, double z, double yaw) {
-  btTransform t;
-  t.setIdentity();
-  t.setOrigin(btVector3(btScalar(x), btScalar(y), btScalar(z)));
-  t.setRotation(btQuaternion(btVector3(0, 0, 1), btScalar(yaw)));
-  return t;
-}
+// Agents have their velocity set every frame and contacts are few and
+// simple (boxes on a plane); four solver iterations settle them.
+static constexpr int kSolverIterations = 4;
 
-Physics::Physics(double timestep, std::size_t capacity, Broadphase broadphase)
-    : impl_(std::make_unique<Impl>(capacity, broadphase)), timestep_(timestep), capacity_(std::max<std::size_t>(capacity, 1024)) {
+Physics::Physics(double timestep, std::size_t capacity, Broadphase broadphase, const PhysicsRegions& regions)
+    : impl_(std::make_unique<Impl>(regions.count > 1 ? 0 : capacity, broadphase)),
+      timestep_(timestep),
+      capacity_(std::max<std::size_t>(capacity, 1024)) {
+  if (regions.count > 1) split_ = std::make_unique<RegionPhysics>(timestep, regions, kSolverIterations);
   impl_->world.setGravity(btVector3(0, 0, 0));
   // Static bodies never move; Bullet would otherwise refresh their bounds every step.
   impl_->world.setForceUpdateAllAabbs(false);
-  // Agents have their velocity set every frame and contacts are few and
-  // simple (boxes on a plane); four solver iterations settle them.
-  impl_->world.getSolverInfo().m_numIterations = 4;
+  impl_->world.getSolverInfo().m_numIterations = kSolverIterations;
 }
 
+std::size_t Physics::bodyCount() const { return split_ ? split_->bodies() : impl_->bodies.size(); }
+int Physics::regions() const { return split_ ? split_->count() : 1; }
+void Physics::setForEach(ForEach forEach) { forEach_ = std::move(forEach); }
+
 Physics::~Physics() {
+  split_.reset();
   for (std::size_t i = 0; i < impl_->bodies.size(); ++i)
     if (impl_->inWorld[i]) impl_->world.removeRigidBody(impl_->bodies[i].get());
 }
 
-int Physics::addBox(const BoxBody& s) {
-  if (impl_->bodies.size() >= capacity_)
-    throw std::length_error("the world was sized for " + std::to_string(capacity_) + " bodies and one more was added");
+std::unique_ptr<btConvexInternalShape> makeShape(const BoxBody& s) {
   std::unique_ptr<btConvexInternalShape> shape;
   if (s.round) {
     shape = std::make_unique<btCylinderShapeZ>(btVector3(btScalar(s.hx), btScalar(s.hx), btScalar(s.hz)));
@@ -48,26 +49,40 @@ int Physics::addBox(const BoxBody& s) {
     // dedicated box-box detector) do not need one.
     shape->setMargin(0);
   }
+  return shape;
+}
+
+std::unique_ptr<btRigidBody> makeBody(const BoxBody& s, btCollisionShape* shape, double mass) {
   btVector3 inertia(0, 0, 0);
-  if (s.mass > 0) shape->calculateLocalInertia(btScalar(s.mass), inertia);
+  if (mass > 0) shape->calculateLocalInertia(btScalar(mass), inertia);
   // No motion state: poses are read from the bodies, so Bullet need not copy
   // every transform into one each step.
-  btRigidBody::btRigidBodyConstructionInfo info(btScalar(s.mass), nullptr, shape.get(), inertia);
+  btRigidBody::btRigidBodyConstructionInfo info(btScalar(mass), nullptr, shape, inertia);
   info.m_startWorldTransform = transformOf(s.x, s.y, s.z, s.yaw);
   info.m_friction = btScalar(s.friction);
   info.m_restitution = btScalar(s.restitution);
   info.m_linearDamping = btScalar(s.linearDamping);
   info.m_angularDamping = btScalar(s.angularDamping);
   auto body = std::make_unique<btRigidBody>(info);
-  body->setUserIndex(static_cast<int>(impl_->bodies.size()));
   body->setFlags(0);  // no gyroscopic term: boxes spin about z only
-  if (s.mass > 0) {
+  if (mass > 0) {
     body->setLinearFactor(btVector3(1, 1, 0));
     body->setAngularFactor(s.rotates ? btVector3(0, 0, 1) : btVector3(0, 0, 0));
-    impl_->world.addRigidBody(body.get(), kGroupBox, kGroupBox | kGroupStatic);
-  } else {
-    impl_->world.addRigidBody(body.get(), kGroupStatic, kGroupBox);
   }
+  return body;
+}
+
+int Physics::addBox(const BoxBody& s) {
+  if (bodyCount() >= capacity_)
+    throw std::length_error("the world was sized for " + std::to_string(capacity_) + " bodies and one more was added");
+  if (split_) return split_->addBox(s);
+  std::unique_ptr<btConvexInternalShape> shape = makeShape(s);
+  auto body = makeBody(s, shape.get(), s.mass);
+  body->setUserIndex(static_cast<int>(impl_->bodies.size()));
+  if (s.mass > 0)
+    impl_->world.addRigidBody(body.get(), kGroupBox, kGroupBox | kGroupStatic);
+  else
+    impl_->world.addRigidBody(body.get(), kGroupStatic, kGroupBox);
   impl_->tensorFrom.emplace_back();
   impl_->shapes.push_back(std::move(shape));
   impl_->bodies.push_back(std::move(body));
@@ -77,7 +92,11 @@ int Physics::addBox(const BoxBody& s) {
 }
 
 void Physics::addGround(double z) {
-  if (impl_->bodies.size() >= capacity_) throw std::length_error("no room for the ground body");
+  if (bodyCount() >= capacity_) throw std::length_error("no room for the ground body");
+  if (split_) {
+    split_->addPlaceholder();  // motion is planar: the floor meets nothing
+    return;
+  }
   auto shape = std::make_unique<btStaticPlaneShape>(btVector3(0, 0, 1), btScalar(z));
   btRigidBody::btRigidBodyConstructionInfo info(0, nullptr, shape.get());
   auto body = std::make_unique<btRigidBody>(info);
@@ -91,6 +110,7 @@ void Physics::addGround(double z) {
 }
 
 void Physics::detach(int id) {
+  if (split_) return split_->detach(id);
   auto i = static_cast<std::size_t>(id);
   if (!impl_->inWorld[i]) return;
   impl_->world.removeRigidBody(impl_->bodies[i].get());
@@ -98,6 +118,7 @@ void Physics::detach(int id) {
 }
 
 void Physics::attachStatic(int id, double x, double y, double yaw) {
+  if (split_) return split_->attachStatic(id, x, y, yaw);
   auto i = static_cast<std::size_t>(id);
   btRigidBody* b = impl_->bodies[i].get();
   if (impl_->inWorld[i]) impl_->world.removeRigidBody(b);
@@ -114,18 +135,21 @@ void Physics::attachStatic(int id, double x, double y, double yaw) {
 }
 
 void Physics::setVelocity(int id, double vx, double vy) {
+  if (split_) return split_->setVelocity(id, vx, vy);
   btRigidBody* b = impl_->bodies[static_cast<std::size_t>(id)].get();
   b->setLinearVelocity(btVector3(btScalar(vx), btScalar(vy), 0));
   if (vx != 0 || vy != 0) b->activate(true);
 }
 
 void Physics::setSpin(int id, double w) {
+  if (split_) return split_->setSpin(id, w);
   btRigidBody* b = impl_->bodies[static_cast<std::size_t>(id)].get();
   b->setAngularVelocity(btVector3(0, 0, btScalar(w)));
   if (w != 0) b->activate(true);
 }
 
 void Physics::setPose(int id, double x, double y, double yaw) {
+  if (split_) return split_->setPose(id, x, y, yaw);
   auto i = static_cast<std::size_t>(id);
   btRigidBody* b = impl_->bodies[i].get();
   btTransform t = transformOf(x, y, impl_->specs[i].z, yaw);
@@ -139,6 +163,7 @@ void Physics::setPose(int id, double x, double y, double yaw) {
 }
 
 Pose Physics::pose(int id) const {
+  if (split_) return split_->pose(id);
   const btRigidBody* b = impl_->bodies[static_cast<std::size_t>(id)].get();
   const btTransform& t = b->getWorldTransform();
   const btMatrix3x3& m = t.getBasis();
@@ -146,17 +171,26 @@ Pose Physics::pose(int id) const {
 }
 
 void Physics::velocity(int id, double& vx, double& vy) const {
+  if (split_) return split_->velocity(id, vx, vy);
   const btVector3& v = impl_->bodies[static_cast<std::size_t>(id)]->getLinearVelocity();
   vx = v.x();
   vy = v.y();
 }
 
 bool Physics::awake(int id) const {
+  if (split_) return split_->awake(id);
   auto i = static_cast<std::size_t>(id);
   return impl_->inWorld[i] && impl_->bodies[i]->isActive() && !impl_->bodies[i]->isStaticObject();
 }
 
 void Physics::step() {
+  if (split_) {
+    static const ForEach serial = [](std::size_t n, const std::function<void(std::size_t)>& f) {
+      for (std::size_t i = 0; i < n; ++i) f(i);
+    };
+    split_->step(forEach_ ? forEach_ : serial);
+    return;
+  }
   impl_->world.stepSimulation(btScalar(timestep_), 0, btScalar(timestep_));
   // Bodies integrated in this step have a tensor of where they are now.
   std::erase_if(impl_->staleTensors, [&](int id) {
@@ -168,6 +202,7 @@ void Physics::step() {
 }
 
 Physics::RayResult Physics::rayTest(double x, double y, double z, double dx, double dy, double maxDistance) const {
+  if (split_) return split_->rayTest(x, y, z, dx, dy, maxDistance);
   const btVector3 from{btScalar(x), btScalar(y), btScalar(z)};
   btVector3 to(btScalar(x + dx * maxDistance), btScalar(y + dy * maxDistance), btScalar(z));
   btCollisionWorld::ClosestRayResultCallback cb(from, to);

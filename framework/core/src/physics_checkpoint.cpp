@@ -8,6 +8,7 @@
 #include <string>
 
 #include "physics_impl.h"
+#include "physics_regions.h"
 
 namespace ves::core {
 namespace {
@@ -68,6 +69,7 @@ btManifoldPoint getPoint(ByteReader& r) {
 }  // namespace
 
 std::string Physics::checkpointProblem() const {
+  if (split_) return "checkpoints are for worlds in one physics region (run physics-regions=\"1\")";
   if (!impl_->sweep) return "checkpoints need the sweep-and-prune broadphase (worlds of up to 8,192 bodies, broadphase=\"sized\")";
   for (const BoxBody& s : impl_->specs)
     if (s.round) return "checkpoints are for worlds of boxes; this one has round bodies";
@@ -75,6 +77,7 @@ std::string Physics::checkpointProblem() const {
 }
 
 int Physics::contactPoints() const {
+  if (split_) return split_->contactPoints();
   int n = 0;
   for (int i = 0; i < impl_->dispatcher.getNumManifolds(); ++i) n += impl_->dispatcher.getManifoldByIndexInternal(i)->getNumContacts();
   return n;

@@ -19,7 +19,23 @@ namespace ves::core {
 // contacts would carry no information and cost a manifold per box; the floor is
 // a static body that boxes do not collide with, and floor friction acts as
 // linear damping on the boxes instead.
-enum : int { kGroupGround = 1 << 6, kGroupBox = 1 << 7, kGroupStatic = 1 << 8 };
+// kGroupCopy: a moving body's kinematic copy in a neighbouring physics region
+// (physics_regions.h); it meets moving bodies only.
+enum : int { kGroupGround = 1 << 6, kGroupBox = 1 << 7, kGroupStatic = 1 << 8, kGroupCopy = 1 << 9 };
+
+inline btTransform transformOf(double x, double y, double z, double yaw) {
+  btTransform t;
+  t.setIdentity();
+  t.setOrigin(btVector3(btScalar(x), btScalar(y), btScalar(z)));
+  t.setRotation(btQuaternion(btVector3(0, 0, 1), btScalar(yaw)));
+  return t;
+}
+
+// A body's shape as VES gives it to Bullet.
+std::unique_ptr<btConvexInternalShape> makeShape(const BoxBody& spec);
+// A body of that shape at the spec's pose, mass `mass` (0: static or
+// kinematic); planar motion set up for moving ones.
+std::unique_ptr<btRigidBody> makeBody(const BoxBody& spec, btCollisionShape* shape, double mass);
 
 // Sweep and prune whose sorted axes and handles a checkpoint can copy: their
 // order (ties included) decides when pairs appear, so a restored world must

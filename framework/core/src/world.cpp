@@ -16,7 +16,7 @@ const char* phaseName(Phase p) {
 
 World::World(const WorldConfig& config)
     : config_(config),
-      physics_(config.timestep, config.bodies, config.broadphase),
+      physics_(config.timestep, config.bodies, config.broadphase, {config.physicsRegions, config.minX, config.maxX}),
       grid_(config.minX, config.minY, config.maxX, config.maxY, config.cellSize),
       seeds_(config.seed) {
   physics_.addGround(0);
@@ -85,15 +85,37 @@ void World::addSystem(Phase phase, std::string name, System system) {
   systems_[static_cast<std::size_t>(phase)].push_back({std::move(name), std::move(system)});
 }
 
+void World::setForEach(Physics::ForEach forEach) {
+  forEach_ = forEach;
+  physics_.setForEach(std::move(forEach));
+}
+
 void World::syncFromPhysics() {
-  for (EntityId id : dynamic_) {
-    Entity& e = entities_[id];
-    if (!physics_.awake(e.body)) continue;  // sleeping bodies have not moved
-    Pose p = physics_.pose(e.body);
-    e.box.x = p.x;
-    e.box.y = p.y;
-    e.box.setYaw(p.yaw);
-    if (e.inGrid) grid_.update(id, e.box);
+  // Poses are copied in parallel (each entity its own), the grid's cell lists
+  // then changed in turn.
+  constexpr std::size_t kChunk = 512;
+  const std::size_t n = dynamic_.size();
+  moved_.assign(n, 0);
+  auto copy = [&](std::size_t chunk) {
+    for (std::size_t i = chunk * kChunk, end = std::min(n, i + kChunk); i < end; ++i) {
+      Entity& e = entities_[dynamic_[i]];
+      if (!physics_.awake(e.body)) continue;  // sleeping bodies have not moved
+      Pose p = physics_.pose(e.body);
+      e.box.x = p.x;
+      e.box.y = p.y;
+      e.box.setYaw(p.yaw);
+      moved_[i] = 1;
+    }
+  };
+  const std::size_t chunks = (n + kChunk - 1) / kChunk;
+  if (forEach_ && chunks > 1)
+    forEach_(chunks, copy);
+  else
+    for (std::size_t c = 0; c < chunks; ++c) copy(c);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!moved_[i]) continue;
+    const Entity& e = entities_[dynamic_[i]];
+    if (e.inGrid) grid_.update(dynamic_[i], e.box);
   }
 }
 

@@ -115,6 +115,7 @@ Scenario Scenario::fromElement(const Element& root) {
       s.run.framesMax = static_cast<std::uint64_t>(intAttr(c, "frames-max", 200000));
       s.run.threads = static_cast<int>(intAttr(c, "threads", 0));
       s.run.broadphase = c.attributeOr("broadphase", "sized");
+      s.run.physicsRegions = static_cast<int>(intAttr(c, "physics-regions", 1));
     } else if (c.name == "world") {
       s.world = pluginUse(c);
     } else if (c.name == "agents") {
@@ -162,6 +163,7 @@ Element Scenario::toElement() const {
   r.setAttribute("frames-max", std::to_string(run.framesMax));
   if (run.threads) r.setAttribute("threads", std::to_string(run.threads));
   if (run.broadphase != "sized") r.setAttribute("broadphase", run.broadphase);
+  if (run.physicsRegions != 1) r.setAttribute("physics-regions", std::to_string(run.physicsRegions));
   root.children.push_back(std::move(r));
   root.children.push_back(pluginElement(world));
   for (const Element& part : worldParts) root.children.push_back(part);

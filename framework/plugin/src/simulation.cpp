@@ -109,6 +109,15 @@ struct Simulation::Parallel {
     });
   }
 
+  // Few large tasks (a physics region each), so one per index.
+  void overIndices(std::size_t n, const std::function<void(std::size_t)>& f) {
+    if (count == 1 || n < 2) {
+      for (std::size_t i = 0; i < n; ++i) f(i);
+      return;
+    }
+    arena.execute([&] { tbb::parallel_for(std::size_t{0}, n, [&](std::size_t i) { f(i); }); });
+  }
+
   bool asked;
   int count;
   std::optional<tbb::global_control> limit;
@@ -218,6 +227,7 @@ Simulation::Simulation(const open::Scenario& scenario, const Registry& registry)
   config.seed = scenario_.run.seed;
   config.timestep = scenario_.run.timestep;
   config.broadphase = scenario_.run.broadphase == "dynamic-tree" ? core::Broadphase::dynamicTree : core::Broadphase::sized;
+  config.physicsRegions = scenario_.run.physicsRegions;
   if (config.bodies > core::WorldConfig::kMaxBodies)
     throw open::DocumentError(scenario_.world.origin.source, scenario_.world.origin.line, scenario_.world.origin.column,
                               "this world would hold " + std::to_string(config.bodies) + " bodies; VES supports at most " +
@@ -265,6 +275,7 @@ Simulation::Simulation(const open::Scenario& scenario, const Registry& registry)
   }
 
   parallel_ = std::make_unique<Parallel>(scenario_.run.threads);
+  world_->setForEach([this](std::size_t n, const std::function<void(std::size_t)>& f) { parallel_->overIndices(n, f); });
   failed_.assign(agents_.size(), 0);
   if (scenario_.faults && (scenario_.faults->agentFailure > 0 || scenario_.faults->pauseRate > 0))
     faults_ = std::make_unique<FaultSchedule>(*scenario_.faults, world_->seeds(), static_cast<int>(agents_.size()),
@@ -298,14 +309,15 @@ Simulation::Simulation(const open::Scenario& scenario, const Registry& registry)
         ++failedCount_;
         w.log().add({w.frame(), "agent-failed", a.index(), core::kNoEntity, 0, 0, {}});
       }
-    for (Agent& a : agents_) {
+    // Each agent sets only its own body.
+    parallel_->overAgents(agents_, [this, &w](Agent& a) {
       w.setVelocity(a.body(), a.command.velocity);
       // Spin is set only for agents that use it (and once more to stop), so
       // bodies that never turn are left to physics as before.
       auto& was = spinning_[static_cast<std::size_t>(a.index())];
       if (a.command.spin != 0 || was) w.setSpin(a.body(), a.command.spin);
       was = a.command.spin != 0;
-    }
+    });
   });
 }
 

@@ -3,6 +3,7 @@
 // leave it. Bullet headers stay in physics.cpp so the core's users do not
 // parse them.
 #include <cstddef>
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -30,11 +31,25 @@ struct Pose {
 // compare with).
 enum class Broadphase { sized, dynamicTree };
 
+// Bullet worlds side by side: `count` vertical strips of equal width over
+// [minX, maxX], each its own Bullet world, stepped in parallel; bodies meet
+// across a border through copies (src/physics_regions.h says how). One strip
+// is one Bullet world, as before. The count changes courses (contacts across
+// a border are solved differently), threads never do.
+struct PhysicsRegions {
+  int count = 1;
+  double minX = 0, maxX = 0;
+  static constexpr int kMax = 64;
+};
+
+class RegionPhysics;
+
 class Physics {
  public:
   // capacity: the most bodies (ground included) this world will hold; adding
   // more throws std::length_error.
-  Physics(double timestep, std::size_t capacity, Broadphase broadphase = Broadphase::sized);
+  Physics(double timestep, std::size_t capacity, Broadphase broadphase = Broadphase::sized,
+          const PhysicsRegions& regions = {});
   ~Physics();
   Physics(const Physics&) = delete;
   Physics& operator=(const Physics&) = delete;
@@ -53,6 +68,11 @@ class Physics {
   void velocity(int body, double& vx, double& vy) const;
   bool awake(int body) const;
   void step();
+  // How step() runs the regions' steps: forEach(n, f) calls f(0..n-1) in any
+  // order, on any threads (e.g. the simulation's thread arena). Unset: in turn.
+  using ForEach = std::function<void(std::size_t, const std::function<void(std::size_t)>&)>;
+  void setForEach(ForEach forEach);
+  int regions() const;
 
   struct RayResult {
     int body = -1;  // -1: no hit
@@ -79,7 +99,10 @@ class Physics {
 
  private:
   struct Impl;
+  std::size_t bodyCount() const;
   std::unique_ptr<Impl> impl_;
+  std::unique_ptr<RegionPhysics> split_;  // set when the world is split into regions
+  ForEach forEach_;
   double timestep_;
   std::size_t capacity_;
 };

@@ -32,6 +32,9 @@ struct WorldConfig {
   // sized for them once, so world plugins say how many they will add.
   std::size_t bodies = 1024;
   Broadphase broadphase = Broadphase::sized;
+  // Bullet worlds side by side in strips across the grid's x range (Physics
+  // says how); 1: one Bullet world.
+  int physicsRegions = 1;
   static constexpr std::size_t kMaxBodies = 1'000'000;
 };
 
@@ -72,6 +75,9 @@ class World {
 
   EntityStore& entities() { return entities_; }
   const EntityStore& entities() const { return entities_; }
+  // How the frame loop's own loops (physics regions, copying poses back) run
+  // over many items: forEach(n, f) calls f(0..n-1) on any threads.
+  void setForEach(Physics::ForEach forEach);
   Physics& physics() { return physics_; }
   const Physics& physics() const { return physics_; }
   const RayGrid& grid() const { return grid_; }
@@ -113,6 +119,8 @@ class World {
   struct Named { std::string name; System run; };
   std::array<std::vector<Named>, kPhaseCount> systems_;
   std::vector<EntityId> dynamic_;  // entities physics may move
+  std::vector<std::uint8_t> moved_;  // by index in dynamic_: the last step moved it
+  Physics::ForEach forEach_;
 };
 
 }  // namespace ves::core

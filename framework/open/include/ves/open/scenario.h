@@ -35,6 +35,7 @@ struct RunSettings {
   // depend on it (the same seed gives the same frames for any count).
   int threads = 0;
   std::string broadphase = "sized";  // sized | dynamic-tree (Bullet's broadphase)
+  int physicsRegions = 1;  // Bullet worlds side by side in strips across the arena
   bool operator==(const RunSettings&) const = default;
 };
 
