@@ -19,7 +19,7 @@ Physics::Physics(double timestep, std::size_t capacity, Broadphase broadphase, c
     : impl_(std::make_unique<Impl>(regions.count > 1 ? 0 : capacity, broadphase)),
       timestep_(timestep),
       capacity_(std::max<std::size_t>(capacity, 1024)) {
-  if (regions.count > 1) split_ = std::make_unique<RegionPhysics>(timestep, regions, kSolverIterations);
+  if (regions.count > 1) split_ = std::make_unique<RegionPhysics>(timestep, regions, capacity_, broadphase, kSolverIterations);
   impl_->world.setGravity(btVector3(0, 0, 0));
   // Static bodies never move; Bullet would otherwise refresh their bounds every step.
   impl_->world.setForceUpdateAllAabbs(false);

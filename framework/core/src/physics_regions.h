@@ -28,7 +28,9 @@ namespace ves::core {
 
 class RegionPhysics {
  public:
-  RegionPhysics(double timestep, const PhysicsRegions& regions, int solverIterations);
+  // capacity: the most bodies the world holds; kind: sweep and prune (sized
+  // for them) or the dynamic tree in every strip.
+  RegionPhysics(double timestep, const PhysicsRegions& regions, std::size_t capacity, Broadphase kind, int solverIterations);
   ~RegionPhysics();
   RegionPhysics(const RegionPhysics&) = delete;
   RegionPhysics& operator=(const RegionPhysics&) = delete;

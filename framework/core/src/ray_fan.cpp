@@ -316,12 +316,15 @@ const RayGrid::AngularView& RayGrid::viewFrom(const EntityStore& store, Vec2 o, 
     std::vector<int>& picked = v->picked;
     picked.clear();
     for (int cy = y0; cy <= y1; ++cy)
-      for (int cx = x0; cx <= x1; ++cx)
-        for (EntityId id : cells_[static_cast<std::size_t>(cy * nx_ + cx)]) {
+      for (int cx = x0; cx <= x1; ++cx) {
+        const auto cell = static_cast<std::size_t>(cy * nx_ + cx);
+        if (!occupied(cell)) continue;
+        cells_.each(cell, [&](EntityId id) {
           const int i = s.position[id];
           if (i != self && height >= s.z0[static_cast<std::size_t>(i)] && height <= s.z1[static_cast<std::size_t>(i)])
             picked.push_back(i);
-        }
+        });
+      }
     std::sort(picked.begin(), picked.end());  // snapshot order, each once
     picked.erase(std::unique(picked.begin(), picked.end()), picked.end());
     const std::size_t n = picked.size();

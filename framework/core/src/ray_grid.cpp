@@ -4,6 +4,7 @@
 #include <stdexcept>
 #include <cmath>
 #include <limits>
+#include <span>
 
 #include "ray_math.h"
 
@@ -22,7 +23,21 @@ RayGrid::RayGrid(double minX, double minY, double maxX, double maxY, double cell
     : minX_(minX), minY_(minY), cell_(cellSize), inv_(1.0 / cellSize), serial_(nextSerial.fetch_add(1)) {
   nx_ = std::max(1, static_cast<int>(std::ceil((maxX - minX) * inv_)));
   ny_ = std::max(1, static_cast<int>(std::ceil((maxY - minY) * inv_)));
-  cells_.resize(static_cast<std::size_t>(nx_) * static_cast<std::size_t>(ny_));
+  cells_ = CellLists(static_cast<std::size_t>(nx_) * static_cast<std::size_t>(ny_));
+  occupied_.assign((cells_.size() + 63) / 64, 0);
+}
+
+void RayGrid::bind(EntityId id, const Footprint& box) {
+  if (bounds_.size() <= id) bounds_.resize(id + 1);
+  Bound& b = bounds_[id];
+  constexpr float inf = std::numeric_limits<float>::infinity();
+  // Rounded outward (and a little more for the radius), so a float test that
+  // rejects is never wrong about the double one.
+  b.x = static_cast<float>(box.x);
+  b.y = static_cast<float>(box.y);
+  b.r = std::nextafter(static_cast<float>(std::hypot(box.hx, box.hy) * (1 + 1e-5) + 1e-4), inf);
+  b.z0 = std::nextafter(static_cast<float>(box.z0), -inf);
+  b.z1 = std::nextafter(static_cast<float>(box.z1), inf);
 }
 
 void RayGrid::cellRange(double minX, double minY, double maxX, double maxY, int& x0, int& y0, int& x1,
@@ -45,18 +60,19 @@ RayGrid::Span RayGrid::spanOf(const Footprint& box) const {
 
 void RayGrid::add(EntityId id, const Span& s) {
   for (int cy = s.y0; cy <= s.y1; ++cy)
-    for (int cx = s.x0; cx <= s.x1; ++cx) cells_[static_cast<std::size_t>(cy * nx_ + cx)].push_back(id);
+    for (int cx = s.x0; cx <= s.x1; ++cx) {
+      const auto c = static_cast<std::size_t>(cy * nx_ + cx);
+      cells_.push(c, id);
+      markCell(c);
+    }
 }
 
 void RayGrid::erase(EntityId id, const Span& s) {
   for (int cy = s.y0; cy <= s.y1; ++cy)
     for (int cx = s.x0; cx <= s.x1; ++cx) {
-      auto& v = cells_[static_cast<std::size_t>(cy * nx_ + cx)];
-      auto it = std::find(v.begin(), v.end(), id);
-      if (it != v.end()) {
-        *it = v.back();
-        v.pop_back();
-      }
+      const auto c = static_cast<std::size_t>(cy * nx_ + cx);
+      cells_.erase(c, id);
+      markCell(c);
     }
 }
 
@@ -65,8 +81,15 @@ void RayGrid::insert(EntityId id, const Footprint& box) {
   if (spans_.size() <= id) spans_.resize(id + 1);
   if (views_.size() <= id) views_.resize(id + 1);  // never while casts run: insertions are serial
   listed_.push_back(id);
+  bind(id, box);
   spans_[id] = spanOf(box);
   add(id, spans_[id]);
+}
+
+std::vector<std::vector<EntityId>> RayGrid::cellLists() const {
+  std::vector<std::vector<EntityId>> out(cells_.size());
+  for (std::size_t c = 0; c < cells_.size(); ++c) out[c] = cells_.list(c);
+  return out;
 }
 
 void RayGrid::restoreCells(const EntityStore& store, std::vector<std::vector<EntityId>> cells) {
@@ -75,12 +98,19 @@ void RayGrid::restoreCells(const EntityStore& store, std::vector<std::vector<Ent
     for (EntityId id : list)
       if (id >= spans_.size()) throw std::runtime_error("the saved ray grid lists an entity that does not exist");
   ++generation_;
-  cells_ = std::move(cells);
-  for (EntityId id : listed_) spans_[id] = spanOf(store[id].box);
+  for (std::size_t c = 0; c < cells_.size(); ++c) {
+    cells_.assign(c, cells[c]);
+    markCell(c);
+  }
+  for (EntityId id : listed_) {
+    spans_[id] = spanOf(store[id].box);
+    bind(id, store[id].box);
+  }
 }
 
 void RayGrid::update(EntityId id, const Footprint& box) {
   ++generation_;
+  bind(id, box);
   Span s = spanOf(box);
   Span& old = spans_[id];
   if (s.x0 == old.x0 && s.y0 == old.y0 && s.x1 == old.x1 && s.y1 == old.y1) return;
@@ -126,14 +156,23 @@ RayHit RayGrid::cast(const EntityStore& store, Vec2 o, Vec2 d, double maxDistanc
   double tMaxY = stepY > 0 ? tIn + (cy + 1 - gy) * cell_ / d.y : (stepY < 0 ? tIn + (gy - cy) * cell_ / -d.y : inf);
   const Ray ray = makeRay(o, d);
   while (true) {
-    for (EntityId id : cells_[static_cast<std::size_t>(cy * nx_ + cx)]) {
-      if (id == ignoreA || id == ignoreB) continue;
-      double t = distanceTo(store[id].box, ray, std::min(maxDistance, bestT), height);
+    const auto cell = static_cast<std::size_t>(cy * nx_ + cx);
+    if (occupied(cell)) cells_.each(cell, [&](EntityId id) {
+      if (id == ignoreA || id == ignoreB) return;
+      // Cheap rejections first, on the compact bounds: the wrong height, or a
+      // bounding circle the ray's line passes by or that lies behind or beyond it.
+      const Bound& q = bounds_[id];
+      if (height < q.z0 || height > q.z1) return;
+      const double limit = std::min(maxDistance, bestT);
+      const double px = double(q.x) - o.x, py = double(q.y) - o.y, r = q.r;
+      const double along = px * d.x + py * d.y, across = px * d.y - py * d.x;
+      if (std::fabs(across) > r || along < -r || along > limit + r) return;
+      double t = distanceTo(store[id].box, ray, limit, height);
       if (t >= 0 && t < bestT) {
         bestT = t;
         best.entity = id;
       }
-    }
+    });
     const double tExit = std::min(tMaxX, tMaxY);
     if (bestT <= tExit || tExit > tOut) break;  // nothing further on can be nearer, or the ray ends
     if (tMaxX < tMaxY) {

@@ -16,7 +16,7 @@ const char* phaseName(Phase p) {
 
 World::World(const WorldConfig& config)
     : config_(config),
-      physics_(config.timestep, config.bodies, config.broadphase, {config.physicsRegions, config.minX, config.maxX}),
+      physics_(config.timestep, config.bodies, config.broadphase, {config.physicsRegions, config.minX, config.maxX, config.minY, config.maxY}),
       grid_(config.minX, config.minY, config.maxX, config.maxY, config.cellSize),
       seeds_(config.seed) {
   physics_.addGround(0);
@@ -225,7 +225,7 @@ void World::loadState(const std::string& bytes) {
       throw std::runtime_error("the saved world names a moving entity that does not exist");
   }
   const auto cellCount = r.get<std::uint32_t>();
-  if (cellCount != grid_.cellLists().size()) throw std::runtime_error("the saved ray grid has another number of cells");
+  if (cellCount != grid_.cellCount()) throw std::runtime_error("the saved ray grid has another number of cells");
   std::vector<std::vector<EntityId>> cells(cellCount);
   for (auto& list : cells) {
     const auto size = r.get<std::uint32_t>();

@@ -32,13 +32,14 @@ struct Pose {
 enum class Broadphase { sized, dynamicTree };
 
 // Bullet worlds side by side: `count` vertical strips of equal width over
-// [minX, maxX], each its own Bullet world, stepped in parallel; bodies meet
+// [minX, maxX] (of the area [minX, maxX] x [minY, maxY] bodies stay near),
+// each its own Bullet world, stepped in parallel; bodies meet
 // across a border through copies (src/physics_regions.h says how). One strip
 // is one Bullet world, as before. The count changes courses (contacts across
 // a border are solved differently), threads never do.
 struct PhysicsRegions {
   int count = 1;
-  double minX = 0, maxX = 0;
+  double minX = 0, maxX = 0, minY = 0, maxY = 0;
   static constexpr int kMax = 64;
 };
 

@@ -12,6 +12,7 @@
 #include <span>
 #include <vector>
 
+#include "ves/core/cell_lists.h"
 #include "ves/core/entity.h"
 #include "ves/core/vec2.h"
 
@@ -74,14 +75,17 @@ class RayGrid {
     int x0, y0, x1, y1;
     cellRange(minX, minY, maxX, maxY, x0, y0, x1, y1);
     for (int cy = y0; cy <= y1; ++cy)
-      for (int cx = x0; cx <= x1; ++cx)
-        for (EntityId id : cells_[static_cast<std::size_t>(cy * nx_ + cx)]) f(id);
+      for (int cx = x0; cx <= x1; ++cx) {
+        const auto c = static_cast<std::size_t>(cy * nx_ + cx);
+        if (occupied(c)) cells_.each(c, f);
+      }
   }
 
   // Checkpoints: each cell's list in its order (rays meeting two entities at
   // one distance take the first listed), and giving them back, with every
   // entity's cells found again from the store's boxes.
-  const std::vector<std::vector<EntityId>>& cellLists() const { return cells_; }
+  std::vector<std::vector<EntityId>> cellLists() const;
+  std::size_t cellCount() const { return cells_.size(); }
   void restoreCells(const EntityStore& store, std::vector<std::vector<EntityId>> cells);
   double cellSize() const { return cell_; }
   int columns() const { return nx_; }
@@ -144,9 +148,25 @@ class RayGrid {
   void add(EntityId id, const Span& s);
   void erase(EntityId id, const Span& s);
 
+  // Whether a cell lists anything: walks and views skip empty cells without
+  // touching their lists (one cache miss each in a big world).
+  bool occupied(std::size_t cell) const { return (occupied_[cell >> 6] >> (cell & 63)) & 1u; }
+  void markCell(std::size_t cell) {
+    const std::uint64_t bit = std::uint64_t{1} << (cell & 63);
+    if (cells_.count(cell) == 0) occupied_[cell >> 6] &= ~bit; else occupied_[cell >> 6] |= bit;
+  }
+  // Each listed entity's bounding circle and height range in floats rounded
+  // outward, so a walk rejects most entities without reading the store.
+  struct Bound {
+    float x = 0, y = 0, r = 0, z0 = 0, z1 = -1;
+  };
+  void bind(EntityId id, const Footprint& box);
+
   double minX_, minY_, cell_, inv_;
   int nx_, ny_;
-  std::vector<std::vector<EntityId>> cells_;
+  CellLists cells_;
+  std::vector<std::uint64_t> occupied_;  // one bit per cell
+  std::vector<Bound> bounds_;            // by entity id
   std::vector<Span> spans_;  // by entity id
   std::vector<EntityId> listed_;  // every entity in the grid, in insertion order
   std::uint64_t generation_ = 0;  // bumped by every change, invalidating views
