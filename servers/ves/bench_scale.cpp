@@ -56,6 +56,8 @@ std::vector<std::string> scenarioOf(const Case& c, std::string& file) {
   std::vector<std::string> sets{"agents.count=" + std::to_string(c.agents), "blocks.count=" + std::to_string(c.agents),
                                 "world.arena-width=" + std::to_string(side), "world.arena-depth=" + std::to_string(side)};
   if (c.agents < 900) sets.push_back("shape.file=diamond-3.shape");
+  // swarm-10k's eight physics regions pay only in a large world.
+  if (c.agents < 5000) sets.push_back("run.physics-regions=1");
   return sets;
 }
 
@@ -123,19 +125,23 @@ int benchScale(CliContext& ctx, const std::vector<std::string>& worlds, const st
               << "  runs are in the same phase); each measurement its own process (peak RSS is its own); " << cores
               << " cores\n"
               << "  diffusion: diffusion-100/1k/10k (ARGoS foot-bot diffusion, 10 frames/s)\n"
-              << "  construction: swarm-10k, arena scaled to keep its density (diamond-3 below 900 agents)\n";
+              << "  construction: swarm-10k, arena scaled to keep its density (diamond-3 below 900 agents)\n"
+              << "  physics regions: Bullet worlds side by side, as the scenario sets them (<run physics-regions>)\n";
   nlohmann::json all = nlohmann::json::array();
   std::map<std::tuple<std::string, int, int>, Figure> got;
   for (const std::string& world : worlds)
     for (int n : counts)
       for (int t : threadCounts) {
         std::vector<Figure> runs;
+        std::string file;
+        const std::vector<std::string> sets = scenarioOf({world, n, t}, file);
+        const int regions = open::loadScenario(ctx.reader(), file, sets).run.physicsRegions;
         for (int r = 0; r < repetitions; ++r) runs.push_back(measure(ctx, {world, n, t}, frames));
         std::sort(runs.begin(), runs.end(), [](const Figure& a, const Figure& b) { return a.stepsPerSecond < b.stepsPerSecond; });
         Figure m = runs[runs.size() / 2];
         for (const Figure& f : runs) m.peakMiB = std::max(m.peakMiB, f.peakMiB);
         got[{world, n, t}] = m;
-        all.push_back({{"world", world}, {"agents", n}, {"threads", t}, {"frames", m.frames},
+        all.push_back({{"world", world}, {"agents", n}, {"threads", t}, {"physics_regions", regions}, {"frames", m.frames},
                        {"agent_steps_per_second", m.stepsPerSecond}, {"us_per_agent_step", m.microsPerStep},
                        {"peak_rss_mib", m.peakMiB}, {"best_agent_steps_per_second", runs.back().stepsPerSecond}});
         if (!json)
@@ -143,7 +149,7 @@ int benchScale(CliContext& ctx, const std::vector<std::string>& worlds, const st
                     << t << " thread" << (t > 1 ? "s" : " ") << ": " << std::fixed << std::setprecision(0) << std::setw(9)
                     << m.stepsPerSecond << " agent-steps/s  " << std::setprecision(2) << std::setw(6) << m.microsPerStep
                     << " us/agent-step  peak RSS " << std::setprecision(0) << m.peakMiB << " MiB  (" << m.frames
-                    << " frames)\n";
+                    << " frames, " << regions << " physics region" << (regions > 1 ? "s" : "") << ")\n";
       }
   if (json) {
     std::cout << all.dump() << "\n";
