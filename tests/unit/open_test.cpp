@@ -58,12 +58,13 @@ TEST(Scenario, RoundTripsThroughXml) {
 
 TEST(Scenario, VariationsAndBroadphaseRoundTrip) {
   std::string text = kMinimal;
-  text.replace(text.find("<run seed=\"3\"/>"), 15, "<run seed=\"3\" broadphase=\"dynamic-tree\"/>");
+  text.replace(text.find("<run seed=\"3\"/>"), 15, "<run seed=\"3\" broadphase=\"dynamic-tree\" physics-regions=\"4\"/>");
   text.replace(text.find("</agents>"), 9,
                "<vary first=\"0\" last=\"0\" path=\"sensor[block].range\" value=\"10\"/>"
                "<vary first=\"0\" path=\"controller.speed\" value=\"3\"/></agents>");
   Scenario s = Scenario::fromElement(reader().readString(text, "vary.xml"));
   EXPECT_EQ(s.run.broadphase, "dynamic-tree");
+  EXPECT_EQ(s.run.physicsRegions, 4);
   ASSERT_EQ(s.agents.variations.size(), 2u);
   EXPECT_EQ(s.agents.variations[0].element, "sensor");
   EXPECT_EQ(s.agents.variations[0].label, "block");
@@ -72,6 +73,7 @@ TEST(Scenario, VariationsAndBroadphaseRoundTrip) {
   EXPECT_EQ(s.agents.variations[1].last, 0);  // last defaults to first
   Scenario back = Scenario::fromElement(reader().readString(toXml(s.toElement()), "round-trip"));
   EXPECT_EQ(s, back);
+  EXPECT_EQ(back.run.physicsRegions, 4);
   // The schema refuses a path that names no plugin element.
   std::string bad = text;
   bad.replace(bad.find("controller.speed"), 16, "body.speed");

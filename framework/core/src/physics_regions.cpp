@@ -262,10 +262,26 @@ bool RegionPhysics::awake(int id) const {
 }
 
 void RegionPhysics::step(const std::function<void(std::size_t, const std::function<void(std::size_t)>&)>& forEach) {
-  // Serial and in id order, so every strip's world sees the same sequence of
-  // additions and removals whatever runs the steps.
-  for (int id : moving_) {
-    Body& b = *bodies_[static_cast<std::size_t>(id)];
+  // Which moving bodies need seeing to (a strip to move to, copies, a border
+  // near): found in parallel, as most are well inside their strip.
+  const std::size_t n = moving_.size();
+  attention_.assign(n, 0);
+  const double margin = 2 * reach_;
+  constexpr std::size_t kChunk = 1024;
+  forEach((n + kChunk - 1) / kChunk, [&](std::size_t c) {
+    for (std::size_t i = c * kChunk, end = std::min(n, i + kChunk); i < end; ++i) {
+      const Body& b = *bodies_[static_cast<std::size_t>(moving_[i])];
+      const double x = b.rigid->getWorldTransform().getOrigin().x();
+      const Region& home = *regions_[static_cast<std::size_t>(b.home)];
+      attention_[i] = regionOf(x) != b.home || !b.copies.empty() || x - b.halfDiagonal <= home.lo + margin ||
+                      x + b.halfDiagonal >= home.hi - margin;
+    }
+  });
+  // Then serially and in id order, so every strip's world sees the same
+  // sequence of additions and removals whatever runs the steps.
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!attention_[i]) continue;
+    Body& b = *bodies_[static_cast<std::size_t>(moving_[i])];
     const int now = regionOf(b.rigid->getWorldTransform().getOrigin().x());
     if (now == b.home) continue;
     regions_[static_cast<std::size_t>(b.home)]->world.removeRigidBody(b.rigid.get());
@@ -278,7 +294,8 @@ void RegionPhysics::step(const std::function<void(std::size_t, const std::functi
     for (std::size_t id = 0; id < bodies_.size(); ++id)
       if (bodies_[id] && bodies_[id]->isStatic && bodies_[id]->home >= 0) copyStatic(*bodies_[id], static_cast<int>(id));
   }
-  for (int id : moving_) refreshCopies(*bodies_[static_cast<std::size_t>(id)], id);
+  for (std::size_t i = 0; i < n; ++i)
+    if (attention_[i]) refreshCopies(*bodies_[static_cast<std::size_t>(moving_[i])], moving_[i]);
   forEach(regions_.size(), [this](std::size_t i) {
     regions_[i]->world.stepSimulation(btScalar(timestep_), 0, btScalar(timestep_));
   });

@@ -70,6 +70,7 @@ class RegionPhysics {
   std::vector<btRigidBody*> rigid_;
   std::vector<std::uint8_t> placed_;  // in some strip
   std::vector<int> moving_;  // ids of bodies in physics that move, ascending
+  std::vector<std::uint8_t> attention_;  // by index in moving_, this step
 };
 
 }  // namespace ves::core

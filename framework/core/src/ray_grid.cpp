@@ -119,6 +119,12 @@ void RayGrid::update(EntityId id, const Footprint& box) {
   old = s;
 }
 
+bool RayGrid::moved(EntityId id, const Footprint& box) {
+  bind(id, box);  // bounds_ already holds every listed id: no resize here
+  const Span s = spanOf(box), &old = spans_[id];
+  return !(s.x0 == old.x0 && s.y0 == old.y0 && s.x1 == old.x1 && s.y1 == old.y1);
+}
+
 void RayGrid::remove(EntityId id) {
   ++generation_;
   if (id >= spans_.size()) return;

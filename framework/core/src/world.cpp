@@ -91,20 +91,21 @@ void World::setForEach(Physics::ForEach forEach) {
 }
 
 void World::syncFromPhysics() {
-  // Poses are copied in parallel (each entity its own), the grid's cell lists
-  // then changed in turn.
+  // Poses and grid bounds are copied in parallel (each entity its own), the
+  // grid's cell lists then changed in turn, for those whose cells changed.
   constexpr std::size_t kChunk = 512;
   const std::size_t n = dynamic_.size();
   moved_.assign(n, 0);
   auto copy = [&](std::size_t chunk) {
     for (std::size_t i = chunk * kChunk, end = std::min(n, i + kChunk); i < end; ++i) {
-      Entity& e = entities_[dynamic_[i]];
+      const EntityId id = dynamic_[i];
+      Entity& e = entities_[id];
       if (!physics_.awake(e.body)) continue;  // sleeping bodies have not moved
       Pose p = physics_.pose(e.body);
       e.box.x = p.x;
       e.box.y = p.y;
       e.box.setYaw(p.yaw);
-      moved_[i] = 1;
+      moved_[i] = e.inGrid ? (grid_.moved(id, e.box) ? 2 : 1) : 0;
     }
   };
   const std::size_t chunks = (n + kChunk - 1) / kChunk;
@@ -112,11 +113,9 @@ void World::syncFromPhysics() {
     forEach_(chunks, copy);
   else
     for (std::size_t c = 0; c < chunks; ++c) copy(c);
-  for (std::size_t i = 0; i < n; ++i) {
-    if (!moved_[i]) continue;
-    const Entity& e = entities_[dynamic_[i]];
-    if (e.inGrid) grid_.update(dynamic_[i], e.box);
-  }
+  if (std::any_of(moved_.begin(), moved_.end(), [](std::uint8_t m) { return m != 0; })) grid_.changed();
+  for (std::size_t i = 0; i < n; ++i)
+    if (moved_[i] == 2) grid_.update(dynamic_[i], entities_[dynamic_[i]].box);
 }
 
 void World::step() {

@@ -48,6 +48,11 @@ class RayGrid {
 
   void insert(EntityId id, const Footprint& box);
   void update(EntityId id, const Footprint& box);  // cheap when the covered cells did not change
+  // update() in two halves, for many moving entities at once: moved() may run
+  // on many threads (each id once) and says whether the entity's cells
+  // changed; then, in turn, changed() once and update() for those that did.
+  bool moved(EntityId id, const Footprint& box);
+  void changed() { ++generation_; }
   void remove(EntityId id);
 
   // First hit along origin + t*direction (direction of unit length), t in
