@@ -20,10 +20,7 @@ Physics::Physics(double timestep, std::size_t capacity, Broadphase broadphase, c
       timestep_(timestep),
       capacity_(std::max<std::size_t>(capacity, 1024)) {
   if (regions.count > 1) split_ = std::make_unique<RegionPhysics>(timestep, regions, capacity_, broadphase, kSolverIterations);
-  impl_->world.setGravity(btVector3(0, 0, 0));
-  // Static bodies never move; Bullet would otherwise refresh their bounds every step.
-  impl_->world.setForceUpdateAllAabbs(false);
-  impl_->world.getSolverInfo().m_numIterations = kSolverIterations;
+  configurePlanarWorld(impl_->world, kSolverIterations);
 }
 
 std::size_t Physics::bodyCount() const { return split_ ? split_->bodies() : impl_->bodies.size(); }
@@ -122,13 +119,7 @@ void Physics::attachStatic(int id, double x, double y, double yaw) {
   auto i = static_cast<std::size_t>(id);
   btRigidBody* b = impl_->bodies[i].get();
   if (impl_->inWorld[i]) impl_->world.removeRigidBody(b);
-  b->setMassProps(0, btVector3(0, 0, 0));
-  b->setCollisionFlags(b->getCollisionFlags() | btCollisionObject::CF_STATIC_OBJECT);
-  b->setLinearVelocity(btVector3(0, 0, 0));
-  b->setAngularVelocity(btVector3(0, 0, 0));
-  btTransform t = transformOf(x, y, impl_->specs[i].z, yaw);
-  b->setWorldTransform(t);
-  b->updateInertiaTensor();
+  makeStaticAt(*b, transformOf(x, y, impl_->specs[i].z, yaw));
   impl_->tensorFrom[i].reset();
   impl_->world.addRigidBody(b, kGroupStatic, kGroupBox);
   impl_->inWorld[i] = true;
@@ -136,16 +127,12 @@ void Physics::attachStatic(int id, double x, double y, double yaw) {
 
 void Physics::setVelocity(int id, double vx, double vy) {
   if (split_) return split_->setVelocity(id, vx, vy);
-  btRigidBody* b = impl_->bodies[static_cast<std::size_t>(id)].get();
-  b->setLinearVelocity(btVector3(btScalar(vx), btScalar(vy), 0));
-  if (vx != 0 || vy != 0) b->activate(true);
+  setPlanarVelocity(*impl_->bodies[static_cast<std::size_t>(id)], vx, vy);
 }
 
 void Physics::setSpin(int id, double w) {
   if (split_) return split_->setSpin(id, w);
-  btRigidBody* b = impl_->bodies[static_cast<std::size_t>(id)].get();
-  b->setAngularVelocity(btVector3(0, 0, btScalar(w)));
-  if (w != 0) b->activate(true);
+  setPlanarSpin(*impl_->bodies[static_cast<std::size_t>(id)], w);
 }
 
 void Physics::setPose(int id, double x, double y, double yaw) {
@@ -164,10 +151,7 @@ void Physics::setPose(int id, double x, double y, double yaw) {
 
 Pose Physics::pose(int id) const {
   if (split_) return split_->pose(id);
-  const btRigidBody* b = impl_->bodies[static_cast<std::size_t>(id)].get();
-  const btTransform& t = b->getWorldTransform();
-  const btMatrix3x3& m = t.getBasis();
-  return {t.getOrigin().x(), t.getOrigin().y(), std::atan2(double(m[1][0]), double(m[0][0]))};
+  return planarPose(*impl_->bodies[static_cast<std::size_t>(id)]);
 }
 
 void Physics::velocity(int id, double& vx, double& vy) const {
@@ -205,14 +189,8 @@ Physics::RayResult Physics::rayTest(double x, double y, double z, double dx, dou
   if (split_) return split_->rayTest(x, y, z, dx, dy, maxDistance);
   const btVector3 from{btScalar(x), btScalar(y), btScalar(z)};
   btVector3 to(btScalar(x + dx * maxDistance), btScalar(y + dy * maxDistance), btScalar(z));
-  btCollisionWorld::ClosestRayResultCallback cb(from, to);
-  cb.m_collisionFilterGroup = kGroupBox;
-  cb.m_collisionFilterMask = kGroupBox | kGroupStatic;
-  impl_->world.rayTest(from, to, cb);
   RayResult r;
-  if (!cb.hasHit()) return r;
-  r.body = cb.m_collisionObject->getUserIndex();
-  r.distance = double(cb.m_closestHitFraction) * maxDistance;
+  if (const auto hit = closestHit(impl_->world, from, to)) r = {hit->first, hit->second * maxDistance};
   return r;
 }
 

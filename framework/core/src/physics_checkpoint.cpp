@@ -78,9 +78,7 @@ std::string Physics::checkpointProblem() const {
 
 int Physics::contactPoints() const {
   if (split_) return split_->contactPoints();
-  int n = 0;
-  for (int i = 0; i < impl_->dispatcher.getNumManifolds(); ++i) n += impl_->dispatcher.getManifoldByIndexInternal(i)->getNumContacts();
-  return n;
+  return contactPointsIn(impl_->dispatcher);
 }
 
 std::string Physics::saveState() const {

@@ -4,6 +4,8 @@
 #include <btBulletDynamicsCommon.h>
 
 #include <algorithm>
+#include <cmath>
+#include <utility>
 #include <functional>
 #include <stdexcept>
 #include <memory>
@@ -29,6 +31,52 @@ inline btTransform transformOf(double x, double y, double z, double yaw) {
   t.setOrigin(btVector3(btScalar(x), btScalar(y), btScalar(z)));
   t.setRotation(btQuaternion(btVector3(0, 0, 1), btScalar(yaw)));
   return t;
+}
+
+// What one Bullet world and a region's world do alike to a body, a world or
+// a dispatcher.
+inline void setPlanarVelocity(btRigidBody& b, double vx, double vy) {
+  b.setLinearVelocity(btVector3(btScalar(vx), btScalar(vy), 0));
+  if (vx != 0 || vy != 0) b.activate(true);
+}
+inline void setPlanarSpin(btRigidBody& b, double w) {
+  b.setAngularVelocity(btVector3(0, 0, btScalar(w)));
+  if (w != 0) b.activate(true);
+}
+inline Pose planarPose(const btRigidBody& b) {
+  const btTransform& t = b.getWorldTransform();
+  const btMatrix3x3& m = t.getBasis();
+  return {t.getOrigin().x(), t.getOrigin().y(), std::atan2(double(m[1][0]), double(m[0][0]))};
+}
+// Made static where it is put (not yet in a world).
+inline void makeStaticAt(btRigidBody& b, const btTransform& t) {
+  b.setMassProps(0, btVector3(0, 0, 0));
+  b.setCollisionFlags(b.getCollisionFlags() | btCollisionObject::CF_STATIC_OBJECT);
+  b.setLinearVelocity(btVector3(0, 0, 0));
+  b.setAngularVelocity(btVector3(0, 0, 0));
+  b.setWorldTransform(t);
+  b.updateInertiaTensor();
+}
+inline void configurePlanarWorld(btDiscreteDynamicsWorld& w, int solverIterations) {
+  w.setGravity(btVector3(0, 0, 0));
+  // Static bodies never move; Bullet would otherwise refresh their bounds every step.
+  w.setForceUpdateAllAabbs(false);
+  w.getSolverInfo().m_numIterations = solverIterations;
+}
+inline int contactPointsIn(const btCollisionDispatcher& d) {
+  int n = 0;
+  for (int i = 0; i < d.getNumManifolds(); ++i) n += d.getManifoldByIndexInternal(i)->getNumContacts();
+  return n;
+}
+// Bullet's closest hit among moving and static bodies: the body's user index
+// and the fraction of the ray, or nothing.
+inline std::optional<std::pair<int, double>> closestHit(const btCollisionWorld& w, const btVector3& from, const btVector3& to) {
+  btCollisionWorld::ClosestRayResultCallback cb(from, to);
+  cb.m_collisionFilterGroup = kGroupBox;
+  cb.m_collisionFilterMask = kGroupBox | kGroupStatic;  // not the copies of moving bodies
+  w.rayTest(from, to, cb);
+  if (!cb.hasHit()) return std::nullopt;
+  return std::make_pair(cb.m_collisionObject->getUserIndex(), double(cb.m_closestHitFraction));
 }
 
 // A body's shape as VES gives it to Bullet.

@@ -30,7 +30,7 @@ struct RegionPhysics::Body {
     int region;
     std::unique_ptr<btRigidBody> body;
   };
-  std::vector<Copy> copies;  // by ascending region
+  std::vector<Copy> copies;  // in the order they were made
 };
 
 namespace {
@@ -65,9 +65,7 @@ RegionPhysics::RegionPhysics(double timestep, const PhysicsRegions& r, std::size
     auto g = std::make_unique<Region>(sweep(r, capacity, kind));
     g->lo = minX_ + i * width_;
     g->hi = i + 1 == r.count ? r.maxX : minX_ + (i + 1) * width_;
-    g->world.setGravity(btVector3(0, 0, 0));
-    g->world.setForceUpdateAllAabbs(false);
-    g->world.getSolverInfo().m_numIterations = solverIterations;
+    configurePlanarWorld(g->world, solverIterations);
     regions_.push_back(std::move(g));
   }
 }
@@ -206,27 +204,17 @@ void RegionPhysics::attachStatic(int id, double x, double y, double yaw) {
   Body& b = *bodies_[static_cast<std::size_t>(id)];
   unplace(b);
   std::erase(moving_, id);
-  btRigidBody& r = *b.rigid;
-  r.setMassProps(0, btVector3(0, 0, 0));
-  r.setCollisionFlags(r.getCollisionFlags() | btCollisionObject::CF_STATIC_OBJECT);
-  r.setLinearVelocity(btVector3(0, 0, 0));
-  r.setAngularVelocity(btVector3(0, 0, 0));
-  r.setWorldTransform(transformOf(x, y, b.spec.z, yaw));
-  r.updateInertiaTensor();
+  makeStaticAt(*b.rigid, transformOf(x, y, b.spec.z, yaw));
   b.isStatic = true;
   place(b, id);
 }
 
 void RegionPhysics::setVelocity(int id, double vx, double vy) {
-  btRigidBody& r = *rigid_[static_cast<std::size_t>(id)];
-  r.setLinearVelocity(btVector3(btScalar(vx), btScalar(vy), 0));
-  if (vx != 0 || vy != 0) r.activate(true);
+  setPlanarVelocity(*rigid_[static_cast<std::size_t>(id)], vx, vy);
 }
 
 void RegionPhysics::setSpin(int id, double w) {
-  btRigidBody& r = *rigid_[static_cast<std::size_t>(id)];
-  r.setAngularVelocity(btVector3(0, 0, btScalar(w)));
-  if (w != 0) r.activate(true);
+  setPlanarSpin(*rigid_[static_cast<std::size_t>(id)], w);
 }
 
 void RegionPhysics::setPose(int id, double x, double y, double yaw) {
@@ -245,9 +233,7 @@ void RegionPhysics::setPose(int id, double x, double y, double yaw) {
 }
 
 Pose RegionPhysics::pose(int id) const {
-  const btTransform& t = rigid_[static_cast<std::size_t>(id)]->getWorldTransform();
-  const btMatrix3x3& m = t.getBasis();
-  return {t.getOrigin().x(), t.getOrigin().y(), std::atan2(double(m[1][0]), double(m[0][0]))};
+  return planarPose(*rigid_[static_cast<std::size_t>(id)]);
 }
 
 void RegionPhysics::velocity(int id, double& vx, double& vy) const {
@@ -307,23 +293,17 @@ Physics::RayResult RegionPhysics::rayTest(double x, double y, double z, double d
   Physics::RayResult best;
   double bestFraction = std::numeric_limits<double>::infinity();
   for (const auto& g : regions_) {
-    btCollisionWorld::ClosestRayResultCallback cb(from, to);
-    cb.m_collisionFilterGroup = kGroupBox;
-    cb.m_collisionFilterMask = kGroupBox | kGroupStatic;  // not the copies of moving bodies
-    g->world.rayTest(from, to, cb);
-    if (!cb.hasHit() || double(cb.m_closestHitFraction) >= bestFraction) continue;
-    bestFraction = cb.m_closestHitFraction;
-    best.body = cb.m_collisionObject->getUserIndex();
-    best.distance = bestFraction * maxDistance;
+    const auto hit = closestHit(g->world, from, to);
+    if (!hit || hit->second >= bestFraction) continue;
+    bestFraction = hit->second;
+    best = {hit->first, bestFraction * maxDistance};
   }
   return best;
 }
 
 int RegionPhysics::contactPoints() const {
   int n = 0;
-  for (const auto& g : regions_)
-    for (int i = 0; i < g->dispatcher.getNumManifolds(); ++i)
-      n += g->dispatcher.getManifoldByIndexInternal(i)->getNumContacts();
+  for (const auto& g : regions_) n += contactPointsIn(g->dispatcher);
   return n;
 }
 
