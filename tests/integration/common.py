@@ -171,7 +171,7 @@ def process_gone(pid):
     """True once pid has exited (a zombie counts: it runs no more)."""
     try:
         return open(f"/proc/{pid}/stat").read().rsplit(")", 1)[1].split()[0] in "ZX"
-    except FileNotFoundError:
+    except (FileNotFoundError, ProcessLookupError):  # gone, or reaped between open and read
         return True
 
 
