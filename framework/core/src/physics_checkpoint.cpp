@@ -204,7 +204,7 @@ void Physics::loadState(const std::string& bytes) {
     if (m.bodies[i]->isStaticObject() && !s.isStatic) inconsistent("makes a static body move");
   }
   const int count = r.get<int>();
-  if (count < 0 || static_cast<std::size_t>(count) > n) inconsistent("has an impossible world order");
+  if (count < 0 || static_cast<std::size_t>(count) > n || !r.canHold(static_cast<std::size_t>(count), sizeof(int))) inconsistent("has an impossible world order");
   std::vector<int> order(static_cast<std::size_t>(count));
   std::vector<char> listed(n, 0);
   for (int& i : order) {
@@ -234,7 +234,8 @@ void Physics::loadState(const std::string& bytes) {
   }
   std::vector<ManifoldSaved> manifolds;
   const int manifoldCount = r.get<int>();
-  if (manifoldCount < 0 || manifoldCount > 4 * static_cast<int>(n) * static_cast<int>(n) + 16) inconsistent("has too many contacts");
+  if (manifoldCount < 0 || !r.canHold(static_cast<std::size_t>(manifoldCount), 3 * sizeof(int) + 2 * sizeof(btScalar)))
+    inconsistent("has too many contacts");
   manifolds.resize(static_cast<std::size_t>(manifoldCount));
   for (ManifoldSaved& ms : manifolds) {
     ms.body0 = r.get<int>();
@@ -249,7 +250,7 @@ void Physics::loadState(const std::string& bytes) {
       if (!finite(ms.cache[k])) inconsistent("has an impossible contact");
   }
   const int pairCount = r.get<int>();
-  if (pairCount < 0 || pairCount > static_cast<int>(n) * static_cast<int>(n)) inconsistent("has too many pairs");
+  if (pairCount < 0 || !r.canHold(static_cast<std::size_t>(pairCount), 3 * sizeof(int))) inconsistent("has too many pairs");
   std::vector<PairSaved> pairs(static_cast<std::size_t>(pairCount));
   std::vector<int> ownerOf(manifolds.size(), -1);
   std::set<std::pair<int, int>> seen;

@@ -39,6 +39,10 @@ class ByteReader {
     at_ += n;
   }
   bool done() const { return at_ == in_.size(); }
+  // Whether `items` records of at least `bytesEach` bytes can still follow:
+  // a count read from damaged bytes is checked with this before anything is
+  // allocated for it, so no input can ask for gigabytes.
+  bool canHold(std::size_t items, std::size_t bytesEach) const { return items <= (in_.size() - at_) / bytesEach; }
 
  private:
   const std::string& in_;

@@ -138,7 +138,7 @@ void putText(ByteWriter& w, const std::string& s) {
 }
 std::string getText(ByteReader& r) {
   const auto n = r.get<std::uint32_t>();
-  if (n > (1u << 26)) throw std::runtime_error("a saved text is impossibly long");
+  if (!r.canHold(n, 1)) throw std::runtime_error("a saved text is impossibly long");
   std::string s(n, '\0');
   r.getBytes(s.data(), n);
   return s;
@@ -216,8 +216,10 @@ void World::loadState(const std::string& bytes) {
     entities.push_back(getEntity(r));
     if (entities.back().body != entities_[id].body) throw std::runtime_error("the saved world's entities do not match this scenario's");
   }
-  std::vector<EntityId> dynamic(r.get<std::uint32_t>());
-  if (dynamic.size() > entities_.size()) throw std::runtime_error("the saved world has too many moving entities");
+  const auto dynamicCount = r.get<std::uint32_t>();
+  if (dynamicCount > entities_.size() || !r.canHold(dynamicCount, sizeof(EntityId)))
+    throw std::runtime_error("the saved world has too many moving entities");
+  std::vector<EntityId> dynamic(dynamicCount);
   for (EntityId& id : dynamic) {
     id = r.get<EntityId>();
     if (id >= entities_.size() || entities[id].motion != Motion::Dynamic)
@@ -228,7 +230,7 @@ void World::loadState(const std::string& bytes) {
   std::vector<std::vector<EntityId>> cells(cellCount);
   for (auto& list : cells) {
     const auto size = r.get<std::uint32_t>();
-    if (size > entities_.size()) throw std::runtime_error("the saved ray grid lists too many entities in a cell");
+    if (size > entities_.size() || !r.canHold(size, sizeof(EntityId))) throw std::runtime_error("the saved ray grid lists too many entities in a cell");
     list.resize(size);
     for (EntityId& id : list) {
       id = r.get<EntityId>();
@@ -236,7 +238,8 @@ void World::loadState(const std::string& bytes) {
     }
   }
   const auto eventCount = r.get<std::uint32_t>();
-  if (eventCount > bytes.size()) throw std::runtime_error("the saved world has too many events");
+  // An event is at least its frame, agent, entity, cell and two text lengths.
+  if (!r.canHold(eventCount, 8 + 4 * 4 + 2 * 4)) throw std::runtime_error("the saved world has too many events");
   std::vector<Event> events(eventCount);
   for (Event& e : events) {
     e.frame = r.get<std::uint64_t>();
