@@ -234,8 +234,10 @@ void Physics::loadState(const std::string& bytes) {
   }
   std::vector<ManifoldSaved> manifolds;
   const int manifoldCount = r.get<int>();
-  if (manifoldCount < 0 || !r.canHold(static_cast<std::size_t>(manifoldCount), 3 * sizeof(int) + 2 * sizeof(btScalar)))
-    inconsistent("has too many contacts");
+  // A saved manifold is at least its bodies, point count, thresholds and its
+  // cache's points, seven vectors each.
+  constexpr std::size_t kManifoldBytes = 3 * sizeof(int) + (2 + MANIFOLD_CACHE_SIZE * 7 * 3) * sizeof(btScalar);
+  if (manifoldCount < 0 || !r.canHold(static_cast<std::size_t>(manifoldCount), kManifoldBytes)) inconsistent("has too many contacts");
   manifolds.resize(static_cast<std::size_t>(manifoldCount));
   for (ManifoldSaved& ms : manifolds) {
     ms.body0 = r.get<int>();
