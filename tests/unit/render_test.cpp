@@ -243,6 +243,38 @@ TEST_F(RenderTest, NoWallPaneBetweenTheCameraAndTheFloor) {
   }
 }
 
+// The floor's grid lines show in a slanted view with every sample count: a
+// pixel on a line is darker than the floor half a unit beside it. (With
+// multisampling, lines on a polygon once lost its depth test and vanished.)
+TEST_F(RenderTest, GridLinesShowAtASlantWithEverySampleCount) {
+  auto sim = thesis(2);
+  for (int msaa : {0, 4, 8}) {
+    render::RenderOptions o;
+    o.camera = render::CameraSpec::parse("perspective:az=35,el=35");
+    o.setMsaa(msaa);
+    o.hud = false;
+    render::Renderer r(o);
+    const render::Image& img = r.render(*sim);
+    for (bool alongY : {false, true}) {
+      int seen = 0, tried = 0;
+      for (double a = -14.5; a <= 14.5; a += 3)    // lines at whole-and-a-half coordinates
+        for (double b = -14; b <= 14; b += 1.7) {  // points along each
+          auto line = alongY ? r.project(a, b, 0) : r.project(b, a, 0);
+          auto beside = alongY ? r.project(a + 0.5, b, 0) : r.project(b, a + 0.5, 0);
+          if (!line || !beside) continue;
+          ++tried;
+          double darkest = 1;  // a one-pixel line may fall beside the projected point
+          for (int dy = -1; dy <= 1; ++dy)
+            for (int dx = -1; dx <= 1; ++dx) darkest = std::min(darkest, at(img, *line + core::Vec2{double(dx), double(dy)}).g);
+          seen += darkest < at(img, *beside).g - 0.02;
+        }
+      ASSERT_GT(tried, 50);
+      EXPECT_GT(seen, tried * 7 / 10) << "msaa " << msaa << (alongY ? ", lines along y: " : ", lines along x: ") << seen
+                                      << " of " << tried;
+    }
+  }
+}
+
 // Anti-aliasing: with 4 samples a pixel, edges have in-between shades; without, hardly any.
 TEST_F(RenderTest, EdgesAreAntiAliased) {
   auto sim = thesis(1);
@@ -262,8 +294,9 @@ TEST_F(RenderTest, EdgesAreAntiAliased) {
       }
     return between;
   };
-  const int without = mixed(0), with = mixed(4);
+  const int without = mixed(0), with = mixed(4), supersampled = mixed(8);
   EXPECT_GT(with, 2 * without + 50) << "without " << without << ", with " << with;
+  EXPECT_GT(supersampled, 2 * without + 50) << "without " << without << ", with 8 " << supersampled;
 }
 
 // The legend lists every mode shown and the world's things; rays:N draws one agent's rays.

@@ -10,6 +10,7 @@
 
 #include "osmesa_context.h"
 #include "camera_rig.h"
+#include "multisample_target.h"
 #include "scene.h"
 
 namespace ves::render {
@@ -58,8 +59,9 @@ void downsample(const unsigned char* src, int scale, Image& out) {
 struct Renderer::Impl {
   osg::ref_ptr<osgViewer::Viewer> viewer;
   osg::ref_ptr<OsmesaContext> context;
-  osg::ref_ptr<osg::Texture2D> texture;  // what the camera's framebuffer object resolves into
-  osg::ref_ptr<osg::Image> target;       // its pixels, read back after each frame
+  osg::ref_ptr<MultisampleTarget> multisample;  // --msaa 2 or 4: drawn here, resolved into the context's buffer
+  osg::ref_ptr<osg::Texture2D> texture;         // otherwise what the camera's framebuffer object holds
+  osg::ref_ptr<osg::Image> target;              // and its pixels, read back after each frame
   std::unique_ptr<Scene> scene;
   Image image;
   int scale = 1;  // supersampling: drawn at scale x the image size
@@ -70,10 +72,10 @@ Renderer::Renderer(const RenderOptions& options) : impl_(std::make_unique<Impl>(
   RenderOptions checked = options;
   checked.setSize(options.width, options.height);  // throws for a bad size or sample count
   checked.setMsaa(options.msaa);
-  // Anti-aliasing by supersampling on an ordered grid: drawn at scale x
-  // scale the size and averaged down. (OSG's multisampled framebuffer object
-  // is refused by OSMesa's llvmpipe as an incomplete attachment.)
-  impl_->scale = options.msaa == 0 ? 1 : options.msaa <= 4 ? 2 : 3;
+  // 2 or 4 samples: multisampling (llvmpipe keeps 4). 8: supersampling on
+  // an ordered grid, drawn at 3 x 3 the size and averaged down.
+  const bool multisampled = options.msaa > 0 && options.msaa <= MultisampleTarget::kSamples;
+  impl_->scale = options.msaa > MultisampleTarget::kSamples ? 3 : 1;
   while (impl_->scale > 1 && impl_->scale * std::max(options.width, options.height) > 8192) --impl_->scale;
   const int w = options.width * impl_->scale, h = options.height * impl_->scale;
   impl_->context = new OsmesaContext(w, h);
@@ -85,18 +87,23 @@ Renderer::Renderer(const RenderOptions& options) : impl_(std::make_unique<Impl>(
   osg::Camera* cam = v.getCamera();
   cam->setGraphicsContext(impl_->context);
   cam->setViewport(0, 0, w, h);
-  cam->setRenderTargetImplementation(osg::Camera::FRAME_BUFFER_OBJECT);
-  impl_->target = new osg::Image;
-  impl_->target->allocateImage(w, h, 1, GL_RGBA, GL_UNSIGNED_BYTE);
-  impl_->texture = new osg::Texture2D;
-  impl_->texture->setTextureSize(w, h);
-  impl_->texture->setInternalFormat(GL_RGBA8);
-  impl_->texture->setSourceFormat(GL_RGBA);
-  impl_->texture->setSourceType(GL_UNSIGNED_BYTE);
-  impl_->texture->setFilter(osg::Texture::MIN_FILTER, osg::Texture::NEAREST);
-  impl_->texture->setFilter(osg::Texture::MAG_FILTER, osg::Texture::NEAREST);
-  cam->attach(osg::Camera::COLOR_BUFFER, impl_->texture.get());
-  cam->setFinalDrawCallback(new ReadTexture(impl_->texture.get(), impl_->target.get()));
+  if (multisampled) {
+    impl_->multisample = new MultisampleTarget(w, h);
+    impl_->multisample->attach(*cam);
+  } else {
+    cam->setRenderTargetImplementation(osg::Camera::FRAME_BUFFER_OBJECT);
+    impl_->target = new osg::Image;
+    impl_->target->allocateImage(w, h, 1, GL_RGBA, GL_UNSIGNED_BYTE);
+    impl_->texture = new osg::Texture2D;
+    impl_->texture->setTextureSize(w, h);
+    impl_->texture->setInternalFormat(GL_RGBA8);
+    impl_->texture->setSourceFormat(GL_RGBA);
+    impl_->texture->setSourceType(GL_UNSIGNED_BYTE);
+    impl_->texture->setFilter(osg::Texture::MIN_FILTER, osg::Texture::NEAREST);
+    impl_->texture->setFilter(osg::Texture::MAG_FILTER, osg::Texture::NEAREST);
+    cam->attach(osg::Camera::COLOR_BUFFER, impl_->texture.get());
+    cam->setFinalDrawCallback(new ReadTexture(impl_->texture.get(), impl_->target.get()));
+  }
   cam->setClearColor(osg::Vec4(0.93f, 0.93f, 0.95f, 1));
   cam->setComputeNearFarMode(osg::CullSettings::DO_NOT_COMPUTE_NEAR_FAR);
   v.setLightingMode(osg::View::NO_LIGHT);  // the scene's key light instead of a headlight
@@ -118,7 +125,12 @@ const Image& Renderer::render(const plugin::Simulation& sim) {
   cam->setProjectionMatrix(impl_->projection);
   cam->setViewMatrix(impl_->view);
   impl_->viewer->frame();
-  downsample(impl_->target->data(), impl_->scale, impl_->image);
+  if (impl_->multisample) {
+    if (!impl_->multisample->complete()) throw std::runtime_error("OSMesa: no 4-sample framebuffer for anti-aliasing (try --msaa 0 or 8)");
+    impl_->image.rgba = impl_->context->pixels();
+  } else {
+    downsample(impl_->target->data(), impl_->scale, impl_->image);
+  }
   return impl_->image;
 }
 

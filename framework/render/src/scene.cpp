@@ -2,6 +2,7 @@
 
 #include <osg/LineWidth>
 #include <osg/Material>
+#include <osg/PolygonOffset>
 #include <osg/Uniform>
 #include <osgShadow/ShadowMap>
 #include <osgShadow/ShadowedScene>
@@ -63,6 +64,10 @@ Scene::Scene(const RenderOptions& options, int width, int height, int scale)
   floor_->setNodeMask(kReceives);
   floor_->getOrCreateStateSet()->addUniform(new osg::Uniform("ves_vertexColour", true));
   floor_->getOrCreateStateSet()->setAttributeAndModes(new osg::LineWidth(float(scale)));  // grid lines a pixel wide
+  // The floor's polygons pushed back in depth, so its grid lines (just above
+  // it) win the depth test: with multisampling, llvmpipe's depth of a line's
+  // samples and a polygon's differ enough that lines seen at a slant vanish.
+  floor_->getOrCreateStateSet()->setAttributeAndModes(new osg::PolygonOffset(1, 4));
   lit_->addChild(floor_);
 
   noses_ = new osg::Geometry;
