@@ -275,6 +275,42 @@ TEST_F(RenderTest, GridLinesShowAtASlantWithEverySampleCount) {
   }
 }
 
+// Shadows in the 3-D views: the floor just beyond each agent, away from the
+// key light, is darker with shadows than without; the floor as far on the
+// light's side is not.
+TEST_F(RenderTest, AgentsCastShadowsAwayFromTheLight) {
+  auto sim = thesis(12);
+  for (int i = 0; i < 30; ++i) sim->step();
+  auto renderer = [&](bool shadows) {
+    render::RenderOptions o;
+    o.camera = render::CameraSpec::parse("perspective:az=-120,el=70");
+    o.shadows = shadows;
+    o.hud = false;
+    return std::make_unique<render::Renderer>(o);
+  };
+  auto a = renderer(true), b = renderer(false);
+  const render::Image lit = a->render(*sim), flat = b->render(*sim);
+  // Away from the light (-0.45, -0.7, 1): 0.9 ft along (0.45, 0.7) is 0.75 ft
+  // from the centre, off a unit agent however it turns, and under its shadow.
+  const core::Vec2 away{0.45 * 0.9, 0.7 * 0.9};
+  auto bareFloor = [](Rgb c) { return c.g > 0.4 && std::max({c.r, c.g, c.b}) - std::min({c.r, c.g, c.b}) < 0.08; };
+  int shaded = 0, tried = 0;
+  for (const plugin::Agent& agent : sim->agents()) {
+    const core::Vec2 c = agent.position(sim->world());
+    auto behind = a->project(c.x + away.x, c.y + away.y, 0), before = a->project(c.x - away.x, c.y - away.y, 0);
+    if (!behind || !before) continue;
+    const Rgb off = at(flat, *behind);
+    if (!bareFloor(off)) continue;  // an agent or block there, or the agent itself in front
+    ++tried;
+    shaded += at(lit, *behind).g < off.g - 0.08;
+    const Rgb sunny = at(flat, *before);
+    if (bareFloor(sunny))
+      EXPECT_NEAR(at(lit, *before).g, sunny.g, 0.03) << "agent " << agent.index() << " lit side";
+  }
+  ASSERT_GE(tried, 4);
+  EXPECT_GE(shaded, tried - 1) << shaded << " of " << tried << " agents' shadows seen";
+}
+
 // Anti-aliasing: with 4 samples a pixel, edges have in-between shades; without, hardly any.
 TEST_F(RenderTest, EdgesAreAntiAliased) {
   auto sim = thesis(1);

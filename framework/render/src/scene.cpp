@@ -42,7 +42,12 @@ Scene::Scene(const RenderOptions& options, int width, int height, int scale)
     shadowed->setCastsShadowTraversalMask(kCasts);
     auto technique = new osgShadow::ShadowMap;
     technique->setLight(light.get());
-    technique->setTextureSize(osg::Vec2s(2048, 2048));
+    // A shadow texel no larger than a pixel of a view of the whole arena: the
+    // next power of two from the image's longer side (1,024 for 640 x 480).
+    // Drawing the map is a depth pass of its own, so no larger than that.
+    short texels = 512;
+    while (texels < 4096 && texels < std::max(width, height) * scale) texels = static_cast<short>(texels * 2);
+    technique->setTextureSize(osg::Vec2s(texels, texels));
     technique->setTextureUnit(kShadowUnit);
     osg::ref_ptr<osg::Program> program = shadingProgram(true);
     for (unsigned i = 0; i < program->getNumShaders(); ++i) technique->addShader(program->getShader(i));
