@@ -1,6 +1,6 @@
 #include "ves/render/renderer.h"
 
-#include <osg/Texture2D>
+#include <osg/Camera>
 #include <osgViewer/Viewer>
 
 #include <algorithm>
@@ -17,18 +17,9 @@ namespace ves::render {
 
 namespace {
 
-// Reads the resolved colour texture back after the frame is drawn.
-struct ReadTexture : osg::Camera::DrawCallback {
-  ReadTexture(osg::Texture2D* t, osg::Image* i) : texture(t), image(i) {}
-  void operator()(osg::RenderInfo& info) const override {
-    osg::Texture::TextureObject* object = texture->getTextureObject(info.getContextID());
-    if (!object) return;
-    glBindTexture(GL_TEXTURE_2D, object->id());
-    glGetTexImage(GL_TEXTURE_2D, 0, GL_RGBA, GL_UNSIGNED_BYTE, image->data());
-    glBindTexture(GL_TEXTURE_2D, 0);
-  }
-  osg::Texture2D* texture;
-  osg::Image* image;
+// The picture is read from OSMesa's buffer once the frame is done.
+struct FinishDrawing : osg::Camera::DrawCallback {
+  void operator()(osg::RenderInfo&) const override { glFinish(); }
 };
 
 // The average of each scale x scale block of src (RGBA rows, bottom first).
@@ -60,8 +51,6 @@ struct Renderer::Impl {
   osg::ref_ptr<osgViewer::Viewer> viewer;
   osg::ref_ptr<OsmesaContext> context;
   osg::ref_ptr<MultisampleTarget> multisample;  // --msaa 2 or 4: drawn here, resolved into the context's buffer
-  osg::ref_ptr<osg::Texture2D> texture;         // otherwise what the camera's framebuffer object holds
-  osg::ref_ptr<osg::Image> target;              // and its pixels, read back after each frame
   std::unique_ptr<Scene> scene;
   Image image;
   int scale = 1;  // supersampling: drawn at scale x the image size
@@ -87,22 +76,14 @@ Renderer::Renderer(const RenderOptions& options) : impl_(std::make_unique<Impl>(
   osg::Camera* cam = v.getCamera();
   cam->setGraphicsContext(impl_->context);
   cam->setViewport(0, 0, w, h);
+  // Into OSMesa's own buffer (no read-back), through the multisampled
+  // framebuffer when there is one.
+  cam->setRenderTargetImplementation(osg::Camera::FRAME_BUFFER);
   if (multisampled) {
     impl_->multisample = new MultisampleTarget(w, h);
     impl_->multisample->attach(*cam);
   } else {
-    cam->setRenderTargetImplementation(osg::Camera::FRAME_BUFFER_OBJECT);
-    impl_->target = new osg::Image;
-    impl_->target->allocateImage(w, h, 1, GL_RGBA, GL_UNSIGNED_BYTE);
-    impl_->texture = new osg::Texture2D;
-    impl_->texture->setTextureSize(w, h);
-    impl_->texture->setInternalFormat(GL_RGBA8);
-    impl_->texture->setSourceFormat(GL_RGBA);
-    impl_->texture->setSourceType(GL_UNSIGNED_BYTE);
-    impl_->texture->setFilter(osg::Texture::MIN_FILTER, osg::Texture::NEAREST);
-    impl_->texture->setFilter(osg::Texture::MAG_FILTER, osg::Texture::NEAREST);
-    cam->attach(osg::Camera::COLOR_BUFFER, impl_->texture.get());
-    cam->setFinalDrawCallback(new ReadTexture(impl_->texture.get(), impl_->target.get()));
+    cam->setFinalDrawCallback(new FinishDrawing);
   }
   cam->setClearColor(osg::Vec4(0.93f, 0.93f, 0.95f, 1));
   cam->setComputeNearFarMode(osg::CullSettings::DO_NOT_COMPUTE_NEAR_FAR);
@@ -125,12 +106,9 @@ const Image& Renderer::render(const plugin::Simulation& sim) {
   cam->setProjectionMatrix(impl_->projection);
   cam->setViewMatrix(impl_->view);
   impl_->viewer->frame();
-  if (impl_->multisample) {
-    if (!impl_->multisample->complete()) throw std::runtime_error("OSMesa: no 4-sample framebuffer for anti-aliasing (try --msaa 0 or 8)");
-    impl_->image.rgba = impl_->context->pixels();
-  } else {
-    downsample(impl_->target->data(), impl_->scale, impl_->image);
-  }
+  if (impl_->multisample && !impl_->multisample->complete())
+    throw std::runtime_error("OSMesa: no 4-sample framebuffer for anti-aliasing (try --msaa 0 or 8)");
+  downsample(impl_->context->pixels().data(), impl_->scale, impl_->image);
   return impl_->image;
 }
 
