@@ -112,7 +112,7 @@ int report(const ReportArgs& a, CliContext& ctx) {
   }
   const bool fitted = fs::exists(tmp / "fits.csv");
   if (fitted) {
-    fs::copy_file(tmp / "fits.csv", fs::path(a.out) / "fits.csv");
+    fs::copy_file(tmp / "fits.csv", fs::path(a.out) / "fits.csv", fs::copy_options::overwrite_existing);  // replaces an earlier report's
     written += " fits.csv";
   }
   if (a.plots) {

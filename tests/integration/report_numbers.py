@@ -53,6 +53,11 @@ c.close()
 out = os.path.join(tmp, "out")
 r = run(a.ves, "report", db, "--out", out)
 checks.check(r.returncode == 0 and "report of hand (abc)" in r.stdout, f"report runs: {r.stdout} {r.stderr}")
+# Again into the same folder (as ./scripts/demo does when run twice): its own
+# earlier tables, fits and plots are replaced, nothing is left half-written.
+r = run(a.ves, "report", db, "--out", out)
+checks.check(r.returncode == 0 and "fits.csv" in r.stdout and not any(f.startswith(".") for f in os.listdir(out)),
+             f"a second report into the same folder: {r.returncode} {r.stdout} {r.stderr} {os.listdir(out)}")
 table = list(csv.DictReader(open(os.path.join(out, "table.csv"))))
 checks.check(len(table) == 12, f"12 cells: {len(table)}")
 for row in table:
