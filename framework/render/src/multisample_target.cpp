@@ -42,13 +42,11 @@ struct MultisampleTarget::Resolve : osg::Camera::DrawCallback {
     gl->glBindFramebuffer(GL_DRAW_FRAMEBUFFER_EXT, 0);
     gl->glBlitFramebuffer(0, 0, t.width_, t.height_, 0, 0, t.width_, t.height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
     gl->glBindFramebuffer(GL_FRAMEBUFFER_EXT, 0);
-    glFinish();
   }
   osg::ref_ptr<MultisampleTarget> target;
 };
 
 void MultisampleTarget::attach(osg::Camera& camera) {
-  camera.setRenderTargetImplementation(osg::Camera::FRAME_BUFFER);
   camera.setPreDrawCallback(new Bind(this));
   camera.setFinalDrawCallback(new Resolve(this));
 }

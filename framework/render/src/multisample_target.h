@@ -16,7 +16,7 @@ class MultisampleTarget : public osg::Referenced {
   static constexpr int kSamples = 4;  // llvmpipe's only multisample count
   MultisampleTarget(int width, int height) : width_(width), height_(height) {}
 
-  // Draws `camera` into this target from now on.
+  // Draws `camera` (one drawing to the default framebuffer) into this target from now on.
   void attach(osg::Camera& camera);
   // False once the driver refused the framebuffer (the frame is then blank).
   bool complete() const { return complete_; }

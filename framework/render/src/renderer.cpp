@@ -17,11 +17,6 @@ namespace ves::render {
 
 namespace {
 
-// The picture is read from OSMesa's buffer once the frame is done.
-struct FinishDrawing : osg::Camera::DrawCallback {
-  void operator()(osg::RenderInfo&) const override { glFinish(); }
-};
-
 // The average of each scale x scale block of src (RGBA rows, bottom first).
 void downsample(const unsigned char* src, int scale, Image& out) {
   const std::size_t w = static_cast<std::size_t>(out.width), h = static_cast<std::size_t>(out.height);
@@ -77,13 +72,12 @@ Renderer::Renderer(const RenderOptions& options) : impl_(std::make_unique<Impl>(
   cam->setGraphicsContext(impl_->context);
   cam->setViewport(0, 0, w, h);
   // Into OSMesa's own buffer (no read-back), through the multisampled
-  // framebuffer when there is one.
+  // framebuffer when there is one; the frame's swap (glFinish) completes it
+  // before render() reads the buffer.
   cam->setRenderTargetImplementation(osg::Camera::FRAME_BUFFER);
   if (multisampled) {
     impl_->multisample = new MultisampleTarget(w, h);
     impl_->multisample->attach(*cam);
-  } else {
-    cam->setFinalDrawCallback(new FinishDrawing);
   }
   cam->setClearColor(osg::Vec4(0.93f, 0.93f, 0.95f, 1));
   cam->setComputeNearFarMode(osg::CullSettings::DO_NOT_COMPUTE_NEAR_FAR);
