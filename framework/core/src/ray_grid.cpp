@@ -42,8 +42,11 @@ void RayGrid::bind(EntityId id, const Footprint& box) {
 
 void RayGrid::cellRange(double minX, double minY, double maxX, double maxY, int& x0, int& y0, int& x1,
                         int& y1) const {
-  auto clampX = [&](double v) { return std::clamp(floorInt((v - minX_) * inv_), 0, nx_ - 1); };
-  auto clampY = [&](double v) { return std::clamp(floorInt((v - minY_) * inv_), 0, ny_ - 1); };
+  // Clamped before the conversion: a body flung far off (or a restored
+  // state's) lies beyond what an int holds, and NaN goes to the first cell.
+  auto cellOf = [](double g, int n) { return g > 0 ? (g < n ? floorInt(g) : n - 1) : 0; };
+  auto clampX = [&](double v) { return cellOf((v - minX_) * inv_, nx_); };
+  auto clampY = [&](double v) { return cellOf((v - minY_) * inv_, ny_); };
   x0 = clampX(minX);
   x1 = clampX(maxX);
   y0 = clampY(minY);
