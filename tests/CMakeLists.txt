@@ -18,7 +18,7 @@ ves_unit_test(physics_regions_test unit/physics_regions_test.cpp)
 ves_unit_test(plugin_test unit/plugin_test.cpp)
 ves_unit_test(construction_test unit/construction_test.cpp)
 ves_unit_test(camera_test unit/camera_test.cpp)
-ves_unit_test(render_test unit/render_test.cpp)
+ves_unit_test(render_test unit/render_test.cpp unit/render_incremental_test.cpp)
 target_link_libraries(render_test PRIVATE "$<LINK_LIBRARY:VES_KEEP,${VES_OSMESA_LIBRARY}>" ves_render)
 
 # Modules made only for the loader tests, in their own plugin directories.

@@ -13,6 +13,7 @@ AgentLabels::AgentLabels(bool shown, int scale) : shown_(shown), scale_(scale), 
 }
 
 void AgentLabels::update(const plugin::Simulation& sim) {
+  changed_ = false;
   if (!shown_) return;
   const auto& agents = sim.agents();
   while (texts_.size() < agents.size()) {
@@ -28,11 +29,16 @@ void AgentLabels::update(const plugin::Simulation& sim) {
     t->setDataVariance(osg::Object::DYNAMIC);
     geode_->addDrawable(t);
     texts_.push_back(t);
+    changed_ = true;
   }
   for (const plugin::Agent& a : agents) {
     const core::Footprint& f = sim.world().entities()[a.body()].box;
-    texts_[static_cast<std::size_t>(a.index())]->setPosition(
-        osg::Vec3(float(f.x), float(f.y + f.hy * 1.1), float(f.z1 + 0.05)));
+    const osg::Vec3 at(float(f.x), float(f.y + f.hy * 1.1), float(f.z1 + 0.05));
+    osgText::Text& t = *texts_[static_cast<std::size_t>(a.index())];
+    if (t.getPosition() != at) {
+      t.setPosition(at);
+      changed_ = true;
+    }
   }
 }
 

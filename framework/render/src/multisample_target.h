@@ -6,8 +6,11 @@
 // of an unsmoothed frame (supersampling shades every sample). OSG's own
 // multisampled camera attachment is refused by llvmpipe ("multisample FBO
 // setup failed, FBO status = 0x8cd6"), while the same framebuffer made here
-// is complete; hence the camera callbacks.
-#include <osg/Camera>
+// is complete; hence binding and resolving from the camera's callbacks.
+#include <osg/RenderInfo>
+#include <vector>
+
+#include "dirty_rects.h"
 
 namespace ves::render {
 
@@ -16,14 +19,16 @@ class MultisampleTarget : public osg::Referenced {
   static constexpr int kSamples = 4;  // llvmpipe's only multisample count
   MultisampleTarget(int width, int height) : width_(width), height_(height) {}
 
-  // Draws `camera` (one drawing to the default framebuffer) into this target from now on.
-  void attach(osg::Camera& camera);
+  // Binds the target (made on first use: it needs the context); from a
+  // camera's pre-draw callback, after the shadow map's pass.
+  void bind(osg::RenderInfo& info);
+  // Averages the samples of `rects` into the default framebuffer (OSMesa's
+  // buffer) and binds that again, as OSG believes it is.
+  void resolve(osg::RenderInfo& info, const std::vector<PixelRect>& rects) const;
   // False once the driver refused the framebuffer (the frame is then blank).
   bool complete() const { return complete_; }
 
  private:
-  struct Bind;
-  struct Resolve;
   unsigned fbo_ = 0, colour_ = 0, depth_ = 0;
   int width_, height_;
   bool complete_ = true;

@@ -80,6 +80,12 @@ void OverlayLines::update(const plugin::Simulation& sim, const plugin::Visuals& 
     }
   }
   static_cast<osg::DrawArrays*>(lines_->getPrimitiveSet(0))->setCount(static_cast<GLsizei>(v->size()));
+  changed_ = !std::equal(v->begin(), v->end(), lastVertices_.begin(), lastVertices_.end()) ||
+             !std::equal(c->begin(), c->end(), lastColours_.begin(), lastColours_.end());
+  if (changed_) {
+    lastVertices_.assign(v->begin(), v->end());
+    lastColours_.assign(c->begin(), c->end());
+  }
   v->dirty();
   c->dirty();
   lines_->dirtyBound();

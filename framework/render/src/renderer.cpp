@@ -12,23 +12,26 @@
 #include "camera_rig.h"
 #include "multisample_target.h"
 #include "scene.h"
+#include "scissor_passes.h"
 
 namespace ves::render {
 
 namespace {
 
-// The average of each scale x scale block of src (RGBA rows, bottom first).
-void downsample(const unsigned char* src, int scale, Image& out) {
-  const std::size_t w = static_cast<std::size_t>(out.width), h = static_cast<std::size_t>(out.height);
-  out.rgba.resize(w * h * 4);
+// Pixels of `rect` (of the drawn buffer, multiples of scale) into the
+// image: each scale x scale block of src (RGBA rows, bottom first) averaged.
+void copyRect(const unsigned char* src, int scale, const PixelRect& rect, Image& out) {
+  const std::size_t w = static_cast<std::size_t>(out.width), s = static_cast<std::size_t>(scale);
+  const std::size_t x0 = std::size_t(rect.x0) / s, x1 = std::size_t(rect.x1) / s;
+  const std::size_t y0 = std::size_t(rect.y0) / s, y1 = std::size_t(rect.y1) / s;
   if (scale == 1) {
-    std::memcpy(out.rgba.data(), src, out.rgba.size());
+    for (std::size_t y = y0; y < y1; ++y) std::memcpy(&out.rgba[(y * w + x0) * 4], src + (y * w + x0) * 4, (x1 - x0) * 4);
     return;
   }
-  const std::size_t s = static_cast<std::size_t>(scale), rowIn = w * s * 4, n = s * s;
-  for (std::size_t y = 0; y < h; ++y) {
-    unsigned char* o = &out.rgba[y * w * 4];
-    for (std::size_t x = 0; x < w; ++x, o += 4) {
+  const std::size_t rowIn = w * s * 4, n = s * s;
+  for (std::size_t y = y0; y < y1; ++y) {
+    unsigned char* o = &out.rgba[(y * w + x0) * 4];
+    for (std::size_t x = x0; x < x1; ++x, o += 4) {
       unsigned sum[4] = {0, 0, 0, 0};
       for (std::size_t dy = 0; dy < s; ++dy) {
         const unsigned char* p = src + (y * s + dy) * rowIn + x * s * 4;
@@ -40,6 +43,33 @@ void downsample(const unsigned char* src, int scale, Image& out) {
   }
 }
 
+// A pass costs about as much as drawing this many more pixels (llvmpipe on
+// two cores: the floor's lines and the panels set up again); rectangles
+// nearer than that are drawn as one. More than kMaxPasses are merged.
+constexpr long kPassPixels = 6000;
+constexpr int kMaxPasses = 12;
+const osg::Vec4 kBackground(0.93f, 0.93f, 0.95f, 1);
+
+// Before the main camera draws (after the shadow map's pass): its target
+// bound and the changed rectangles cleared.
+struct BeginFrame : osg::Camera::DrawCallback {
+  BeginFrame(MultisampleTarget* t, const ScissorPasses* p) : target(t), passes(p) {}
+  void operator()(osg::RenderInfo& info) const override {
+    if (target) target->bind(info);
+    passes->clear(kBackground);
+  }
+  osg::ref_ptr<MultisampleTarget> target;
+  const ScissorPasses* passes;  // the scene's, which outlives the viewer's frames
+};
+
+// After it: the changed rectangles resolved into OSMesa's buffer.
+struct EndFrame : osg::Camera::DrawCallback {
+  EndFrame(MultisampleTarget* t, const ScissorPasses* p) : target(t), passes(p) {}
+  void operator()(osg::RenderInfo& info) const override { target->resolve(info, passes->rects()); }
+  osg::ref_ptr<MultisampleTarget> target;
+  const ScissorPasses* passes;
+};
+
 }  // namespace
 
 struct Renderer::Impl {
@@ -50,6 +80,8 @@ struct Renderer::Impl {
   Image image;
   int scale = 1;  // supersampling: drawn at scale x the image size
   osg::Matrixd view, projection;
+  bool drawn = false;  // a first picture exists to change
+  double redrawn = 0;
 };
 
 Renderer::Renderer(const RenderOptions& options) : impl_(std::make_unique<Impl>()), options_(options) {
@@ -73,13 +105,14 @@ Renderer::Renderer(const RenderOptions& options) : impl_(std::make_unique<Impl>(
   cam->setViewport(0, 0, w, h);
   // Into OSMesa's own buffer (no read-back), through the multisampled
   // framebuffer when there is one; the frame's swap (glFinish) completes it
-  // before render() reads the buffer.
+  // before render() reads the buffer. The camera clears nothing: only the
+  // changed rectangles are cleared (and redrawn).
   cam->setRenderTargetImplementation(osg::Camera::FRAME_BUFFER);
-  if (multisampled) {
-    impl_->multisample = new MultisampleTarget(w, h);
-    impl_->multisample->attach(*cam);
-  }
-  cam->setClearColor(osg::Vec4(0.93f, 0.93f, 0.95f, 1));
+  if (multisampled) impl_->multisample = new MultisampleTarget(w, h);
+  cam->setPreDrawCallback(new BeginFrame(impl_->multisample.get(), &impl_->scene->passes()));
+  if (multisampled) cam->setFinalDrawCallback(new EndFrame(impl_->multisample.get(), &impl_->scene->passes()));
+  cam->setClearMask(0);
+  impl_->scene->passes().allow(cam);
   cam->setComputeNearFarMode(osg::CullSettings::DO_NOT_COMPUTE_NEAR_FAR);
   v.setLightingMode(osg::View::NO_LIGHT);  // the scene's key light instead of a headlight
   v.setSceneData(impl_->scene->root());
@@ -87,13 +120,27 @@ Renderer::Renderer(const RenderOptions& options) : impl_(std::make_unique<Impl>(
   v.realize();
   impl_->image.width = options.width;
   impl_->image.height = options.height;
+  impl_->image.rgba.assign(std::size_t(options.width) * std::size_t(options.height) * 4, 0);
 }
 
 Renderer::~Renderer() = default;
 
 const Image& Renderer::render(const plugin::Simulation& sim) {
   const CameraPose pose = cameraPose(options_, sim);
-  impl_->scene->update(sim, pose.unitsPerPixel);
+  const int scale = impl_->scale;
+  DirtyRects changed(options_.width * scale, options_.height * scale, scale);
+  const bool bounded = impl_->scene->update(sim, pose, changed);
+  if (!bounded || !impl_->drawn || !options_.incremental) {
+    changed.clear();
+    changed.addWhole();
+  }
+  impl_->drawn = true;
+  const std::vector<PixelRect>& rects = changed.merged(kMaxPasses, kPassPixels);
+  long pixels = 0;
+  for (const PixelRect& r : rects) pixels += r.area();
+  impl_->redrawn = double(pixels) / double(changed.whole().area());
+  if (rects.empty()) return impl_->image;  // the last picture still shows it
+  impl_->scene->passes().set(rects, impl_->multisample ? 1 : 0);
   impl_->view = pose.view;
   impl_->projection = pose.projection;
   osg::Camera* cam = impl_->viewer->getCamera();
@@ -102,9 +149,11 @@ const Image& Renderer::render(const plugin::Simulation& sim) {
   impl_->viewer->frame();
   if (impl_->multisample && !impl_->multisample->complete())
     throw std::runtime_error("OSMesa: no 4-sample framebuffer for anti-aliasing (try --msaa 0 or 8)");
-  downsample(impl_->context->pixels().data(), impl_->scale, impl_->image);
+  for (const PixelRect& r : rects) copyRect(impl_->context->pixels().data(), scale, r, impl_->image);
   return impl_->image;
 }
+
+double Renderer::redrawnShare() const { return impl_->redrawn; }
 
 std::optional<core::Vec2> Renderer::project(double x, double y, double z) const {
   const osg::Vec3d ndc = osg::Vec3d(x, y, z) * impl_->view * impl_->projection;

@@ -30,11 +30,21 @@ bool isWall(const core::Entity& e) { return e.colour.a < 1 && e.motion == core::
 }  // namespace
 
 Scene::Scene(const RenderOptions& options, int width, int height, int scale)
-    : options_(options), lines_(options, scale), labels_(options.ids, scale), panels_(options, width, height) {
+    : options_(options),
+      lines_(options, scale),
+      labels_(options.ids, scale),
+      panels_(options, width, height),
+      passes_(new ScissorPasses),
+      width_(width),
+      height_(height),
+      scale_(scale) {
   root_ = new osg::Group;
   lineWidth_ = new osg::LineWidth(float(scale));
   const bool threeD = options.camera.kind != CameraSpec::Kind::top;
   osg::ref_ptr<osg::LightSource> light = keyLight();
+  const osg::Vec4 towards = light->getLight()->getPosition();
+  lightDirection_ = osg::Vec3d(towards.x(), towards.y(), towards.z());
+  lightDirection_.normalize();
   root_->addChild(light);
   if (threeD && options.shadows) {
     auto shadowed = new osgShadow::ShadowedScene;
@@ -48,6 +58,7 @@ Scene::Scene(const RenderOptions& options, int width, int height, int scale)
     short texels = 512;
     while (texels < 4096 && texels < std::max(width, height) * scale) texels = static_cast<short>(texels * 2);
     technique->setTextureSize(osg::Vec2s(texels, texels));
+    shadowTexels_ = texels;
     technique->setTextureUnit(kShadowUnit);
     osg::ref_ptr<osg::Program> program = shadingProgram(true);
     for (unsigned i = 0; i < program->getNumShaders(); ++i) technique->addShader(program->getShader(i));
@@ -60,9 +71,15 @@ Scene::Scene(const RenderOptions& options, int width, int height, int scale)
   }
   lit_->getOrCreateStateSet()->addUniform(new osg::Uniform("ves_vertexColour", false));
   root_->addChild(lit_);
+  // The lit scene and what is drawn over it, once per changed rectangle.
+  osg::ref_ptr<osg::Group> litPasses = new PassGroup(passes_.get());
+  lit_->addChild(litPasses);
   boxes_ = new osg::Group;
   boxes_->setNodeMask(kReceives | kCasts);
-  lit_->addChild(boxes_);
+  litPasses->addChild(boxes_);
+  shadowFrame_ = new osg::Geode;
+  shadowFrame_->setNodeMask(kCasts);
+  litPasses->addChild(shadowFrame_);
   unitBox_ = makeUnitBox();
   unitCylinder_ = makeUnitCylinder();
   floor_ = new osg::Geode;
@@ -73,7 +90,7 @@ Scene::Scene(const RenderOptions& options, int width, int height, int scale)
   // it) win the depth test: with multisampling, llvmpipe's depth of a line's
   // samples and a polygon's differ enough that lines seen at a slant vanish.
   floor_->getOrCreateStateSet()->setAttributeAndModes(new osg::PolygonOffset(1, 4));
-  lit_->addChild(floor_);
+  litPasses->addChild(floor_);
 
   noses_ = new osg::Geometry;
   noses_->setUseDisplayList(false);
@@ -86,9 +103,13 @@ Scene::Scene(const RenderOptions& options, int width, int height, int scale)
   auto noseGeode = new osg::Geode;
   noseGeode->addDrawable(noses_);
   noseGeode->getOrCreateStateSet()->setMode(GL_LIGHTING, osg::StateAttribute::OFF);
-  root_->addChild(noseGeode);
-  root_->addChild(lines_.node());
-  root_->addChild(labels_.node());
+  osg::ref_ptr<osg::Group> overPasses = new PassGroup(passes_.get());
+  root_->addChild(overPasses);
+  overPasses->addChild(noseGeode);
+  overPasses->addChild(lines_.node());
+  overPasses->addChild(labels_.node());
+  panels_.drawThrough(new PassGroup(passes_.get()), passes_.get(), scale);
+  passes_->allow(panels_.node());
   root_->addChild(panels_.node());
 }
 
@@ -115,6 +136,8 @@ void Scene::addBox(bool round) {
   b.material = new osg::Material;
   b.material->setColorMode(osg::Material::OFF);
   b.transform->getOrCreateStateSet()->setAttributeAndModes(b.material);
+  b.cull = new RectCull(passes_.get());
+  b.transform->setCullCallback(b.cull);
   boxes_->addChild(b.transform);
   items_.push_back(b);
 }
@@ -154,6 +177,8 @@ void Scene::updateBoxes(const plugin::Simulation& sim) {
   for (std::size_t i = 0; i < store.size(); ++i) {
     const core::Entity& e = store[static_cast<core::EntityId>(i)];
     Box& b = items_[i];
+    b.changed = b.visible != e.inGrid;
+    b.visible = e.inGrid;
     b.transform->setNodeMask(e.inGrid ? ~0u : 0u);
     const core::Footprint& f = e.box;
     double sx = 2 * f.hx, sy = 2 * f.hy, z0 = f.z0, z1 = f.z1;
@@ -171,9 +196,15 @@ void Scene::updateBoxes(const plugin::Simulation& sim) {
       sy *= kCarriedScale;
       z1 = z0 + (z1 - z0) * kCarriedScale;
     }
-    b.transform->setMatrix(osg::Matrix::scale(sx, sy, z1 - z0) * osg::Matrix::rotate(f.yaw, 0, 0, 1) *
-                           osg::Matrix::translate(f.x, f.y, (z0 + z1) / 2));
+    const osg::Matrixd m = osg::Matrix::scale(sx, sy, z1 - z0) * osg::Matrix::rotate(f.yaw, 0, 0, 1) *
+                           osg::Matrix::translate(f.x, f.y, (z0 + z1) / 2);
+    if (m != b.matrix) {
+      b.matrix = m;
+      b.transform->setMatrix(m);
+      b.changed = true;
+    }
     if (!(b.colour == colour)) {
+      b.changed = true;
       b.colour = colour;
       const osg::Vec4 c = vec(colour);
       b.material->setDiffuse(osg::Material::FRONT_AND_BACK, c);
@@ -198,6 +229,13 @@ void Scene::updateNoses(const plugin::Simulation& sim) {
     const float z = float(f.z1 + 0.01 * r);
     for (core::Vec2 q : {p + d * (0.92 * r), p - d * (0.35 * r) + side * (0.55 * r), p - d * (0.35 * r) - side * (0.55 * r)})
       v->push_back(osg::Vec3(float(q.x), float(q.y), z));
+    // A nose that turned redraws its agent (the nose lies on its top).
+    const std::size_t k = v->size() - 3;
+    if (noseVertices_.size() < v->size()) noseVertices_.resize(v->size());
+    if (!std::equal(v->begin() + std::ptrdiff_t(k), v->end(), noseVertices_.begin() + std::ptrdiff_t(k))) {
+      std::copy(v->begin() + std::ptrdiff_t(k), v->end(), noseVertices_.begin() + std::ptrdiff_t(k));
+      items_[a.body()].changed = true;
+    }
   }
   static_cast<osg::DrawArrays*>(noses_->getPrimitiveSet(0))->setCount(static_cast<GLsizei>(v->size()));
   v->dirty();
@@ -257,11 +295,108 @@ void Scene::buildFloor(const plugin::Simulation& sim, plugin::Visuals visuals) {
   floor_->addDrawable(g);
 }
 
-void Scene::update(const plugin::Simulation& sim, double unitsPerPixel) {
+// The shadow map's projection is made from the bounds of what casts
+// shadows, each frame; one agent leaving those bounds would move every
+// shadow a little. An empty drawing spanning the arena, its walls and room
+// above the agents keeps the bounds (and the shadows) still, so pixels
+// away from a change stay right.
+void Scene::buildShadowFrame(const plugin::Simulation& sim) {
+  const core::WorldConfig& cfg = sim.world().config();
+  frame_ = osg::BoundingBoxd(cfg.minX, cfg.minY, 0, cfg.maxX, cfg.maxY, 3 * rimHeight_);
+  for (const Box& b : items_)
+    if (b.visible) frame_.expandBy(b.world);
+  auto g = new osg::Geometry;
+  auto v = new osg::Vec3Array;
+  v->push_back(osg::Vec3(frame_.xMin(), frame_.yMin(), frame_.zMin()));
+  v->push_back(osg::Vec3(frame_.xMax(), frame_.yMax(), frame_.zMax()));
+  g->setVertexArray(v);  // no primitives: it bounds, and draws nothing
+  shadowFrame_->addDrawable(g);
+  if (shadowTexels_ > 0) shadowTexel_ = 2 * frame_.radius() / shadowTexels_;
+  // Which way shadows fall: away from the light, as OSG's orthographic
+  // shadow camera sees it (from far along the light's direction, measured
+  // from the origin, towards the frame's centre); both, to be sure.
+  osg::Vec3d fromCamera = frame_.center() - lightDirection_ * (20 * frame_.radius());
+  fromCamera.normalize();
+  shadowDirections_ = {-lightDirection_, fromCamera};
+}
+
+// A world box's pixels: its corners projected, with (in a shadowed view)
+// where its shadow can fall on the floor and the shadow map's blur, and a
+// margin for edge lines and multisampling. The whole picture if a corner
+// is behind the camera.
+PixelRect Scene::screenRect(const osg::BoundingBoxd& box, const osg::Matrixd& viewProjection) const {
+  osg::BoundingBoxd b = box;
+  if (shadowTexel_ > 0) {
+    for (const osg::Vec3d& d : shadowDirections_)
+      for (int i = 0; i < 8; ++i) {
+        const osg::Vec3d c = box.corner(static_cast<unsigned>(i));
+        if (c.z() > 0) b.expandBy(c + d * (c.z() / -d.z()));
+      }
+    const double pad = 3 * shadowTexel_;
+    b.expandBy(b._min - osg::Vec3d(pad, pad, pad));
+    b.expandBy(b._max + osg::Vec3d(pad, pad, pad));
+  }
+  const int w = width_ * scale_, h = height_ * scale_;
+  double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
+  for (int i = 0; i < 8; ++i) {
+    const osg::Vec3d c = b.corner(static_cast<unsigned>(i));
+    const osg::Vec4d q = osg::Vec4d(c, 1) * viewProjection;
+    if (q.w() < 1e-9) return {0, 0, w, h};
+    const double x = (q.x() / q.w() + 1) / 2 * w, y = (q.y() / q.w() + 1) / 2 * h;
+    x0 = std::min(x0, x), y0 = std::min(y0, y), x1 = std::max(x1, x), y1 = std::max(y1, y);
+  }
+  const double margin = 2 * scale_;  // edge lines are a pixel wide
+  auto clamp = [](double v, int hi) { return static_cast<int>(std::clamp(v, -1.0, double(hi) + 1)); };
+  return {clamp(std::floor(x0 - margin), w), clamp(std::floor(y0 - margin), h), clamp(std::ceil(x1 + margin), w),
+          clamp(std::ceil(y1 + margin), h)};
+}
+
+// Each box's rectangle now, and for a box that changed, its rectangles
+// then and now added to `changed`. False if a box is beyond the shadow
+// frame (now or at the last update).
+bool Scene::boxesChanged(const osg::Matrixd& viewProjection, DirtyRects& changed) {
+  bool beyond = false;
+  for (std::size_t i = 0; i < items_.size(); ++i) {
+    Box& b = items_[i];
+    if (!b.changed) continue;
+    if (b.cull->rect.area() > 0) changed.add(b.cull->rect);
+    b.cull->rect = {};
+    if (!b.visible) continue;
+    b.world = osg::BoundingBoxd();
+    for (int k = 0; k < 8; ++k) {
+      const osg::Vec3d c((k & 1) ? 0.5 : -0.5, (k & 2) ? 0.5 : -0.5, (k & 4) ? 0.5 : -0.5);
+      b.world.expandBy(c * b.matrix);
+    }
+    if (agentOf_[i] >= 0) b.world.zMax() += 0.05 * (b.world.xMax() - b.world.xMin());  // its nose
+    if (frame_.valid() && !(frame_.contains(b.world._min) && frame_.contains(b.world._max))) beyond = true;
+    b.cull->rect = screenRect(b.world, viewProjection);
+    changed.add(b.cull->rect);
+  }
+  const bool wasBeyond = beyondFrame_;
+  beyondFrame_ = beyond;
+  return !beyond && !wasBeyond;
+}
+
+bool Scene::update(const plugin::Simulation& sim, const CameraPose& pose, DirtyRects& changed) {
   if (!hooksFound_) findHooks(sim);
   for (VisualHook* h : hooks_) h->update(sim);
   updateBoxes(sim);
   updateNoses(sim);
+  const osg::Matrixd viewProjection = pose.view * pose.projection;
+  const bool moved = viewProjection != viewProjection_;
+  if (moved) {
+    viewProjection_ = viewProjection;
+    for (Box& b : items_) b.changed = true;  // every rectangle is new
+  }
+  if (!frame_.valid()) {
+    // The frame is made from where things are drawn, and the rectangles
+    // (their shadows) from the frame: the boxes first, then again.
+    DirtyRects ignored = changed;
+    boxesChanged(viewProjection, ignored);
+    buildShadowFrame(sim);
+    for (Box& b : items_) b.changed = true;
+  }
+  const bool bounded = boxesChanged(viewProjection, changed) && !moved;
   plugin::VisualRequest request;
   request.dataline = options_.dataline;
   plugin::Visuals visuals;
@@ -269,7 +404,11 @@ void Scene::update(const plugin::Simulation& sim, double unitsPerPixel) {
   if (!floorBuilt_) buildFloor(sim, visuals);  // the floor and its markings do not change during a run
   lines_.update(sim, visuals);
   labels_.update(sim);
-  panels_.update(sim, visuals, unitsPerPixel, modesSeen_);
+  panels_.update(sim, visuals, pose.unitsPerPixel, modesSeen_);
+  panelChanges_.clear();
+  panels_.changes(panelChanges_);
+  for (const PixelRect& r : panelChanges_) changed.add({r.x0 * scale_, r.y0 * scale_, r.x1 * scale_, r.y1 * scale_});
+  return bounded && hooks_.empty() && !lines_.changed() && !labels_.changed();
 }
 
 }  // namespace ves::render

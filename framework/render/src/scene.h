@@ -15,7 +15,10 @@
 #include <vector>
 
 #include "agent_labels.h"
+#include "camera_rig.h"
+#include "dirty_rects.h"
 #include "overlay_lines.h"
+#include "scissor_passes.h"
 #include "screen_panels.h"
 #include "ves/plugin/simulation.h"
 #include "ves/render/render_options.h"
@@ -29,20 +32,33 @@ class Scene {
   Scene(const RenderOptions& options, int width, int height, int scale);
   osg::Group* root() const { return root_.get(); }
   void attachShadows();  // after the root is the viewer's scene
-  // unitsPerPixel: the top view's scale (0 in other views: no scale bar).
-  void update(const plugin::Simulation& sim, double unitsPerPixel);
+  // Brings the scene up to the simulation as seen from `pose` and adds to
+  // `changed` the pixels (of the drawn buffer) that differ from the last
+  // update's picture. False when a change cannot be bounded (a plugin's own
+  // drawing, overlay lines or labels that moved, something beyond the
+  // shadow map's frame): then the whole picture is to be redrawn.
+  bool update(const plugin::Simulation& sim, const CameraPose& pose, DirtyRects& changed);
+  // This frame's rectangles (set before drawing).
+  ScissorPasses& passes() const { return *passes_; }
 
  private:
   struct Box {
     osg::ref_ptr<osg::MatrixTransform> transform;
     osg::ref_ptr<osg::Material> material;
+    osg::ref_ptr<RectCull> cull;  // its pixels' rectangle, for the passes
     core::Colour colour{-1, -1, -1, -1};
+    osg::Matrixd matrix;
+    bool visible = false, changed = true;
+    osg::BoundingBoxd world;  // as drawn (an agent's with its nose)
   };
   void addBox(bool round);  // a unit cube or cylinder, scaled per render
   void updateBoxes(const plugin::Simulation& sim);
   void updateNoses(const plugin::Simulation& sim);
   void buildFloor(const plugin::Simulation& sim, plugin::Visuals visuals);
   void findHooks(const plugin::Simulation& sim);
+  void buildShadowFrame(const plugin::Simulation& sim);
+  PixelRect screenRect(const osg::BoundingBoxd& b, const osg::Matrixd& viewProjection) const;
+  bool boxesChanged(const osg::Matrixd& viewProjection, DirtyRects& changed);
 
   RenderOptions options_;
   osg::ref_ptr<osg::Group> root_, lit_, boxes_;
@@ -54,8 +70,20 @@ class Scene {
   AgentLabels labels_;
   ScreenPanels panels_;
   osg::ref_ptr<osg::LineWidth> lineWidth_;  // a pixel of the image, for box edges
+  osg::ref_ptr<ScissorPasses> passes_;
+  osg::ref_ptr<osg::Geode> shadowFrame_;  // fixes the shadow map's projection (see buildShadowFrame)
+  osg::BoundingBoxd frame_;
+  bool beyondFrame_ = false;
+  osg::Vec3d lightDirection_;  // towards the key light
+  int width_, height_, scale_;  // the drawn buffer is width x scale by height x scale
+  int shadowTexels_ = 0;        // the shadow map's size (0: no shadows)
+  double shadowTexel_ = 0;      // world units across one of its texels
+  std::vector<osg::Vec3d> shadowDirections_;
+  osg::Matrixd viewProjection_;  // of the last update: another camera redraws everything
   std::vector<Box> items_;
   std::vector<int> agentOf_;  // entity -> agent index, -1 for other entities
+  std::vector<osg::Vec3> noseVertices_;
+  std::vector<PixelRect> panelChanges_;
   double rimHeight_ = 0;      // walls are drawn this high (0: as they are)
   bool floorBuilt_ = false;
   bool hooksFound_ = false;

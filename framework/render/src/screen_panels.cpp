@@ -59,6 +59,10 @@ osgText::Text* ScreenPanels::text(const std::string& s, float x, float y, float 
     auto t = osg::ref_ptr<osgText::Text>(new osgText::Text);
     t->setColor(osg::Vec4(0.08f, 0.08f, 0.1f, 1));
     t->setDataVariance(osg::Object::DYNAMIC);
+    if (passes_) {
+      textCulls_.push_back(new DrawableRectCull(passes_));
+      t->setCullCallback(textCulls_.back());
+    }
     geode_->addDrawable(t);
     texts_.push_back(t);
   }
@@ -69,7 +73,29 @@ osgText::Text* ScreenPanels::text(const std::string& s, float x, float y, float 
   return t;
 }
 
+void ScreenPanels::changes(std::vector<PixelRect>& out) const {
+  const std::size_t n = std::max(pieces_.size(), lastPieces_.size());
+  for (std::size_t i = 0; i < n; ++i) {
+    const Piece* now = i < pieces_.size() ? &pieces_[i] : nullptr;
+    const Piece* then = i < lastPieces_.size() ? &lastPieces_[i] : nullptr;
+    if (now && then && *now == *then) continue;
+    if (now) out.push_back(now->rect);
+    if (then) out.push_back(then->rect);
+  }
+}
+
+void ScreenPanels::drawThrough(osg::Group* group, const ScissorPasses* passes, int scale) {
+  passes_ = passes;
+  scale_ = scale;
+  camera_->removeChild(geode_);
+  group->addChild(geode_);
+  camera_->addChild(group);
+}
+
 void ScreenPanels::quad(float x0, float y0, float x1, float y1, const osg::Vec4& colour) {
+  char what[128];
+  std::snprintf(what, sizeof what, "%g,%g,%g,%g:%g,%g,%g,%g", x0, y0, x1, y1, colour.r(), colour.g(), colour.b(), colour.a());
+  pieces_.push_back({{int(std::floor(x0)) - 2, int(std::floor(y0)) - 2, int(std::ceil(x1)) + 2, int(std::ceil(y1)) + 2}, what});
   auto* v = static_cast<osg::Vec3Array*>(quads_->getVertexArray());
   auto* c = static_cast<osg::Vec4Array*>(quads_->getColorArray());
   for (osg::Vec3 p : {osg::Vec3(x0, y0, 0), osg::Vec3(x1, y0, 0), osg::Vec3(x1, y1, 0), osg::Vec3(x0, y0, 0),
@@ -88,6 +114,8 @@ void ScreenPanels::panelBehind(float x0, float y0, float x1, float y1) {
 void ScreenPanels::update(const plugin::Simulation& sim, const plugin::Visuals& visuals, double unitsPerPixel,
                           const std::set<std::string>& modes) {
   used_ = 0;
+  lastPieces_ = std::move(pieces_);
+  pieces_.clear();
   static_cast<osg::Vec3Array*>(quads_->getVertexArray())->clear();
   static_cast<osg::Vec4Array*>(quads_->getColorArray())->clear();
   const float h = float(height_), pad = 6, line = 18;
@@ -132,6 +160,16 @@ void ScreenPanels::update(const plugin::Simulation& sim, const plugin::Visuals& 
   }
   for (std::size_t i = used_; i < texts_.size(); ++i)
     if (!texts_[i]->getText().empty()) texts_[i]->setText("");
+  for (std::size_t i = 0; i < used_; ++i) {
+    const osgText::Text& t = *texts_[i];
+    const osg::BoundingBox& b = t.getBoundingBox();
+    const PixelRect r{int(std::floor(b.xMin())) - 2, int(std::floor(b.yMin())) - 2, int(std::ceil(b.xMax())) + 2,
+                      int(std::ceil(b.yMax())) + 2};
+    if (i < textCulls_.size()) textCulls_[i]->rect = {r.x0 * scale_, r.y0 * scale_, r.x1 * scale_, r.y1 * scale_};
+    char at[96];
+    std::snprintf(at, sizeof at, "@%g,%g,%g", t.getPosition().x(), t.getPosition().y(), t.getCharacterHeight());
+    pieces_.push_back({r, t.getText().createUTF8EncodedString() + at});
+  }
   static_cast<osg::DrawArrays*>(quads_->getPrimitiveSet(0))->setCount(
       static_cast<GLsizei>(static_cast<osg::Vec3Array*>(quads_->getVertexArray())->size()));
   quads_->getVertexArray()->dirty();

@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "dirty_rects.h"
+#include "scissor_passes.h"
 #include "ves/plugin/simulation.h"
 #include "ves/plugin/visuals.h"
 #include "ves/render/render_options.h"
@@ -22,6 +24,14 @@ class ScreenPanels {
   osg::Camera* node() const { return camera_.get(); }
   void update(const plugin::Simulation& sim, const plugin::Visuals& visuals, double unitsPerPixel,
               const std::set<std::string>& modes);
+  // Where the last update changed what the panels show (pixels of the
+  // image): each quad or text that is new, gone or not as before, where it
+  // was and where it is.
+  void changes(std::vector<PixelRect>& out) const;
+  // Draws the panels through `group` (the scissored passes of incremental
+  // frames), each text only in the passes it meets; `scale`: buffer pixels
+  // per image pixel.
+  void drawThrough(osg::Group* group, const ScissorPasses* passes, int scale);
 
  private:
   osgText::Text* text(const std::string& s, float x, float y, float size = 14.0f);
@@ -34,7 +44,16 @@ class ScreenPanels {
   osg::ref_ptr<osg::Geode> geode_;
   osg::ref_ptr<osg::Geometry> quads_;
   std::vector<osg::ref_ptr<osgText::Text>> texts_;
+  std::vector<osg::ref_ptr<DrawableRectCull>> textCulls_;
+  const ScissorPasses* passes_ = nullptr;
+  int scale_ = 1;
   std::size_t used_ = 0;
+  struct Piece {
+    PixelRect rect;
+    std::string what;  // its text or corners and colour, position and size
+    bool operator==(const Piece&) const = default;
+  };
+  std::vector<Piece> pieces_, lastPieces_;
 };
 
 }  // namespace ves::render

@@ -36,6 +36,9 @@ struct RenderOptions {
   bool legend = false;    // behaviour modes and block states
   int msaa = 4;           // samples per pixel: 0 (off), 2, 4 or 8
   bool shadows = true;    // shadow mapping in the 3-D views
+  // Redraw only the rectangles that changed since the last picture (the
+  // same pixels as redrawing it all); false redraws every picture whole.
+  bool incremental = true;
   // "dataline,ids,legend,rays[:N],forces[:N],trails[:K]" (any subset).
   void parseOverlays(const std::string& list);
   void setMsaa(int samples);  // refuses anything but 0, 2, 4, 8

@@ -1,0 +1,75 @@
+#pragma once
+// Incremental frames: the scene is drawn once per changed rectangle, each
+// pass scissored to its rectangle, and only what meets the rectangle is
+// drawn in it; the rest of the picture keeps the last frame's pixels. The
+// pixels drawn are the very ones a whole redraw gives (the same triangles,
+// the same order, only clipped), so an incremental film is a full one.
+//
+// ScissorPasses holds this frame's rectangles; a PassGroup repeats its
+// children once per rectangle for the cameras named (not for the shadow
+// map's, which draws everything once); a RectCull on a node skips it in a
+// pass whose rectangle its pixels do not meet.
+#include <osg/Camera>
+#include <osg/Drawable>
+#include <osg/Group>
+#include <osg/NodeCallback>
+#include <osg/StateSet>
+#include <vector>
+
+#include "dirty_rects.h"
+
+namespace ves::render {
+
+class ScissorPasses : public osg::Referenced {
+ public:
+  // `reach`: how far past its rectangle's right and top edges a pass's
+  // scissor goes. With multisampling llvmpipe leaves out the samples right
+  // of the middle of a scissor's last column (and above that of its last
+  // row), so 1 there; those of the pixel beyond that get drawn belong to no
+  // rectangle (they are a pixel apart), are never resolved, and are
+  // cleared before they next are.
+  void set(const std::vector<PixelRect>& rects, int reach);
+  const std::vector<PixelRect>& rects() const { return rects_; }
+  void allow(const osg::Camera* camera) { cameras_.push_back(camera); }
+  bool allows(const osg::Camera* camera) const;
+  // The rectangle of the pass being culled; null outside passes.
+  const PixelRect* current() const { return current_; }
+  // Clears each rectangle of the bound framebuffer to `colour` and depth 1,
+  // leaving GL's state as it was (OSG tracks it).
+  void clear(const osg::Vec4& colour) const;
+
+ private:
+  friend class PassGroup;
+  std::vector<PixelRect> rects_;
+  std::vector<osg::ref_ptr<osg::StateSet>> states_;  // a scissor per rectangle, kept from frame to frame
+  std::vector<const osg::Camera*> cameras_;
+  const PixelRect* current_ = nullptr;
+};
+
+class PassGroup : public osg::Group {
+ public:
+  explicit PassGroup(ScissorPasses* passes) : passes_(passes) {}
+  void traverse(osg::NodeVisitor& nv) override;
+
+ private:
+  osg::ref_ptr<ScissorPasses> passes_;
+};
+
+// Cull callback: the node's pixels lie within `rect` (kept up to date by its owner).
+struct RectCull : osg::NodeCallback {
+  explicit RectCull(const ScissorPasses* p) : passes(p) {}
+  void operator()(osg::Node* node, osg::NodeVisitor* nv) override;
+  const ScissorPasses* passes;  // owned by the scene, which owns this callback's node
+  PixelRect rect;
+};
+
+// The same for one drawable (a text: drawing one costs llvmpipe far more
+// than its few pixels).
+struct DrawableRectCull : osg::DrawableCullCallback {
+  explicit DrawableRectCull(const ScissorPasses* p) : passes(p) {}
+  bool cull(osg::NodeVisitor*, osg::Drawable*, osg::RenderInfo*) const override;
+  const ScissorPasses* passes;
+  PixelRect rect;
+};
+
+}  // namespace ves::render

@@ -1,0 +1,98 @@
+// Incremental frames (only the changed rectangles redrawn) against whole
+// redraws of the same running world: every pixel of every picture equal, in
+// each camera and sample count, while far less than the picture is redrawn.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+
+#include "ves/open/document_reader.h"
+#include "ves/open/scenario_loader.h"
+#include "ves/plugin/loader.h"
+#include "ves/plugin/simulation.h"
+#include "ves/render/renderer.h"
+
+using namespace ves;
+
+namespace {
+
+const plugin::Registry& registry() {
+  static plugin::Registry r = [] {
+    plugin::Registry reg;
+    plugin::Loader(plugin::Loader::defaultDirectories()).loadAll(reg);
+    return reg;
+  }();
+  return r;
+}
+
+std::unique_ptr<plugin::Simulation> thesis(int agents) {
+  static open::DocumentReader reader(open::defaultSchemaFile());
+  open::Scenario s = open::loadScenario(reader, std::string(VES_SOURCE_DIR) + "/xml/scenarios/thesis-testcase.xml",
+                                        {"agents.count=" + std::to_string(agents)});
+  return std::make_unique<plugin::Simulation>(s, registry());
+}
+
+struct Case {
+  const char* name;
+  const char* camera;
+  int width, height, msaa;
+  bool shadows;
+  const char* overlays;
+};
+
+// Renders `frames` pictures, a few simulation steps apart, both ways.
+// Returns the mean share the incremental renderer redrew.
+double compare(const Case& c, int frames, int stepsBetween) {
+  auto sim = thesis(24);
+  for (int i = 0; i < 400; ++i) sim->step();  // agents carrying, blocks being attached
+  render::RenderOptions o;
+  o.camera = render::CameraSpec::parse(c.camera);
+  o.setSize(c.width, c.height);
+  o.setMsaa(c.msaa);
+  o.shadows = c.shadows;
+  o.parseOverlays(c.overlays);
+  render::RenderOptions whole = o;
+  whole.incremental = false;
+  render::Renderer inc(o), full(whole);
+  double share = 0;
+  const std::size_t placedBefore = sim->worldPlugin().progress();
+  for (int f = 0; f < frames; ++f) {
+    for (int s = 0; s < stepsBetween && !sim->completed(); ++s) sim->step();
+    const render::Image& a = inc.render(*sim);
+    const render::Image& b = full.render(*sim);
+    EXPECT_DOUBLE_EQ(full.redrawnShare(), 1.0);
+    if (f > 0) share += inc.redrawnShare();
+    if (a.rgba != b.rgba) {
+      std::size_t i = 0;
+      while (a.rgba[i] == b.rgba[i]) ++i;
+      const std::size_t px = i / 4;
+      ADD_FAILURE() << c.name << ": picture " << f << " differs first at pixel (" << px % std::size_t(a.width) << ", "
+                    << px / std::size_t(a.width) << ")";
+      return 1;
+    }
+  }
+  EXPECT_GT(sim->worldPlugin().progress(), placedBefore) << c.name << ": no block attached while compared";
+  return share / (frames - 1);
+}
+
+class IncrementalRenderTest : public ::testing::Test {
+ protected:
+  void SetUp() override { unsetenv("DISPLAY"); }
+};
+
+}  // namespace
+
+TEST_F(IncrementalRenderTest, TopViewPicturesEqualWholeRedraws) {
+  EXPECT_LT(compare({"top 4x", "top", 640, 480, 4, true, ""}, 60, 5), 0.25);
+  EXPECT_LT(compare({"top no AA, legend", "top", 400, 300, 0, true, "legend,dataline"}, 40, 5), 0.6);
+  EXPECT_LT(compare({"top 3x3 supersampled", "top", 240, 180, 8, true, ""}, 30, 5), 0.45);
+}
+
+TEST_F(IncrementalRenderTest, ShadowedPerspectivePicturesEqualWholeRedraws) {
+  EXPECT_LT(compare({"perspective 4x shadows", "perspective", 640, 480, 4, true, ""}, 50, 5), 0.35);
+  EXPECT_LT(compare({"perspective no AA, no shadows", "perspective:az=120,el=55", 400, 300, 0, false, "legend"}, 40, 5), 0.5);
+}
+
+// What cannot be bounded (lines that move) is redrawn whole, and still equal.
+TEST_F(IncrementalRenderTest, MovingOverlaysRedrawEverything) {
+  EXPECT_DOUBLE_EQ(compare({"top rays", "top", 320, 240, 4, true, "rays:3,ids"}, 15, 3), 1.0);
+}
