@@ -3,6 +3,8 @@
 #include <osg/Camera>
 #include <osgViewer/Viewer>
 
+#include <malloc.h>
+
 #include <algorithm>
 #include <cstring>
 #include <sstream>
@@ -88,6 +90,11 @@ Renderer::Renderer(const RenderOptions& options) : impl_(std::make_unique<Impl>(
   RenderOptions checked = options;
   checked.setSize(options.width, options.height);  // throws for a bad size or sample count
   checked.setMsaa(options.msaa);
+  // llvmpipe allocates and frees buffers of a megabyte or so every frame;
+  // with glibc's default the top of the heap goes back to the kernel after
+  // each and is faulted in again the next frame (a tenth of a shadowed
+  // frame's time). Kept instead, up to 64 MiB.
+  mallopt(M_TRIM_THRESHOLD, 64 << 20);
   // 2 or 4 samples: multisampling (llvmpipe keeps 4). 8: supersampling on
   // an ordered grid, drawn at 3 x 3 the size and averaged down.
   const bool multisampled = options.msaa > 0 && options.msaa <= MultisampleTarget::kSamples;
