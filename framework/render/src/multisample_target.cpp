@@ -17,7 +17,13 @@ void MultisampleTarget::bind(osg::RenderInfo& info) {
       gl->glRenderbufferStorageMultisample(GL_RENDERBUFFER_EXT, kSamples, format, width_, height_);
       gl->glFramebufferRenderbuffer(GL_FRAMEBUFFER_EXT, attachment, GL_RENDERBUFFER_EXT, id);
     };
-    buffer(colour_, GL_RGBA8, GL_COLOR_ATTACHMENT0_EXT);
+    // Colour in a multisampled texture, so one draw can resolve every changed
+    // rectangle (a blit per rectangle stalls llvmpipe's threads each time).
+    glGenTextures(1, &colour_);
+    glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, colour_);
+    gl->glTexImage2DMultisample(GL_TEXTURE_2D_MULTISAMPLE, kSamples, GL_RGBA8, width_, height_, GL_TRUE);
+    glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, 0);
+    gl->glFramebufferTexture2D(GL_FRAMEBUFFER_EXT, GL_COLOR_ATTACHMENT0_EXT, GL_TEXTURE_2D_MULTISAMPLE, colour_, 0);
     buffer(depth_, GL_DEPTH_COMPONENT24, GL_DEPTH_ATTACHMENT_EXT);
     gl->glBindRenderbuffer(GL_RENDERBUFFER_EXT, 0);
     complete_ = gl->glCheckFramebufferStatus(GL_FRAMEBUFFER_EXT) == GL_FRAMEBUFFER_COMPLETE_EXT;
@@ -25,8 +31,94 @@ void MultisampleTarget::bind(osg::RenderInfo& info) {
   gl->glBindFramebuffer(GL_FRAMEBUFFER_EXT, fbo_);
 }
 
-void MultisampleTarget::resolve(osg::RenderInfo& info, const std::vector<PixelRect>& rects) const {
+namespace {
+
+const char* kResolveVertex = R"(#version 130
+void main() { gl_Position = gl_Vertex; }
+)";
+const char* kResolveFragment = R"(#version 130
+#extension GL_ARB_texture_multisample : require
+uniform sampler2DMS samples;
+void main() {
+  ivec2 p = ivec2(gl_FragCoord.xy);
+  gl_FragColor = (texelFetch(samples, p, 0) + texelFetch(samples, p, 1) + texelFetch(samples, p, 2) +
+                  texelFetch(samples, p, 3)) * 0.25;
+}
+)";
+
+}  // namespace
+
+// False (and blits from then on) if the driver will not compile it.
+bool MultisampleTarget::makeResolver(const osg::GLExtensions& gl) {
+  resolverTried_ = true;
+  auto compile = [&](GLenum kind, const char* source) {
+    const GLuint s = gl.glCreateShader(kind);
+    gl.glShaderSource(s, 1, &source, nullptr);
+    gl.glCompileShader(s);
+    GLint ok = 0;
+    gl.glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
+    return ok ? s : 0u;
+  };
+  const GLuint vs = compile(GL_VERTEX_SHADER, kResolveVertex), fs = compile(GL_FRAGMENT_SHADER, kResolveFragment);
+  if (!vs || !fs) return false;
+  const GLuint p = gl.glCreateProgram();
+  gl.glAttachShader(p, vs);
+  gl.glAttachShader(p, fs);
+  gl.glLinkProgram(p);
+  GLint ok = 0;
+  gl.glGetProgramiv(p, GL_LINK_STATUS, &ok);
+  if (!ok) return false;
+  GLint previous = 0;
+  glGetIntegerv(GL_CURRENT_PROGRAM, &previous);
+  gl.glUseProgram(p);
+  gl.glUniform1i(gl.glGetUniformLocation(p, "samples"), 0);
+  gl.glUseProgram(static_cast<GLuint>(previous));
+  resolver_ = p;
+  return true;
+}
+
+// One quad per rectangle, drawn into the bound framebuffer; GL's state is
+// put back as it was, since OSG tracks it.
+void MultisampleTarget::resolveByDrawing(const osg::GLExtensions& gl, const std::vector<PixelRect>& rects) const {
+  GLint program = 0, unit = 0, bound = 0;
+  glGetIntegerv(GL_CURRENT_PROGRAM, &program);
+  glGetIntegerv(GL_ACTIVE_TEXTURE, &unit);
+  gl.glActiveTexture(GL_TEXTURE0);
+  glGetIntegerv(GL_TEXTURE_BINDING_2D_MULTISAMPLE, &bound);
+  glPushAttrib(GL_ALL_ATTRIB_BITS);
+  glDisable(GL_DEPTH_TEST);
+  glDisable(GL_BLEND);
+  glDisable(GL_SCISSOR_TEST);
+  glDisable(GL_CULL_FACE);
+  glDisable(GL_STENCIL_TEST);
+  glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  glViewport(0, 0, width_, height_);
+  gl.glUseProgram(resolver_);
+  glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, colour_);
+  glBegin(GL_QUADS);
+  for (const PixelRect& r : rects) {
+    const float x0 = 2.0f * float(r.x0) / float(width_) - 1, x1 = 2.0f * float(r.x1) / float(width_) - 1;
+    const float y0 = 2.0f * float(r.y0) / float(height_) - 1, y1 = 2.0f * float(r.y1) / float(height_) - 1;
+    glVertex2f(x0, y0);
+    glVertex2f(x1, y0);
+    glVertex2f(x1, y1);
+    glVertex2f(x0, y1);
+  }
+  glEnd();
+  glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, static_cast<GLuint>(bound));
+  gl.glUseProgram(static_cast<GLuint>(program));
+  glPopAttrib();
+  gl.glActiveTexture(static_cast<GLenum>(unit));
+}
+
+void MultisampleTarget::resolve(osg::RenderInfo& info, const std::vector<PixelRect>& rects) {
   const osg::GLExtensions* gl = info.getState()->get<osg::GLExtensions>();
+  if (!resolverTried_) makeResolver(*gl);
+  if (resolver_) {
+    gl->glBindFramebuffer(GL_FRAMEBUFFER_EXT, 0);
+    resolveByDrawing(*gl, rects);
+    return;
+  }
   gl->glBindFramebuffer(GL_READ_FRAMEBUFFER_EXT, fbo_);
   gl->glBindFramebuffer(GL_DRAW_FRAMEBUFFER_EXT, 0);
   glPushAttrib(GL_SCISSOR_BIT);  // a blit is clipped by the scissor the last pass left on

@@ -7,6 +7,7 @@
 // multisampled camera attachment is refused by llvmpipe ("multisample FBO
 // setup failed, FBO status = 0x8cd6"), while the same framebuffer made here
 // is complete; hence binding and resolving from the camera's callbacks.
+#include <osg/GLExtensions>
 #include <osg/RenderInfo>
 #include <vector>
 
@@ -24,12 +25,16 @@ class MultisampleTarget : public osg::Referenced {
   void bind(osg::RenderInfo& info);
   // Averages the samples of `rects` into the default framebuffer (OSMesa's
   // buffer) and binds that again, as OSG believes it is.
-  void resolve(osg::RenderInfo& info, const std::vector<PixelRect>& rects) const;
+  void resolve(osg::RenderInfo& info, const std::vector<PixelRect>& rects);
   // False once the driver refused the framebuffer (the frame is then blank).
   bool complete() const { return complete_; }
 
  private:
-  unsigned fbo_ = 0, colour_ = 0, depth_ = 0;
+  bool makeResolver(const osg::GLExtensions& gl);
+  void resolveByDrawing(const osg::GLExtensions& gl, const std::vector<PixelRect>& rects) const;
+  unsigned fbo_ = 0, colour_ = 0, depth_ = 0;  // colour_: a multisampled texture, read by the resolver
+  unsigned resolver_ = 0;                        // the program averaging a pixel's samples (0: blits)
+  bool resolverTried_ = false;
   int width_, height_;
   bool complete_ = true;
 };
