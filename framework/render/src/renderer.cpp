@@ -48,8 +48,10 @@ void copyRect(const unsigned char* src, int scale, const PixelRect& rect, Image&
 // A pass costs about as much as drawing this many more pixels (llvmpipe on
 // two cores: the floor's lines and the panels set up again); rectangles
 // nearer than that are drawn as one. More than kMaxPasses are merged.
-constexpr long kPassPixels = 6000;
-constexpr int kMaxPasses = 12;
+// Measured with the thesis scene's 24 agents (ves bench render): 12 passes
+// and 6,000 pixels gave 220 frames/s in the top view, these 260-270.
+constexpr long kPassPixels = 1500;
+constexpr int kMaxPasses = 32;
 const osg::Vec4 kBackground(0.93f, 0.93f, 0.95f, 1);
 
 // Before the main camera draws (after the shadow map's pass): its target
