@@ -1,0 +1,92 @@
+// What changed since the last picture, as pixel rectangles: each box's
+// pixels (and in a shadowed view its shadow's) where it was and where it is.
+#include "scene.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace ves::render {
+
+// The shadow map's projection is made from the bounds of what casts
+// shadows, each frame; one agent leaving those bounds would move every
+// shadow a little. An empty drawing spanning the arena, its walls and room
+// above the agents keeps the bounds (and the shadows) still, so pixels
+// away from a change stay right.
+void Scene::buildShadowFrame(const plugin::Simulation& sim) {
+  const core::WorldConfig& cfg = sim.world().config();
+  frame_ = osg::BoundingBoxd(cfg.minX, cfg.minY, 0, cfg.maxX, cfg.maxY, 3 * rimHeight_);
+  for (const Box& b : items_)
+    if (b.visible) frame_.expandBy(b.world);
+  auto g = new osg::Geometry;
+  auto v = new osg::Vec3Array;
+  v->push_back(osg::Vec3(frame_.xMin(), frame_.yMin(), frame_.zMin()));
+  v->push_back(osg::Vec3(frame_.xMax(), frame_.yMax(), frame_.zMax()));
+  g->setVertexArray(v);  // no primitives: it bounds, and draws nothing
+  shadowFrame_->addDrawable(g);
+  if (shadowTexels_ > 0) shadowTexel_ = 2 * frame_.radius() / shadowTexels_;
+  // Which way shadows fall: away from the light, as OSG's orthographic
+  // shadow camera sees it (from far along the light's direction, measured
+  // from the origin, towards the frame's centre); both, to be sure.
+  osg::Vec3d fromCamera = frame_.center() - lightDirection_ * (20 * frame_.radius());
+  fromCamera.normalize();
+  shadowDirections_ = {-lightDirection_, fromCamera};
+}
+
+// A world box's pixels: its corners projected, with (in a shadowed view)
+// where its shadow can fall on the floor and the shadow map's blur, and a
+// margin for edge lines and multisampling. The whole picture if a corner
+// is behind the camera.
+PixelRect Scene::screenRect(const osg::BoundingBoxd& box, const osg::Matrixd& viewProjection) const {
+  osg::BoundingBoxd b = box;
+  if (shadowTexel_ > 0) {
+    for (const osg::Vec3d& d : shadowDirections_)
+      for (int i = 0; i < 8; ++i) {
+        const osg::Vec3d c = box.corner(static_cast<unsigned>(i));
+        if (c.z() > 0) b.expandBy(c + d * (c.z() / -d.z()));
+      }
+    const double pad = 3 * shadowTexel_;
+    b.expandBy(b._min - osg::Vec3d(pad, pad, pad));
+    b.expandBy(b._max + osg::Vec3d(pad, pad, pad));
+  }
+  const int w = width_ * scale_, h = height_ * scale_;
+  double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
+  for (int i = 0; i < 8; ++i) {
+    const osg::Vec3d c = b.corner(static_cast<unsigned>(i));
+    const osg::Vec4d q = osg::Vec4d(c, 1) * viewProjection;
+    if (q.w() < 1e-9) return {0, 0, w, h};
+    const double x = (q.x() / q.w() + 1) / 2 * w, y = (q.y() / q.w() + 1) / 2 * h;
+    x0 = std::min(x0, x), y0 = std::min(y0, y), x1 = std::max(x1, x), y1 = std::max(y1, y);
+  }
+  const double margin = 2 * scale_;  // edge lines are a pixel wide
+  auto clamp = [](double v, int hi) { return static_cast<int>(std::clamp(v, -1.0, double(hi) + 1)); };
+  return {clamp(std::floor(x0 - margin), w), clamp(std::floor(y0 - margin), h), clamp(std::ceil(x1 + margin), w),
+          clamp(std::ceil(y1 + margin), h)};
+}
+
+// Each box's rectangle now, and for a box that changed, its rectangles
+// then and now added to `changed`. False if a box is beyond the shadow
+// frame (now or at the last update).
+bool Scene::boxesChanged(const osg::Matrixd& viewProjection, DirtyRects& changed) {
+  bool beyond = false;
+  for (std::size_t i = 0; i < items_.size(); ++i) {
+    Box& b = items_[i];
+    if (!b.changed) continue;
+    if (b.cull->rect.area() > 0) changed.add(b.cull->rect);
+    b.cull->rect = {};
+    if (!b.visible) continue;
+    b.world = osg::BoundingBoxd();
+    for (int k = 0; k < 8; ++k) {
+      const osg::Vec3d c((k & 1) ? 0.5 : -0.5, (k & 2) ? 0.5 : -0.5, (k & 4) ? 0.5 : -0.5);
+      b.world.expandBy(c * b.matrix);
+    }
+    if (agentOf_[i] >= 0) b.world.zMax() += 0.05 * (b.world.xMax() - b.world.xMin());  // its nose
+    if (frame_.valid() && !(frame_.contains(b.world._min) && frame_.contains(b.world._max))) beyond = true;
+    b.cull->rect = screenRect(b.world, viewProjection);
+    changed.add(b.cull->rect);
+  }
+  const bool wasBeyond = beyondFrame_;
+  beyondFrame_ = beyond;
+  return !beyond && !wasBeyond;
+}
+
+}  // namespace ves::render
