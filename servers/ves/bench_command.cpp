@@ -118,11 +118,17 @@ int benchFrames(CliContext& ctx, const std::string& file, const std::vector<int>
   return kOk;
 }
 
-// The thesis scene with 24 agents at work; only rendering (and encoding) is timed.
+// The thesis scene with 24 agents at work; only rendering (and encoding) is
+// timed. Each picture redraws only what changed since the last, so each case
+// also says how much that was, and what redrawing every picture whole gives
+// (a camera that moves every frame does that).
 int benchRender(CliContext& ctx, const std::string& file, int frames) {
   open::Scenario s = open::loadScenario(ctx.reader(), file, {"agents.count=24"});
   std::cout << "render: thesis scene, 24 agents, llvmpipe via OSMesa, " << frames << " frames each\n";
-  auto measure = [&](int w, int h, bool record, const char* camera, int msaa, bool shadows) {
+  struct Figures {
+    double perSecond, redrawn;
+  };
+  auto measure = [&](int w, int h, bool record, const char* camera, int msaa, bool shadows, bool incremental) {
     plugin::Simulation sim(s, ctx.registry());
     render::RenderOptions o;
     o.width = w;
@@ -130,18 +136,20 @@ int benchRender(CliContext& ctx, const std::string& file, int frames) {
     o.camera = render::CameraSpec::parse(camera);
     o.msaa = msaa;
     o.shadows = shadows;
+    o.incremental = incremental;
     render::Renderer r(o);
     r.render(sim);  // the first frame compiles shaders; not counted
     std::unique_ptr<render::VideoEncoder> video;
     const std::filesystem::path out = std::filesystem::temp_directory_path() / ("ves-bench-" + std::to_string(::getpid()) + ".mp4");
     if (record) video = std::make_unique<render::VideoEncoder>(out, w, h, 60);
-    double seconds = 0;
+    double seconds = 0, redrawn = 0;
     for (int i = 0; i < frames; ++i) {
       if (!sim.completed()) sim.step();
       auto t0 = Clock::now();
       const render::Image& img = r.render(sim);
       if (video) video->add(img);
       seconds += std::chrono::duration<double>(Clock::now() - t0).count();
+      redrawn += r.redrawnShare();
     }
     if (video) {
       auto t0 = Clock::now();
@@ -149,7 +157,7 @@ int benchRender(CliContext& ctx, const std::string& file, int frames) {
       seconds += std::chrono::duration<double>(Clock::now() - t0).count();
       std::filesystem::remove(out);
     }
-    return frames / seconds;
+    return Figures{frames / seconds, redrawn / frames};
   };
   struct Case {
     const char* what;
@@ -167,9 +175,12 @@ int benchRender(CliContext& ctx, const std::string& file, int frames) {
       {"top         1280x720, 4x anti-aliasing      ", 1280, 720, false, "top", 4, false},
       {"recording    640x480, top, 4x AA, H.264     ", 640, 480, true, "top", 4, false},
   };
-  for (const Case& c : cases)
-    std::cout << "  " << c.what << std::fixed << std::setprecision(0)
-              << measure(c.w, c.h, c.record, c.camera, c.msaa, c.shadows) << " frames/s\n";
+  for (const Case& c : cases) {
+    const Figures changed = measure(c.w, c.h, c.record, c.camera, c.msaa, c.shadows, true);
+    const Figures whole = measure(c.w, c.h, c.record, c.camera, c.msaa, c.shadows, false);
+    std::cout << "  " << c.what << std::fixed << std::setprecision(0) << changed.perSecond << " frames/s  (redrawing "
+              << 100 * changed.redrawn << " % of each; whole pictures " << whole.perSecond << " frames/s)\n";
+  }
   // The camera sensor's pictures: each agent's own view in turn, 64 x 48,
   // 60 degrees, things in flat id colours read back (what the sensor does,
   // less its blob count).

@@ -4,6 +4,7 @@ with and without rendering for the same seed."""
 import filecmp
 import json
 import os
+import re
 import struct
 import subprocess
 import tempfile
@@ -75,4 +76,13 @@ for bad, what in [(["--camera", "sideways"], "camera"), (["--size", "12x"], "--s
     r = run(a.ves, "run", scenario, "--snapshot", out, *bad)
     checks.check(r.returncode == 2 and what in r.stderr and len(r.stderr.strip().splitlines()) == 1, f"{bad}: {r.stderr}")
     checks.check(not os.path.exists(out) and not any(f.startswith("bad.png") for f in os.listdir(tmp)), f"{bad}: no file")
+# The render benchmark says, case by case, what share of each picture it
+# redrew and what whole pictures give (figures not judged: not a timed test).
+r = run(a.ves, "bench", "render", "--frames", "4")
+cases = [l for l in r.stdout.splitlines() if "% of each" in l]
+checks.check(r.returncode == 0 and len(cases) == 6, f"bench render: six cases: {r.stdout} {r.stderr}")
+for line in cases:
+    m = re.search(r"([0-9]+) frames/s  \(redrawing ([0-9]+) % of each; whole pictures ([0-9]+) frames/s\)", line)
+    checks.check(m is not None and 0 <= int(m.group(2)) <= 100 and int(m.group(1)) > 0 and int(m.group(3)) > 0,
+                 f"bench render line: {line}")
 checks.done()
