@@ -82,7 +82,7 @@ Scene::Scene(const RenderOptions& options, int width, int height, int scale)
   litPasses->addChild(shadowFrame_);
   unitBox_ = makeUnitBox();
   unitCylinder_ = makeUnitCylinder();
-  floor_ = new osg::Geode;
+  floor_ = new osg::Group;
   floor_->setNodeMask(kReceives);
   floor_->getOrCreateStateSet()->addUniform(new osg::Uniform("ves_vertexColour", true));
   floor_->getOrCreateStateSet()->setAttributeAndModes(new osg::LineWidth(float(scale)));  // grid lines a pixel wide
@@ -265,17 +265,37 @@ void Scene::buildFloor(const plugin::Simulation& sim, plugin::Visuals visuals) {
       c->push_back(vec(q.colour));
     }
   }
-  const GLsizei triangles = static_cast<GLsizei>(v->size());
+  auto n = new osg::Vec3Array;
+  n->push_back(osg::Vec3(0, 0, 1));
+  g->setVertexArray(v);
+  g->setColorArray(c, osg::Array::BIND_PER_VERTEX);
+  g->setNormalArray(n, osg::Array::BIND_OVERALL);
+  g->addPrimitiveSet(new osg::DrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(v->size())));
+  auto quads = new osg::Geode;
+  quads->addDrawable(g);
+  floor_->addChild(quads);
   double step = 1;
   const double span = std::max(cfg.maxX - cfg.minX, cfg.maxY - cfg.minY);
   while (span / step > 300) step *= 10;
   const float z = 0.004f * float(step);
+  // The lines in bands a sixteenth of the arena wide (vertical lines by x,
+  // horizontal by y), so a pass over a small rectangle draws a few lines,
+  // not every line of the floor.
+  constexpr int kBands = 16;
+  struct Band {
+    osg::ref_ptr<osg::Vec3Array> v = new osg::Vec3Array;
+    osg::ref_ptr<osg::Vec4Array> c = new osg::Vec4Array;
+  };
+  std::vector<Band> bands(2 * kBands);
   auto lineAt = [&](double a0, double a1, double b, bool vertical, bool major) {
+    const double lo = vertical ? cfg.minX : cfg.minY, hi = vertical ? cfg.maxX : cfg.maxY;
+    const int k = std::clamp(static_cast<int>((b - lo) / (hi - lo) * kBands), 0, kBands - 1);
+    Band& band = bands[static_cast<std::size_t>(vertical ? k : kBands + k)];
     const osg::Vec4 col = major ? osg::Vec4(0.42f, 0.43f, 0.46f, 1) : osg::Vec4(0.53f, 0.54f, 0.57f, 1);
-    v->push_back(vertical ? osg::Vec3(float(b), float(a0), z) : osg::Vec3(float(a0), float(b), z));
-    v->push_back(vertical ? osg::Vec3(float(b), float(a1), z) : osg::Vec3(float(a1), float(b), z));
-    c->push_back(col);
-    c->push_back(col);
+    band.v->push_back(vertical ? osg::Vec3(float(b), float(a0), z) : osg::Vec3(float(a0), float(b), z));
+    band.v->push_back(vertical ? osg::Vec3(float(b), float(a1), z) : osg::Vec3(float(a1), float(b), z));
+    band.c->push_back(col);
+    band.c->push_back(col);
   };
   // Half a step off the origin: on the edges of cells centred on whole
   // coordinates (the construction world's blocks), so lines frame blocks.
@@ -285,14 +305,22 @@ void Scene::buildFloor(const plugin::Simulation& sim, plugin::Visuals visuals) {
   };
   for (double x = (std::ceil(cfg.minX / step - 0.5) + 0.5) * step; x <= cfg.maxX; x += step) lineAt(cfg.minY, cfg.maxY, x, true, major(x));
   for (double y = (std::ceil(cfg.minY / step - 0.5) + 0.5) * step; y <= cfg.maxY; y += step) lineAt(cfg.minX, cfg.maxX, y, false, major(y));
-  g->setVertexArray(v);
-  g->setColorArray(c, osg::Array::BIND_PER_VERTEX);
-  auto n = new osg::Vec3Array;
-  n->push_back(osg::Vec3(0, 0, 1));
-  g->setNormalArray(n, osg::Array::BIND_OVERALL);
-  g->addPrimitiveSet(new osg::DrawArrays(GL_TRIANGLES, 0, triangles));
-  g->addPrimitiveSet(new osg::DrawArrays(GL_LINES, triangles, static_cast<GLsizei>(v->size()) - triangles));
-  floor_->addDrawable(g);
+  for (Band& band : bands) {
+    if (band.v->empty()) continue;
+    auto lines = new osg::Geometry;
+    lines->setVertexArray(band.v);
+    lines->setColorArray(band.c, osg::Array::BIND_PER_VERTEX);
+    lines->setNormalArray(n, osg::Array::BIND_OVERALL);
+    lines->addPrimitiveSet(new osg::DrawArrays(GL_LINES, 0, static_cast<GLsizei>(band.v->size())));
+    auto geode = new osg::Geode;
+    geode->addDrawable(lines);
+    LineBand lb;
+    for (const osg::Vec3& p : *band.v) lb.world.expandBy(osg::Vec3d(p));
+    lb.cull = new RectCull(passes_.get());
+    geode->setCullCallback(lb.cull);
+    floor_->addChild(geode);
+    lineBands_.push_back(lb);
+  }
 }
 
 bool Scene::update(const plugin::Simulation& sim, const CameraPose& pose, DirtyRects& changed) {
@@ -319,7 +347,10 @@ bool Scene::update(const plugin::Simulation& sim, const CameraPose& pose, DirtyR
   request.dataline = options_.dataline;
   plugin::Visuals visuals;
   sim.worldPlugin().visuals(request, visuals);
-  if (!floorBuilt_) buildFloor(sim, visuals);  // the floor and its markings do not change during a run
+  const bool newFloor = !floorBuilt_;
+  if (newFloor) buildFloor(sim, visuals);  // the floor and its markings do not change during a run
+  if (newFloor || moved)
+    for (LineBand& b : lineBands_) b.cull->rect = screenRect(b.world, viewProjection);
   lines_.update(sim, visuals);
   labels_.update(sim);
   panels_.update(sim, visuals, pose.unitsPerPixel, modesSeen_);

@@ -63,7 +63,12 @@ class Scene {
   RenderOptions options_;
   osg::ref_ptr<osg::Group> root_, lit_, boxes_;
   osg::ref_ptr<osg::Geometry> unitBox_, unitCylinder_, noses_;
-  osg::ref_ptr<osg::Geode> floor_;
+  osg::ref_ptr<osg::Group> floor_;  // its quads, then its grid lines in bands (each drawn only in passes it meets)
+  struct LineBand {
+    osg::BoundingBoxd world;
+    osg::ref_ptr<RectCull> cull;
+  };
+  std::vector<LineBand> lineBands_;
   osg::ref_ptr<osgShadow::ShadowedScene> shadowed_;
   osg::ref_ptr<osgShadow::ShadowTechnique> shadowTechnique_;
   OverlayLines lines_;
