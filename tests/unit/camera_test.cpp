@@ -6,29 +6,14 @@
 #include <fstream>
 #include <sstream>
 
-#include "ves/open/document_reader.h"
-#include "ves/open/scenario_loader.h"
-#include "ves/plugin/loader.h"
-#include "ves/plugin/simulation.h"
+#include "scenario_worlds.h"
 
 using namespace ves;
 
 namespace {
 
-const plugin::Registry& registry() {
-  static plugin::Registry r = [] {
-    plugin::Registry reg;
-    plugin::Loader(plugin::Loader::defaultDirectories()).loadAll(reg);
-    return reg;
-  }();
-  return r;
-}
-
 std::unique_ptr<plugin::Simulation> load(const std::string& scenario, int agents, int threads = 1) {
-  static open::DocumentReader reader(open::defaultSchemaFile());
-  open::Scenario s = open::loadScenario(reader, std::string(VES_SOURCE_DIR) + "/xml/scenarios/" + scenario,
-                                        {"agents.count=" + std::to_string(agents), "run.threads=" + std::to_string(threads)});
-  return std::make_unique<plugin::Simulation>(s, registry());
+  return tests::world(scenario, {"agents.count=" + std::to_string(agents), "run.threads=" + std::to_string(threads)});
 }
 
 bool mapped(const std::string& library) {

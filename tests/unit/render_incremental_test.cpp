@@ -5,30 +5,15 @@
 
 #include <cstdlib>
 
-#include "ves/open/document_reader.h"
-#include "ves/open/scenario_loader.h"
-#include "ves/plugin/loader.h"
-#include "ves/plugin/simulation.h"
+#include "scenario_worlds.h"
 #include "ves/render/renderer.h"
 
 using namespace ves;
 
 namespace {
 
-const plugin::Registry& registry() {
-  static plugin::Registry r = [] {
-    plugin::Registry reg;
-    plugin::Loader(plugin::Loader::defaultDirectories()).loadAll(reg);
-    return reg;
-  }();
-  return r;
-}
-
 std::unique_ptr<plugin::Simulation> thesis(int agents) {
-  static open::DocumentReader reader(open::defaultSchemaFile());
-  open::Scenario s = open::loadScenario(reader, std::string(VES_SOURCE_DIR) + "/xml/scenarios/thesis-testcase.xml",
-                                        {"agents.count=" + std::to_string(agents)});
-  return std::make_unique<plugin::Simulation>(s, registry());
+  return tests::world("thesis-testcase.xml", {"agents.count=" + std::to_string(agents)});
 }
 
 struct Case {

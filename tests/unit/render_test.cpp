@@ -4,10 +4,7 @@
 
 #include <cstdlib>
 
-#include "ves/open/document_reader.h"
-#include "ves/open/scenario_loader.h"
-#include "ves/plugin/loader.h"
-#include "ves/plugin/simulation.h"
+#include "scenario_worlds.h"
 #include "ves/render/eye_view.h"
 #include "ves/render/mode_palette.h"
 #include "ves/render/renderer.h"
@@ -16,26 +13,14 @@ using namespace ves;
 
 namespace {
 
-const plugin::Registry& registry() {
-  static plugin::Registry r = [] {
-    plugin::Registry reg;
-    plugin::Loader(plugin::Loader::defaultDirectories()).loadAll(reg);
-    return reg;
-  }();
-  return r;
-}
+const plugin::Registry& registry() { return tests::installedPlugins(); }
 
 open::Scenario thesisScenario(int agents = 2) {
-  static open::DocumentReader reader(open::defaultSchemaFile());
-  return open::loadScenario(reader, std::string(VES_SOURCE_DIR) + "/xml/scenarios/thesis-testcase.xml",
-                            {"agents.count=" + std::to_string(agents)});
+  return tests::scenario("thesis-testcase.xml", {"agents.count=" + std::to_string(agents)});
 }
 
 std::unique_ptr<plugin::Simulation> thesis(int agents) {
-  static open::DocumentReader reader(open::defaultSchemaFile());
-  open::Scenario s = open::loadScenario(reader, std::string(VES_SOURCE_DIR) + "/xml/scenarios/thesis-testcase.xml",
-                                        {"agents.count=" + std::to_string(agents)});
-  return std::make_unique<plugin::Simulation>(s, registry());
+  return tests::world("thesis-testcase.xml", {"agents.count=" + std::to_string(agents)});
 }
 
 struct Rgb {

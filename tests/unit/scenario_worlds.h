@@ -1,0 +1,33 @@
+#pragma once
+// Worlds for unit tests: a scenario of xml/scenarios with `--set` values,
+// built with every plugin installed beside the binaries.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "ves/open/document_reader.h"
+#include "ves/open/scenario_loader.h"
+#include "ves/plugin/loader.h"
+#include "ves/plugin/simulation.h"
+
+namespace ves::tests {
+
+inline const plugin::Registry& installedPlugins() {
+  static plugin::Registry r = [] {
+    plugin::Registry reg;
+    plugin::Loader(plugin::Loader::defaultDirectories()).loadAll(reg);
+    return reg;
+  }();
+  return r;
+}
+
+inline open::Scenario scenario(const std::string& file, const std::vector<std::string>& sets) {
+  static open::DocumentReader reader(open::defaultSchemaFile());
+  return open::loadScenario(reader, std::string(VES_SOURCE_DIR) + "/xml/scenarios/" + file, sets);
+}
+
+inline std::unique_ptr<plugin::Simulation> world(const std::string& file, const std::vector<std::string>& sets) {
+  return std::make_unique<plugin::Simulation>(scenario(file, sets), installedPlugins());
+}
+
+}  // namespace ves::tests
