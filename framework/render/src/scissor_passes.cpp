@@ -61,6 +61,18 @@ void RectCull::operator()(osg::Node* node, osg::NodeVisitor* nv) {
   traverse(node, nv);
 }
 
+void RectGroup::traverse(osg::NodeVisitor& nv) {
+  const PixelRect* pass = passes_->current();
+  if (!pass || nv.getVisitorType() != osg::NodeVisitor::CULL_VISITOR) {
+    osg::Group::traverse(nv);
+    return;
+  }
+  for (const osg::ref_ptr<osg::Node>& child : _children) {
+    const auto* c = dynamic_cast<const RectCull*>(child->getCullCallback());
+    if (!c || pass->meets(c->rect)) child->accept(nv);
+  }
+}
+
 bool DrawableRectCull::cull(osg::NodeVisitor*, osg::Drawable*, osg::RenderInfo*) const {
   const PixelRect* pass = passes->current();
   return pass && !pass->meets(rect);

@@ -56,11 +56,24 @@ class PassGroup : public osg::Group {
 };
 
 // Cull callback: the node's pixels lie within `rect` (kept up to date by its owner).
+// On a child of a RectGroup it is not called: the group skips the child.
 struct RectCull : osg::NodeCallback {
   explicit RectCull(const ScissorPasses* p) : passes(p) {}
   void operator()(osg::Node* node, osg::NodeVisitor* nv) override;
   const ScissorPasses* passes;  // owned by the scene, which owns this callback's node
   PixelRect rect;
+};
+
+// A group of many small nodes (the boxes), each with a RectCull: in a pass
+// it visits only the children whose rectangle meets the pass's, so the
+// others cost no visit (their transform and state would be set up first).
+class RectGroup : public osg::Group {
+ public:
+  explicit RectGroup(const ScissorPasses* passes) : passes_(passes) {}
+  void traverse(osg::NodeVisitor& nv) override;
+
+ private:
+  const ScissorPasses* passes_;  // the scene's, which owns this group
 };
 
 // The same for one drawable (a text: drawing one costs llvmpipe far more
