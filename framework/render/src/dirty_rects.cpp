@@ -1,6 +1,7 @@
 #include "dirty_rects.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 namespace ves::render {
@@ -9,6 +10,12 @@ PixelRect PixelRect::joined(const PixelRect& o) const {
   if (empty()) return o;
   if (o.empty()) return *this;
   return {std::min(x0, o.x0), std::min(y0, o.y0), std::max(x1, o.x1), std::max(y1, o.y1)};
+}
+
+PixelRect PixelRect::around(double x0, double y0, double x1, double y1, double margin) {
+  auto pixel = [](double v) { return static_cast<int>(std::clamp(v, -1e9, 1e9)); };
+  return {pixel(std::floor(x0 - margin)), pixel(std::floor(y0 - margin)), pixel(std::ceil(x1 + margin)),
+          pixel(std::ceil(y1 + margin))};
 }
 
 void DirtyRects::add(PixelRect r) {
@@ -21,7 +28,8 @@ void DirtyRects::add(PixelRect r) {
 const std::vector<PixelRect>& DirtyRects::merged(int maxRects, long passPixels) {
   // Greedy: join the pair whose union adds the fewest pixels, while that is
   // within a pass's cost, the two overlap or touch (so the result has a
-  // pixel between any two), or there are too many. A few dozen rectangles a frame: quadratic is fine.
+  // pixel between any two), or there are too many. A few dozen rectangles
+  // a frame: quadratic is fine.
   auto cost = [](const PixelRect& a, const PixelRect& b) { return a.joined(b).area() - a.area() - b.area(); };
   while (rects_.size() > 1) {
     long best = std::numeric_limits<long>::max();

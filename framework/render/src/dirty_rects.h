@@ -14,6 +14,10 @@ struct PixelRect {
   long area() const { return empty() ? 0 : long(x1 - x0) * long(y1 - y0); }
   bool meets(const PixelRect& o) const { return x0 < o.x1 && o.x0 < x1 && y0 < o.y1 && o.y0 < y1; }
   PixelRect grown(int by) const { return {x0 - by, y0 - by, x1 + by, y1 + by}; }
+  // The whole pixels a span of fractional pixel coordinates touches, and
+  // `margin` more on every side (coordinates far off the picture are held
+  // at a billion pixels, so they stay ints).
+  static PixelRect around(double x0, double y0, double x1, double y1, double margin);
   PixelRect joined(const PixelRect& o) const;
   bool operator==(const PixelRect&) const = default;
 };

@@ -57,10 +57,7 @@ PixelRect Scene::screenRect(const osg::BoundingBoxd& box, const osg::Matrixd& vi
     const double x = (q.x() / q.w() + 1) / 2 * w, y = (q.y() / q.w() + 1) / 2 * h;
     x0 = std::min(x0, x), y0 = std::min(y0, y), x1 = std::max(x1, x), y1 = std::max(y1, y);
   }
-  const double margin = 2 * scale_;  // edge lines are a pixel wide
-  auto clamp = [](double v, int hi) { return static_cast<int>(std::clamp(v, -1.0, double(hi) + 1)); };
-  return {clamp(std::floor(x0 - margin), w), clamp(std::floor(y0 - margin), h), clamp(std::ceil(x1 + margin), w),
-          clamp(std::ceil(y1 + margin), h)};
+  return PixelRect::around(x0, y0, x1, y1, 2 * scale_);  // edge lines are a pixel wide
 }
 
 // Each box's rectangle now, and for a box that changed, its rectangles

@@ -56,7 +56,7 @@ class PassGroup : public osg::Group {
 };
 
 // Cull callback: the node's pixels lie within `rect` (kept up to date by its owner).
-// On a child of a RectGroup it is not called: the group skips the child.
+// A RectGroup reads it too, to skip the child before visiting it at all.
 struct RectCull : osg::NodeCallback {
   explicit RectCull(const ScissorPasses* p) : passes(p) {}
   void operator()(osg::Node* node, osg::NodeVisitor* nv) override;

@@ -95,7 +95,7 @@ void ScreenPanels::drawThrough(osg::Group* group, const ScissorPasses* passes, i
 void ScreenPanels::quad(float x0, float y0, float x1, float y1, const osg::Vec4& colour) {
   char what[128];
   std::snprintf(what, sizeof what, "%g,%g,%g,%g:%g,%g,%g,%g", x0, y0, x1, y1, colour.r(), colour.g(), colour.b(), colour.a());
-  pieces_.push_back({{int(std::floor(x0)) - 2, int(std::floor(y0)) - 2, int(std::ceil(x1)) + 2, int(std::ceil(y1)) + 2}, what});
+  pieces_.push_back({PixelRect::around(x0, y0, x1, y1, 2), what});
   auto* v = static_cast<osg::Vec3Array*>(quads_->getVertexArray());
   auto* c = static_cast<osg::Vec4Array*>(quads_->getColorArray());
   for (osg::Vec3 p : {osg::Vec3(x0, y0, 0), osg::Vec3(x1, y0, 0), osg::Vec3(x1, y1, 0), osg::Vec3(x0, y0, 0),
@@ -163,8 +163,7 @@ void ScreenPanels::update(const plugin::Simulation& sim, const plugin::Visuals& 
   for (std::size_t i = 0; i < used_; ++i) {
     const osgText::Text& t = *texts_[i];
     const osg::BoundingBox& b = t.getBoundingBox();
-    const PixelRect r{int(std::floor(b.xMin())) - 2, int(std::floor(b.yMin())) - 2, int(std::ceil(b.xMax())) + 2,
-                      int(std::ceil(b.yMax())) + 2};
+    const PixelRect r = PixelRect::around(b.xMin(), b.yMin(), b.xMax(), b.yMax(), 2);
     if (i < textCulls_.size()) textCulls_[i]->rect = {r.x0 * scale_, r.y0 * scale_, r.x1 * scale_, r.y1 * scale_};
     char at[96];
     std::snprintf(at, sizeof at, "@%g,%g,%g", t.getPosition().x(), t.getPosition().y(), t.getCharacterHeight());
