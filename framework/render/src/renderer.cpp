@@ -149,7 +149,7 @@ const Image& Renderer::render(const plugin::Simulation& sim) {
   for (const PixelRect& r : rects) pixels += r.area();
   impl_->redrawn = double(pixels) / double(changed.whole().area());
   if (rects.empty()) return impl_->image;  // the last picture still shows it
-  impl_->scene->passes().set(rects, impl_->multisample ? 1 : 0);
+  impl_->scene->passes().set(rects, impl_->multisample ? 1 : 0, impl_->multisample != nullptr);
   impl_->view = pose.view;
   impl_->projection = pose.projection;
   osg::Camera* cam = impl_->viewer->getCamera();

@@ -72,7 +72,7 @@ Scene::Scene(const RenderOptions& options, int width, int height, int scale)
   lit_->getOrCreateStateSet()->addUniform(new osg::Uniform("ves_vertexColour", false));
   root_->addChild(lit_);
   // The lit scene and what is drawn over it, once per changed rectangle.
-  osg::ref_ptr<osg::Group> litPasses = new PassGroup(passes_.get());
+  osg::ref_ptr<osg::Group> litPasses = new PassGroup(passes_.get(), true);
   lit_->addChild(litPasses);
   boxes_ = new RectGroup(passes_.get());
   boxes_->setNodeMask(kReceives | kCasts);

@@ -7,11 +7,41 @@
 
 namespace ves::render {
 
-void ScissorPasses::set(const std::vector<PixelRect>& rects, int reach) {
+namespace {
+
+// Hands llvmpipe what was issued so far, so its threads rasterise those
+// passes while the next ones are issued (else nothing is drawn before the
+// frame's end, and one core waits while the other issues).
+struct Flush : osg::Drawable {
+  Flush() {
+    setUseDisplayList(false);
+    setCullingActive(false);
+  }
+  void drawImplementation(osg::RenderInfo&) const override { glFlush(); }
+  osg::BoundingBox computeBoundingBox() const override { return {-1, -1, -1, 1, 1, 1}; }
+};
+
+// After this many passes. Measured in the top view with 4x multisampling
+// (ves bench render, interleaved runs): none 299-317, every 2 passes 349,
+// every 3 346 frames/s; the shadowed perspective, bound by rasterising, the
+// same with or without.
+constexpr std::size_t kPassesPerFlush = 2;
+
+}  // namespace
+
+ScissorPasses::ScissorPasses() : flush_(new Flush), flushState_(new osg::StateSet) {
+  flushState_->setRenderBinDetails(1000, "RenderBin");  // after all else of its pass
+}
+
+void ScissorPasses::set(const std::vector<PixelRect>& rects, int reach, bool flushes) {
   rects_ = rects;
+  flushes_ = flushes;
   while (states_.size() < rects_.size()) {
     auto ss = osg::ref_ptr<osg::StateSet>(new osg::StateSet);
     ss->setAttributeAndModes(new osg::Scissor, osg::StateAttribute::ON);
+    // A bin per pass, in their order, so each pass is drawn whole (scene,
+    // overlays, panels) before the next and can be flushed alone.
+    ss->setRenderBinDetails(-1000 + int(states_.size()), "RenderBin");
     states_.push_back(ss);
   }
   for (std::size_t i = 0; i < rects_.size(); ++i) {
@@ -50,6 +80,11 @@ void PassGroup::traverse(osg::NodeVisitor& nv) {
     cv->pushStateSet(p.states_[i].get());
     p.current_ = &p.rects_[i];
     osg::Group::traverse(nv);
+    if (flushes_ && p.flushes_ && (i + 1) % kPassesPerFlush == 0 && i + 1 < p.rects_.size()) {
+      cv->pushStateSet(p.flushState_.get());
+      cv->addDrawable(p.flush_.get(), cv->getModelViewMatrix());
+      cv->popStateSet();
+    }
     cv->popStateSet();
   }
   p.current_ = nullptr;

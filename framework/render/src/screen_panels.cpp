@@ -20,6 +20,14 @@ double roundLength(double at) {
   return p;
 }
 
+// The pixels a text's glyph quads may touch: they reach 3.5 pixels past its
+// bounding box, and their filtered edges are not all transparent.
+PixelRect drawnArea(const osgText::Text& t) {
+  osg::BoundingBox quads;
+  for (const osg::Vec3& c : *t.getCoords()) quads.expandBy(c * t.getMatrix());
+  return PixelRect::around(quads.xMin(), quads.yMin(), quads.xMax(), quads.yMax(), 1);
+}
+
 std::string number(double v) {
   char b[32];
   std::snprintf(b, sizeof b, v >= 1 ? "%.0f" : "%.3g", v);
@@ -30,6 +38,11 @@ std::string number(double v) {
 
 ScreenPanels::ScreenPanels(const RenderOptions& options, int width, int height)
     : options_(options), width_(width), height_(height), camera_(new osg::Camera), geode_(new osg::Geode), quads_(new osg::Geometry) {
+  // The texts' glyphs are drawn at their own size or larger, so without
+  // mipmaps (the same pixels). Generating them renders into the glyph
+  // texture, and llvmpipe 22 then waits for every queued draw whenever a
+  // text binds it (a render target of a scene it keeps for reuse).
+  osgText::Font::getDefaultFont()->setMinFilterHint(osg::Texture::LINEAR);
   // Nested: drawn into the same (multisampled) target as the scene, last.
   camera_->setReferenceFrame(osg::Transform::ABSOLUTE_RF);
   camera_->setProjectionMatrixAsOrtho2D(0, width, 0, height);
@@ -71,6 +84,45 @@ osgText::Text* ScreenPanels::text(const std::string& s, float x, float y, float 
   if (t->getText().createUTF8EncodedString() != s) t->setText(s);
   t->setPosition(osg::Vec3(x, y, 0));
   return t;
+}
+
+// Each word a text of its own, at the font's advances: a counter that
+// ticks then changes the pixels of its own word, not of its line (llvmpipe
+// draws text at several times the cost per pixel of the scene). Words, not
+// characters: a glyph's quad reaches 3.5 pixels past its cell, so the quads
+// of neighbouring characters overlap and would blend in an order that
+// depends on which of them a pass draws. The right edge of the last word's
+// box is returned.
+float ScreenPanels::lineOfWords(const std::string& s, float x, float y, float size) {
+  float at = x, right = x;
+  std::size_t i = 0;
+  while (i < s.size()) {
+    if (s[i] == ' ') {
+      at += advance(' ', size);
+      ++i;
+      continue;
+    }
+    const std::size_t end = std::min(s.find(' ', i), s.size());
+    const std::string word = s.substr(i, end - i);
+    right = std::max(right, text(word, at, y, size)->getBoundingBox().xMax());
+    for (char c : word) at += advance(c, size);
+    i = end;
+  }
+  return right;
+}
+
+// How far a character moves the pen: measured once between two others,
+// as a text of its own.
+float ScreenPanels::advance(char c, float size) {
+  const auto key = std::make_pair(c, size);
+  if (const auto found = advances_.find(key); found != advances_.end()) return found->second;
+  if (!measure_) measure_ = new osgText::Text;
+  measure_->setCharacterSize(size);
+  measure_->setText("xx");
+  const float without = measure_->getBoundingBox().xMax() - measure_->getBoundingBox().xMin();
+  measure_->setText(std::string("x") + c + "x");
+  const float with = measure_->getBoundingBox().xMax() - measure_->getBoundingBox().xMin();
+  return advances_[key] = with - without;
 }
 
 void ScreenPanels::changes(std::vector<PixelRect>& out) const {
@@ -127,9 +179,8 @@ void ScreenPanels::update(const plugin::Simulation& sim, const plugin::Visuals& 
     if (sim.worldPlugin().total() > 0)
       second = "blocks " + std::to_string(sim.worldPlugin().progress()) + "/" + std::to_string(sim.worldPlugin().total()) +
                "   " + second;
-    osgText::Text* a = text(first, 8 + pad, h - 8 - pad - 14);
-    osgText::Text* b = text(second, 8 + pad, h - 8 - pad - 14 - line);
-    const float right = std::max(a->getBoundingBox().xMax(), b->getBoundingBox().xMax()) + pad;
+    const float right = std::max(lineOfWords(first, 8 + pad, h - 8 - pad - 14),
+                                 lineOfWords(second, 8 + pad, h - 8 - pad - 14 - line)) + pad;
     panelBehind(8, h - 8 - 2 * pad - 14 - line - 4, right, h - 8);
   }
   if (options_.legend) {
@@ -162,8 +213,7 @@ void ScreenPanels::update(const plugin::Simulation& sim, const plugin::Visuals& 
     if (!texts_[i]->getText().empty()) texts_[i]->setText("");
   for (std::size_t i = 0; i < used_; ++i) {
     const osgText::Text& t = *texts_[i];
-    const osg::BoundingBox& b = t.getBoundingBox();
-    const PixelRect r = PixelRect::around(b.xMin(), b.yMin(), b.xMax(), b.yMax(), 2);
+    const PixelRect r = drawnArea(t);
     if (i < textCulls_.size()) textCulls_[i]->rect = {r.x0 * scale_, r.y0 * scale_, r.x1 * scale_, r.y1 * scale_};
     char at[96];
     std::snprintf(at, sizeof at, "@%g,%g,%g", t.getPosition().x(), t.getPosition().y(), t.getCharacterHeight());

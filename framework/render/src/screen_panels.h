@@ -6,6 +6,7 @@
 #include <osg/Geode>
 #include <osg/Geometry>
 #include <osgText/Text>
+#include <map>
 #include <set>
 #include <string>
 #include <vector>
@@ -35,6 +36,8 @@ class ScreenPanels {
 
  private:
   osgText::Text* text(const std::string& s, float x, float y, float size = 14.0f);
+  float lineOfWords(const std::string& s, float x, float y, float size = 14.0f);
+  float advance(char c, float size);
   void quad(float x0, float y0, float x1, float y1, const osg::Vec4& colour);
   void panelBehind(float x0, float y0, float x1, float y1);
 
@@ -45,6 +48,8 @@ class ScreenPanels {
   osg::ref_ptr<osg::Geometry> quads_;
   std::vector<osg::ref_ptr<osgText::Text>> texts_;
   std::vector<osg::ref_ptr<DrawableRectCull>> textCulls_;
+  osg::ref_ptr<osgText::Text> measure_;  // never drawn
+  std::map<std::pair<char, float>, float> advances_;
   const ScissorPasses* passes_ = nullptr;
   int scale_ = 1;
   std::size_t used_ = 0;
