@@ -48,9 +48,12 @@ void copyRect(const unsigned char* src, int scale, const PixelRect& rect, Image&
 // A pass costs about as much as drawing this many more pixels (llvmpipe on
 // two cores: the floor's lines and the panels set up again); rectangles
 // nearer than that are drawn as one. More than kMaxPasses are merged.
-// Measured with the thesis scene's 24 agents (ves bench render): 12 passes
-// and 6,000 pixels gave 220 frames/s in the top view, these 260-270.
-constexpr long kPassPixels = 1500;
+// Measured with the thesis scene's 24 agents (ves bench render, top view,
+// 4x): 12 passes and 6,000 pixels gave 220 frames/s, 1,500 pixels 260-270.
+// Since passes are flushed to llvmpipe as they are issued, smaller is
+// better: 1,500 358, 800 367-385, 400 397 frames/s (interleaved runs; in a
+// slower sitting 258 against 276); the shadowed perspective the same.
+constexpr long kPassPixels = 400;
 constexpr int kMaxPasses = 32;
 const osg::Vec4 kBackground(0.93f, 0.93f, 0.95f, 1);
 
