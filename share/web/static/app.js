@@ -77,19 +77,29 @@ function drawPlot() {
   g.stroke();
 }
 
+function fieldValue(input) {
+  return input.type === "checkbox" ? String(input.checked) : String(input.value);
+}
+
+// A value the user is typing stays when the list comes again (after every
+// set or reset): only a field still showing the old value is refreshed.
 function showParameters(list) {
   const chosen = $("param-path").value;
+  const before = parameters.find((q) => q.path === chosen);
+  const field = $("param-value");
+  const typing = before && field && fieldValue(field) !== String(before.value);
   parameters = list;
   $("param-path").replaceChildren(...list.map((p) => new Option(`${p.path} = ${p.value}`, p.path)));
   if (list.some((p) => p.path === chosen)) $("param-path").value = chosen;
-  showParameter();
+  showParameter(typing && $("param-path").value === chosen);
 }
 
-function showParameter() {
+function showParameter(keepField = false) {
   const p = parameters.find((q) => q.path === $("param-path").value);
   if (!p) return;
   const limits = [p.min !== undefined ? `≥ ${p.min}` : "", p.max !== undefined ? `≤ ${p.max}` : ""].filter(Boolean).join(", ");
   $("param-doc").textContent = `${p.doc} (${p.type}${p.unit ? ", " + p.unit : ""}${limits ? ", " + limits : ""}${p.default !== undefined ? "; default " + p.default : ""})`;
+  if (keepField) return;
   let input;
   if (p.type === "boolean") {
     input = document.createElement("input"); input.type = "checkbox"; input.checked = p.value === "true";
@@ -132,7 +142,7 @@ $("step").onclick = () => send({ op: "step", frames: Number($("step-frames").val
 $("camera").onchange = view;
 $("follow").onchange = view;
 $("size").onchange = view;
-$("param-path").onchange = showParameter;
+$("param-path").onchange = () => showParameter();
 $("param-set").onclick = () => {
   const p = parameters.find((q) => q.path === $("param-path").value);
   const input = $("param-value");
