@@ -196,9 +196,19 @@ try:
         wait.until(lambda d: text("frame") == "0" and len(c.state()["agents"]) == 6)
         checks.check("agents.count = 6" in browser.find_element("id", "param-path").text,
                      "set agents.count 6 from the form: back to frame 0 with six agents, the form shows the new value")
+        browser.find_element("id", "step-frames").clear()
+        browser.find_element("id", "step-frames").send_keys("10")
+        browser.find_element("id", "step").click()
+        wait.until(lambda d: text("frame") == "10")
         box = browser.find_element("id", "param-value")
         box.clear()
         box.send_keys("0")
+        # Another client makes a new world: the list comes again while the
+        # value is being typed, and the typed value stays in its field.
+        c.set("agents.count", 6)
+        wait.until(lambda d: text("frame") == "0")
+        checks.check(browser.find_element("id", "param-value").get_attribute("value") == "0",
+                     "a value being typed stays when the parameter list comes again")
         browser.find_element("id", "param-set").click()
         wait.until(lambda d: "outside" in text("message"))
         checks.check(len(c.state()["agents"]) == 6, f"a value outside the limits is refused on the page: {text('message')}")
