@@ -1,6 +1,7 @@
 #include "ves/render/renderer.h"
 
 #include <osg/Camera>
+#include <osgText/Font>
 #include <osgViewer/Viewer>
 
 #include <malloc.h>
@@ -100,6 +101,11 @@ Renderer::Renderer(const RenderOptions& options) : impl_(std::make_unique<Impl>(
   // each and is faulted in again the next frame (a tenth of a shadowed
   // frame's time). Kept instead, up to 64 MiB.
   mallopt(M_TRIM_THRESHOLD, 64 << 20);
+  // The texts (HUD, legend, ids) are drawn at their glyphs' size or larger,
+  // so without mipmaps (the same pixels). Generating them renders into the
+  // glyph texture, and llvmpipe 22 then waits for every queued draw whenever
+  // a text binds it (a render target of a scene it keeps for reuse).
+  osgText::Font::getDefaultFont()->setMinFilterHint(osg::Texture::LINEAR);
   // 2 or 4 samples: multisampling (llvmpipe keeps 4). 8: supersampling on
   // an ordered grid, drawn at 3 x 3 the size and averaged down.
   const bool multisampled = options.msaa > 0 && options.msaa <= MultisampleTarget::kSamples;
@@ -152,7 +158,7 @@ const Image& Renderer::render(const plugin::Simulation& sim) {
   for (const PixelRect& r : rects) pixels += r.area();
   impl_->redrawn = double(pixels) / double(changed.whole().area());
   if (rects.empty()) return impl_->image;  // the last picture still shows it
-  impl_->scene->passes().set(rects, impl_->multisample ? 1 : 0, impl_->multisample != nullptr);
+  impl_->scene->passes().set(rects, impl_->multisample != nullptr);
   impl_->view = pose.view;
   impl_->projection = pose.projection;
   osg::Camera* cam = impl_->viewer->getCamera();

@@ -33,9 +33,10 @@ ScissorPasses::ScissorPasses() : flush_(new Flush), flushState_(new osg::StateSe
   flushState_->setRenderBinDetails(1000, "RenderBin");  // after all else of its pass
 }
 
-void ScissorPasses::set(const std::vector<PixelRect>& rects, int reach, bool flushes) {
+void ScissorPasses::set(const std::vector<PixelRect>& rects, bool multisampled) {
   rects_ = rects;
-  flushes_ = flushes;
+  mayFlush_ = multisampled;
+  const int reach = multisampled ? 1 : 0;
   while (states_.size() < rects_.size()) {
     auto ss = osg::ref_ptr<osg::StateSet>(new osg::StateSet);
     ss->setAttributeAndModes(new osg::Scissor, osg::StateAttribute::ON);
@@ -80,7 +81,7 @@ void PassGroup::traverse(osg::NodeVisitor& nv) {
     cv->pushStateSet(p.states_[i].get());
     p.current_ = &p.rects_[i];
     osg::Group::traverse(nv);
-    if (flushes_ && p.flushes_ && (i + 1) % kPassesPerFlush == 0 && i + 1 < p.rects_.size()) {
+    if (flushPoints_ && p.mayFlush_ && (i + 1) % kPassesPerFlush == 0 && i + 1 < p.rects_.size()) {
       cv->pushStateSet(p.flushState_.get());
       cv->addDrawable(p.flush_.get(), cv->getModelViewMatrix());
       cv->popStateSet();

@@ -23,16 +23,16 @@ namespace ves::render {
 class ScissorPasses : public osg::Referenced {
  public:
   ScissorPasses();
-  // `reach`: how far past its rectangle's right and top edges a pass's
-  // scissor goes. With multisampling llvmpipe leaves out the samples right
-  // of the middle of a scissor's last column (and above that of its last
-  // row), so 1 there; those of the pixel beyond that get drawn belong to no
-  // rectangle (they are a pixel apart), are never resolved, and are
-  // cleared before they next are.
-  // `flushes`: the passes are drawn into a framebuffer object, and may be
-  // handed to llvmpipe a few at a time. Not into OSMesa's own buffer: there
-  // each glFlush also copies the whole picture out.
-  void set(const std::vector<PixelRect>& rects, int reach, bool flushes);
+  // `multisampled`: the passes are drawn into the multisample framebuffer.
+  // Then each pass's scissor reaches one pixel past its rectangle's right
+  // and top edges: llvmpipe leaves out the samples right of the middle of a
+  // scissor's last column (and above that of its last row); those of the
+  // pixel beyond that get drawn belong to no rectangle (they are a pixel
+  // apart), are never resolved, and are cleared before they next are. And
+  // the passes may be handed to llvmpipe a few at a time (glFlush); not when
+  // drawing into OSMesa's own buffer, where each glFlush also copies the
+  // whole picture out.
+  void set(const std::vector<PixelRect>& rects, bool multisampled);
   const std::vector<PixelRect>& rects() const { return rects_; }
   void allow(const osg::Camera* camera) { cameras_.push_back(camera); }
   bool allows(const osg::Camera* camera) const;
@@ -48,21 +48,21 @@ class ScissorPasses : public osg::Referenced {
   std::vector<osg::ref_ptr<osg::StateSet>> states_;  // a scissor per rectangle, kept from frame to frame
   std::vector<const osg::Camera*> cameras_;
   const PixelRect* current_ = nullptr;
-  bool flushes_ = false;
+  bool mayFlush_ = false;
   osg::ref_ptr<osg::Drawable> flush_;
   osg::ref_ptr<osg::StateSet> flushState_;
 };
 
-// `flushes`: this group ends every few passes with a glFlush (one group of
-// the scene does).
+// `flushPoints`: this group ends every few passes with a glFlush, when the
+// passes may flush (one group of the scene does, for all).
 class PassGroup : public osg::Group {
  public:
-  explicit PassGroup(ScissorPasses* passes, bool flushes = false) : passes_(passes), flushes_(flushes) {}
+  explicit PassGroup(ScissorPasses* passes, bool flushPoints = false) : passes_(passes), flushPoints_(flushPoints) {}
   void traverse(osg::NodeVisitor& nv) override;
 
  private:
   osg::ref_ptr<ScissorPasses> passes_;
-  bool flushes_;
+  bool flushPoints_;
 };
 
 // Cull callback: the node's pixels lie within `rect` (kept up to date by its owner).

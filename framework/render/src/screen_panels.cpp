@@ -38,11 +38,6 @@ std::string number(double v) {
 
 ScreenPanels::ScreenPanels(const RenderOptions& options, int width, int height)
     : options_(options), width_(width), height_(height), camera_(new osg::Camera), geode_(new osg::Geode), quads_(new osg::Geometry) {
-  // The texts' glyphs are drawn at their own size or larger, so without
-  // mipmaps (the same pixels). Generating them renders into the glyph
-  // texture, and llvmpipe 22 then waits for every queued draw whenever a
-  // text binds it (a render target of a scene it keeps for reuse).
-  osgText::Font::getDefaultFont()->setMinFilterHint(osg::Texture::LINEAR);
   // Nested: drawn into the same (multisampled) target as the scene, last.
   camera_->setReferenceFrame(osg::Transform::ABSOLUTE_RF);
   camera_->setProjectionMatrixAsOrtho2D(0, width, 0, height);
