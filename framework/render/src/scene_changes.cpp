@@ -37,22 +37,27 @@ void Scene::buildShadowFrame(const plugin::Simulation& sim) {
 // margin for edge lines and multisampling. The whole picture if a corner
 // is behind the camera.
 PixelRect Scene::screenRect(const osg::BoundingBoxd& box, const osg::Matrixd& viewProjection) const {
+  // The corners and, in a shadowed view, where each corner's shadow meets
+  // the floor: what the box and its shadow cover on any receiver lies in
+  // the hull of these (the floor is the lowest receiver), so its pixels lie
+  // within their projections' bounds. The box is first grown by the shadow
+  // map's blur.
+  std::vector<osg::Vec3d> points;
   osg::BoundingBoxd b = box;
   if (shadowTexel_ > 0) {
-    for (const osg::Vec3d& d : shadowDirections_)
-      for (int i = 0; i < 8; ++i) {
-        const osg::Vec3d c = box.corner(static_cast<unsigned>(i));
-        if (c.z() > 0) b.expandBy(c + d * (c.z() / -d.z()));
-      }
     const double pad = 3 * shadowTexel_;
-    b.expandBy(b._min - osg::Vec3d(pad, pad, pad));
-    b.expandBy(b._max + osg::Vec3d(pad, pad, pad));
+    b = osg::BoundingBoxd(box._min - osg::Vec3d(pad, pad, pad), box._max + osg::Vec3d(pad, pad, pad));
+  }
+  for (int i = 0; i < 8; ++i) {
+    const osg::Vec3d c = b.corner(static_cast<unsigned>(i));
+    points.push_back(c);
+    if (shadowTexel_ > 0 && c.z() > 0)
+      for (const osg::Vec3d& d : shadowDirections_) points.push_back(c + d * (c.z() / -d.z()));
   }
   const int w = width_ * scale_, h = height_ * scale_;
   double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
-  for (int i = 0; i < 8; ++i) {
-    const osg::Vec3d c = b.corner(static_cast<unsigned>(i));
-    const osg::Vec4d q = osg::Vec4d(c, 1) * viewProjection;
+  for (const osg::Vec3d& p : points) {
+    const osg::Vec4d q = osg::Vec4d(p, 1) * viewProjection;
     if (q.w() < 1e-9) return {0, 0, w, h};
     const double x = (q.x() / q.w() + 1) / 2 * w, y = (q.y() / q.w() + 1) / 2 * h;
     x0 = std::min(x0, x), y0 = std::min(y0, y), x1 = std::max(x1, x), y1 = std::max(y1, y);
