@@ -17,6 +17,14 @@ struct RegionPhysics::Region {
   btSequentialImpulseConstraintSolver solver;
   btDiscreteDynamicsWorld world{&dispatcher, broadphase.get(), &solver, &config};
   double lo = 0, hi = 0;
+  // Bodies (and copies) to take out and put in before the next step, in
+  // the order found; see step().
+  struct Coming {
+    btRigidBody* body;
+    int group, mask;
+  };
+  std::vector<btRigidBody*> leaving;
+  std::vector<Coming> coming;
 };
 
 struct RegionPhysics::Body {
@@ -155,7 +163,7 @@ void RegionPhysics::copyStatic(Body& b, int id) {
 // A moving body within reach of another strip is there, for this step, as a
 // kinematic body at its pose with its velocity: Bullet works the velocity
 // out from the pose a step back (saveKinematicState), so the copy is put
-// there first.
+// there first. Copies that go and come are queued (see step()).
 void RegionPhysics::refreshCopies(Body& b, int id) {
   double x0, x1;
   xRange(*b.rigid, b.halfDiagonal, x0, x1);
@@ -169,18 +177,24 @@ void RegionPhysics::refreshCopies(Body& b, int id) {
       if (i != b.home && x1 >= g.lo - margin && x0 <= g.hi + margin) want[n++] = i;
     }
   if (n == 0 && b.copies.empty()) return;
-  std::erase_if(b.copies, [&](const Body::Copy& c) {
-    if (std::find(want, want + n, c.region) != want + n) return false;
-    regions_[static_cast<std::size_t>(c.region)]->world.removeRigidBody(c.body.get());
-    return true;
-  });
+  std::size_t kept = 0;
+  for (Body::Copy& c : b.copies) {
+    if (std::find(want, want + n, c.region) != want + n) {
+      if (&b.copies[kept] != &c) b.copies[kept] = std::move(c);
+      ++kept;
+      continue;
+    }
+    regions_[static_cast<std::size_t>(c.region)]->leaving.push_back(c.body.get());
+    retired_.push_back(std::move(c.body));  // kept until it is out of its strip
+  }
+  b.copies.resize(kept);
   for (int k = 0; k < n; ++k) {
     if (std::any_of(b.copies.begin(), b.copies.end(), [&](const Body::Copy& c) { return c.region == want[k]; })) continue;
     auto copy = makeBody(b.spec, b.shape.get(), 0);
     copy->setCollisionFlags(copy->getCollisionFlags() | btCollisionObject::CF_KINEMATIC_OBJECT);
     copy->setActivationState(DISABLE_DEACTIVATION);
     copy->setUserIndex(id);
-    regions_[static_cast<std::size_t>(want[k])]->world.addRigidBody(copy.get(), kGroupCopy, kGroupBox);
+    regions_[static_cast<std::size_t>(want[k])]->coming.push_back({copy.get(), kGroupCopy, kGroupBox});
     b.copies.push_back({want[k], std::move(copy)});
   }
   const btTransform& now = b.rigid->getWorldTransform();
@@ -263,25 +277,39 @@ void RegionPhysics::step(const std::function<void(std::size_t, const std::functi
                       x + b.halfDiagonal >= home.hi - margin;
     }
   });
-  // Then serially and in id order, so every strip's world sees the same
-  // sequence of additions and removals whatever runs the steps.
+  // Then serially and in id order, which bodies and copies leave and enter
+  // which strip; each strip then takes its own out and then in, in that
+  // order, all strips at once. So every strip's world sees the same
+  // sequence of removals and additions whatever runs the steps, and a body
+  // is out of one strip before it enters another (its broadphase handle is
+  // the one thing two strips share).
   for (std::size_t i = 0; i < n; ++i) {
     if (!attention_[i]) continue;
     Body& b = *bodies_[static_cast<std::size_t>(moving_[i])];
     const int now = regionOf(b.rigid->getWorldTransform().getOrigin().x());
     if (now == b.home) continue;
-    regions_[static_cast<std::size_t>(b.home)]->world.removeRigidBody(b.rigid.get());
+    regions_[static_cast<std::size_t>(b.home)]->leaving.push_back(b.rigid.get());
     b.home = now;
-    regions_[static_cast<std::size_t>(now)]->world.addRigidBody(b.rigid.get(), kGroupBox,
-                                                                kGroupBox | kGroupStatic | kGroupCopy);
+    regions_[static_cast<std::size_t>(now)]->coming.push_back({b.rigid.get(), kGroupBox, kGroupBox | kGroupStatic | kGroupCopy});
   }
+  for (std::size_t i = 0; i < n; ++i)
+    if (attention_[i]) refreshCopies(*bodies_[static_cast<std::size_t>(moving_[i])], moving_[i]);
+  forEach(regions_.size(), [this](std::size_t i) {
+    Region& g = *regions_[i];
+    for (btRigidBody* b : g.leaving) g.world.removeRigidBody(b);
+    g.leaving.clear();
+  });
+  retired_.clear();
+  forEach(regions_.size(), [this](std::size_t i) {
+    Region& g = *regions_[i];
+    for (const Region::Coming& c : g.coming) g.world.addRigidBody(c.body, c.group, c.mask);
+    g.coming.clear();
+  });
   if (reach_ > copiedReach_) {  // a larger moving body came: static copies must reach further
     copiedReach_ = reach_;
     for (std::size_t id = 0; id < bodies_.size(); ++id)
       if (bodies_[id] && bodies_[id]->isStatic && bodies_[id]->home >= 0) copyStatic(*bodies_[id], static_cast<int>(id));
   }
-  for (std::size_t i = 0; i < n; ++i)
-    if (attention_[i]) refreshCopies(*bodies_[static_cast<std::size_t>(moving_[i])], moving_[i]);
   forEach(regions_.size(), [this](std::size_t i) {
     regions_[i]->world.stepSimulation(btScalar(timestep_), 0, btScalar(timestep_));
   });

@@ -71,6 +71,7 @@ class RegionPhysics {
   std::vector<std::uint8_t> placed_;  // in some strip
   std::vector<int> moving_;  // ids of bodies in physics that move, ascending
   std::vector<std::uint8_t> attention_;  // by index in moving_, this step
+  std::vector<std::unique_ptr<btRigidBody>> retired_;  // copies no longer wanted, until out of their strip
 };
 
 }  // namespace ves::core
