@@ -296,9 +296,12 @@ TEST_F(RenderTest, AgentsCastShadowsAwayFromTheLight) {
   EXPECT_GE(shaded, tried - 1) << shaded << " of " << tried << " agents' shadows seen";
 }
 
-// Anti-aliasing: with 4 samples a pixel, edges have in-between shades; without, hardly any.
+// Anti-aliasing: with 4 samples a pixel, silhouettes have in-between shades;
+// without, hardly any. Round robots from above (a box's own edges are drawn
+// as a shaded band in its faces, so they are smooth at any sample count).
 TEST_F(RenderTest, EdgesAreAntiAliased) {
-  auto sim = thesis(1);
+  auto sim = tests::world("diffusion-100.xml", {});
+  for (int i = 0; i < 20; ++i) sim->step();
   auto mixed = [&](int msaa) {
     render::RenderOptions o;
     o.setMsaa(msaa);
@@ -318,6 +321,38 @@ TEST_F(RenderTest, EdgesAreAntiAliased) {
   const int without = mixed(0), with = mixed(4), supersampled = mixed(8);
   EXPECT_GT(with, 2 * without + 50) << "without " << without << ", with " << with;
   EXPECT_GT(supersampled, 2 * without + 50) << "without " << without << ", with 8 " << supersampled;
+}
+
+// A block's edges show as a dark band just inside its faces, at every
+// sample count: from above, a free (white) block is dark at its border and
+// white in the middle.
+TEST_F(RenderTest, BlockEdgesAreDrawnDark) {
+  auto sim = thesis(1);
+  for (int msaa : {0, 4, 8}) {
+    render::RenderOptions o;
+    o.setMsaa(msaa);
+    o.hud = false;
+    o.setSize(800, 800);
+    render::Renderer r(o);
+    const render::Image& img = r.render(*sim);
+    const auto& store = sim->world().entities();
+    int blocks = 0;
+    for (core::EntityId id = 0; id < store.size(); ++id) {
+      const core::Entity& e = store[id];
+      if (!(e.colour == core::Colour{1, 1, 1, 1}) || e.motion != core::Motion::Dynamic) continue;  // free blocks
+      auto mid = r.project(e.box.x, e.box.y, e.box.z1);
+      auto rim = r.project(e.box.x + e.box.hx, e.box.y, e.box.z1);
+      if (!mid || !rim) continue;
+      // The last pixel whose centre is inside the top face, towards its
+      // right border: within a pixel of it, so at least half in the band.
+      rim->x = std::ceil(rim->x - 0.5) - 0.5;
+      const Rgb m = at(img, *mid), b = at(img, *rim);
+      EXPECT_GT(m.g, 0.75) << "msaa " << msaa << ": block " << id << " white in the middle";
+      EXPECT_LT(b.g, m.g - 0.2) << "msaa " << msaa << ": block " << id << " dark at its border";
+      ++blocks;
+    }
+    EXPECT_GE(blocks, 15) << "msaa " << msaa;
+  }
 }
 
 // The legend lists every mode shown and the world's things; rays:N draws one agent's rays.

@@ -39,7 +39,6 @@ Scene::Scene(const RenderOptions& options, int width, int height, int scale)
       height_(height),
       scale_(scale) {
   root_ = new osg::Group;
-  lineWidth_ = new osg::LineWidth(float(scale));
   const bool threeD = options.camera.kind != CameraSpec::Kind::top;
   osg::ref_ptr<osg::LightSource> light = keyLight();
   const osg::Vec4 towards = light->getLight()->getPosition();
@@ -70,6 +69,7 @@ Scene::Scene(const RenderOptions& options, int width, int height, int scale)
     lit_->getOrCreateStateSet()->setAttributeAndModes(shadingProgram(false));
   }
   lit_->getOrCreateStateSet()->addUniform(new osg::Uniform("ves_vertexColour", false));
+  lit_->getOrCreateStateSet()->addUniform(new osg::Uniform("ves_edgeWidth", 0.0f));
   root_->addChild(lit_);
   // The lit scene and what is drawn over it, once per changed rectangle.
   osg::ref_ptr<osg::Group> litPasses = new PassGroup(passes_.get(), true);
@@ -81,6 +81,9 @@ Scene::Scene(const RenderOptions& options, int width, int height, int scale)
   shadowFrame_->setNodeMask(kCasts);
   litPasses->addChild(shadowFrame_);
   unitBox_ = makeUnitBox();
+  // Its edges dark, so faces of one colour read as blocks: a pixel-wide band
+  // inside each face (two where faces meet; one at a silhouette).
+  unitBox_->getOrCreateStateSet()->addUniform(new osg::Uniform("ves_edgeWidth", 1.0f * float(scale)));
   unitCylinder_ = makeUnitCylinder();
   floor_ = new osg::Group;
   floor_->setNodeMask(kReceives);
@@ -124,14 +127,6 @@ void Scene::addBox(bool round) {
   b.transform = new osg::MatrixTransform;
   auto geode = new osg::Geode;
   geode->addDrawable(round ? unitCylinder_ : unitBox_);
-  if (!round) {
-    static osg::ref_ptr<osg::Geometry> edges = makeUnitBoxEdges();  // shared, read-only
-    auto edgeGeode = new osg::Geode;
-    edgeGeode->addDrawable(edges);
-    edgeGeode->getOrCreateStateSet()->addUniform(new osg::Uniform("ves_vertexColour", true));
-    edgeGeode->getOrCreateStateSet()->setAttributeAndModes(lineWidth_);
-    b.transform->addChild(edgeGeode);
-  }
   b.transform->addChild(geode);
   b.material = new osg::Material;
   b.material->setColorMode(osg::Material::OFF);

@@ -74,7 +74,6 @@ class Scene {
   OverlayLines lines_;
   AgentLabels labels_;
   ScreenPanels panels_;
-  osg::ref_ptr<osg::LineWidth> lineWidth_;  // a pixel of the image, for box edges
   osg::ref_ptr<ScissorPasses> passes_;
   osg::ref_ptr<osg::Geode> shadowFrame_;  // fixes the shadow map's projection (see buildShadowFrame)
   osg::BoundingBoxd frame_;

@@ -9,7 +9,9 @@ const char* kVertex = R"(
 varying vec3 vesNormal;
 varying vec3 vesEye;
 varying vec4 vesColour;
+varying vec2 vesFace;
 void main() {
+  vesFace = gl_MultiTexCoord0.xy;
   vec4 eye = gl_ModelViewMatrix * gl_Vertex;
   vesEye = eye.xyz;
   vesNormal = gl_NormalMatrix * gl_Normal;
@@ -27,13 +29,27 @@ const char* kFragment = R"(
 varying vec3 vesNormal;
 varying vec3 vesEye;
 varying vec4 vesColour;
+varying vec2 vesFace;
 uniform bool ves_vertexColour;
+uniform float ves_edgeWidth;  // pixels of a dark band along each face's border (0: none)
 #ifdef VES_SHADOWS
 uniform sampler2DShadow osgShadow_shadowTexture;
 uniform vec2 osgShadow_ambientBias;
 #endif
 void main() {
   vec4 base = ves_vertexColour ? vesColour : gl_FrontMaterial.diffuse;
+  if (ves_edgeWidth > 0.0) {
+    // Box edges drawn in the faces, not as lines: pixels to the nearest
+    // border of this face, and the band's coverage of this pixel. A face
+    // only a few pixels across keeps most of its colour: its band is at
+    // most an eighth of it.
+    vec2 across = 1.0 / max(fwidth(vesFace), vec2(1e-6));
+    vec2 d = min(vesFace, 1.0 - vesFace) * across;
+    vec2 band = min(vec2(ves_edgeWidth), 0.125 * across);
+    vec2 cover = clamp(band + 0.5 - d, 0.0, 1.0);
+    float edge = max(cover.x, cover.y);
+    base.rgb = mix(base.rgb, vec3(0.12, 0.12, 0.14), edge);
+  }
   vec3 n = normalize(vesNormal);
   if (!gl_FrontFacing) n = -n;
   vec3 l = normalize(gl_LightSource[0].position.xyz);

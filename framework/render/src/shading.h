@@ -1,7 +1,9 @@
 #pragma once
 // Per-pixel shading for the 3-D scene: a key light and ambient, Blinn-Phong,
 // and (in the perspective and follow views) the shadow map's lookup. One GLSL
-// program for boxes and floor; `ves_vertexColour` picks the colour source.
+// program for boxes and floor; `ves_vertexColour` picks the colour source,
+// `ves_edgeWidth` (pixels, 0: none) darkens a band along each face's border
+// from the face coordinates on texture unit 0 (the unit box has them).
 #include <osg/LightSource>
 #include <osg/Program>
 

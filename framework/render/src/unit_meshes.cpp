@@ -18,10 +18,13 @@ osg::ref_ptr<osg::Geometry> meshOf(osg::Vec3Array* v, osg::Vec3Array* n, osg::Dr
 
 }  // namespace
 
-// A unit cube centred on the origin, one normal per face.
+// A unit cube centred on the origin, one normal per face, and on texture
+// unit 0 each face's own coordinates, 0 to 1 across it (the shader draws
+// the edges from them).
 osg::ref_ptr<osg::Geometry> makeUnitBox() {
   auto v = new osg::Vec3Array;
   auto n = new osg::Vec3Array;
+  auto t = new osg::Vec2Array;
   const osg::Vec3 normals[6] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
   for (const osg::Vec3& nn : normals) {
     // Two axes spanning the face.
@@ -35,13 +38,16 @@ osg::ref_ptr<osg::Geometry> makeUnitBox() {
     v->push_back(c + a + b);
     v->push_back(c - a + b);
     for (int i = 0; i < 4; ++i) n->push_back(nn);
+    for (osg::Vec2 c : {osg::Vec2(0, 0), osg::Vec2(1, 0), osg::Vec2(1, 1), osg::Vec2(0, 1)}) t->push_back(c);
   }
   auto idx = new osg::DrawElementsUShort(GL_TRIANGLES);
   for (unsigned short f = 0; f < 6; ++f) {
     const unsigned short o = f * 4;
     for (unsigned short i : {0, 1, 2, 0, 2, 3}) idx->push_back(static_cast<unsigned short>(o + i));
   }
-  return meshOf(v, n, idx);
+  osg::ref_ptr<osg::Geometry> g = meshOf(v, n, idx);
+  g->setTexCoordArray(0, t, osg::Array::BIND_PER_VERTEX);
+  return g;
 }
 
 // A unit-diameter, unit-height cylinder about z, centred on the origin: sides
@@ -84,34 +90,6 @@ osg::ref_ptr<osg::Geometry> makeUnitCylinder() {
     }
   }
   return meshOf(v, n, idx);
-}
-
-// The twelve edges of the unit cube, dark, so faces of one colour read as blocks.
-osg::ref_ptr<osg::Geometry> makeUnitBoxEdges() {
-  auto v = new osg::Vec3Array;
-  for (int axis = 0; axis < 3; ++axis)
-    for (float a : {-0.5f, 0.5f})
-      for (float b : {-0.5f, 0.5f}) {
-        osg::Vec3 p0, p1;
-        p0[axis] = -0.5f, p1[axis] = 0.5f;
-        p0[(axis + 1) % 3] = p1[(axis + 1) % 3] = a;
-        p0[(axis + 2) % 3] = p1[(axis + 2) % 3] = b;
-        // Just outside the faces, so depth testing never hides an edge in its own face.
-        v->push_back(p0 * 1.004f);
-        v->push_back(p1 * 1.004f);
-      }
-  auto g = osg::ref_ptr<osg::Geometry>(new osg::Geometry);
-  g->setVertexArray(v);
-  auto c = new osg::Vec4Array;
-  c->push_back(osg::Vec4(0.12f, 0.12f, 0.14f, 1));
-  g->setColorArray(c, osg::Array::BIND_OVERALL);
-  auto n = new osg::Vec3Array;
-  n->push_back(osg::Vec3(0, 0, 1));
-  g->setNormalArray(n, osg::Array::BIND_OVERALL);
-  g->addPrimitiveSet(new osg::DrawArrays(GL_LINES, 0, static_cast<GLsizei>(v->size())));
-  g->setUseDisplayList(false);
-  g->setUseVertexBufferObjects(true);
-  return g;
 }
 
 }  // namespace ves::render

@@ -4,8 +4,7 @@
 
 namespace ves::render {
 
-osg::ref_ptr<osg::Geometry> makeUnitBox();       // a unit cube centred on the origin
+osg::ref_ptr<osg::Geometry> makeUnitBox();       // a unit cube centred on the origin, with face coordinates
 osg::ref_ptr<osg::Geometry> makeUnitCylinder();  // unit diameter and height, about z
-osg::ref_ptr<osg::Geometry> makeUnitBoxEdges();  // its twelve edges as dark lines
 
 }  // namespace ves::render
