@@ -1,7 +1,6 @@
 #include "scene.h"
 
 #include <osg/LineWidth>
-#include <osg/Material>
 #include <osg/PolygonOffset>
 #include <osg/Uniform>
 #include <osgShadow/ShadowMap>
@@ -70,6 +69,7 @@ Scene::Scene(const RenderOptions& options, int width, int height, int scale)
   }
   lit_->getOrCreateStateSet()->addUniform(new osg::Uniform("ves_vertexColour", false));
   lit_->getOrCreateStateSet()->addUniform(new osg::Uniform("ves_edgeWidth", 0.0f));
+  lit_->getOrCreateStateSet()->addUniform(new osg::Uniform("ves_colour", osg::Vec4(1, 1, 1, 1)));
   root_->addChild(lit_);
   // The lit scene and what is drawn over it, once per changed rectangle.
   osg::ref_ptr<osg::Group> litPasses = new PassGroup(passes_.get(), true);
@@ -128,9 +128,9 @@ void Scene::addBox(bool round) {
   auto geode = new osg::Geode;
   geode->addDrawable(round ? unitCylinder_ : unitBox_);
   b.transform->addChild(geode);
-  b.material = new osg::Material;
-  b.material->setColorMode(osg::Material::OFF);
-  b.transform->getOrCreateStateSet()->setAttributeAndModes(b.material);
+  // Its colour as one uniform (a material would be five GL calls a box).
+  b.colourUniform = new osg::Uniform("ves_colour", osg::Vec4(1, 1, 1, 1));
+  b.transform->getOrCreateStateSet()->addUniform(b.colourUniform);
   b.cull = new RectCull(passes_.get());
   b.transform->setCullCallback(b.cull);
   boxes_->addChild(b.transform);
@@ -202,9 +202,7 @@ void Scene::updateBoxes(const plugin::Simulation& sim) {
       b.changed = true;
       b.colour = colour;
       const osg::Vec4 c = vec(colour);
-      b.material->setDiffuse(osg::Material::FRONT_AND_BACK, c);
-      b.material->setAmbient(osg::Material::FRONT_AND_BACK, c);
-      b.material->setSpecular(osg::Material::FRONT_AND_BACK, osg::Vec4(0, 0, 0, 1));
+      b.colourUniform->set(c);
     }
   }
 }

@@ -9,6 +9,7 @@
 #include <osg/Group>
 #include <osg/LineWidth>
 #include <osg/MatrixTransform>
+#include <osg/Uniform>
 #include <osgShadow/ShadowedScene>
 #include <set>
 #include <string>
@@ -44,7 +45,7 @@ class Scene {
  private:
   struct Box {
     osg::ref_ptr<osg::MatrixTransform> transform;
-    osg::ref_ptr<osg::Material> material;
+    osg::ref_ptr<osg::Uniform> colourUniform;
     osg::ref_ptr<RectCull> cull;  // its pixels' rectangle, for the passes
     core::Colour colour{-1, -1, -1, -1};
     osg::Matrixd matrix;

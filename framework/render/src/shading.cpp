@@ -31,13 +31,14 @@ varying vec3 vesEye;
 varying vec4 vesColour;
 varying vec2 vesFace;
 uniform bool ves_vertexColour;
+uniform vec4 ves_colour;      // the colour when not the vertices'
 uniform float ves_edgeWidth;  // pixels of a dark band along each face's border (0: none)
 #ifdef VES_SHADOWS
 uniform sampler2DShadow osgShadow_shadowTexture;
 uniform vec2 osgShadow_ambientBias;
 #endif
 void main() {
-  vec4 base = ves_vertexColour ? vesColour : gl_FrontMaterial.diffuse;
+  vec4 base = ves_vertexColour ? vesColour : ves_colour;
   if (ves_edgeWidth > 0.0) {
     // Box edges drawn in the faces, not as lines: pixels to the nearest
     // border of this face, and the band's coverage of this pixel. A face
