@@ -174,20 +174,17 @@ int benchRender(CliContext& ctx, const std::string& file, int frames) {
       {"perspective  640x480, 4x AA and shadows     ", 640, 480, false, "perspective", 4, true},
       {"top         1280x720, 4x anti-aliasing      ", 1280, 720, false, "top", 4, false},
       {"recording    640x480, top, 4x AA, H.264     ", 640, 480, true, "top", 4, false},
-      {"XPS4noshadow", 640, 480, false, "perspective", 4, false},
-      {"XPS0shadow", 640, 480, false, "perspective", 0, true},
   };
   for (const Case& c : cases) {
-    if (getenv("VES_BENCH_CASE") && !std::string(c.what).starts_with(getenv("VES_BENCH_CASE"))) continue;
     const Figures changed = measure(c.w, c.h, c.record, c.camera, c.msaa, c.shadows, true);
-    const Figures whole = getenv("VES_BENCH_NOWHOLE") ? Figures{0,0} : measure(c.w, c.h, c.record, c.camera, c.msaa, c.shadows, false);
+    const Figures whole = measure(c.w, c.h, c.record, c.camera, c.msaa, c.shadows, false);
     std::cout << "  " << c.what << std::fixed << std::setprecision(0) << changed.perSecond << " frames/s  (redrawing "
               << 100 * changed.redrawn << " % of each; whole pictures " << whole.perSecond << " frames/s)\n";
   }
   // The camera sensor's pictures: each agent's own view in turn, 64 x 48,
   // 60 degrees, things in flat id colours read back (what the sensor does,
   // less its blob count).
-  if (!getenv("VES_NOCAM")) {
+  {
     plugin::Simulation sim(s, ctx.registry());
     for (int i = 0; i < 600; ++i) sim.step();
     render::EyeView eye(64, 48, 60, 70);
