@@ -40,6 +40,15 @@ Rgb at(const render::Image& img, core::Vec2 p) {
   return {px[0] / 255.0, px[1] / 255.0, px[2] / 255.0};
 }
 
+// The top view at 800 x 800 without the HUD, at a sample count.
+render::RenderOptions plainTopView(int msaa) {
+  render::RenderOptions o;
+  o.setMsaa(msaa);
+  o.hud = false;
+  o.setSize(800, 800);
+  return o;
+}
+
 class RenderTest : public ::testing::Test {
  protected:
   void SetUp() override { unsetenv("DISPLAY"); }  // proof that no X server is involved
@@ -303,11 +312,7 @@ TEST_F(RenderTest, EdgesAreAntiAliased) {
   auto sim = tests::world("diffusion-100.xml", {});
   for (int i = 0; i < 20; ++i) sim->step();
   auto mixed = [&](int msaa) {
-    render::RenderOptions o;
-    o.setMsaa(msaa);
-    o.hud = false;
-    o.setSize(800, 800);
-    render::Renderer r(o);
+    render::Renderer r(plainTopView(msaa));
     const render::Image& img = r.render(*sim);
     // Pixels on a ramp across a strong edge: well between both neighbours.
     int between = 0;
@@ -329,11 +334,7 @@ TEST_F(RenderTest, EdgesAreAntiAliased) {
 TEST_F(RenderTest, BlockEdgesAreDrawnDark) {
   auto sim = thesis(1);
   for (int msaa : {0, 4, 8}) {
-    render::RenderOptions o;
-    o.setMsaa(msaa);
-    o.hud = false;
-    o.setSize(800, 800);
-    render::Renderer r(o);
+    render::Renderer r(plainTopView(msaa));
     const render::Image& img = r.render(*sim);
     const auto& store = sim->world().entities();
     int blocks = 0;
