@@ -79,7 +79,7 @@ TEST_F(RenderTest, TopViewShowsBlocksAgentsAndFloorInTheirColours) {
   for (core::EntityId id = 0; id < store.size(); ++id) {
     const core::Entity& e = store[id];
     if (!(e.colour == core::Colour{1, 1, 1, 1}) || e.motion != core::Motion::Dynamic) continue;  // free blocks
-    auto p = r.project(e.box.x + 0.25, e.box.y + 0.25, e.box.z1);  // off the box's edge lines
+    auto p = r.project(e.box.x + 0.25, e.box.y + 0.25, e.box.z1);  // off the box's edges
     if (!p) continue;
     Rgb c = at(img, *p);
     EXPECT_GT(std::min({c.r, c.g, c.b}), 0.75) << "free block " << id;

@@ -34,8 +34,7 @@ void Scene::buildShadowFrame(const plugin::Simulation& sim) {
 
 // A world box's pixels: its corners projected, with (in a shadowed view)
 // where its shadow can fall on the floor and the shadow map's blur, and a
-// margin for edge lines and multisampling. The whole picture if a corner
-// is behind the camera.
+// margin. The whole picture if a corner is behind the camera.
 PixelRect Scene::screenRect(const osg::BoundingBoxd& box, const osg::Matrixd& viewProjection) const {
   // The corners and, in a shadowed view, where each corner's shadow meets
   // the floor: what the box and its shadow cover on any receiver lies in
@@ -62,7 +61,10 @@ PixelRect Scene::screenRect(const osg::BoundingBoxd& box, const osg::Matrixd& vi
     const double x = (q.x() / q.w() + 1) / 2 * w, y = (q.y() / q.w() + 1) / 2 * h;
     x0 = std::min(x0, x), y0 = std::min(y0, y), x1 = std::max(x1, x), y1 = std::max(y1, y);
   }
-  return PixelRect::around(x0, y0, x1, y1, 2 * scale_);  // edge lines are a pixel wide
+  // What a box draws reaches up to a pixel past its projected corners
+  // (render_incremental_test fails with no margin, passes with one); one
+  // more to spare.
+  return PixelRect::around(x0, y0, x1, y1, 2 * scale_);
 }
 
 // Each box's rectangle now, and for a box that changed, its rectangles
