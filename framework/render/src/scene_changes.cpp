@@ -41,26 +41,30 @@ PixelRect Scene::screenRect(const osg::BoundingBoxd& box, const osg::Matrixd& vi
   // the hull of these (the floor is the lowest receiver), so its pixels lie
   // within their projections' bounds. The box is first grown by the shadow
   // map's blur.
-  std::vector<osg::Vec3d> points;
   osg::BoundingBoxd b = box;
   if (shadowTexel_ > 0) {
     const double pad = 3 * shadowTexel_;
     b = osg::BoundingBoxd(box._min - osg::Vec3d(pad, pad, pad), box._max + osg::Vec3d(pad, pad, pad));
   }
-  for (int i = 0; i < 8; ++i) {
-    const osg::Vec3d c = b.corner(static_cast<unsigned>(i));
-    points.push_back(c);
-    if (shadowTexel_ > 0 && c.z() > 0)
-      for (const osg::Vec3d& d : shadowDirections_) points.push_back(c + d * (c.z() / -d.z()));
-  }
   const int w = width_ * scale_, h = height_ * scale_;
   double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
-  for (const osg::Vec3d& p : points) {
+  bool behind = false;
+  auto project = [&](const osg::Vec3d& p) {
     const osg::Vec4d q = osg::Vec4d(p, 1) * viewProjection;
-    if (q.w() < 1e-9) return {0, 0, w, h};
+    if (q.w() < 1e-9) {
+      behind = true;
+      return;
+    }
     const double x = (q.x() / q.w() + 1) / 2 * w, y = (q.y() / q.w() + 1) / 2 * h;
     x0 = std::min(x0, x), y0 = std::min(y0, y), x1 = std::max(x1, x), y1 = std::max(y1, y);
+  };
+  for (int i = 0; i < 8; ++i) {
+    const osg::Vec3d c = b.corner(static_cast<unsigned>(i));
+    project(c);
+    if (shadowTexel_ > 0 && c.z() > 0)
+      for (const osg::Vec3d& d : shadowDirections_) project(c + d * (c.z() / -d.z()));
   }
+  if (behind) return {0, 0, w, h};
   // What a box draws reaches up to a pixel past its projected corners
   // (render_incremental_test fails with no margin, passes with one); one
   // more to spare.
