@@ -78,6 +78,12 @@ Figure measureHere(CliContext& ctx, const Case& c, std::uint64_t frames) {
   return f;
 }
 
+double median(std::vector<double> v) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  return v.size() % 2 ? v[v.size() / 2] : (v[v.size() / 2 - 1] + v[v.size() / 2]) / 2;
+}
+
 // In a child: the figure comes back through a pipe, the peak memory from wait4.
 Figure measure(CliContext& ctx, const Case& c, std::uint64_t frames) {
   int fd[2];
@@ -126,24 +132,42 @@ int benchScale(CliContext& ctx, const std::vector<std::string>& worlds, const st
               << " cores\n"
               << "  diffusion: diffusion-100/1k/10k (ARGoS foot-bot diffusion, 10 frames/s)\n"
               << "  construction: swarm-10k, arena scaled to keep its density (diamond-3 below 900 agents)\n"
-              << "  physics regions: Bullet worlds side by side, as the scenario sets them (<run physics-regions>)\n";
+              << "  physics regions: Bullet worlds side by side, as the scenario sets them (<run physics-regions>)\n"
+              << "  each repetition measures 1 and " << cores << " threads one after the other (order alternating); the\n"
+              << "  thread ratio is the median of those pairs' ratios\n";
   nlohmann::json all = nlohmann::json::array();
   std::map<std::tuple<std::string, int, int>, Figure> got;
+  // Median, over the repetitions, of all threads' figure over one thread's
+  // measured next to it: this VM's speed drifts by a third within minutes, so
+  // a ratio of two medians taken minutes apart says more of the machine than
+  // of VES. Each repetition measures every thread count in turn, the order
+  // reversed from one repetition to the next.
+  std::map<std::pair<std::string, int>, std::vector<double>> ratios;
   for (const std::string& world : worlds)
-    for (int n : counts)
+    for (int n : counts) {
+      std::map<int, std::vector<Figure>> runs;
+      for (int r = 0; r < repetitions; ++r) {
+        std::vector<int> order = threadCounts;
+        if (r % 2 == 1) std::reverse(order.begin(), order.end());
+        for (int t : order) runs[t].push_back(measure(ctx, {world, n, t}, frames));
+        if (threadCounts.size() > 1)
+          ratios[{world, n}].push_back(runs[threadCounts.back()].back().stepsPerSecond / runs[1].back().stepsPerSecond);
+      }
       for (int t : threadCounts) {
-        std::vector<Figure> runs;
+        std::vector<Figure>& rs = runs[t];
         std::string file;
         const std::vector<std::string> sets = scenarioOf({world, n, t}, file);
         const int regions = open::loadScenario(ctx.reader(), file, sets).run.physicsRegions;
-        for (int r = 0; r < repetitions; ++r) runs.push_back(measure(ctx, {world, n, t}, frames));
-        std::sort(runs.begin(), runs.end(), [](const Figure& a, const Figure& b) { return a.stepsPerSecond < b.stepsPerSecond; });
-        Figure m = runs[runs.size() / 2];
-        for (const Figure& f : runs) m.peakMiB = std::max(m.peakMiB, f.peakMiB);
+        std::sort(rs.begin(), rs.end(), [](const Figure& a, const Figure& b) { return a.stepsPerSecond < b.stepsPerSecond; });
+        Figure m = rs[rs.size() / 2];
+        for (const Figure& f : rs) m.peakMiB = std::max(m.peakMiB, f.peakMiB);
         got[{world, n, t}] = m;
-        all.push_back({{"world", world}, {"agents", n}, {"threads", t}, {"physics_regions", regions}, {"frames", m.frames},
-                       {"agent_steps_per_second", m.stepsPerSecond}, {"us_per_agent_step", m.microsPerStep},
-                       {"peak_rss_mib", m.peakMiB}, {"best_agent_steps_per_second", runs.back().stepsPerSecond}});
+        nlohmann::json entry = {{"world", world}, {"agents", n}, {"threads", t}, {"physics_regions", regions},
+                                {"frames", m.frames}, {"agent_steps_per_second", m.stepsPerSecond},
+                                {"us_per_agent_step", m.microsPerStep}, {"peak_rss_mib", m.peakMiB},
+                                {"best_agent_steps_per_second", rs.back().stepsPerSecond}};
+        if (t > 1) entry["times_one_thread"] = median(ratios[{world, n}]);
+        all.push_back(entry);
         if (!json)
           std::cout << "  " << std::left << std::setw(13) << world << std::right << std::setw(6) << n << " agents, "
                     << t << " thread" << (t > 1 ? "s" : " ") << ": " << std::fixed << std::setprecision(0) << std::setw(9)
@@ -151,6 +175,7 @@ int benchScale(CliContext& ctx, const std::vector<std::string>& worlds, const st
                     << " us/agent-step  peak RSS " << std::setprecision(0) << m.peakMiB << " MiB  (" << m.frames
                     << " frames, " << regions << " physics region" << (regions > 1 ? "s" : "") << ")\n";
       }
+    }
   if (json) {
     std::cout << all.dump() << "\n";
     return kOk;
@@ -159,13 +184,14 @@ int benchScale(CliContext& ctx, const std::vector<std::string>& worlds, const st
   const int most = *std::max_element(counts.begin(), counts.end()), least = *std::min_element(counts.begin(), counts.end());
   for (const std::string& world : worlds) {
     auto a = got.find({world, most, threadCounts.back()}), b = got.find({world, least, threadCounts.back()});
-    auto one = got.find({world, most, 1});
+    const std::vector<double>& r = ratios[{world, most}];
     if (a != got.end() && b != got.end() && most != least)
       std::cout << "  " << world << ": us/agent-step at " << most << " agents = " << std::setprecision(2)
                 << a->second.microsPerStep / b->second.microsPerStep << "x that at " << least << "\n";
-    if (a != got.end() && one != got.end() && threadCounts.back() > 1)
-      std::cout << "  " << world << ": " << threadCounts.back() << " threads = " << std::setprecision(2)
-                << a->second.stepsPerSecond / one->second.stepsPerSecond << "x 1 thread at " << most << " agents\n";
+    if (!r.empty())
+      std::cout << "  " << world << ": " << threadCounts.back() << " threads = " << std::setprecision(2) << median(r)
+                << "x 1 thread at " << most << " agents (median of " << r.size() << " side-by-side pairs; "
+                << *std::min_element(r.begin(), r.end()) << "-" << *std::max_element(r.begin(), r.end()) << ")\n";
   }
   return kOk;
 }

@@ -62,6 +62,9 @@ kinds = {(f.get("world"), f.get("agents"), f.get("threads")) for f in figures}
 checks.check(r.returncode == 0 and len(figures) >= 2 and {w for w, _, _ in kinds} == {"diffusion", "construction"} and
              all(f["agent_steps_per_second"] > 0 and f["peak_rss_mib"] > 1 and f["frames"] == 5 for f in figures),
              f"bench scale --json gives a positive figure and peak memory per case ({r.stderr.strip()[:200]})")
+many = [f for f in figures if f.get("threads", 1) > 1]
+checks.check(all(f.get("times_one_thread", 0) > 0 for f in many),
+             "bench scale --json gives each multi-thread case its ratio to one thread measured beside it")
 
 # Strict world parts.
 def variant(base, old, new, fname):
