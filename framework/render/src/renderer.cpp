@@ -14,6 +14,7 @@
 #include "osmesa_context.h"
 #include "camera_rig.h"
 #include "multisample_target.h"
+#include "rect_clear.h"
 #include "scene.h"
 #include "scissor_passes.h"
 
@@ -61,13 +62,14 @@ const osg::Vec4 kBackground(0.93f, 0.93f, 0.95f, 1);
 // Before the main camera draws (after the shadow map's pass): its target
 // bound and the changed rectangles cleared.
 struct BeginFrame : osg::Camera::DrawCallback {
-  BeginFrame(MultisampleTarget* t, const ScissorPasses* p) : target(t), passes(p) {}
+  BeginFrame(MultisampleTarget* t, const ScissorPasses* p, int w, int h) : target(t), passes(p), clear(new RectClear(w, h)) {}
   void operator()(osg::RenderInfo& info) const override {
     if (target) target->bind(info);
-    passes->clear(kBackground);
+    (*clear)(info, passes->rects(), kBackground);
   }
   osg::ref_ptr<MultisampleTarget> target;
   const ScissorPasses* passes;  // the scene's, which outlives the viewer's frames
+  osg::ref_ptr<RectClear> clear;
 };
 
 // After it: the changed rectangles resolved into OSMesa's buffer.
@@ -127,7 +129,7 @@ Renderer::Renderer(const RenderOptions& options) : impl_(std::make_unique<Impl>(
   // changed rectangles are cleared (and redrawn).
   cam->setRenderTargetImplementation(osg::Camera::FRAME_BUFFER);
   if (multisampled) impl_->multisample = new MultisampleTarget(w, h);
-  cam->setPreDrawCallback(new BeginFrame(impl_->multisample.get(), &impl_->scene->passes()));
+  cam->setPreDrawCallback(new BeginFrame(impl_->multisample.get(), &impl_->scene->passes(), w, h));
   if (multisampled) cam->setFinalDrawCallback(new EndFrame(impl_->multisample.get(), &impl_->scene->passes()));
   cam->setClearMask(0);
   impl_->scene->passes().allow(cam);

@@ -56,20 +56,6 @@ bool ScissorPasses::allows(const osg::Camera* camera) const {
   return std::find(cameras_.begin(), cameras_.end(), camera) != cameras_.end();
 }
 
-void ScissorPasses::clear(const osg::Vec4& colour) const {
-  glPushAttrib(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_SCISSOR_BIT);
-  glEnable(GL_SCISSOR_TEST);
-  glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-  glDepthMask(GL_TRUE);
-  glClearColor(colour.r(), colour.g(), colour.b(), colour.a());
-  glClearDepth(1.0);
-  for (const PixelRect& r : rects_) {
-    glScissor(r.x0, r.y0, r.x1 - r.x0, r.y1 - r.y0);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  }
-  glPopAttrib();
-}
-
 void PassGroup::traverse(osg::NodeVisitor& nv) {
   auto* cv = dynamic_cast<osgUtil::CullVisitor*>(&nv);
   if (!cv || !passes_->allows(cv->getCurrentCamera())) {

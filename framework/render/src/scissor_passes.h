@@ -38,9 +38,6 @@ class ScissorPasses : public osg::Referenced {
   bool allows(const osg::Camera* camera) const;
   // The rectangle of the pass being culled; null outside passes.
   const PixelRect* current() const { return current_; }
-  // Clears each rectangle of the bound framebuffer to `colour` and depth 1,
-  // leaving GL's state as it was (OSG tracks it).
-  void clear(const osg::Vec4& colour) const;
 
  private:
   friend class PassGroup;
