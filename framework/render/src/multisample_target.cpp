@@ -4,6 +4,8 @@
 #include <osg/GLExtensions>
 #include <osg/State>
 
+#include "pixel_quads.h"
+
 namespace ves::render {
 
 void MultisampleTarget::bind(osg::RenderInfo& info) {
@@ -51,23 +53,8 @@ void main() {
 // False (and blits from then on) if the driver will not compile it.
 bool MultisampleTarget::makeResolver(const osg::GLExtensions& gl) {
   resolverTried_ = true;
-  auto compile = [&](GLenum kind, const char* source) {
-    const GLuint s = gl.glCreateShader(kind);
-    gl.glShaderSource(s, 1, &source, nullptr);
-    gl.glCompileShader(s);
-    GLint ok = 0;
-    gl.glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
-    return ok ? s : 0u;
-  };
-  const GLuint vs = compile(GL_VERTEX_SHADER, kResolveVertex), fs = compile(GL_FRAGMENT_SHADER, kResolveFragment);
-  if (!vs || !fs) return false;
-  const GLuint p = gl.glCreateProgram();
-  gl.glAttachShader(p, vs);
-  gl.glAttachShader(p, fs);
-  gl.glLinkProgram(p);
-  GLint ok = 0;
-  gl.glGetProgramiv(p, GL_LINK_STATUS, &ok);
-  if (!ok) return false;
+  const GLuint p = linkProgram(gl, kResolveVertex, kResolveFragment);
+  if (!p) return false;
   GLint previous = 0;
   glGetIntegerv(GL_CURRENT_PROGRAM, &previous);
   gl.glUseProgram(p);
@@ -95,16 +82,7 @@ void MultisampleTarget::resolveByDrawing(const osg::GLExtensions& gl, const std:
   glViewport(0, 0, width_, height_);
   gl.glUseProgram(resolver_);
   glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, colour_);
-  glBegin(GL_QUADS);
-  for (const PixelRect& r : rects) {
-    const float x0 = 2.0f * float(r.x0) / float(width_) - 1, x1 = 2.0f * float(r.x1) / float(width_) - 1;
-    const float y0 = 2.0f * float(r.y0) / float(height_) - 1, y1 = 2.0f * float(r.y1) / float(height_) - 1;
-    glVertex2f(x0, y0);
-    glVertex2f(x1, y0);
-    glVertex2f(x1, y1);
-    glVertex2f(x0, y1);
-  }
-  glEnd();
+  drawPixelQuads(rects, width_, height_);
   glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, static_cast<GLuint>(bound));
   gl.glUseProgram(static_cast<GLuint>(program));
   glPopAttrib();

@@ -3,6 +3,8 @@
 #include <osg/GL>
 #include <osg/State>
 
+#include "pixel_quads.h"
+
 namespace ves::render {
 
 namespace {
@@ -20,26 +22,9 @@ void main() { gl_FragColor = colour; }
 
 bool RectClear::makeProgram(const osg::GLExtensions& gl) {
   tried_ = true;
-  auto compile = [&](GLenum kind, const char* source) {
-    const GLuint s = gl.glCreateShader(kind);
-    gl.glShaderSource(s, 1, &source, nullptr);
-    gl.glCompileShader(s);
-    GLint ok = 0;
-    gl.glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
-    return ok ? s : 0u;
-  };
-  const GLuint vs = compile(GL_VERTEX_SHADER, kVertex), fs = compile(GL_FRAGMENT_SHADER, kFragment);
-  if (!vs || !fs) return false;
-  const GLuint p = gl.glCreateProgram();
-  gl.glAttachShader(p, vs);
-  gl.glAttachShader(p, fs);
-  gl.glLinkProgram(p);
-  GLint ok = 0;
-  gl.glGetProgramiv(p, GL_LINK_STATUS, &ok);
-  if (!ok) return false;
-  colourAt_ = gl.glGetUniformLocation(p, "colour");
-  program_ = p;
-  return true;
+  program_ = linkProgram(gl, kVertex, kFragment);
+  if (program_) colourAt_ = gl.glGetUniformLocation(program_, "colour");
+  return program_ != 0;
 }
 
 void RectClear::clearOneByOne(const std::vector<PixelRect>& rects, const osg::Vec4& colour) const {
@@ -83,16 +68,7 @@ void RectClear::operator()(osg::RenderInfo& info, const std::vector<PixelRect>& 
   glViewport(0, 0, width_, height_);
   gl->glUseProgram(program_);
   gl->glUniform4f(colourAt_, colour.r(), colour.g(), colour.b(), colour.a());
-  glBegin(GL_QUADS);
-  for (const PixelRect& r : rects) {
-    const float x0 = 2.0f * float(r.x0) / float(width_) - 1, x1 = 2.0f * float(r.x1) / float(width_) - 1;
-    const float y0 = 2.0f * float(r.y0) / float(height_) - 1, y1 = 2.0f * float(r.y1) / float(height_) - 1;
-    glVertex2f(x0, y0);
-    glVertex2f(x1, y0);
-    glVertex2f(x1, y1);
-    glVertex2f(x0, y1);
-  }
-  glEnd();
+  drawPixelQuads(rects, width_, height_);
   gl->glUseProgram(static_cast<GLuint>(program));
   glPopAttrib();
 }

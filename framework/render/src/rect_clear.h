@@ -22,7 +22,7 @@ class RectClear : public osg::Referenced {
   void operator()(osg::RenderInfo& info, const std::vector<PixelRect>& rects, const osg::Vec4& colour);
 
  private:
-  bool makeProgram(const osg::GLExtensions& gl);
+  bool makeProgram(const osg::GLExtensions& gl);  // false (and glClear from then on) if it will not link
   void clearOneByOne(const std::vector<PixelRect>& rects, const osg::Vec4& colour) const;
   unsigned program_ = 0;
   int colourAt_ = -1;
