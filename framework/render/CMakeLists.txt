@@ -7,7 +7,7 @@ set(VES_OSMESA_LIBRARY ${VES_OSMESA_LIBRARY} CACHE FILEPATH "libOSMesa, linked f
 add_library(ves_render SHARED src/osmesa_context.cpp src/scene.cpp src/renderer.cpp src/png.cpp src/video_encoder.cpp
   src/render_options.cpp src/camera_rig.cpp src/mode_palette.cpp src/unit_meshes.cpp src/shading.cpp src/overlay_lines.cpp
   src/agent_labels.cpp src/screen_panels.cpp src/render_settings.cpp src/eye_view.cpp src/multisample_target.cpp
-  src/dirty_rects.cpp src/scissor_passes.cpp src/rect_clear.cpp src/pixel_quads.cpp src/scene_changes.cpp)
+  src/dirty_rects.cpp src/scissor_passes.cpp src/rect_clear.cpp src/incremental_shadow_map.cpp src/pixel_quads.cpp src/scene_changes.cpp)
 target_include_directories(ves_render PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
 target_include_directories(ves_render PRIVATE ${OPENSCENEGRAPH_INCLUDE_DIRS} ${OSMESA_INCLUDE_DIRS})

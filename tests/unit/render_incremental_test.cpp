@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdlib>
+#include <string>
 
 #include "scenario_worlds.h"
 #include "ves/render/renderer.h"
@@ -25,8 +26,9 @@ struct Case {
 };
 
 // Renders `frames` pictures, a few simulation steps apart, both ways.
-// Returns the mean share the incremental renderer redrew.
-double compare(const Case& c, int frames, int stepsBetween) {
+// Returns the mean share the incremental renderer redrew (and in
+// `shadowShare` the mean share of its shadow map).
+double compare(const Case& c, int frames, int stepsBetween, double* shadowShare = nullptr) {
   auto sim = thesis(24);
   for (int i = 0; i < 400; ++i) sim->step();  // agents carrying, blocks being attached
   render::RenderOptions o;
@@ -38,14 +40,16 @@ double compare(const Case& c, int frames, int stepsBetween) {
   render::RenderOptions whole = o;
   whole.incremental = false;
   render::Renderer inc(o), full(whole);
-  double share = 0;
+  double share = 0, shadow = 0;
   const std::size_t placedBefore = sim->worldPlugin().progress();
   for (int f = 0; f < frames; ++f) {
     for (int s = 0; s < stepsBetween && !sim->completed(); ++s) sim->step();
     const render::Image& a = inc.render(*sim);
     const render::Image& b = full.render(*sim);
     EXPECT_DOUBLE_EQ(full.redrawnShare(), 1.0);
+    EXPECT_DOUBLE_EQ(full.shadowMapRedrawnShare(), c.shadows && std::string(c.camera) != "top" ? 1.0 : 0.0);
     if (f > 0) share += inc.redrawnShare();
+    if (f > 0) shadow += inc.shadowMapRedrawnShare();
     if (a.rgba != b.rgba) {
       std::size_t i = 0;
       while (a.rgba[i] == b.rgba[i]) ++i;
@@ -56,6 +60,7 @@ double compare(const Case& c, int frames, int stepsBetween) {
     }
   }
   EXPECT_GT(sim->worldPlugin().progress(), placedBefore) << c.name << ": no block attached while compared";
+  if (shadowShare) *shadowShare = shadow / (frames - 1);
   return share / (frames - 1);
 }
 
@@ -73,8 +78,20 @@ TEST_F(IncrementalRenderTest, TopViewPicturesEqualWholeRedraws) {
 }
 
 TEST_F(IncrementalRenderTest, ShadowedPerspectivePicturesEqualWholeRedraws) {
-  EXPECT_LT(compare({"perspective 4x shadows", "perspective", 640, 480, 4, true, ""}, 50, 5), 0.35);
+  double shadow = 1;
+  EXPECT_LT(compare({"perspective 4x shadows", "perspective", 640, 480, 4, true, ""}, 50, 5, &shadow), 0.35);
+  EXPECT_GT(shadow, 0.0);
+  EXPECT_LT(shadow, 0.35) << "the shadow map is redrawn only where its casters moved";
   EXPECT_LT(compare({"perspective no AA, no shadows", "perspective:az=120,el=55", 400, 300, 0, false, "legend"}, 40, 5), 0.5);
+}
+
+// A camera that moves redraws every picture whole, but its shadow map only
+// where casters moved: still the pixels of a whole redraw.
+TEST_F(IncrementalRenderTest, AFollowingCameraRedrawsOnlyTheShadowMapsChanges) {
+  double shadow = 1;
+  EXPECT_DOUBLE_EQ(compare({"follow 4x shadows", "follow:2", 320, 240, 4, true, ""}, 30, 5, &shadow), 1.0);
+  EXPECT_GT(shadow, 0.0);
+  EXPECT_LT(shadow, 0.35);
 }
 
 // What cannot be bounded (lines that move) is redrawn whole, and still equal.

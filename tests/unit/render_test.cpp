@@ -298,8 +298,9 @@ TEST_F(RenderTest, AgentsCastShadowsAwayFromTheLight) {
     ++tried;
     shaded += at(lit, *behind).g < off.g - 0.08;
     const Rgb sunny = at(flat, *before);
-    if (bareFloor(sunny))
+    if (bareFloor(sunny)) {
       EXPECT_NEAR(at(lit, *before).g, sunny.g, 0.03) << "agent " << agent.index() << " lit side";
+    }
   }
   ASSERT_GE(tried, 4);
   EXPECT_GE(shaded, tried - 1) << shaded << " of " << tried << " agents' shadows seen";

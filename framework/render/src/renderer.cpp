@@ -91,7 +91,7 @@ struct Renderer::Impl {
   int scale = 1;  // supersampling: drawn at scale x the image size
   osg::Matrixd view, projection;
   bool drawn = false;  // a first picture exists to change
-  double redrawn = 0;
+  double redrawn = 0, shadowRedrawn = 0;
 };
 
 Renderer::Renderer(const RenderOptions& options) : impl_(std::make_unique<Impl>()), options_(options) {
@@ -150,7 +150,9 @@ const Image& Renderer::render(const plugin::Simulation& sim) {
   const int scale = impl_->scale;
   DirtyRects changed(options_.width * scale, options_.height * scale, scale);
   const bool bounded = impl_->scene->update(sim, pose, changed);
-  if (!bounded || !impl_->drawn || !options_.incremental) {
+  const bool firstOrAlways = !impl_->drawn || !options_.incremental;
+  const bool whole = !bounded || firstOrAlways;
+  if (whole) {
     changed.clear();
     changed.addWhole();
   }
@@ -159,21 +161,42 @@ const Image& Renderer::render(const plugin::Simulation& sim) {
   long pixels = 0;
   for (const PixelRect& r : rects) pixels += r.area();
   impl_->redrawn = double(pixels) / double(changed.whole().area());
-  if (rects.empty()) return impl_->image;  // the last picture still shows it
+  if (rects.empty()) {
+    impl_->shadowRedrawn = 0;
+    return impl_->image;  // the last picture still shows it (the shadow map's changes wait)
+  }
   impl_->scene->passes().set(rects, impl_->multisample != nullptr);
+  ScissorPasses* shadowPasses = impl_->scene->shadowPasses();
+  if (shadowPasses) shadowPasses->set(impl_->scene->shadowRects(firstOrAlways, kMaxPasses, kPassPixels), false);
   impl_->view = pose.view;
   impl_->projection = pose.projection;
   osg::Camera* cam = impl_->viewer->getCamera();
   cam->setProjectionMatrix(impl_->projection);
   cam->setViewMatrix(impl_->view);
   impl_->viewer->frame();
+  if (shadowPasses) {
+    impl_->shadowRedrawn = impl_->scene->shadowDrawn();
+    // The light's projection changed in this frame's cull, so the map's
+    // changed texels were reckoned in the old one: drawn again, whole.
+    if (impl_->scene->lightMoved() && impl_->shadowRedrawn < 1) {
+      changed.clear();
+      changed.addWhole();
+      impl_->scene->passes().set(changed.merged(kMaxPasses, kPassPixels), impl_->multisample != nullptr);
+      shadowPasses->set(impl_->scene->shadowRects(true, kMaxPasses, kPassPixels), false);
+      impl_->viewer->frame();
+      impl_->shadowRedrawn = impl_->scene->shadowDrawn();
+    }
+  }
   if (impl_->multisample && !impl_->multisample->complete())
     throw std::runtime_error("OSMesa: no 4-sample framebuffer for anti-aliasing (try --msaa 0 or 8)");
-  for (const PixelRect& r : rects) copyRect(impl_->context->pixels().data(), scale, r, impl_->image);
+  const std::vector<PixelRect>& drawn = impl_->scene->passes().rects();
+  for (const PixelRect& r : drawn) copyRect(impl_->context->pixels().data(), scale, r, impl_->image);
   return impl_->image;
 }
 
 double Renderer::redrawnShare() const { return impl_->redrawn; }
+
+double Renderer::shadowMapRedrawnShare() const { return impl_->shadowRedrawn; }
 
 std::optional<core::Vec2> Renderer::project(double x, double y, double z) const {
   const osg::Vec3d ndc = osg::Vec3d(x, y, z) * impl_->view * impl_->projection;

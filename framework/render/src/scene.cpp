@@ -48,18 +48,20 @@ Scene::Scene(const RenderOptions& options, int width, int height, int scale)
     auto shadowed = new osgShadow::ShadowedScene;
     shadowed->setReceivesShadowTraversalMask(kReceives);
     shadowed->setCastsShadowTraversalMask(kCasts);
-    auto technique = new osgShadow::ShadowMap;
-    technique->setLight(light.get());
     // A shadow texel no larger than a pixel of a view of the whole arena: the
     // next power of two from the image's longer side (1,024 for 640 x 480).
     // Drawing the map is a depth pass of its own, so no larger than that.
     short texels = 512;
     while (texels < 4096 && texels < std::max(width, height) * scale) texels = static_cast<short>(texels * 2);
-    technique->setTextureSize(osg::Vec2s(texels, texels));
+    shadowPasses_ = new ScissorPasses;
+    shadowChanged_ = DirtyRects(texels, texels);
+    auto technique = new IncrementalShadowMap(shadowPasses_.get(), texels);
+    technique->setLight(light.get());
     shadowTexels_ = texels;
     technique->setTextureUnit(kShadowUnit);
     osg::ref_ptr<osg::Program> program = shadingProgram(true);
     for (unsigned i = 0; i < program->getNumShaders(); ++i) technique->addShader(program->getShader(i));
+    shadowMap_ = technique;
     shadowTechnique_ = technique;
     shadowed_ = shadowed;
     lit_ = shadowed;
@@ -72,9 +74,9 @@ Scene::Scene(const RenderOptions& options, int width, int height, int scale)
   lit_->getOrCreateStateSet()->addUniform(new osg::Uniform("ves_colour", osg::Vec4(1, 1, 1, 1)));
   root_->addChild(lit_);
   // The lit scene and what is drawn over it, once per changed rectangle.
-  osg::ref_ptr<osg::Group> litPasses = new PassGroup(passes_.get(), true);
+  osg::ref_ptr<osg::Group> litPasses = new PassGroup(passes_.get(), true, shadowPasses_.get());
   lit_->addChild(litPasses);
-  boxes_ = new RectGroup(passes_.get());
+  boxes_ = new RectGroup(passes_.get(), shadowPasses_.get());
   boxes_->setNodeMask(kReceives | kCasts);
   litPasses->addChild(boxes_);
   shadowFrame_ = new osg::Geode;
@@ -131,7 +133,7 @@ void Scene::addBox(bool round) {
   // Its colour as one uniform (a material would be five GL calls a box).
   b.colourUniform = new osg::Uniform("ves_colour", osg::Vec4(1, 1, 1, 1));
   b.transform->getOrCreateStateSet()->addUniform(b.colourUniform);
-  b.cull = new RectCull(passes_.get());
+  b.cull = new RectCull(passes_.get(), shadowPasses_.get());
   b.transform->setCullCallback(b.cull);
   boxes_->addChild(b.transform);
   items_.push_back(b);
@@ -173,6 +175,7 @@ void Scene::updateBoxes(const plugin::Simulation& sim) {
     const core::Entity& e = store[static_cast<core::EntityId>(i)];
     Box& b = items_[i];
     b.changed = b.visible != e.inGrid;
+    b.moved = b.changed;
     b.visible = e.inGrid;
     b.transform->setNodeMask(e.inGrid ? ~0u : 0u);
     const core::Footprint& f = e.box;
@@ -197,6 +200,7 @@ void Scene::updateBoxes(const plugin::Simulation& sim) {
       b.matrix = m;
       b.transform->setMatrix(m);
       b.changed = true;
+      b.moved = true;
     }
     if (!(b.colour == colour)) {
       b.changed = true;
@@ -336,6 +340,7 @@ bool Scene::update(const plugin::Simulation& sim, const CameraPose& pose, DirtyR
     for (Box& b : items_) b.changed = true;
   }
   const bool bounded = boxesChanged(viewProjection, changed) && !moved;
+  shadowsChanged();
   plugin::VisualRequest request;
   request.dataline = options_.dataline;
   plugin::Visuals visuals;

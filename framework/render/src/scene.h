@@ -18,6 +18,7 @@
 #include "agent_labels.h"
 #include "camera_rig.h"
 #include "dirty_rects.h"
+#include "incremental_shadow_map.h"
 #include "overlay_lines.h"
 #include "scissor_passes.h"
 #include "screen_panels.h"
@@ -41,6 +42,17 @@ class Scene {
   bool update(const plugin::Simulation& sim, const CameraPose& pose, DirtyRects& changed);
   // This frame's rectangles (set before drawing).
   ScissorPasses& passes() const { return *passes_; }
+  // The shadow map's passes (null in a view without shadows), and its texels
+  // that changed since it was last drawn: all of them if `whole`, or if the
+  // light's projection is new (unknown, moved at the last cull, or moving
+  // with a box beyond the shadow frame). A camera that moved redraws the
+  // picture whole, not the map.
+  ScissorPasses* shadowPasses() const { return shadowPasses_.get(); }
+  const std::vector<PixelRect>& shadowRects(bool whole, int maxRects, long passPixels);
+  // After drawing: the changes are drawn; returns the share of the map they were.
+  double shadowDrawn();
+  // The last frame's cull moved the light's projection.
+  bool lightMoved() const;
 
  private:
   struct Box {
@@ -50,6 +62,7 @@ class Scene {
     core::Colour colour{-1, -1, -1, -1};
     osg::Matrixd matrix;
     bool visible = false, changed = true;
+    bool moved = true;  // placed, shown or hidden since the last update (what its shadow depends on)
     osg::BoundingBoxd world;  // as drawn (an agent's with its nose)
   };
   void addBox(bool round);  // a unit cube or cylinder, scaled per render
@@ -59,6 +72,8 @@ class Scene {
   void findHooks(const plugin::Simulation& sim);
   void buildShadowFrame(const plugin::Simulation& sim);
   PixelRect screenRect(const osg::BoundingBoxd& b, const osg::Matrixd& viewProjection) const;
+  PixelRect lightRect(const osg::BoundingBoxd& b) const;  // its texels in the shadow map
+  void shadowsChanged();
   bool boxesChanged(const osg::Matrixd& viewProjection, DirtyRects& changed);
 
   RenderOptions options_;
@@ -72,6 +87,11 @@ class Scene {
   std::vector<LineBand> lineBands_;
   osg::ref_ptr<osgShadow::ShadowedScene> shadowed_;
   osg::ref_ptr<osgShadow::ShadowTechnique> shadowTechnique_;
+  osg::ref_ptr<IncrementalShadowMap> shadowMap_;
+  osg::ref_ptr<ScissorPasses> shadowPasses_;
+  DirtyRects shadowChanged_{0, 0};
+  bool relight_ = true;  // every box's shadow rectangle made anew at the last update
+  bool shadowsUnbounded_ = true;  // a box beyond the shadow frame, now or at the last update (the light moves)
   OverlayLines lines_;
   AgentLabels labels_;
   ScreenPanels panels_;

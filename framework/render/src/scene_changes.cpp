@@ -94,7 +94,63 @@ bool Scene::boxesChanged(const osg::Matrixd& viewProjection, DirtyRects& changed
   }
   const bool wasBeyond = beyondFrame_;
   beyondFrame_ = beyond;
+  shadowsUnbounded_ = beyond || wasBeyond;
   return !beyond && !wasBeyond;
 }
+
+}  // namespace ves::render
+
+namespace ves::render {
+
+// A box's texels in the shadow map: its corners' bounds in the light's
+// projection (rasterising writes only texels whose centres lie within),
+// and a texel to spare (render_incremental_test passes with none).
+PixelRect Scene::lightRect(const osg::BoundingBoxd& box) const {
+  const osg::Matrixd& vp = shadowMap_->lightViewProjection();
+  const int n = shadowMap_->texels();
+  double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
+  for (int i = 0; i < 8; ++i) {
+    const osg::Vec4d q = osg::Vec4d(box.corner(static_cast<unsigned>(i)), 1) * vp;
+    const double x = (q.x() / q.w() + 1) / 2 * n, y = (q.y() / q.w() + 1) / 2 * n;
+    x0 = std::min(x0, x), y0 = std::min(y0, y), x1 = std::max(x1, x), y1 = std::max(y1, y);
+  }
+  return PixelRect::around(x0, y0, x1, y1, 1);
+}
+
+// The shadow map's texels that boxes placed, shown or hidden since the last
+// update covered then and cover now. With the light's projection unknown or
+// new, every box's rectangle is made anew (and the map is drawn whole).
+// Before the first, a box may be anywhere in it.
+void Scene::shadowsChanged() {
+  if (!shadowMap_) return;
+  if (!shadowMap_->valid()) {  // no projection yet: each box anywhere in the map (drawn whole)
+    for (Box& b : items_) b.cull->shadowRect = shadowChanged_.whole();
+    return;
+  }
+  relight_ = shadowMap_->lightMoved();
+  for (Box& b : items_) {
+    if (!relight_ && !b.moved) continue;
+    if (!relight_ && b.cull->shadowRect.area() > 0) shadowChanged_.add(b.cull->shadowRect);
+    b.cull->shadowRect = b.visible ? lightRect(b.world) : PixelRect{};
+    if (!relight_ && b.cull->shadowRect.area() > 0) shadowChanged_.add(b.cull->shadowRect);
+  }
+}
+
+const std::vector<PixelRect>& Scene::shadowRects(bool whole, int maxRects, long passPixels) {
+  if (whole || relight_ || shadowsUnbounded_ || !shadowMap_->valid()) {
+    shadowChanged_.clear();
+    shadowChanged_.addWhole();
+  }
+  return shadowChanged_.merged(maxRects, passPixels);
+}
+
+double Scene::shadowDrawn() {
+  long texels = 0;
+  for (const PixelRect& r : shadowPasses_->rects()) texels += r.area();
+  shadowChanged_.clear();
+  return double(texels) / double(shadowChanged_.whole().area());
+}
+
+bool Scene::lightMoved() const { return shadowMap_ && shadowMap_->lightMoved(); }
 
 }  // namespace ves::render

@@ -29,8 +29,9 @@ constexpr std::size_t kPassesPerFlush = 2;
 
 }  // namespace
 
-ScissorPasses::ScissorPasses() : flush_(new Flush), flushState_(new osg::StateSet) {
-  flushState_->setRenderBinDetails(1000, "RenderBin");  // after all else of its pass
+ScissorPasses::ScissorPasses() : flush_(new Flush), flushState_(new osg::StateSet), preludeState_(new osg::StateSet) {
+  flushState_->setRenderBinDetails(1000, "RenderBin");      // after all else of its pass
+  preludeState_->setRenderBinDetails(-2000, "RenderBin");  // before the first pass
 }
 
 void ScissorPasses::set(const std::vector<PixelRect>& rects, bool multisampled) {
@@ -58,11 +59,19 @@ bool ScissorPasses::allows(const osg::Camera* camera) const {
 
 void PassGroup::traverse(osg::NodeVisitor& nv) {
   auto* cv = dynamic_cast<osgUtil::CullVisitor*>(&nv);
-  if (!cv || !passes_->allows(cv->getCurrentCamera())) {
+  ScissorPasses* chosen = nullptr;
+  if (cv && passes_->allows(cv->getCurrentCamera())) chosen = passes_.get();
+  if (cv && shadowPasses_ && shadowPasses_->allows(cv->getCurrentCamera())) chosen = shadowPasses_.get();
+  if (!chosen) {
     osg::Group::traverse(nv);
     return;
   }
-  ScissorPasses& p = *passes_;
+  ScissorPasses& p = *chosen;
+  if (p.prelude_) {
+    cv->pushStateSet(p.preludeState_.get());
+    cv->addDrawable(p.prelude_.get(), cv->getModelViewMatrix());
+    cv->popStateSet();
+  }
   for (std::size_t i = 0; i < p.rects_.size(); ++i) {
     cv->pushStateSet(p.states_[i].get());
     p.current_ = &p.rects_[i];
@@ -77,21 +86,28 @@ void PassGroup::traverse(osg::NodeVisitor& nv) {
   p.current_ = nullptr;
 }
 
+std::pair<const PixelRect*, const PixelRect*> RectCull::pass() const {
+  if (const PixelRect* p = passes->current()) return {p, &rect};
+  if (const PixelRect* p = shadowPasses ? shadowPasses->current() : nullptr) return {p, &shadowRect};
+  return {nullptr, nullptr};
+}
+
 void RectCull::operator()(osg::Node* node, osg::NodeVisitor* nv) {
-  const PixelRect* pass = passes->current();
-  if (pass && !pass->meets(rect)) return;
+  const auto [pass, mine] = this->pass();
+  if (pass && !pass->meets(*mine)) return;
   traverse(node, nv);
 }
 
 void RectGroup::traverse(osg::NodeVisitor& nv) {
   const PixelRect* pass = passes_->current();
+  const bool shadow = !pass && shadowPasses_ && (pass = shadowPasses_->current());
   if (!pass || nv.getVisitorType() != osg::NodeVisitor::CULL_VISITOR) {
     osg::Group::traverse(nv);
     return;
   }
   for (const osg::ref_ptr<osg::Node>& child : _children) {
     const auto* c = dynamic_cast<const RectCull*>(child->getCullCallback());
-    if (!c || pass->meets(c->rect)) child->accept(nv);
+    if (!c || pass->meets(shadow ? c->shadowRect : c->rect)) child->accept(nv);
   }
 }
 

@@ -6,14 +6,16 @@
 // the same order, only clipped), so an incremental film is a full one.
 //
 // ScissorPasses holds this frame's rectangles; a PassGroup repeats its
-// children once per rectangle for the cameras named (not for the shadow
-// map's, which draws everything once); a RectCull on a node skips it in a
-// pass whose rectangle its pixels do not meet.
+// children once per rectangle for the cameras named; a RectCull on a node
+// skips it in a pass whose rectangle its pixels do not meet. The shadow map
+// is drawn the same way, by passes of its own over its changed texels
+// (incremental_shadow_map.h): a node then has a rectangle in each.
 #include <osg/Camera>
 #include <osg/Drawable>
 #include <osg/Group>
 #include <osg/NodeCallback>
 #include <osg/StateSet>
+#include <utility>
 #include <vector>
 
 #include "dirty_rects.h"
@@ -38,6 +40,9 @@ class ScissorPasses : public osg::Referenced {
   bool allows(const osg::Camera* camera) const;
   // The rectangle of the pass being culled; null outside passes.
   const PixelRect* current() const { return current_; }
+  // Drawn before the passes, in every camera they are for (the shadow
+  // map's clear of its changed texels).
+  void setPrelude(osg::Drawable* drawable) { prelude_ = drawable; }
 
  private:
   friend class PassGroup;
@@ -48,27 +53,34 @@ class ScissorPasses : public osg::Referenced {
   bool mayFlush_ = false;
   osg::ref_ptr<osg::Drawable> flush_;
   osg::ref_ptr<osg::StateSet> flushState_;
+  osg::ref_ptr<osg::Drawable> prelude_;
+  osg::ref_ptr<osg::StateSet> preludeState_;
 };
 
 // `flushPoints`: this group ends every few passes with a glFlush, when the
-// passes may flush (one group of the scene does, for all).
+// passes may flush (one group of the scene does, for all). `shadowPasses`:
+// the shadow map's, for the group holding what casts shadows.
 class PassGroup : public osg::Group {
  public:
-  explicit PassGroup(ScissorPasses* passes, bool flushPoints = false) : passes_(passes), flushPoints_(flushPoints) {}
+  explicit PassGroup(ScissorPasses* passes, bool flushPoints = false, ScissorPasses* shadowPasses = nullptr)
+      : passes_(passes), shadowPasses_(shadowPasses), flushPoints_(flushPoints) {}
   void traverse(osg::NodeVisitor& nv) override;
 
  private:
-  osg::ref_ptr<ScissorPasses> passes_;
+  osg::ref_ptr<ScissorPasses> passes_, shadowPasses_;
   bool flushPoints_;
 };
 
 // Cull callback: the node's pixels lie within `rect` (kept up to date by its owner).
 // A RectGroup reads it too, to skip the child before visiting it at all.
 struct RectCull : osg::NodeCallback {
-  explicit RectCull(const ScissorPasses* p) : passes(p) {}
+  explicit RectCull(const ScissorPasses* p, const ScissorPasses* shadow = nullptr) : passes(p), shadowPasses(shadow) {}
   void operator()(osg::Node* node, osg::NodeVisitor* nv) override;
+  // The pass being culled and this node's rectangle in its picture (null: none).
+  std::pair<const PixelRect*, const PixelRect*> pass() const;
   const ScissorPasses* passes;  // owned by the scene, which owns this callback's node
-  PixelRect rect;
+  const ScissorPasses* shadowPasses;
+  PixelRect rect, shadowRect;  // its pixels, its shadow map texels
 };
 
 // A group of many small nodes (the boxes), each with a RectCull: in a pass
@@ -76,11 +88,13 @@ struct RectCull : osg::NodeCallback {
 // others cost no visit (their transform and state would be set up first).
 class RectGroup : public osg::Group {
  public:
-  explicit RectGroup(const ScissorPasses* passes) : passes_(passes) {}
+  explicit RectGroup(const ScissorPasses* passes, const ScissorPasses* shadowPasses = nullptr)
+      : passes_(passes), shadowPasses_(shadowPasses) {}
   void traverse(osg::NodeVisitor& nv) override;
 
  private:
   const ScissorPasses* passes_;  // the scene's, which owns this group
+  const ScissorPasses* shadowPasses_;
 };
 
 // The same for one drawable (a text: drawing one costs llvmpipe far more

@@ -30,6 +30,8 @@ class Renderer {
   // The share of the last picture that was drawn again (1: all of it; less
   // when only what changed was redrawn).
   double redrawnShare() const;
+  // The share of the shadow map's texels the last picture redrew (0 in a view without shadows).
+  double shadowMapRedrawnShare() const;
 
  private:
   struct Impl;
