@@ -76,7 +76,7 @@ Scene::Scene(const RenderOptions& options, int width, int height, int scale)
   // The lit scene and what is drawn over it, once per changed rectangle.
   osg::ref_ptr<osg::Group> litPasses = new PassGroup(passes_.get(), true, shadowPasses_.get());
   lit_->addChild(litPasses);
-  boxes_ = new RectGroup(passes_.get(), shadowPasses_.get());
+  boxes_ = new RectGroup;
   boxes_->setNodeMask(kReceives | kCasts);
   litPasses->addChild(boxes_);
   shadowFrame_ = new osg::Geode;

@@ -98,10 +98,6 @@ bool Scene::boxesChanged(const osg::Matrixd& viewProjection, DirtyRects& changed
   return !beyond && !wasBeyond;
 }
 
-}  // namespace ves::render
-
-namespace ves::render {
-
 // A box's texels in the shadow map: its corners' bounds in the light's
 // projection (rasterising writes only texels whose centres lie within),
 // and a texel to spare (render_incremental_test passes with none).

@@ -99,15 +99,14 @@ void RectCull::operator()(osg::Node* node, osg::NodeVisitor* nv) {
 }
 
 void RectGroup::traverse(osg::NodeVisitor& nv) {
-  const PixelRect* pass = passes_->current();
-  const bool shadow = !pass && shadowPasses_ && (pass = shadowPasses_->current());
-  if (!pass || nv.getVisitorType() != osg::NodeVisitor::CULL_VISITOR) {
+  if (nv.getVisitorType() != osg::NodeVisitor::CULL_VISITOR) {
     osg::Group::traverse(nv);
     return;
   }
   for (const osg::ref_ptr<osg::Node>& child : _children) {
     const auto* c = dynamic_cast<const RectCull*>(child->getCullCallback());
-    if (!c || pass->meets(shadow ? c->shadowRect : c->rect)) child->accept(nv);
+    const auto [pass, mine] = c ? c->pass() : std::pair<const PixelRect*, const PixelRect*>{};
+    if (!pass || pass->meets(*mine)) child->accept(nv);
   }
 }
 

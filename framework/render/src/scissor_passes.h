@@ -88,13 +88,7 @@ struct RectCull : osg::NodeCallback {
 // others cost no visit (their transform and state would be set up first).
 class RectGroup : public osg::Group {
  public:
-  explicit RectGroup(const ScissorPasses* passes, const ScissorPasses* shadowPasses = nullptr)
-      : passes_(passes), shadowPasses_(shadowPasses) {}
   void traverse(osg::NodeVisitor& nv) override;
-
- private:
-  const ScissorPasses* passes_;  // the scene's, which owns this group
-  const ScissorPasses* shadowPasses_;
 };
 
 // The same for one drawable (a text: drawing one costs llvmpipe far more
