@@ -121,12 +121,14 @@ int benchFrames(CliContext& ctx, const std::string& file, const std::vector<int>
 // The thesis scene with 24 agents at work; only rendering (and encoding) is
 // timed. Each picture redraws only what changed since the last, so each case
 // also says how much that was, and what redrawing every picture whole gives
-// (a camera that moves every frame does that).
+// (a camera that moves every frame does that), and with shadows how much of
+// the shadow map was redrawn (a following camera redraws its pictures whole,
+// its shadow map only where things moved).
 int benchRender(CliContext& ctx, const std::string& file, int frames) {
   open::Scenario s = open::loadScenario(ctx.reader(), file, {"agents.count=24"});
   std::cout << "render: thesis scene, 24 agents, llvmpipe via OSMesa, " << frames << " frames each\n";
   struct Figures {
-    double perSecond, redrawn;
+    double perSecond, redrawn, shadowMap;
   };
   auto measure = [&](int w, int h, bool record, const char* camera, int msaa, bool shadows, bool incremental) {
     plugin::Simulation sim(s, ctx.registry());
@@ -142,7 +144,7 @@ int benchRender(CliContext& ctx, const std::string& file, int frames) {
     std::unique_ptr<render::VideoEncoder> video;
     const std::filesystem::path out = std::filesystem::temp_directory_path() / ("ves-bench-" + std::to_string(::getpid()) + ".mp4");
     if (record) video = std::make_unique<render::VideoEncoder>(out, w, h, 60);
-    double seconds = 0, redrawn = 0;
+    double seconds = 0, redrawn = 0, shadowMap = 0;
     for (int i = 0; i < frames; ++i) {
       if (!sim.completed()) sim.step();
       auto t0 = Clock::now();
@@ -150,6 +152,7 @@ int benchRender(CliContext& ctx, const std::string& file, int frames) {
       if (video) video->add(img);
       seconds += std::chrono::duration<double>(Clock::now() - t0).count();
       redrawn += r.redrawnShare();
+      shadowMap += r.shadowMapRedrawnShare();
     }
     if (video) {
       auto t0 = Clock::now();
@@ -157,7 +160,7 @@ int benchRender(CliContext& ctx, const std::string& file, int frames) {
       seconds += std::chrono::duration<double>(Clock::now() - t0).count();
       std::filesystem::remove(out);
     }
-    return Figures{frames / seconds, redrawn / frames};
+    return Figures{frames / seconds, redrawn / frames, shadowMap / frames};
   };
   struct Case {
     const char* what;
@@ -172,6 +175,7 @@ int benchRender(CliContext& ctx, const std::string& file, int frames) {
       {"top          640x480, 4x anti-aliasing      ", 640, 480, false, "top", 4, false},
       {"perspective  640x480, no AA, no shadows     ", 640, 480, false, "perspective", 0, false},
       {"perspective  640x480, 4x AA and shadows     ", 640, 480, false, "perspective", 4, true},
+      {"follow:0     640x480, 4x AA and shadows     ", 640, 480, false, "follow:0", 4, true},
       {"top         1280x720, 4x anti-aliasing      ", 1280, 720, false, "top", 4, false},
       {"recording    640x480, top, 4x AA, H.264     ", 640, 480, true, "top", 4, false},
   };
@@ -179,7 +183,9 @@ int benchRender(CliContext& ctx, const std::string& file, int frames) {
     const Figures changed = measure(c.w, c.h, c.record, c.camera, c.msaa, c.shadows, true);
     const Figures whole = measure(c.w, c.h, c.record, c.camera, c.msaa, c.shadows, false);
     std::cout << "  " << c.what << std::fixed << std::setprecision(0) << changed.perSecond << " frames/s  (redrawing "
-              << 100 * changed.redrawn << " % of each; whole pictures " << whole.perSecond << " frames/s)\n";
+              << 100 * changed.redrawn << " % of each; whole pictures " << whole.perSecond << " frames/s";
+    if (c.shadows) std::cout << "; " << 100 * changed.shadowMap << " % of the shadow map";
+    std::cout << ")\n";
   }
   // The camera sensor's pictures: each agent's own view in turn, 64 x 48,
   // 60 degrees, things in flat id colours read back (what the sensor does,

@@ -80,9 +80,9 @@ for bad, what in [(["--camera", "sideways"], "camera"), (["--size", "12x"], "--s
 # redrew and what whole pictures give (figures not judged: not a timed test).
 r = run(a.ves, "bench", "render", "--frames", "4")
 cases = [l for l in r.stdout.splitlines() if "% of each" in l]
-checks.check(r.returncode == 0 and len(cases) == 6, f"bench render: six cases: {r.stdout} {r.stderr}")
+checks.check(r.returncode == 0 and len(cases) == 7, f"bench render: seven cases: {r.stdout} {r.stderr}")
 for line in cases:
-    m = re.search(r"([0-9]+) frames/s  \(redrawing ([0-9]+) % of each; whole pictures ([0-9]+) frames/s\)", line)
+    m = re.search(r"([0-9]+) frames/s  \(redrawing ([0-9]+) % of each; whole pictures ([0-9]+) frames/s(; [0-9]+ % of the shadow map)?\)", line)
     checks.check(m is not None and 0 <= int(m.group(2)) <= 100 and int(m.group(1)) > 0 and int(m.group(3)) > 0,
                  f"bench render line: {line}")
 checks.done()
