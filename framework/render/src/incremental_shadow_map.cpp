@@ -2,6 +2,8 @@
 
 #include <osgUtil/CullVisitor>
 
+#include "rect_clear.h"
+
 namespace ves::render {
 
 namespace {

@@ -8,7 +8,6 @@
 // frame cost a shadowed perspective picture a sixth of its time.
 #include <osgShadow/ShadowMap>
 
-#include "rect_clear.h"
 #include "scissor_passes.h"
 
 namespace ves::render {

@@ -57,12 +57,10 @@ Scene::Scene(const RenderOptions& options, int width, int height, int scale)
     shadowChanged_ = DirtyRects(texels, texels);
     auto technique = new IncrementalShadowMap(shadowPasses_.get(), texels);
     technique->setLight(light.get());
-    shadowTexels_ = texels;
     technique->setTextureUnit(kShadowUnit);
     osg::ref_ptr<osg::Program> program = shadingProgram(true);
     for (unsigned i = 0; i < program->getNumShaders(); ++i) technique->addShader(program->getShader(i));
     shadowMap_ = technique;
-    shadowTechnique_ = technique;
     shadowed_ = shadowed;
     lit_ = shadowed;
   } else {
@@ -121,7 +119,7 @@ Scene::Scene(const RenderOptions& options, int width, int height, int scale)
 void Scene::attachShadows() {
   // Only once the scene is the viewer's: OSG's ShadowMap crashes if asked to
   // size its GL buffers before its first cull.
-  if (shadowed_ && shadowTechnique_) shadowed_->setShadowTechnique(shadowTechnique_.get());
+  if (shadowed_ && shadowMap_) shadowed_->setShadowTechnique(shadowMap_.get());
 }
 
 void Scene::addBox(bool round) {

@@ -86,7 +86,6 @@ class Scene {
   };
   std::vector<LineBand> lineBands_;
   osg::ref_ptr<osgShadow::ShadowedScene> shadowed_;
-  osg::ref_ptr<osgShadow::ShadowTechnique> shadowTechnique_;
   osg::ref_ptr<IncrementalShadowMap> shadowMap_;
   osg::ref_ptr<ScissorPasses> shadowPasses_;
   DirtyRects shadowChanged_{0, 0};
@@ -101,7 +100,6 @@ class Scene {
   bool beyondFrame_ = false;
   osg::Vec3d lightDirection_;  // towards the key light
   int width_, height_, scale_;  // the drawn buffer is width x scale by height x scale
-  int shadowTexels_ = 0;        // the shadow map's size (0: no shadows)
   double shadowTexel_ = 0;      // world units across one of its texels
   std::vector<osg::Vec3d> shadowDirections_;
   osg::Matrixd viewProjection_;  // of the last update: another camera redraws everything

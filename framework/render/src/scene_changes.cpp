@@ -7,6 +7,29 @@
 
 namespace ves::render {
 
+namespace {
+
+// The bounds, in pixels of a width x height picture, of points seen through
+// a view and projection; `behind` once a point is behind the eye.
+struct ProjectedBounds {
+  const osg::Matrixd& viewProjection;
+  int width, height;
+  double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
+  bool behind = false;
+  void add(const osg::Vec3d& p) {
+    const osg::Vec4d q = osg::Vec4d(p, 1) * viewProjection;
+    if (q.w() < 1e-9) {
+      behind = true;
+      return;
+    }
+    const double x = (q.x() / q.w() + 1) / 2 * width, y = (q.y() / q.w() + 1) / 2 * height;
+    x0 = std::min(x0, x), y0 = std::min(y0, y), x1 = std::max(x1, x), y1 = std::max(y1, y);
+  }
+  PixelRect around(double margin) const { return PixelRect::around(x0, y0, x1, y1, margin); }
+};
+
+}  // namespace
+
 // The shadow map's projection is made from the bounds of what casts
 // shadows, each frame; one agent leaving those bounds would move every
 // shadow a little. An empty drawing spanning the arena, its walls and room
@@ -23,7 +46,7 @@ void Scene::buildShadowFrame(const plugin::Simulation& sim) {
   v->push_back(osg::Vec3(frame_.xMax(), frame_.yMax(), frame_.zMax()));
   g->setVertexArray(v);  // no primitives: it bounds, and draws nothing
   shadowFrame_->addDrawable(g);
-  if (shadowTexels_ > 0) shadowTexel_ = 2 * frame_.radius() / shadowTexels_;
+  if (shadowMap_) shadowTexel_ = 2 * frame_.radius() / shadowMap_->texels();
   // Which way shadows fall: away from the light, as OSG's orthographic
   // shadow camera sees it (from far along the light's direction, measured
   // from the origin, towards the frame's centre); both, to be sure.
@@ -47,28 +70,18 @@ PixelRect Scene::screenRect(const osg::BoundingBoxd& box, const osg::Matrixd& vi
     b = osg::BoundingBoxd(box._min - osg::Vec3d(pad, pad, pad), box._max + osg::Vec3d(pad, pad, pad));
   }
   const int w = width_ * scale_, h = height_ * scale_;
-  double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
-  bool behind = false;
-  auto project = [&](const osg::Vec3d& p) {
-    const osg::Vec4d q = osg::Vec4d(p, 1) * viewProjection;
-    if (q.w() < 1e-9) {
-      behind = true;
-      return;
-    }
-    const double x = (q.x() / q.w() + 1) / 2 * w, y = (q.y() / q.w() + 1) / 2 * h;
-    x0 = std::min(x0, x), y0 = std::min(y0, y), x1 = std::max(x1, x), y1 = std::max(y1, y);
-  };
+  ProjectedBounds bounds{viewProjection, w, h};
   for (int i = 0; i < 8; ++i) {
     const osg::Vec3d c = b.corner(static_cast<unsigned>(i));
-    project(c);
+    bounds.add(c);
     if (shadowTexel_ > 0 && c.z() > 0)
-      for (const osg::Vec3d& d : shadowDirections_) project(c + d * (c.z() / -d.z()));
+      for (const osg::Vec3d& d : shadowDirections_) bounds.add(c + d * (c.z() / -d.z()));
   }
-  if (behind) return {0, 0, w, h};
+  if (bounds.behind) return {0, 0, w, h};
   // What a box draws reaches up to a pixel past its projected corners
   // (render_incremental_test fails with no margin, passes with one); one
   // more to spare.
-  return PixelRect::around(x0, y0, x1, y1, 2 * scale_);
+  return bounds.around(2 * scale_);
 }
 
 // Each box's rectangle now, and for a box that changed, its rectangles
@@ -102,15 +115,9 @@ bool Scene::boxesChanged(const osg::Matrixd& viewProjection, DirtyRects& changed
 // projection (rasterising writes only texels whose centres lie within),
 // and a texel to spare (render_incremental_test passes with none).
 PixelRect Scene::lightRect(const osg::BoundingBoxd& box) const {
-  const osg::Matrixd& vp = shadowMap_->lightViewProjection();
-  const int n = shadowMap_->texels();
-  double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
-  for (int i = 0; i < 8; ++i) {
-    const osg::Vec4d q = osg::Vec4d(box.corner(static_cast<unsigned>(i)), 1) * vp;
-    const double x = (q.x() / q.w() + 1) / 2 * n, y = (q.y() / q.w() + 1) / 2 * n;
-    x0 = std::min(x0, x), y0 = std::min(y0, y), x1 = std::max(x1, x), y1 = std::max(y1, y);
-  }
-  return PixelRect::around(x0, y0, x1, y1, 1);
+  ProjectedBounds bounds{shadowMap_->lightViewProjection(), shadowMap_->texels(), shadowMap_->texels()};
+  for (int i = 0; i < 8; ++i) bounds.add(box.corner(static_cast<unsigned>(i)));
+  return bounds.around(1);
 }
 
 // The shadow map's texels that boxes placed, shown or hidden since the last
