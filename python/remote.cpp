@@ -15,6 +15,8 @@
 #include "raise.h"
 #include "ves/corba/orb.h"
 #include "ves/corba/servant_support.h"
+#include "ves/corba/chunked_step.h"
+#include "ves/open/output_target.h"
 #include "ves/open/document_error.h"
 #include "ves/open/document_reader.h"
 #include "ves/open/state.h"
@@ -106,7 +108,7 @@ class Conductor {
   void pause() { call([&] { c_->pause(); }); }
   std::uint64_t step(std::uint32_t frames) {
     std::uint64_t f = 0;
-    call([&] { f = c_->step(frames); });
+    call([&] { f = corba::stepInChunks(c_, frames).frame; });
     return f;
   }
   void reset() { call([&] { c_->reset(); }); }
@@ -122,13 +124,12 @@ class Conductor {
       CORBA::String_var s = c_->save();
       xml = s.in();
     });
-    const std::string partial = path + ".partial";
-    {
-      std::ofstream out(partial, std::ios::binary | std::ios::trunc);
-      out << xml;
-      if (!out.flush()) raiseError(1, path + ": cannot write");
+    try {
+      open::OutputTarget out("save", path, open::isCheckpointDocument());
+      open::writeWhole(out, xml);
+    } catch (const open::DocumentError& e) {
+      raiseError(1, e.what());
     }
-    std::filesystem::rename(partial, path);
   }
   // Loads a checkpoint file: its scenario, at its frame, paused.
   void restore(const std::string& path) {

@@ -10,7 +10,7 @@ add_custom_command(
   DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/idl/ves.idl
   COMMENT "omniidl ves.idl")
 
-add_library(ves_corba SHARED ${gen}/ves/corba/vesSK.cc src/orb.cpp src/servant_support.cpp src/notifier.cpp src/world_commands.cpp src/signals.cpp src/serve.cpp)
+add_library(ves_corba SHARED ${gen}/ves/corba/vesSK.cc src/orb.cpp src/servant_support.cpp src/notifier.cpp src/world_commands.cpp src/signals.cpp src/serve.cpp src/chunked_step.cpp)
 target_include_directories(ves_corba PUBLIC ${gen} ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(ves_corba PUBLIC PkgConfig::OMNIORB ves_open)
 # Generated code is not ours to warn about.

@@ -1,5 +1,6 @@
 find_package(OpenSceneGraph 3.6 REQUIRED COMPONENTS osgDB osgViewer osgUtil osgGA osgText osgShadow)
 find_package(PkgConfig REQUIRED)
+find_package(ZLIB REQUIRED)  # the CRC of the PNG text chunk that marks VES's pictures
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET GLOBAL osmesa)
 find_library(VES_OSMESA_LIBRARY NAMES OSMesa HINTS ${OSMESA_LIBRARY_DIRS} REQUIRED)
 set(VES_OSMESA_LIBRARY ${VES_OSMESA_LIBRARY} CACHE FILEPATH "libOSMesa, linked first" FORCE)
@@ -15,5 +16,5 @@ target_include_directories(ves_render PRIVATE ${OPENSCENEGRAPH_INCLUDE_DIRS} ${O
 # scope, and GLVND's libGL ahead of it gives black images with no error.
 # Never link OpenGL::GL here.
 target_link_libraries(ves_render PUBLIC ves_plugin PRIVATE "$<LINK_LIBRARY:VES_KEEP,${VES_OSMESA_LIBRARY}>"
-                      ${OPENSCENEGRAPH_LIBRARIES})
+                      ${OPENSCENEGRAPH_LIBRARIES} ZLIB::ZLIB)
 target_precompile_headers(ves_render PRIVATE src/pch.h)

@@ -8,6 +8,7 @@
 #include <atomic>
 #include <type_traits>
 #include <mutex>
+#include <utility>
 
 #include "explorer_watch.h"
 #include "state_cache.h"
@@ -18,6 +19,7 @@
 #include "ves/corba/serve.h"
 #include "ves/corba/world_commands.h"
 #include "ves/open/document_reader.h"
+#include "ves/open/event.h"
 #include "ves/open/xml_writer.h"
 
 namespace ves::servers {
@@ -201,6 +203,7 @@ class ConductorServant final : public POA_ves::Conductor {
     {
       std::lock_guard<std::mutex> l(m_);
       stale_ = true;
+      lost_ = true;
       explorer_ = ::ves::Explorer::_nil();
     }
     cache_.invalidate();
@@ -221,8 +224,14 @@ class ConductorServant final : public POA_ves::Conductor {
     e->subscribe(relayRef_);
     if (!scenario.empty()) e->load(scenario.c_str());
     for (const auto& [p, v] : sets) e->set(p.c_str(), v.c_str());
-    std::lock_guard<std::mutex> l(m_);
-    stale_ = false;
+    bool wasLost = false;
+    {
+      std::lock_guard<std::mutex> l(m_);
+      stale_ = false;
+      wasLost = std::exchange(lost_, false);
+    }
+    // Clients learn that the world is a new one, back at frame 0.
+    if (wasLost) clients_.publish(open::eventXml("explorer-restarted", 0, {{"scenario-reloaded", scenario.empty() ? "false" : "true"}}));
   }
 
   // Retries after a broken connection: a restarted explorer is then reached
@@ -270,6 +279,7 @@ class ConductorServant final : public POA_ves::Conductor {
   ::ves::Engine_var engine_;
   std::atomic<bool> engineSubscribed_{false};
   bool stale_ = true;  // the explorer has not heard from us yet
+  bool lost_ = false;  // ... because the one we knew went away
   std::string scenario_;
   std::vector<std::pair<std::string, std::string>> sets_;
   // Last: its thread calls back into the members above, so it is made after

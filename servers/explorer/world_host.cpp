@@ -35,6 +35,7 @@ auto WorldHost::onWorld(F f) -> decltype(f()) {
   std::future<R> done = task->get_future();
   {
     std::lock_guard<std::mutex> l(m_);
+    if (stop_) throw std::invalid_argument("the explorer is shutting down");
     tasks_.push_back([task] { (*task)(); });
   }
   cv_.notify_all();
@@ -44,8 +45,14 @@ auto WorldHost::onWorld(F f) -> decltype(f()) {
 void WorldHost::loop() {
   std::unique_lock<std::mutex> l(m_);
   while (true) {
-    cv_.wait(l, [&] { return stop_ || !tasks_.empty() || (running_ && sim_ && !sim_->completed()); });
-    if (stop_) return;
+    cv_.wait(l, [&] { return stop_ || !tasks_.empty() || steps_ || (running_ && sim_ && !sim_->completed()); });
+    if (stop_) {
+      endSteps();
+      // Requests that came too late are answered, not left waiting for ever.
+      for (auto& task : tasks_) task();
+      tasks_.clear();
+      return;
+    }
     if (!tasks_.empty()) {
       auto task = std::move(tasks_.front());
       tasks_.pop_front();
@@ -55,9 +62,23 @@ void WorldHost::loop() {
       continue;  // requests first; the next frame waits for them
     }
     l.unlock();
-    advance();
+    if (steps_) {
+      if (sim_ && !sim_->completed() && steps_->remaining > 0) {
+        advance();
+        --steps_->remaining;
+      }
+      if (!sim_ || sim_->completed() || steps_->remaining == 0) endSteps();
+    } else {
+      advance();
+    }
     l.lock();
   }
+}
+
+void WorldHost::endSteps() {
+  if (!steps_) return;
+  steps_->done.set_value(sim_ ? sim_->frame() : 0);
+  steps_.reset();
 }
 
 void WorldHost::advance() {
@@ -89,6 +110,7 @@ void WorldHost::build(const open::Element& tree, const std::function<void(plugin
   // A renderer's scene holds the old world's boxes and its plugins' visual
   // hooks: a new world gets new renderers.
   renderers_.clear();
+  endSteps();  // a step of the old world ends where it got to
   sim_ = std::move(sim);
   tree_ = tree;
   // The old world and its renderers are freed: give the memory back, or a
@@ -119,16 +141,28 @@ void WorldHost::start() {
 }
 
 void WorldHost::pause() {
-  onWorld([&] { running_ = false; });
+  onWorld([&] {
+    running_ = false;
+    endSteps();
+  });
 }
 
 std::uint64_t WorldHost::step(std::uint64_t frames) {
-  return onWorld([&] {
-    plugin::Simulation& s = loaded();
+  auto steps = std::make_shared<Steps>();
+  std::future<std::uint64_t> done = steps->done.get_future();
+  onWorld([&] {
+    loaded();
     running_ = false;
-    for (std::uint64_t i = 0; i < frames && !s.completed(); ++i) advance();
-    return s.frame();
+    endSteps();  // another client's step gives way to this one
+    steps->remaining = frames;
+    steps_ = steps;
   });
+  cv_.notify_all();
+  try {
+    return done.get();
+  } catch (const std::future_error&) {
+    throw std::invalid_argument("the explorer is shutting down");
+  }
 }
 
 void WorldHost::reset() {

@@ -54,6 +54,15 @@ class WorldHost {
   void build(const open::Element& tree, const std::function<void(plugin::Simulation&)>& prepare = {});
   plugin::Simulation& loaded();           // world thread; throws when nothing is loaded
   void advance();                         // one frame, with events
+  void endSteps();                        // world thread: a step under way returns at the frame reached
+
+  // A step(n) under way: the world thread runs its frames one at a time
+  // between other requests, so pause, state, reset and shutdown are served
+  // within a frame's time, and pause or any new world ends it.
+  struct Steps {
+    std::uint64_t remaining = 0;
+    std::promise<std::uint64_t> done;
+  };
 
   const open::DocumentReader& reader_;
   const plugin::Registry& registry_;
@@ -64,6 +73,7 @@ class WorldHost {
   std::list<std::pair<std::string, std::unique_ptr<render::Renderer>>> renderers_;  // most recently used first
   bool running_ = false;
   bool completedSent_ = false;
+  std::shared_ptr<Steps> steps_;  // world thread only
 
   std::mutex m_;
   std::condition_variable cv_;

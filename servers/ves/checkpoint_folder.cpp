@@ -4,8 +4,9 @@
 #include <regex>
 #include <system_error>
 
-#include "output_file.h"
 #include "ves/open/document_error.h"
+#include "ves/open/document_reader.h"
+#include "ves/open/output_target.h"
 #include "ves/open/xml_writer.h"
 
 namespace ves::cli {
@@ -37,8 +38,14 @@ CheckpointFolder::CheckpointFolder(fs::path dir) : dir_(std::move(dir)) {
 void CheckpointFolder::write(std::uint64_t frame, const open::Element& checkpoint) const {
   char name[48];
   std::snprintf(name, sizeof name, "checkpoint-%09llu.xml", static_cast<unsigned long long>(frame));
-  OutputFile out(dir_ / name);
-  out.stream() << open::toXml(checkpoint);
+  const std::string xml = open::toXml(checkpoint);
+  // Never write what --restore would refuse to read.
+  if (xml.size() > open::DocumentReader::kCheckpointSizeLimit)
+    throw open::DocumentError("--checkpoint " + dir_.string(), "a checkpoint of this world would be " + std::to_string(xml.size()) +
+                                                               " bytes, over the " + std::to_string(open::DocumentReader::kCheckpointSizeLimit) +
+                                                               " bytes --restore reads");
+  open::OutputStream out("--checkpoint", dir_ / name, open::isCheckpointDocument());
+  out.stream() << xml;
   out.commit();
 }
 

@@ -8,8 +8,8 @@
 
 #include "cli_checks.h"
 #include "commands.h"
-#include "output_file.h"
-#include "output_path.h"
+#include "own_outputs.h"
+#include "ves/corba/chunked_step.h"
 #include "ves/corba/orb.h"
 #include "ves/corba/servant_support.h"
 #include "ves/open/document_error.h"
@@ -31,7 +31,7 @@ struct CtlArgs {
   std::string file, path, value, camera = "top", size = "640x480", until;
   unsigned long frames = 1;
   double timeout = 600;
-  bool noCheck = false;
+  bool noCheck = false, overwrite = false;
 };
 
 // Prints each event as one line: KIND FRAME [name=value ...].
@@ -102,8 +102,14 @@ void addCtlCommand(CLI::App& app, CliContext& ctx, int& result) {
   auto* step = cmd->add_subcommand("step", "advance exactly N frames");
   step->add_option("frames", a->frames)->required()->check(wholeBetween(0, 4294967295LL));
   step->callback(run([a](auto c) {
-    std::cout << "frame " << c->step(static_cast<CORBA::ULong>(a->frames)) << "\n";
-    return kOk;
+    const corba::StepOutcome o = corba::stepInChunks(c, a->frames);
+    std::cout << "frame " << o.frame << "\n";
+    if (!o.cut) return kOk;
+    CORBA::String_var s = c->state();
+    const bool ended = std::string(s.in()).find(" completed=\"true\"") != std::string::npos;
+    std::cerr << "ves: the step stopped at frame " << o.frame
+              << (ended ? ": the run has ended" : ": another client paused, reset or replaced the world") << "\n";
+    return kFailure;
   }));
   cmd->add_subcommand("reset", "back to frame 0 of the loaded scenario")->callback(run([](auto c) { c->reset(); return kOk; }));
   auto* set = cmd->add_subcommand("set", "change one parameter (a --set path) and reset");
@@ -117,12 +123,12 @@ void addCtlCommand(CLI::App& app, CliContext& ctx, int& result) {
   }));
   auto* save = cmd->add_subcommand("save", "write a checkpoint of the world now");
   save->add_option("file", a->file)->required();
+  save->add_flag("--overwrite", a->overwrite, "replace a file VES did not write");
   save->callback([&result, a] {
     result = guarded([&] {
-      checkOutputFile("save", a->file);
+      open::OutputStream out("save", a->file, open::isCheckpointDocument(), {a->overwrite, false});
       return withConductor(*a, [&](::ves::Conductor_ptr c) {
         CORBA::String_var s = c->save();
-        OutputFile out(a->file);
         out.stream() << s.in();
         out.commit();
         return kOk;
@@ -150,6 +156,7 @@ void addCtlCommand(CLI::App& app, CliContext& ctx, int& result) {
   frame->add_option("out", a->file)->required();
   frame->add_option("--camera", a->camera, "top | perspective | follow[:N]");
   frame->add_option("--size", a->size, "WxH");
+  frame->add_flag("--overwrite", a->overwrite, "replace a file VES did not write");
   frame->callback([&result, a] {
     result = guarded([&] {
       int w = 0, h = 0;
@@ -157,12 +164,10 @@ void addCtlCommand(CLI::App& app, CliContext& ctx, int& result) {
       std::stringstream ss(a->size);
       if (!(ss >> w >> x >> h) || x != 'x' || !ss.eof())
         throw open::DocumentError("--size " + a->size, "expected WxH, e.g. 640x480");
-      checkOutputFile("frame", a->file);  // before asking the explorer to render
+      open::OutputTarget out("frame", a->file, ownPng(), {a->overwrite, false});  // before asking the explorer to render
       return withConductor(*a, [&](::ves::Conductor_ptr c) {
         ::ves::Bytes_var png = c->frame(a->camera.c_str(), w, h);
-        OutputFile out(a->file);
-        out.stream().write(reinterpret_cast<const char*>(png->get_buffer()), png->length());
-        out.commit();
+        open::writeWhole(out, {reinterpret_cast<const char*>(png->get_buffer()), png->length()});
         return kOk;
       });
     });

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "ves/open/document_error.h"
+#include "ves/open/output_target.h"
 
 namespace ves::cli {
 namespace fs = std::filesystem;
@@ -54,10 +55,12 @@ FrameFolder::~FrameFolder() {
   if (created_) fs::remove(dir_, ec);  // fails, harmlessly, if someone else put a file there meanwhile
 }
 
-fs::path FrameFolder::next(std::uint64_t frame) const {
+void FrameFolder::write(std::uint64_t frame, const std::vector<std::uint8_t>& png) const {
   char name[32];
   std::snprintf(name, sizeof name, "frame-%08llu.png", static_cast<unsigned long long>(frame));
-  return partial_ / name;
+  // A new file in this run's own hidden folder.
+  open::OutputTarget out("--frames", partial_ / name, nullptr, {true, false});
+  open::writeWhole(out, {reinterpret_cast<const char*>(png.data()), png.size()});
 }
 
 void FrameFolder::commit() {

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 namespace ves::cli {
 
@@ -18,7 +19,8 @@ class FrameFolder {
   FrameFolder(const FrameFolder&) = delete;
   FrameFolder& operator=(const FrameFolder&) = delete;
 
-  std::filesystem::path next(std::uint64_t frame) const;  // where frame's PNG goes now
+  // Writes frame's PNG (checked: a full disk fails the run, naming the file).
+  void write(std::uint64_t frame, const std::vector<std::uint8_t>& png) const;
   void commit();
 
   static bool isFrameFile(const std::filesystem::path& p);

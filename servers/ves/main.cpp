@@ -1,3 +1,6 @@
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
 #include <iostream>
 
 #include "cli_checks.h"
@@ -17,6 +20,20 @@ int guarded(const std::function<int()>& f) {
     return kFailure;
   }
 }
+
+namespace {
+// What a command printed must have reached its reader: a full disk or a
+// closed pipe behind standard output is a failure, not a success.
+int checkedStandardOutput(int result) {
+  std::cout.flush();
+  if (std::fflush(stdout) != 0 || std::ferror(stdout) || !std::cout) {
+    const int err = errno;
+    std::cerr << "ves: standard output: write failed (" << std::strerror(err ? err : EIO) << ")\n";
+    return result == kOk ? kFailure : result;
+  }
+  return result;
+}
+}  // namespace
 
 }  // namespace ves::cli
 
@@ -52,5 +69,5 @@ int main(int argc, char** argv) {
     std::cerr << "ves: " << e.what() << " (ves --help)\n";
     return kBadInput;
   }
-  return result;
+  return checkedStandardOutput(result);
 }

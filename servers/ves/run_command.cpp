@@ -11,8 +11,7 @@
 #include "cli_checks.h"
 #include "commands.h"
 #include "frame_folder.h"
-#include "output_file.h"
-#include "output_path.h"
+#include "own_outputs.h"
 #include "ves/open/scenario_loader.h"
 #include "ves/plugin/checkpoint.h"
 #include "ves/plugin/run.h"
@@ -80,7 +79,7 @@ render::RenderSettings renderOptions(const RunArgs& a, const open::Scenario& sce
 }
 
 void writePlacements(std::ostream& out, const core::EventLog& log) {
-  out << "frame,agent,block,cell_x,cell_y\n";
+  out << kPlacementsHeader << '\n';
   for (const core::Event& e : log.events())
     if (e.kind == "attach") out << e.frame << ',' << e.agent << ',' << e.entity << ',' << e.cellX << ',' << e.cellY << '\n';
 }
@@ -134,18 +133,19 @@ int run(CliContext& ctx, const RunArgs& a) {
     throw open::DocumentError("--camera " + a.camera.value_or("(the scenario's)"), "there are only " + std::to_string(sim.agents().size()) + " agents");
 
   // Every output is checked before the run, so a mistake costs no simulation.
-  for (const auto& [option, file] : {std::pair{"--placements", a.placements}, {"--trace", a.trace},
-                                     {"--snapshot", a.snapshot}, {"--record", a.record}})
-    if (!file.empty()) checkOutputFile(option, file);
+  const open::OutputRules rules{a.overwrite, false};
+  std::optional<open::OutputStream> placements, trace;
+  std::optional<open::OutputTarget> snapshot, record;
+  if (!a.placements.empty()) placements.emplace("--placements", a.placements, open::firstLineIs(kPlacementsHeader), rules);
+  if (!a.trace.empty()) trace.emplace("--trace", a.trace, open::firstLineIs(kTraceHeader), rules);
+  if (!a.snapshot.empty()) snapshot.emplace("--snapshot", a.snapshot, ownPng(), rules);
+  if (!a.record.empty()) record.emplace("--record", a.record, ownVideo(), open::OutputRules{a.overwrite, true});
   std::optional<FrameFolder> frames;
   if (!a.framesDir.empty()) frames.emplace(a.framesDir, a.overwrite);
-  std::optional<OutputFile> placements, trace;
-  if (!a.placements.empty()) placements.emplace(a.placements);
   plugin::RunOptions opt;
   opt.framesMax = scenario.run.framesMax;
-  if (!a.trace.empty()) {
-    trace.emplace(a.trace);
-    trace->stream() << "frame,agent,x,y,mode,holding\n" << std::setprecision(9);
+  if (trace) {
+    trace->stream() << kTraceHeader << '\n' << std::setprecision(9);
     opt.afterFrame = [&trace, every = a.traceEvery](const plugin::Simulation& s) {
       if (s.frame() % every) return;
       for (const plugin::Agent& ag : s.agents()) {
@@ -168,20 +168,36 @@ int run(CliContext& ctx, const RunArgs& a) {
   std::unique_ptr<render::VideoEncoder> video;
   if (look) {
     renderer = std::make_unique<render::Renderer>(*look);
-    if (!a.record.empty()) video = std::make_unique<render::VideoEncoder>(a.record, look->width, look->height, a.fps);
+    if (record) video = std::make_unique<render::VideoEncoder>(record->writePath(), look->width, look->height, a.fps);
     auto before = opt.afterFrame;
     opt.afterFrame = [&, before](const plugin::Simulation& s) {
       if (before) before(s);
       if (s.frame() % every != 0 || (!video && !frames)) return;
       const render::Image& img = renderer->render(s);
-      if (video) video->add(img);
-      if (frames) render::writePng(img, frames->next(s.frame()));
+      if (video) {
+        try {
+          video->add(img);
+        } catch (const std::runtime_error& e) {
+          throw std::runtime_error(record->where() + ": " + e.what());
+        }
+      }
+      if (frames) frames->write(s.frame(), render::encodePng(img));
     };
   }
   open::Result r = plugin::runToEnd(sim, opt);
   if (renderer) {
-    if (!a.snapshot.empty()) render::writePng(renderer->render(sim), a.snapshot);
-    if (video) video->finish();
+    if (snapshot) {
+      const std::vector<std::uint8_t> png = render::encodePng(renderer->render(sim));
+      open::writeWhole(*snapshot, {reinterpret_cast<const char*>(png.data()), png.size()});
+    }
+    if (video) {
+      try {
+        video->finish();
+      } catch (const std::runtime_error& e) {
+        throw std::runtime_error(record->where() + ": " + e.what());
+      }
+      record->commit();
+    }
     if (frames) frames->commit();
   }
   if (placements) {
@@ -239,7 +255,7 @@ void addRunCommand(CLI::App& app, CliContext& ctx, int& result) {
   cmd->add_option("--restore", a->restore, "start from this checkpoint (of the same scenario and --set values) instead of frame 0");
   cmd->add_option("--snapshot", a->snapshot, "write the final frame as a PNG (off-screen, no display needed)");
   cmd->add_option("--frames", a->framesDir, "write a PNG every K frames into this new or empty folder");
-  cmd->add_flag("--overwrite", a->overwrite, "--frames may name a folder with files in it; only its frame-*.png are replaced");
+  cmd->add_flag("--overwrite", a->overwrite, "replace output files VES did not write; --frames may name a folder with files in it (only its frame-*.png are replaced)");
   cmd->add_option("--record", a->record, "write an H.264 video (MP4) of every K-th frame");
   cmd->add_option("--every", a->every, "render every K frames for --frames/--record")->check(wholeAtLeast(1));
   cmd->add_option("--fps", a->fps, "frame rate of the video")->check(wholeBetween(1, 240));

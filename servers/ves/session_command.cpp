@@ -7,6 +7,8 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <chrono>
+#include <deque>
 #include <fstream>
 #include <optional>
 #include <iostream>
@@ -23,6 +25,30 @@
 #include "ves/plugin/simulation.h"
 
 namespace ves::cli {
+namespace {
+
+std::string exitText(int status) {
+  if (WIFSIGNALED(status)) return "signal " + std::to_string(WTERMSIG(status));
+  return "exit " + std::to_string(WEXITSTATUS(status));
+}
+
+// A dead explorer is restarted, but not for ever: one that dies again and
+// again (a world that crashes it at once) ends the session with the reason.
+class ExplorerRestarts {
+ public:
+  static constexpr int kMostPerMinute = 5;
+  std::string allow(std::chrono::steady_clock::time_point now, const std::string& how) {
+    while (!times_.empty() && now - times_.front() > std::chrono::minutes(1)) times_.pop_front();
+    times_.push_back(now);
+    if (static_cast<int>(times_.size()) <= kMostPerMinute) return "";
+    return "the explorer died " + std::to_string(times_.size()) + " times within a minute (last: " + how + ")";
+  }
+
+ private:
+  std::deque<std::chrono::steady_clock::time_point> times_;
+};
+
+}  // namespace
 
 void addSessionCommand(CLI::App& app, CliContext& ctx, int& result) {
   auto scenario = std::make_shared<std::string>();
@@ -66,6 +92,7 @@ void addSessionCommand(CLI::App& app, CliContext& ctx, int& result) {
         names.reset();
       };
       std::vector<std::string> registry;  // servers also register here, when asked
+      std::vector<std::string> explorerArgs;
       try {
         if (*namingStart) {
           if (naming->empty()) *naming = "corbaname::" + *listen + ":" + std::to_string(*base + 3);
@@ -76,7 +103,8 @@ void addSessionCommand(CLI::App& app, CliContext& ctx, int& result) {
           args.insert(args.end(), registry.begin(), registry.end());
           return args;
         };
-        explorer = spawn(bin + "/ves-explorer", with({"--port", std::to_string(*base + 1), "--listen", *listen}), 20000);
+        explorerArgs = with({"--port", std::to_string(*base + 1), "--listen", *listen});
+        explorer = spawn(bin + "/ves-explorer", explorerArgs, 20000);
         engine = spawn(bin + "/ves-ce", with({"--port", std::to_string(*base + 2), "--listen", *listen, "--db", *db}), 20000);
         unit = spawn(bin + "/ves-unit", {"--ce", engine.address, "--listen", *listen}, 20000);
         conductor = spawn(bin + "/ves-conductor", with({"--port", std::to_string(*base), "--listen", *listen, "--explorer",
@@ -98,7 +126,9 @@ void addSessionCommand(CLI::App& app, CliContext& ctx, int& result) {
                 << engine.address << "\nconductor-pid " << conductor.pid << "\nexplorer-pid " << explorer.pid
                 << "\nengine-pid " << engine.pid << "\nunit-pid " << unit.pid << "\nsession ready" << std::endl;
       int sig = 0;
-      while (sigwait(&set, &sig) == 0) {
+      std::string ended;  // why the session ended by itself
+      ExplorerRestarts restarts;
+      while (ended.empty() && sigwait(&set, &sig) == 0) {
         if (sig != SIGCHLD) break;
         // A server died: the session goes on (the conductor reports it), unless it was the conductor.
         int status = 0;
@@ -106,10 +136,27 @@ void addSessionCommand(CLI::App& app, CliContext& ctx, int& result) {
           conductor.pid = -1;
           break;
         }
-        for (Child* c : {&explorer, &engine, &unit})
+        for (Child* c : {&engine, &unit})
           if (c->pid > 0 && waitpid(c->pid, &status, WNOHANG) == c->pid) c->pid = -1;
+        if (explorer.pid > 0 && waitpid(explorer.pid, &status, WNOHANG) == explorer.pid) {
+          // The world's server comes back on its port; the conductor gives it
+          // the scenario and the values set since, and tells its clients.
+          explorer.pid = -1;
+          ended = restarts.allow(std::chrono::steady_clock::now(), exitText(status));
+          if (!ended.empty()) break;
+          try {
+            explorer = spawn(bin + "/ves-explorer", explorerArgs, 20000);
+            std::cout << "explorer-restarted-pid " << explorer.pid << std::endl;
+          } catch (const std::exception& e) {
+            ended = std::string("the explorer died and could not be restarted: ") + e.what();
+          }
+        }
       }
       stopAll();
+      if (!ended.empty()) {
+        std::cerr << "ves: session ended: " << ended << "\n";
+        return kFailure;
+      }
       std::cout << "session stopped" << std::endl;
       return kOk;
     });

@@ -16,7 +16,7 @@
 #include "cli_checks.h"
 #include "../unit_options.h"
 #include "commands.h"
-#include "output_file.h"
+#include "ves/open/output_target.h"
 #include "slurm_job.h"
 #include "sweep_progress.h"
 #include "ves/corba/orb.h"
@@ -53,16 +53,14 @@ fs::path writeBatchScript(const SweepArgs& a, const open::Sweep& spec, const std
   r.sbatchArgs = a.sbatchArgs;
   r.outputDir = fs::path(db).parent_path();
   const fs::path script = fs::path(db).replace_extension(".slurm.sh");
-  std::error_code ec;
-  if (fs::exists(script, ec)) {
-    std::ifstream in(script);
+  auto ours = [](const fs::path& p) {
+    std::ifstream in(p);
     std::string first, second;
     std::getline(in, first);
     std::getline(in, second);
-    if (second.rfind("# Written by ves sweep --slurm", 0) != 0)
-      throw open::DocumentError(script.string(), "exists and was not written by ves sweep --slurm; move it away");
-  }
-  OutputFile out(script);
+    return second.rfind("# Written by ves sweep --slurm", 0) == 0;
+  };
+  open::OutputStream out("--slurm", script, ours);
   out.stream() << batchScript(r, binDir() + "/ves-unit");
   out.commit();
   fs::permissions(script, fs::perms::owner_exec | fs::perms::group_exec, fs::perm_options::add);

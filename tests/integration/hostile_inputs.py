@@ -87,6 +87,10 @@ DOCUMENTS = [
     (variant("duplicate-label.xml", '<sensor label="site"', '<sensor label="block"'), r"duplicate sensor label 'block'"),
     (variant("unknown-param.xml", 'repulsion="1"', 'repulsion="1" warp="9"'), r"no parameter 'warp'"),
     (variant("frames-max-zero.xml", 'frames-max="200000"', 'frames-max="0"'), r"frames-max"),
+    (variant("phase-huge.xml", 'rays="18" range="72.12"', 'rays="18" range="72.12" phase="1e16"'), r"parameter 'phase' must be <= 360"),
+    (variant("agents-vast.xml", '<agents count="24" size="1"', '<agents count="24" size="100"'), r"agents of size 100 do not fit"),
+    (variant("speed-absurd.xml", 'speed="4"', 'speed="1e308"'), r"parameter 'speed' must be <="),
+    (variant("timestep-huge.xml", 'timestep="0.016666666666666666"', 'timestep="1e6"'), r"timestep.*at most 0.25"),
     (doc("empty-sweep.xml", f"<sweep name='s' scenario='{scenario}' database='s.sqlite'><axis path='agents.count'/></sweep>"), r": "),
     (doc("sweep-bad-path.xml", f"<sweep name='s' scenario='{scenario}' database='s.sqlite'><axis path='agents.cnt' from='1' to='2'/></sweep>"), r"agents.cnt"),
     (doc("sweep-backwards.xml", f"<sweep name='s' scenario='{scenario}' database='s.sqlite'><axis path='agents.count' from='9' to='2'/></sweep>"), r": "),
@@ -164,6 +168,27 @@ CASES = [
     (["bench", "frames", "--agents", "0"], r"--agents: must be from 1 to 100000"),
     (["bench", "frames", "--frames", "-1"], r"--frames: must be at least 1"),
     (["unit", "--bogus"], r"--bogus"),
+    # Schema-valid values that once crashed the simulator (exit 139) or ran meaninglessly.
+    (["run", good, "--set", "agents.sensor[obstacle].phase=1e16"], r"parameter 'phase' must be <= 360, got 1e16"),
+    (["run", good, "--set", "world.wall-margin=1e300"], r"parameter 'wall-margin' must be <="),
+    (["run", good, "--set", "world.wall-margin=30"], r"wall-margin 30 leaves no room"),
+    (["run", good, "--set", "run.timestep=1e40"], r"--set run.timestep=1e40: attribute 'timestep' of <run> must be at most 0.25"),
+    (["run", good, "--set", "run.timestep=1e6"], r"timestep.*at most 0.25"),
+    (["run", good, "--set", "run.timestep=1e-9"], r"timestep.*at least 0.0001"),
+    (["run", good, "--set", "agents.size=1e20"], r"attribute 'size' of <agents> must be at most 1000"),
+    (["run", good, "--set", "agents.size=100"], r"agents of size 100 do not fit this world"),
+    (["run", good, "--set", "agents.mass=1e300"], r"mass"),
+    (["run", good, "--set", "agents.controller.speed=1e308"], r"parameter 'speed' must be <="),
+    (["run", good, "--set", "agents.controller.speed=1e6"], r"parameter 'speed' 1e\+06 ft/s moves an agent .* more than half its size"),
+    (["run", good, "--set", "agents.sensor[block].range=1e300"], r"range"),
+    # Outputs over a user's own file: refused unless --overwrite.
+    (["run", good, "--frames-max", "5", "--placements", "results.csv"], r"--placements results.csv: exists and was not written by VES; add --overwrite"),
+    (["run", good, "--frames-max", "5", "--trace", "results.csv"], r"--trace results.csv: exists and was not written by VES"),
+    (["run", good, "--frames-max", "5", "--snapshot", "results.csv"], r"--snapshot results.csv: exists and was not written by VES"),
+    (["run", good, "--frames-max", "5", "--record", "results.csv"], r"--record results.csv: exists and was not written by VES"),
+    (["run", good, "--frames-max", "5", "--record", "/dev/null"], r"--record /dev/null: is a device; this output needs a regular file"),
+    (["ctl", "save", "results.csv"], r"save results.csv: exists and was not written by VES"),
+    (["ctl", "frame", "results.csv"], r"frame results.csv: exists and was not written by VES"),
 ]
 for path, pattern in DOCUMENTS:
     CASES.append((["validate", path], pattern))

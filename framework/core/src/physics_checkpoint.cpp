@@ -165,6 +165,11 @@ bool finite(const btManifoldPoint& p) {
          std::isfinite(p.m_appliedImpulseLateral2) && std::isfinite(p.m_contactCFM) && std::isfinite(p.m_contactERP);
 }
 
+// What a body of any world VES builds can reach (worlds are at most 4,000
+// units across): beyond it a crafted state would make Bullet's arithmetic overflow.
+constexpr double kFarthest = 1e6;
+bool bounded(const btVector3& v) { return std::fabs(v.x()) <= kFarthest && std::fabs(v.y()) <= kFarthest && std::fabs(v.z()) <= kFarthest; }
+
 [[noreturn]] void inconsistent(const char* what) { throw std::runtime_error(std::string("the physics state ") + what); }
 
 }  // namespace
@@ -200,6 +205,8 @@ void Physics::loadState(const std::string& bytes) {
     if (!finite(s.t) || !finite(s.ti) || !finite(s.tensorAt) || !finite(s.v) || !finite(s.w) || !finite(s.vi) || !finite(s.wi) ||
         !std::isfinite(s.deactivation) || !std::isfinite(s.hit))
       inconsistent("has a body with an impossible pose or velocity");
+    if (!bounded(s.t.getOrigin()) || !bounded(s.ti.getOrigin()) || !bounded(s.v) || !bounded(s.w) || !bounded(s.vi) || !bounded(s.wi))
+      inconsistent("has a body beyond any world's reach or moving impossibly fast");
     // Bodies only ever become static (attached), never the other way.
     if (m.bodies[i]->isStaticObject() && !s.isStatic) inconsistent("makes a static body move");
   }

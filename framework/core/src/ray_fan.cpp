@@ -404,7 +404,7 @@ void RayGrid::castRing(const EntityStore& store, Vec2 o, const RayRing& ring, do
     rays[k] = Ray{o.x, o.y, dirs[k].x, dirs[k].y, inverses[k].x, inverses[k].y};
   const AngularView& v = viewFrom(store, o, height, maxDistance, ignore);
   const float reach = reachesAll(maxDistance) ? std::numeric_limits<float>::infinity() : static_cast<float>(maxDistance);
-  const double base = ring.phase() - kTwoPi * floorInt(ring.phase() * (1 / kTwoPi));  // in [0, 2pi)
+  const double base = turnOf(ring.phase());
   RangeBuffer r(v.count);
   ringRanges(v.from.data(), v.width.data(), v.nearest.data(), v.count, static_cast<float>(base),
              static_cast<float>(n / kTwoPi), reach, n, r.k0, r.k1);
@@ -446,7 +446,7 @@ void RayGrid::castFan(const EntityStore& store, Vec2 o, double angle, double ste
   }
   const AngularView& v = viewFrom(store, o, height, maxDistance, ignore);
   const float reach = reachesAll(maxDistance) ? std::numeric_limits<float>::infinity() : static_cast<float>(maxDistance);
-  const double start = angle - kTwoPi * floorInt(angle * (1 / kTwoPi));  // in [0, 2pi)
+  const double start = turnOf(angle);
   RangeBuffer r(v.count);
   fanRanges(v.from.data(), v.width.data(), v.nearest.data(), v.count, static_cast<float>(start),
             static_cast<float>(1 / step), static_cast<float>(step * (count - 1)), reach, count, r.k0, r.k1);

@@ -29,6 +29,18 @@ inline int floorInt(double x) {
   return i - (x < i);
 }
 
+// An angle in [0, 2pi). Beyond what an int holds the quotient's conversion
+// would be undefined (a phase of 1e16 rad gave ray indices past the ring), so
+// such angles take the exact, slower fmod; the usual ones keep the formula
+// every recorded result was made with.
+inline double turnOf(double a) {
+  constexpr double kTwoPi = 6.283185307179586476925286766559;
+  if (std::fabs(a) < 1e9) return a - kTwoPi * floorInt(a * (1 / kTwoPi));
+  if (!std::isfinite(a)) return 0;
+  const double r = std::fmod(a, kTwoPi);
+  return r < 0 ? r + kTwoPi : r;
+}
+
 // Narrows [t0, t1] to where the ray is within [-h, h] along one axis of the
 // box's frame; false once nothing is left. inv = 1/d (unused when d is 0).
 inline bool clipSlab(double o, double d, double inv, double h, double& t0, double& t1) {

@@ -214,7 +214,18 @@ void World::loadState(const std::string& bytes) {
   entities.reserve(entities_.size());
   for (EntityId id = 0; id < entities_.size(); ++id) {
     entities.push_back(getEntity(r));
-    if (entities.back().body != entities_[id].body) throw std::runtime_error("the saved world's entities do not match this scenario's");
+    const Entity& e = entities.back();
+    const Footprint &f = e.box, &built = entities_[id].box;
+    if (e.body != entities_[id].body) throw std::runtime_error("the saved world's entities do not match this scenario's");
+    // Sizes never change once built, and nothing lies far outside the world:
+    // a crafted state with a body a million feet wide would pass every other check.
+    if (f.hx != built.hx || f.hy != built.hy || std::fabs((f.z1 - f.z0) - (built.z1 - built.z0)) > 1e-9 * (1 + built.z1 - built.z0) ||
+        f.round != built.round)
+      throw std::runtime_error("the saved world has entity " + std::to_string(id) + " of another size than this scenario builds");
+    const double reachX = config_.maxX - config_.minX, reachY = config_.maxY - config_.minY;
+    if (f.x < config_.minX - reachX || f.x > config_.maxX + reachX || f.y < config_.minY - reachY || f.y > config_.maxY + reachY ||
+        std::fabs(f.z0) > reachX + reachY || std::fabs(f.cosYaw * f.cosYaw + f.sinYaw * f.sinYaw - 1) > 1e-6)
+      throw std::runtime_error("the saved world has entity " + std::to_string(id) + " in an impossible place");
   }
   const auto dynamicCount = r.get<std::uint32_t>();
   if (dynamicCount > entities_.size() || !r.canHold(dynamicCount, sizeof(EntityId)))

@@ -297,9 +297,9 @@ Element DocumentReader::readFile(const std::filesystem::path& file, std::string_
   if (std::filesystem::is_directory(file, ec)) throw DocumentError(name, "is a directory, not a document");
   auto size = std::filesystem::file_size(file, ec);
   if (ec) throw DocumentError(name, "cannot read: " + ec.message());
-  if (size > sizeLimit_)
+  if (size > sizeLimitFor(expectedRoot))
     throw DocumentError(name, "document is " + std::to_string(size) + " bytes, over the limit of " +
-                                  std::to_string(sizeLimit_) + " bytes; refused before parsing");
+                                  std::to_string(sizeLimitFor(expectedRoot)) + " bytes; refused before parsing");
   std::ifstream in(file, std::ios::binary);
   if (!in) throw DocumentError(name, "cannot open for reading");
   std::string text(size, '\0');
@@ -310,9 +310,9 @@ Element DocumentReader::readFile(const std::filesystem::path& file, std::string_
 Element DocumentReader::readString(std::string_view text, std::string_view sourceName,
                                    std::string_view expectedRoot) const {
   const std::string source(sourceName);
-  if (text.size() > sizeLimit_)
+  if (text.size() > sizeLimitFor(expectedRoot))
     throw DocumentError(source, "document is " + std::to_string(text.size()) + " bytes, over the limit of " +
-                                    std::to_string(sizeLimit_) + " bytes; refused before parsing");
+                                    std::to_string(sizeLimitFor(expectedRoot)) + " bytes; refused before parsing");
   if (text.find_first_not_of(" \t\r\n") == std::string_view::npos)
     throw DocumentError(source, 1, 1, "document is empty");
   if (auto nul = text.find('\0'); nul != std::string_view::npos) {

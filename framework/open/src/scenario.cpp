@@ -119,6 +119,7 @@ Scenario Scenario::fromElement(const Element& root) {
     } else if (c.name == "world") {
       s.world = pluginUse(c);
     } else if (c.name == "agents") {
+      s.agents.origin = originOf(c);
       s.agents.count = static_cast<int>(intAttr(c, "count", 1));
       s.agents.size = realAttr(c, "size", 1.0);
       s.agents.mass = realAttr(c, "mass", 1.0);

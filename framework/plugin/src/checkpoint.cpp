@@ -1,9 +1,12 @@
 #include "ves/plugin/checkpoint.h"
 
 #include <array>
+#include <cmath>
+#include <optional>
 #include <stdexcept>
 
 #include "ves/core/rng.h"
+#include "ves/open/value_text.h"
 #include "ves/open/xml_writer.h"
 #include "ves/plugin/abi.h"
 #include "ves/plugin/agent.h"
@@ -169,15 +172,25 @@ void restoreCheckpoint(Simulation& sim, const open::Element& doc) {
   sim.world().loadState(bytes);
   if (std::to_string(sim.frame()) != doc.attributeOr("frame", ""))
     throw std::runtime_error("the checkpoint's frame does not match its kernel state");
+  if (sim.frame() > sim.scenario().run.framesMax)
+    throw std::runtime_error("the checkpoint's frame " + std::to_string(sim.frame()) + " is beyond the scenario's frame limit (" +
+                             std::to_string(sim.scenario().run.framesMax) + ")");
   std::vector<std::uint8_t> spinning = sim.spinning();
   std::size_t agentsSeen = 0;
   for (const open::Element* e : doc.childrenNamed("agent")) {
-    const int i = std::stoi(e->attributeOr("index", "-1"));
-    if (i < 0 || i >= static_cast<int>(sim.agents().size())) throw std::runtime_error("the checkpoint names agent " + std::to_string(i) + ", which does not exist");
+    const std::string index = e->attributeOr("index", "");
+    const std::optional<std::int64_t> parsed = open::toInteger(index);
+    if (!parsed || *parsed < 0 || *parsed >= static_cast<std::int64_t>(sim.agents().size()))
+      throw std::runtime_error("the checkpoint names agent '" + index + "', which does not exist (there are " +
+                               std::to_string(sim.agents().size()) + ")");
+    const int i = static_cast<int>(*parsed);
     Agent& a = sim.agents()[static_cast<std::size_t>(i)];
     a.mode = e->attributeOr("mode", "");
     a.command.velocity = {parseExactReal("vx", e->attributeOr("vx", "")), parseExactReal("vy", e->attributeOr("vy", ""))};
     a.command.spin = parseExactReal("spin", e->attributeOr("spin", ""));
+    for (double v : {a.command.velocity.x, a.command.velocity.y, a.command.spin})
+      if (!std::isfinite(v) || std::fabs(v) > 1e6)
+        throw std::runtime_error("the checkpoint gives agent " + index + " an impossible command");
     spinning[static_cast<std::size_t>(i)] = e->attributeOr("spinning", "0") == "1";
     ++agentsSeen;
   }

@@ -18,6 +18,8 @@ std::string_view typeName(ParamType t) {
   return "?";
 }
 
+bool isSpeedUnit(std::string_view unit) { return unit == "ft/s" || unit == "m/s" || unit == "world units/s"; }
+
 namespace {
 
 std::string known(const std::vector<ParamSpec>& specs) {
@@ -118,6 +120,15 @@ using plugin::ParamType;
 
 ParamSpec real(std::string name, double def, std::string unit, std::string doc, std::optional<double> min,
                std::optional<double> max) {
+  // No real parameter is unbounded: an angle in degrees lies within a turn
+  // either way, anything else within plugin::kLargestReal (a phase of 1e16 or
+  // a margin of 1e300 passed the schema and broke the world's arithmetic).
+  if (unit == "deg") {
+    if (!min) min = -360.0;
+    if (!max) max = 360.0;
+  }
+  if (!min) min = -plugin::kLargestReal;
+  if (!max) max = plugin::kLargestReal;
   return {std::move(name), ParamType::real, open::formatDouble(def), std::move(unit), std::move(doc), min, max, {}};
 }
 ParamSpec integer(std::string name, std::int64_t def, std::string doc, std::optional<double> min,

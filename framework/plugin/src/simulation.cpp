@@ -1,6 +1,7 @@
 #include "ves/plugin/simulation.h"
 
 #include "fault_schedule.h"
+#include "world_limits.h"
 
 #include <tbb/blocked_range.h>
 #include <tbb/global_control.h>
@@ -163,7 +164,11 @@ Simulation::Simulation(const open::Scenario& scenario, const Registry& registry)
       throw open::DocumentError(s.origin.source, s.origin.line, s.origin.column, "duplicate sensor label '" + s.label + "'");
     base.sensors.push_back(checked<Sensor>(registry, Kind::sensor, s));
   }
-  base.controller = checked<Controller>(registry, Kind::controller, scenario_.agents.controller);
+  auto speedsChecked = [this](Prepared p) {
+    checkSpeeds(p.info->params, p.params, *p.use, describe(*p.use), scenario_);
+    return p;
+  };
+  base.controller = speedsChecked(checked<Controller>(registry, Kind::controller, scenario_.agents.controller));
   if (scenario_.agents.avoidance) base.avoidance = checked<Avoidance>(registry, Kind::avoidance, *scenario_.agents.avoidance);
 
   // Agents that <vary> get their own checked copies, one per distinct set of
@@ -204,7 +209,7 @@ Simulation::Simulation(const open::Scenario& scenario, const Registry& registry)
         };
         auto made = std::make_unique<PluginSet>();
         for (const open::PluginUse& s : scenario_.agents.sensors) made->sensors.push_back(checked<Sensor>(registry, Kind::sensor, variant(s)));
-        made->controller = checked<Controller>(registry, Kind::controller, variant(scenario_.agents.controller));
+        made->controller = speedsChecked(checked<Controller>(registry, Kind::controller, variant(scenario_.agents.controller)));
         if (scenario_.agents.avoidance) made->avoidance = checked<Avoidance>(registry, Kind::avoidance, variant(*scenario_.agents.avoidance));
         sets_.push_back(std::move(made));
       }
@@ -228,6 +233,7 @@ Simulation::Simulation(const open::Scenario& scenario, const Registry& registry)
   config.timestep = scenario_.run.timestep;
   config.broadphase = scenario_.run.broadphase == "dynamic-tree" ? core::Broadphase::dynamicTree : core::Broadphase::sized;
   config.physicsRegions = scenario_.run.physicsRegions;
+  checkAgentsFit(scenario_, config);
   if (config.bodies > core::WorldConfig::kMaxBodies)
     throw open::DocumentError(scenario_.world.origin.source, scenario_.world.origin.line, scenario_.world.origin.column,
                               "this world would hold " + std::to_string(config.bodies) + " bodies; VES supports at most " +

@@ -18,6 +18,7 @@
 #include "ves/construction/structure.h"
 #include "ves/open/document_error.h"
 #include "ves/open/install_layout.h"
+#include "ves/open/xml_writer.h"
 #include "ves/plugin/plugin_state.h"
 #include "ves/plugin/arena.h"
 #include "ves/plugin/register.h"
@@ -129,6 +130,13 @@ class ConstructionWorld final : public plugin::WorldPlugin, public vc::Site {
         throw fail("shape cell " + vc::cellText(c) + " lies outside the arena or against its wall");
     }
 
+    if (2 * wallMargin_ + spacing_ > std::min(width_, depth_)) {
+      const open::Origin& w = s.world.origin;
+      throw open::DocumentError(w.source, w.line, w.column,
+                                "world (construction): wall-margin " + open::formatDouble(wallMargin_) +
+                                    " leaves no room to place blocks and agents in a " + open::formatDouble(width_) + " x " +
+                                    open::formatDouble(depth_) + " arena");
+    }
     core::WorldConfig c = plugin::arenaConfig(arena(), cellSize_, s.world.origin);
     // ground, four walls, the seed and the free blocks, the agents
     c.bodies = 5 + 1 + static_cast<std::size_t>(blocks.count) + static_cast<std::size_t>(s.agents.count);

@@ -15,6 +15,9 @@ namespace ves::open {
 class DocumentReader {
  public:
   static constexpr std::size_t kDefaultSizeLimit = 8u << 20;  // 8 MiB
+  // A checkpoint grows with its world (~14 kB an agent; checkpoints are for
+  // worlds of up to 8,192 bodies): large enough for any of them.
+  static constexpr std::size_t kCheckpointSizeLimit = 256u << 20;
 
   // schemaFile is the root schema (ves.xsd) that includes all document types.
   explicit DocumentReader(const std::filesystem::path& schemaFile,
@@ -29,6 +32,10 @@ class DocumentReader {
                      std::string_view expectedRoot = {}) const;
 
   std::size_t sizeLimit() const { return sizeLimit_; }
+  // The limit for a document of this root (checkpoints may be larger).
+  std::size_t sizeLimitFor(std::string_view root) const {
+    return root == "checkpoint" && sizeLimit_ == kDefaultSizeLimit ? kCheckpointSizeLimit : sizeLimit_;
+  }
 
  private:
   struct Impl;

@@ -60,6 +60,7 @@ struct AgentSettings {
   std::optional<PluginUse> avoidance;
   std::vector<PluginUse> sensors;
   std::vector<AgentVariation> variations;  // in document order; later ones win
+  Origin origin;  // the <agents> element
   bool operator==(const AgentSettings&) const = default;
 };
 

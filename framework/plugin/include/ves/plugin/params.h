@@ -14,6 +14,12 @@
 namespace ves::plugin {
 
 enum class ParamType { real, integer, boolean, text };
+
+// The largest magnitude a real parameter declared without limits may take.
+inline constexpr double kLargestReal = 1e6;
+// Units that are a length per second: Simulation refuses a value that moves
+// an agent more than half its size in one step (Bullet would let it tunnel).
+bool isSpeedUnit(std::string_view unit);
 std::string_view typeName(ParamType t);
 
 struct ParamSpec {
@@ -47,7 +53,8 @@ class Params {
 
 }  // namespace ves::plugin
 
-// Declaration helpers used inside VES_PLUGIN(...).
+// Declaration helpers used inside VES_PLUGIN(...). A real declared without
+// limits gets [-360, 360] for unit "deg", else [-kLargestReal, kLargestReal].
 namespace ves::param {
 plugin::ParamSpec real(std::string name, double def, std::string unit, std::string doc,
                        std::optional<double> min = std::nullopt, std::optional<double> max = std::nullopt);

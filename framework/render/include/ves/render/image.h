@@ -1,6 +1,5 @@
 #pragma once
 #include <cstdint>
-#include <filesystem>
 #include <vector>
 
 namespace ves::render {
@@ -15,9 +14,10 @@ struct Image {
   }
 };
 
-// Writes a PNG; throws std::runtime_error naming the file on failure.
-void writePng(const Image& image, const std::filesystem::path& file);
-// The same PNG, in memory.
+// A PNG in memory, with a text chunk "Software: VES" so VES recognises its
+// own pictures (open::OutputTarget writes them).
+inline constexpr const char* kPngSoftwareKey = "Software";
+inline constexpr const char* kPngSoftwareValue = "VES";
 std::vector<std::uint8_t> encodePng(const Image& image);
 
 }  // namespace ves::render

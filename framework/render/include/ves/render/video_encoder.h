@@ -1,6 +1,7 @@
 #pragma once
-// H.264 video from rendered frames, through an ffmpeg process fed raw pixels.
-// The file appears only when finish() succeeds.
+// H.264 video from rendered frames, through an ffmpeg process fed raw pixels,
+// written to the path given (an open::OutputTarget's staging file: the caller
+// puts it in place once finish() succeeds). The MP4 carries kVideoComment.
 #include <cstdio>
 #include <filesystem>
 
@@ -8,10 +9,12 @@
 
 namespace ves::render {
 
+inline constexpr const char* kVideoComment = "made by VES";
+
 class VideoEncoder {
  public:
   VideoEncoder(std::filesystem::path file, int width, int height, int fps);
-  ~VideoEncoder();  // abandons an unfinished video
+  ~VideoEncoder();  // stops ffmpeg; an unfinished video is the caller's to remove
   VideoEncoder(const VideoEncoder&) = delete;
   VideoEncoder& operator=(const VideoEncoder&) = delete;
 
@@ -20,7 +23,7 @@ class VideoEncoder {
   int frames() const { return frames_; }
 
  private:
-  std::filesystem::path file_, partial_;
+  std::filesystem::path file_, messages_;
   int width_, height_;
   std::FILE* pipe_ = nullptr;
   int frames_ = 0;

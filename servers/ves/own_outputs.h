@@ -1,0 +1,22 @@
+#pragma once
+// How `ves` knows its own output files, so re-running a command over them
+// replaces them while a user's file of the same name is refused.
+#include <string>
+
+#include "ves/open/output_target.h"
+#include "ves/render/image.h"
+#include "ves/render/video_encoder.h"
+
+namespace ves::cli {
+
+inline constexpr const char* kPlacementsHeader = "frame,agent,block,cell_x,cell_y";
+inline constexpr const char* kTraceHeader = "frame,agent,x,y,mode,holding";
+
+inline open::OwnFileTest ownPng() {
+  // The text chunk encodePng puts right after IHDR.
+  return open::startsWithin(std::string("tEXt") + render::kPngSoftwareKey + '\0' + render::kPngSoftwareValue, 64);
+}
+// ffmpeg writes the comment into the metadata at the end of the MP4.
+inline open::OwnFileTest ownVideo() { return open::endsWithin(render::kVideoComment, 4096); }
+
+}  // namespace ves::cli
