@@ -7,6 +7,10 @@
 
 namespace ves::servers {
 
+// Tries a run gets before the engine records it as failed (a unit that dies
+// or times out on it counts as a try).
+inline constexpr int kMaxRunAttempts = 3;
+
 struct UnitOptions {
   std::string engine = "corbaloc::127.0.0.1:17402/Engine";
   std::string listen = "127.0.0.1";

@@ -31,7 +31,11 @@ add_library(test_duplicate MODULE unit/fixtures/duplicate_plugin.cpp)
 target_link_libraries(test_duplicate PRIVATE ves_plugin_entry ves_plugin)
 set_target_properties(test_duplicate PROPERTIES PREFIX "" OUTPUT_NAME "ves-duplicate"
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/test-plugins/duplicate CXX_VISIBILITY_PRESET hidden)
-add_dependencies(plugin_test test_wrong_abi test_duplicate)
+add_library(test_crashing MODULE unit/fixtures/crashing_controller.cpp)
+target_link_libraries(test_crashing PRIVATE ves_plugin_entry ves_plugin)
+set_target_properties(test_crashing PROPERTIES PREFIX "" OUTPUT_NAME "ves-crashing"
+  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/test-plugins/crashing CXX_VISIBILITY_PRESET hidden)
+add_dependencies(plugin_test test_wrong_abi test_duplicate test_crashing)
 add_library(test_visual_hook MODULE unit/fixtures/visual_hook_plugin.cpp)
 target_link_libraries(test_visual_hook PRIVATE ves_plugin_entry ves_plugin ves_render ${OPENSCENEGRAPH_LIBRARIES})
 target_include_directories(test_visual_hook PRIVATE ${OPENSCENEGRAPH_INCLUDE_DIRS})
@@ -43,7 +47,7 @@ target_compile_definitions(plugin_test PRIVATE VES_TEST_PLUGINS="${CMAKE_BINARY_
 
 # Whole-command tests: the ves binary on real scenarios.
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
-foreach(t output_nodes session_hardening block_kinds cli_bad_input fidelity report_compare python_module web_view checkpoint thesis_matrix same_frame_attach builder_traps determinism second_scenario bad_scenarios render_outputs session_control session_naming sweeps report_numbers hostile_inputs frames_folder large_world session_rebuild thread_determinism world_scenarios)
+foreach(t output_nodes session_hardening sweep_hardening block_kinds cli_bad_input fidelity report_compare python_module web_view checkpoint thesis_matrix same_frame_attach builder_traps determinism second_scenario bad_scenarios render_outputs session_control session_naming sweeps report_numbers hostile_inputs frames_folder large_world session_rebuild thread_determinism world_scenarios)
   add_test(NAME ${t} COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/integration/${t}.py
            --ves $<TARGET_FILE:ves> --source ${PROJECT_SOURCE_DIR} --data ${CMAKE_CURRENT_SOURCE_DIR}/data)
 endforeach()

@@ -108,6 +108,8 @@ std::string SweepScheduler::status(const std::string& sweepId) {
     s.setAttribute("failed", std::to_string(j->failed));
     s.setAttribute("running", std::to_string(j->running));
     s.setAttribute("retried", std::to_string(j->retried));
+    s.setAttribute("unwritten", std::to_string(j->unwritten));
+    if (!j->writeError.empty()) s.setAttribute("write-error", j->writeError);
     s.setAttribute("elapsed", open::formatDouble(std::chrono::duration<double>(now - j->started).count()));
     s.setAttribute("database", j->store->file());
     root.children.push_back(std::move(s));
@@ -217,7 +219,8 @@ void SweepScheduler::finish(Task& task, results::RunRecord rec) {
     } else {
       std::lock_guard<std::mutex> l(m_);
       --j.running;
-      ++j.failed;  // counted, though the database could not take it
+      ++j.unwritten;  // ended, but not in the database: the summary says so
+      j.writeError = e.what();
     }
     return;
   }

@@ -16,6 +16,7 @@
 #include <thread>
 #include <vector>
 
+#include "../unit_options.h"
 #include "result_store.h"
 #include "ves/corba/notifier.h"
 #include "ves/open/document_reader.h"
@@ -26,7 +27,7 @@ namespace ves::servers {
 
 class SweepScheduler {
  public:
-  static constexpr int kMaxAttempts = 3;
+  static constexpr int kMaxAttempts = kMaxRunAttempts;
 
   SweepScheduler(const open::DocumentReader& reader, const plugin::Registry& registry, corba::Notifier& events,
          std::string defaultDatabase);
@@ -45,10 +46,13 @@ class SweepScheduler {
     open::Sweep spec;
     std::vector<open::SweepRun> runs;
     std::shared_ptr<results::ResultStore> store;
-    std::size_t done = 0, skipped = 0, failed = 0, running = 0, retried = 0;
+    // done, skipped and failed count committed runs only; unwritten ones ended
+    // but could not be committed (writeError says why).
+    std::size_t done = 0, skipped = 0, failed = 0, running = 0, retried = 0, unwritten = 0;
+    std::string writeError;
     bool cancelled = false;
     std::chrono::steady_clock::time_point started;
-    bool finished() const { return done + skipped + failed == runs.size(); }
+    bool finished() const { return done + skipped + failed + unwritten == runs.size(); }
   };
   struct Task {
     SweepJob* sweep;

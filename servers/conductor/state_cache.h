@@ -25,9 +25,23 @@ class StateCache {
     ++epoch_;
     valid_ = false;
   }
+  // A change under way (a long step) may move the world between any two
+  // answers: nothing is kept or answered from the copy until it is over.
+  void beginChange() {
+    std::lock_guard<std::mutex> l(m_);
+    ++changing_;
+    ++epoch_;
+    valid_ = false;
+  }
+  void endChange() {
+    std::lock_guard<std::mutex> l(m_);
+    --changing_;
+    ++epoch_;
+    valid_ = false;
+  }
   std::optional<std::string> get() const {
     std::lock_guard<std::mutex> l(m_);
-    if (valid_ && !running_) return text_;
+    if (valid_ && !running_ && changing_ == 0) return text_;
     return std::nullopt;
   }
   std::uint64_t epoch() const {
@@ -37,7 +51,7 @@ class StateCache {
   // Keeps text if nothing changed since epochAtRequest was read.
   void put(std::uint64_t epochAtRequest, std::string text) {
     std::lock_guard<std::mutex> l(m_);
-    if (running_ || epoch_ != epochAtRequest) return;
+    if (running_ || changing_ > 0 || epoch_ != epochAtRequest) return;
     text_ = std::move(text);
     valid_ = true;
   }
@@ -46,14 +60,15 @@ class StateCache {
   mutable std::mutex m_;
   std::uint64_t epoch_ = 0;
   bool valid_ = false, running_ = false;
+  int changing_ = 0;  // changes being forwarded now
   std::string text_;
 };
 
-// Invalidates on construction and destruction: around one forwarded change.
+// Around one forwarded change: no copy is kept while it is under way.
 class Changing {
  public:
-  explicit Changing(StateCache& c) : c_(c) { c_.invalidate(); }
-  ~Changing() { c_.invalidate(); }
+  explicit Changing(StateCache& c) : c_(c) { c_.beginChange(); }
+  ~Changing() { c_.endChange(); }
   Changing(const Changing&) = delete;
   Changing& operator=(const Changing&) = delete;
 

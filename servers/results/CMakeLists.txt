@@ -1,5 +1,5 @@
 find_package(SQLite3 REQUIRED)
-add_library(ves_results STATIC database.cpp result_store.cpp)
+add_library(ves_results STATIC database.cpp database_check.cpp result_store.cpp)
 target_include_directories(ves_results PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ves_results PUBLIC SQLite::SQLite3 ves_open)
 set_target_properties(ves_results PROPERTIES POSITION_INDEPENDENT_CODE ON)

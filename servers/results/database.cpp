@@ -2,14 +2,48 @@
 
 #include <sqlite3.h>
 
+#include <sys/statvfs.h>
+
+#include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <stdexcept>
 
 namespace ves::results {
 
+namespace {
+// On a read-only mount SQLite cannot make the -shm file a WAL database needs
+// even to be read; there the file cannot change under us, so it is opened as
+// immutable.
+bool onReadOnlyMedia(const std::string& file) {
+  const std::filesystem::path dir = std::filesystem::path(file).parent_path().empty() ? "." : std::filesystem::path(file).parent_path();
+  struct statvfs fs{};
+  return statvfs(dir.c_str(), &fs) == 0 && (fs.f_flag & ST_RDONLY);
+}
+
+std::string uriOf(const std::string& file) {
+  std::string uri = "file:";
+  for (char c : std::filesystem::absolute(file).string()) {
+    if (c == '%' || c == '?' || c == '#') {
+      char hex[4];
+      std::snprintf(hex, sizeof hex, "%%%02X", static_cast<unsigned char>(c));
+      uri += hex;
+    } else {
+      uri += c;
+    }
+  }
+  return uri + "?immutable=1";
+}
+}  // namespace
+
 Database::Database(const std::string& file, Mode mode) : file_(file) {
-  const int flags = mode == Mode::readOnly ? SQLITE_OPEN_READONLY : SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE;
-  if (sqlite3_open_v2(file.c_str(), &db_, flags | SQLITE_OPEN_NOMUTEX, nullptr) != SQLITE_OK) {
+  int flags = mode == Mode::readOnly ? SQLITE_OPEN_READONLY : SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE;
+  std::string name = file;
+  if (mode == Mode::readOnly && onReadOnlyMedia(file)) {
+    name = uriOf(file);
+    flags |= SQLITE_OPEN_URI;
+  }
+  if (sqlite3_open_v2(name.c_str(), &db_, flags | SQLITE_OPEN_NOMUTEX, nullptr) != SQLITE_OK) {
     std::string msg = db_ ? sqlite3_errmsg(db_) : "out of memory";
     sqlite3_close(db_);
     db_ = nullptr;

@@ -17,7 +17,17 @@ std::string nowUtc() {
 
 }  // namespace
 
-ResultStore::ResultStore(const std::string& file) : db_(file, Database::Mode::readWrite) {
+namespace {
+// Before SQLite opens (and would create or convert) it: a foreign or damaged
+// file is refused untouched.
+const std::string& checked(const std::string& file) {
+  checkResultsDatabase("", file, DatabaseUse::write);
+  return file;
+}
+}  // namespace
+
+ResultStore::ResultStore(const std::string& file)
+    : db_(checked(file), Database::Mode::readWrite), lock_(std::make_unique<SweepLock>(file)) {
   db_.exec("PRAGMA journal_mode=WAL");
   db_.exec("PRAGMA synchronous=NORMAL");
   db_.exec(

@@ -3,11 +3,13 @@
 // once in its own transaction (WAL), so whatever was committed survives a
 // killed engine and resuming skips exactly those runs.
 #include <cstdint>
+#include <memory>
 #include <mutex>
 #include <set>
 #include <string>
 
 #include "database.h"
+#include "database_check.h"
 #include "ves/open/result.h"
 #include "ves/open/sweep.h"
 
@@ -24,7 +26,10 @@ struct RunRecord {
 
 class ResultStore {
  public:
-  explicit ResultStore(const std::string& file);  // creates the file and schema if needed
+  // Creates the file and schema if needed; refuses (open::DocumentError) a
+  // file that is not an intact VES results database, and (std::runtime_error)
+  // one another engine is using.
+  explicit ResultStore(const std::string& file);
 
   // Records the sweep (once) and answers the runs of it already committed.
   std::set<std::size_t> begin(const open::Sweep& sweep, const std::string& sweepId, const std::string& document);
@@ -35,6 +40,7 @@ class ResultStore {
  private:
   std::mutex m_;
   Database db_;
+  std::unique_ptr<SweepLock> lock_;  // one sweep's engine at a time
 };
 
 }  // namespace ves::results

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "database.h"
+#include "database_check.h"
 #include "ves/open/document_error.h"
 
 namespace ves::cli {
@@ -12,19 +13,10 @@ using results::asDouble;
 using results::asText;
 
 SweepCells loadSweepCells(const std::string& dbPath, const std::string& sweep) {
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  if (!fs::exists(dbPath, ec)) throw open::DocumentError(dbPath, "no such database");
-  if (!fs::is_regular_file(dbPath, ec)) throw open::DocumentError(dbPath, "is not a file");
-  results::Database db(dbPath, results::Database::Mode::readOnly);
-  // A file that is not SQLite, or SQLite without VES's tables, is named as such
+  // Missing, not VES's, or damaged (SQLite's integrity check): named as such
   // instead of surfacing SQLite's words.
-  try {
-    auto tables = db.query("SELECT COUNT(*) FROM sqlite_master WHERE type = 'table' AND name IN ('sweeps', 'runs')");
-    if (std::get<std::int64_t>(tables.at(0).at(0)) != 2) throw std::runtime_error("no VES tables");
-  } catch (const std::exception&) {
-    throw open::DocumentError(dbPath, "is not a VES results database (made by ves sweep)");
-  }
+  results::checkResultsDatabase("", dbPath, results::DatabaseUse::read);
+  results::Database db(dbPath, results::Database::Mode::readOnly);
   // Which sweep: the one asked for (id or name), else the latest submitted.
   auto sweeps = db.query(
       "SELECT id, name, axes, runs, document FROM sweeps WHERE ? = '' OR id = ? OR name = ? ORDER BY submitted DESC, rowid DESC",

@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <chrono>
@@ -13,6 +14,8 @@
 #include <thread>
 
 #include "child_process.h"
+#include "database.h"
+#include "database_check.h"
 #include "cli_checks.h"
 #include "../unit_options.h"
 #include "commands.h"
@@ -79,6 +82,8 @@ SweepCounts parseCounts(const open::DocumentReader& reader, const std::string& j
   c.failed = n("failed");
   c.running = n("running");
   c.retried = n("retried");
+  c.unwritten = n("unwritten");
+  c.writeError = s->attributeOr("write-error", "");
   c.units = static_cast<std::size_t>(std::stoull(jobs.attributeOr("units", "0")));
   c.elapsed = std::stod(s->attributeOr("elapsed", "0"));
   state = s->attributeOr("state", "");
@@ -97,6 +102,10 @@ int sweep(CliContext& ctx, const SweepArgs& a) {
   plugin::checkSweep(spec, ctx.reader(), ctx.registry());
   if (a.resume && a.ce.empty() && !std::filesystem::exists(db))
     throw open::DocumentError("--resume", "there is nothing to resume: " + db + " does not exist");
+  // A database VES may not write (a missing folder, a foreign or damaged file,
+  // one another sweep is using) is refused before any server starts. An
+  // engine given with --ce checks its own files.
+  if (a.ce.empty()) results::checkResultsDatabase(a.db.empty() ? "database" : "--db", db, results::DatabaseUse::write);
   const std::string sweepXml = open::toXml(doc);
   if (a.slurm && !a.ce.empty()) throw open::DocumentError("--slurm", "starts its own engine; drop --ce");
   if (a.dryRun && !a.slurm) throw open::DocumentError("--dry-run", "goes with --slurm");
@@ -156,10 +165,17 @@ int sweep(CliContext& ctx, const SweepArgs& a) {
   CORBA::Object_var obj = orb.resolve(address);
   ::ves::Engine_var ce = ::ves::Engine::_narrow(obj);
   int code = kOk;
+  bool interrupted = false;
+  std::size_t committed = 0, total = 0;
+  std::string sweepId;
   try {
     CORBA::String_var id = ce->submit(sweepXml.c_str());
+    sweepId = id.in();
     std::cout << "sweep " << spec.name << " " << id.in() << ": " << spec.runCount() << " runs into " << db << std::endl;
     SweepProgress progress(isatty(STDERR_FILENO));
+    // Every run may crash its unit on each of its tries, and no more.
+    const std::size_t maxUnitRestarts = servers::kMaxRunAttempts * spec.runCount() + units.size();
+    std::size_t unitRestarts = 0;
     SweepCounts c;
     std::string state;
     timespec tick{0, 250'000'000};  // how often the display refreshes; signals end the wait early
@@ -175,11 +191,35 @@ int sweep(CliContext& ctx, const SweepArgs& a) {
       }
       progress.show(c, over, slurmNote);
       if (over) break;
+      // A local unit that died (a run that crashes its unit) is replaced, so
+      // the run's retries and the rest of the sweep go on: the engine records
+      // a run that failed its last try as failed, with the reason.
+      for (Child& u : units) {
+        int status = 0;
+        if (u.pid <= 0 || waitpid(u.pid, &status, WNOHANG) != u.pid) continue;
+        u.pid = -1;
+        if (unitRestarts >= maxUnitRestarts) continue;
+        ++unitRestarts;
+        try {
+          u = spawn(binDir() + "/ves-unit", {"--ce", address, "--listen", a.listen}, 20000);
+          std::cout << "unit-pid " << u.pid << std::endl;
+        } catch (const std::exception& e) {
+          std::cerr << "ves: a unit died and another could not be started: " << e.what() << "\n";
+        }
+      }
+      if (!units.empty() && std::none_of(units.begin(), units.end(), [](const Child& u) { return u.pid > 0; })) {
+        progress.show(c, true);
+        std::cerr << "ves: every unit died (" << unitRestarts << " restarted); " << (c.done + c.skipped + c.failed) << " of "
+                  << c.total << " runs are committed in " << db << "\n";
+        code = kFailure;
+        break;
+      }
       siginfo_t info;
       if (sigtimedwait(&signals, &info, &tick) > 0) {
         progress.show(c, true);
-        std::cerr << "ves: interrupted; " << (c.done + c.skipped + c.failed) << " of " << c.total
-                  << " runs are committed in " << db << "; run again with --resume to finish\n";
+        interrupted = true;  // said once the engine has stopped, from the database itself
+        committed = c.done + c.skipped + c.failed;
+        total = c.total;
         code = kFailure;
         break;
       }
@@ -188,7 +228,10 @@ int sweep(CliContext& ctx, const SweepArgs& a) {
       std::cout << "sweep " << spec.name << ": " << c.total << " runs (" << c.done << " run now, " << c.skipped
                 << " already done, " << c.failed << " failed, " << c.retried << " retried) in "
                 << formatDuration(c.elapsed) << "; results in " << db << std::endl;
-    if (c.failed) code = kFailure;
+    if (code == kOk && c.unwritten)
+      std::cerr << "ves: " << c.unwritten << " finished runs could not be written to the database (" << c.writeError
+                << "); run again with --resume once it can take them\n";
+    if (c.failed || c.unwritten) code = kFailure;
   } catch (const ::ves::Error& e) {
     stopUnits();
     stop(engine);
@@ -210,6 +253,20 @@ int sweep(CliContext& ctx, const SweepArgs& a) {
     engine.pid = -1;
   }
   stopUnits();
+  if (interrupted) {
+    // A run may be committed between the last status and the engine's stop:
+    // what the database holds is the count, when the database is here.
+    if (a.ce.empty()) {
+      try {
+        results::Database d(db, results::Database::Mode::readOnly);
+        committed = static_cast<std::size_t>(
+            std::get<std::int64_t>(d.query("SELECT COUNT(*) FROM runs WHERE sweep_id=?", {sweepId}).at(0).at(0)));
+      } catch (const std::exception&) {
+      }
+    }
+    std::cerr << "ves: interrupted; " << committed << " of " << total << " runs are committed in " << db
+              << "; run again with --resume to finish\n";
+  }
   return code;
 }
 

@@ -9,6 +9,8 @@ namespace ves::cli {
 
 struct SweepCounts {
   std::size_t total = 0, done = 0, skipped = 0, failed = 0, running = 0, retried = 0, units = 0;
+  std::size_t unwritten = 0;  // ended but not committed (writeError says why)
+  std::string writeError;
   double elapsed = 0;
 };
 

@@ -8,7 +8,9 @@ import re
 MAX_MESSAGE = 4096          # bytes of one browser message
 MAX_STEP = 100000           # frames in one step request
 SIZES = (16, 1920)          # frame width and height, pixels
-CAMERA = re.compile(r"^(top|perspective|follow(:[0-9]{1,6})?)$")
+MAX_DEPTH = 8               # nesting of a message's JSON (json.loads recurses)
+# Matched whole (fullmatch): "$" would also pass "follow:1\n".
+CAMERA = re.compile(r"top|perspective|follow(:[0-9]{1,6})?")
 
 
 class BadRequest(Exception):
@@ -48,13 +50,36 @@ def _value_for(param, value):
     return str(int(value)) if kind == "integer" else repr(float(value))
 
 
+def _depth(text):
+    """How deeply brackets nest outside strings: checked before json.loads,
+    which would raise RecursionError on thousands of '['."""
+    depth = deepest = 0
+    in_string = escaped = False
+    for ch in text:
+        if in_string:
+            escaped = not escaped and ch == "\\"
+            if ch == '"' and not escaped:
+                in_string = False
+            continue
+        if ch == '"':
+            in_string, escaped = True, False
+        elif ch in "[{":
+            depth += 1
+            deepest = max(deepest, depth)
+        elif ch in "]}":
+            depth -= 1
+    return deepest
+
+
 def parse(text, parameters):
     """A checked request: (op, args). parameters: the session's list, by path."""
     if len(text) > MAX_MESSAGE:
         raise BadRequest(f"message longer than {MAX_MESSAGE} bytes")
+    if _depth(text) > MAX_DEPTH:
+        raise BadRequest(f"message nested deeper than {MAX_DEPTH} levels")
     try:
         msg = json.loads(text)
-    except ValueError as e:
+    except (ValueError, RecursionError) as e:
         raise BadRequest(f"not JSON: {e}") from None
     if not isinstance(msg, dict) or not isinstance(msg.get("op"), str):
         raise BadRequest("expected an object with an 'op'")
@@ -70,7 +95,7 @@ def parse(text, parameters):
         return op, (path, _value_for(parameters[path], msg.get("value")))
     if op == "view":
         camera = msg.get("camera")
-        if not isinstance(camera, str) or not CAMERA.match(camera):
+        if not isinstance(camera, str) or not CAMERA.fullmatch(camera):
             raise BadRequest("view: camera must be top, perspective or follow:N")
         return op, (camera, _integer(msg, "width", *SIZES), _integer(msg, "height", *SIZES))
     raise BadRequest(f"unknown op {op[:40]!r}; known: start, pause, step, reset, set, view")

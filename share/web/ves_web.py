@@ -125,7 +125,30 @@ def same_origin(request):
     return origin is None or origin.split("://", 1)[-1] == request.host
 
 
-def make_app(link, token, fps):
+def allowed_hosts(listen, port):
+    """The Host headers a request to this server may carry: its own address
+    (and localhost on loopback), so a page of a name that someone re-pointed
+    at 127.0.0.1 (DNS rebinding) is refused. None when listening on every
+    address, where the token is the guard."""
+    if listen in ("", "0.0.0.0", "::"):
+        return None
+    names = {f"[{listen}]" if ":" in listen else listen}
+    if listen.startswith("127.") or listen == "::1":
+        names.add("localhost")
+    hosts = {f"{n}:{port}".lower() for n in names}
+    if port == 80:
+        hosts |= {n.lower() for n in names}
+    return hosts
+
+
+def make_app(link, token, fps, hosts):
+    """hosts: a set filled once the port is known (see allowed_hosts), or None."""
+    @web.middleware
+    async def check_host(request, handler):
+        if hosts.get("allowed") is not None and request.host.lower() not in hosts["allowed"]:
+            raise web.HTTPMisdirectedRequest(text=f"ves web: not a name of this server: {request.host[:80]}\n")
+        return await handler(request)
+
     async def page(request):
         if not authorised(request, token):
             raise web.HTTPForbidden(text="ves web: missing or wrong token\n")
@@ -153,7 +176,7 @@ def make_app(link, token, fps):
             await asyncio.gather(*tasks, return_exceptions=True)
         return ws
 
-    app = web.Application(client_max_size=64 * 1024)
+    app = web.Application(client_max_size=64 * 1024, middlewares=[check_host])
     app.add_routes([web.get("/", page), web.get("/ws", socket), web.static("/static", STATIC)])
     return app
 
@@ -165,7 +188,8 @@ async def serve(a):
     except ves.Error as e:
         fail(e.message)
     watcher = link.start()
-    runner = web.AppRunner(make_app(link, a.token, a.fps), access_log=None)
+    hosts = {"allowed": set()}  # nothing passes until the port is known
+    runner = web.AppRunner(make_app(link, a.token, a.fps, hosts), access_log=None)
     await runner.setup()
     site = web.TCPSite(runner, a.listen, a.port)
     try:
@@ -173,6 +197,7 @@ async def serve(a):
     except OSError as e:
         fail(f"cannot listen on {a.listen}:{a.port}: {e.strerror}")
     port = site._server.sockets[0].getsockname()[1]
+    hosts["allowed"] = allowed_hosts(a.listen, port)
     host = f"[{a.listen}]" if ":" in a.listen else a.listen
     print(f"web http://{host}:{port}/{'?token=' + a.token if a.token else ''}", flush=True)
     try:

@@ -16,7 +16,7 @@ import tempfile
 import time
 import zlib
 
-from common import free_port_base, png_pixels, read_until, Checks, args, run
+from common import free_port_base, png_pixels, process_gone, read_until, wait_gone, Checks, args, run
 
 a = args()
 checks = Checks("session_control")
@@ -173,31 +173,13 @@ try:
     rows = sqlite3.connect(os.path.join(tmp, "small.sqlite")).execute("SELECT COUNT(*), SUM(completed) FROM runs").fetchone()
     checks.check(rows == (4, 4), f"4 runs committed: {rows}")
 
-    # Killing the explorer: a clear error; restarting it lets the session continue.
+    # Killing the explorer: the session starts another on the same port, and
+    # the conductor brings it up to date (the scenario, back at frame 0).
     dead = int(info["explorer-pid"])
     os.kill(dead, signal.SIGKILL)
-    deadline = time.monotonic() + 30  # SIGKILL is asynchronous: wait until it has taken the process down
-    while time.monotonic() < deadline:
-        try:
-            if open(f"/proc/{dead}/stat").read().split()[2] in "ZX":
-                break
-        except FileNotFoundError:
-            break
-        time.sleep(0.01)  # polling the process table for the kill to land
-    # The conductor learns of the death when the call it holds open on the
-    # explorer drops, within milliseconds; until then it may still answer
-    # state() from the copy it keeps of a paused world.
-    t_dead, answered = time.monotonic(), 0
-    while True:
-        r = ctl("state", timeout=60)
-        if r.returncode != 0 or time.monotonic() - t_dead > 5:
-            break
-        answered += 1
-    print(f"explorer death noticed after {answered} state() answers from the kept copy")
-    checks.check(r.returncode == 1 and f"the explorer at corbaloc::127.0.0.1:{base + 1}/Explorer is not answering" in r.stderr,
-                 f"explorer down is reported: {r.returncode} {r.stderr}")
-    explorer = subprocess.Popen([os.path.join(bindir, "ves-explorer"), "--port", str(base + 1)], stdout=subprocess.PIPE, text=True, env=env)
-    read_until(explorer, "explorer ")
+    restarted = read_until(session, "explorer-restarted-pid", timeout=60)
+    new_pid = int(restarted[-1].split()[1])
+    checks.check(new_pid != dead and not process_gone(new_pid), "the session restarted the explorer")
     r = ctl("state")
     checks.check(r.returncode == 0 and 'scenario="thesis-testcase"' in r.stdout and 'frame="0"' in r.stdout,
                  f"the restarted explorer has the session's scenario: {r.stdout[:200]} {r.stderr}")
@@ -206,8 +188,7 @@ try:
     checks.check(ctl("shutdown").returncode == 0, "shutdown")
     out = session.communicate(timeout=60)[0]
     checks.check(session.returncode == 0 and "session stopped" in out, f"the session stops: {session.returncode} {out}")
-    explorer.wait(timeout=30)
-    checks.check(explorer.returncode is not None, "the restarted explorer was shut down too")
+    checks.check(not wait_gone([new_pid]), "the restarted explorer was shut down too")
 finally:
     for p in [session] + [x for x in [locals().get("explorer"), locals().get("watcher")] if x]:
         if p.poll() is None:

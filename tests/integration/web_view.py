@@ -100,6 +100,16 @@ try:
                     answers["origin"] = "accepted"
             except aiohttp.WSServerHandshakeError as e:
                 answers["origin"] = e.status
+            # DNS rebinding: a name someone pointed at 127.0.0.1 is not this server's.
+            async with s.get(f"http://127.0.0.1:{port}/", headers={"Host": f"rebound.example:{port}"}) as r:
+                answers["host"] = r.status
+            try:
+                async with s.ws_connect(f"ws://127.0.0.1:{port}/ws", headers={"Host": f"rebound.example:{port}"}):
+                    answers["host-ws"] = "accepted"
+            except aiohttp.WSServerHandshakeError as e:
+                answers["host-ws"] = e.status
+            async with s.get(f"http://localhost:{port}/") as r:
+                answers["localhost"] = r.status
             async with s.ws_connect(f"ws://127.0.0.1:{port}/ws") as ws:
                 bad = {"json": "{not json", "op": json.dumps({"op": "explode"}), "noop": json.dumps([1, 2]),
                        "step": json.dumps({"op": "step", "frames": -5}), "stepbool": json.dumps({"op": "step", "frames": True}),
@@ -108,11 +118,16 @@ try:
                        "type": json.dumps({"op": "set", "path": "agents.count", "value": "six"}),
                        "camera": json.dumps({"op": "view", "camera": "../../etc", "width": 640, "height": 480}),
                        "size": json.dumps({"op": "view", "camera": "top", "width": 100000, "height": 480}),
-                       "long": json.dumps({"op": "start", "pad": "x" * 5000})}
+                       "long": json.dumps({"op": "start", "pad": "x" * 5000}),
+                       "deep": "[" * 3000 + "]" * 3000, "deepobj": '{"op": "start", "x": ' + "[" * 1500 + "]" * 1500 + "}",
+                       "camera-newline": json.dumps({"op": "view", "camera": "follow:1\n", "width": 64, "height": 48})}
                 for name, text in bad.items():
                     await ws.send_str(text)
                     while True:
                         m = await ws.receive(timeout=30)
+                        if m.type in (aiohttp.WSMsgType.CLOSE, aiohttp.WSMsgType.CLOSED, aiohttp.WSMsgType.ERROR):
+                            answers[name] = {"type": "closed", "message": f"the server closed the socket ({m.data})"}
+                            return answers
                         if m.type == aiohttp.WSMsgType.TEXT and json.loads(m.data)["type"] in ("error", "ack"):
                             answers[name] = json.loads(m.data)
                             break
@@ -127,8 +142,11 @@ try:
     before = c.state()
     answers = asyncio.run(hostile())
     checks.check(answers.get("origin") == 403, f"a page of another origin cannot open the socket: {answers.get('origin')}")
+    checks.check(answers.get("host") == 421 and answers.get("host-ws") == 421,
+                 f"a request naming another host (DNS rebinding) is refused: {answers.get('host')} {answers.get('host-ws')}")
+    checks.check(answers.get("localhost") == 200, f"localhost is this server's name on loopback: {answers.get('localhost')}")
     for name, answer in answers.items():
-        if name == "origin":
+        if name in ("origin", "host", "host-ws", "localhost"):
             continue
         checks.check(answer.get("type") == "error" and "\n" not in answer.get("message", "\n"),
                      f"hostile message '{name}' refused with one line: {answer}")
