@@ -34,3 +34,9 @@ file(GLOB core_sources ${top}/framework/core/src/*.cpp)
 add_executable(fuzz_world_state fuzz_world_state.cpp ${core_sources})
 target_include_directories(fuzz_world_state PRIVATE ${top}/framework/core/include ${top}/framework/core/src ${BULLET_INCLUDE_DIRS})
 target_link_libraries(fuzz_world_state PRIVATE fuzz_open ${BULLET_LIBRARIES})
+
+# A forged checkpoint's kernel state, then sensing and stepping (rays as the
+# sensors cast them).
+add_executable(fuzz_checkpoint_core fuzz_checkpoint_core.cpp ${core_sources})
+target_include_directories(fuzz_checkpoint_core PRIVATE ${top}/framework/core/include ${top}/framework/core/src ${BULLET_INCLUDE_DIRS})
+target_link_libraries(fuzz_checkpoint_core PRIVATE fuzz_open ${BULLET_LIBRARIES})

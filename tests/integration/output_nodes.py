@@ -58,7 +58,7 @@ def drain():
         got["fifo"] = f.read()
 
 
-reader = threading.Thread(target=drain)
+reader = threading.Thread(target=drain, daemon=True)  # never holds the test up if the FIFO is gone
 reader.start()
 r = ves(*short, "--placements", "mynull", "--trace", "myfifo")
 reader.join(timeout=60)

@@ -2,8 +2,9 @@
 // The plugin ABI version. A module records the value it was compiled with; the
 // loader refuses a module whose value differs from its own. Bump it whenever a
 // plugin interface or a type plugins exchange changes layout (2: castRing takes
-// a core::RayRing; the grid's per-view arrays changed; 3: Sensor::bind). The line below is read
+// a core::RayRing; the grid's per-view arrays changed; 3: Sensor::bind; 6: open::AgentSettings
+// carries its origin). The line below is read
 // by the install step: keep it a bare number.
 #ifndef VES_PLUGIN_ABI
-#define VES_PLUGIN_ABI 5
+#define VES_PLUGIN_ABI 6
 #endif
