@@ -68,7 +68,7 @@ add_test(NAME sdk COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/integ
 set_tests_properties(sdk PROPERTIES TIMEOUT 900)
 
 # The servers' tests: ThreadSanitizer runs these (scripts/sanitize thread).
-set_tests_properties(session_control session_naming session_rebuild session_hardening hostile_inputs sweeps sweep_netns
+set_tests_properties(session_control session_naming session_rebuild session_hardening sweep_hardening hostile_inputs sweeps sweep_netns
                      PROPERTIES LABELS servers)
 set_tests_properties(hostile_inputs PROPERTIES TIMEOUT 900)
 

@@ -267,6 +267,35 @@ TEST(RayGrid, FanCastEqualsSingleCasts) {
 // rays, each ray walks its cells), and must still find what single casts find,
 // for boxes, turned boxes, cylinders and long walls alike; casts from many
 // threads at once give the same hits.
+// A ring or fan turned by any finite angle (a phase of 1e16 rad once gave ray
+// indices past the ring's end) sees what its single rays see.
+TEST(RayGrid, RingsAndFansAtHugeAnglesEqualSingleCasts) {
+  WorldConfig cfg;
+  cfg.minX = cfg.minY = -20;
+  cfg.maxX = cfg.maxY = 20;
+  World w(cfg);
+  Rng rng(5);
+  for (int i = 0; i < 200; ++i) {
+    BoxEntity b;
+    b.body.x = rng.uniform(-19, 19);
+    b.body.y = rng.uniform(-19, 19);
+    b.body.hx = b.body.hy = rng.uniform(0.1, 0.5);
+    w.addBox(b);
+  }
+  for (double angle : {1e16, -1e16, 1e300, -3.5e9, 2.5e9, 1e9 - 0.5}) {
+    const RayRing ring(18, angle);
+    std::vector<RayHit> out(24);
+    w.castRing({0.3, -0.2}, ring, 30, 0.5, kNoEntity, out.data());
+    for (int k = 0; k < 18; ++k) {
+      const RayHit one = w.cast({0.3, -0.2}, ring.directions()[static_cast<std::size_t>(k)], 30, 0.5);
+      ASSERT_EQ(bool(one), bool(out[static_cast<std::size_t>(k)])) << "ring at " << angle << ", ray " << k;
+      if (one) EXPECT_NEAR(one.distance, out[static_cast<std::size_t>(k)].distance, 1e-9);
+    }
+    w.castFan({0.3, -0.2}, angle, 0.05, 24, 30, 0.5, kNoEntity, out.data());
+    for (const RayHit& h : out) EXPECT_TRUE(!h || (h.distance >= 0 && h.distance <= 30)) << "fan at " << angle;
+  }
+}
+
 TEST(RayGrid, CrowdedWorldRingsAndFansEqualSingleCasts) {
   WorldConfig cfg;
   cfg.minX = cfg.minY = -100;
