@@ -13,32 +13,10 @@
 
 #include "ves/core/ray_grid.h"
 #include "ves/core/rng.h"
+#include "small_world.h"
 #include "ves/core/world.h"
 
 namespace {
-
-std::unique_ptr<ves::core::World> smallWorld() {
-  using namespace ves::core;
-  WorldConfig c;
-  c.minX = c.minY = -10;
-  c.maxX = c.maxY = 10;
-  c.cellSize = 1;
-  c.bodies = 64;
-  auto w = std::make_unique<World>(c);
-  for (int i = 0; i < 4; ++i) {
-    BoxEntity wall;
-    wall.body = {i < 2 ? (i ? 9.5 : -9.5) : 0, i < 2 ? 0 : (i == 2 ? 9.5 : -9.5), 1, 0, i < 2 ? 0.5 : 10, i < 2 ? 10 : 0.5, 1, 0};
-    w->addBox(wall);
-  }
-  for (int i = 0; i < 12; ++i) {
-    BoxEntity b;
-    b.body = {-6.0 + i, (i % 3) - 1.0, 0.5, 0.1 * i, 0.5, 0.5, 0.5, 1.0};
-    const EntityId id = w->addBox(b);
-    if (i % 2) w->setVelocity(id, {i % 4 ? 2.0 : -2.0, 0.5});
-  }
-  for (int f = 0; f < 40; ++f) w->step();
-  return w;
-}
 
 void sense(const ves::core::World& w) {
   using namespace ves::core;
@@ -59,7 +37,7 @@ void sense(const ves::core::World& w) {
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string bytes(reinterpret_cast<const char*>(data), size);
   (void)ves::core::hashString(bytes);  // the digest a forger writes beside them: no check at all
-  auto w = smallWorld();
+  auto w = ves::fuzz::smallWorld();
   try {
     w->loadState(bytes);
   } catch (const std::runtime_error&) {
