@@ -13,6 +13,9 @@ void printText(const plugin::PluginInfo& p) {
   for (const plugin::ParamSpec& s : p.params) {
     std::cout << "    " << s.name << " (" << plugin::typeName(s.type) << ", default " << s.defaultValue;
     if (!s.unit.empty()) std::cout << " " << s.unit;
+    if (s.min && s.max) std::cout << ", " << open::formatDouble(*s.min) << " to " << open::formatDouble(*s.max);
+    else if (s.min) std::cout << ", at least " << open::formatDouble(*s.min);
+    else if (s.max) std::cout << ", at most " << open::formatDouble(*s.max);
     std::cout << ") " << s.doc << "\n";
   }
 }

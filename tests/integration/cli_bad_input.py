@@ -63,7 +63,7 @@ for kind, label in [("world", "construction"), ("sensor", "sonar-ring"), ("senso
                     ("structure", "inert"), ("structure", "labelled"), ("structure", "relabelable"),
                     ("structure", "ordered-holes"), ("sensor", "camera"), ("avoidance", "vff"), ("controller", "builder")]:
     checks.check(re.search(rf"^{kind} {label} — \S", p.stdout, re.M) is not None, f"ves plugins lists {kind} {label}")
-checks.check(re.search(r"^    range \(real, default 72.12 ft\) ", p.stdout, re.M) is not None, "parameters with type, default and unit")
+checks.check(re.search(r"^    range \(real, default 72.12 ft, 0 to 1e\+06\) ", p.stdout, re.M) is not None, "parameters with type, default, unit and limits")
 one = run(a.ves, "plugins", "vff")
 checks.check(one.returncode == 0 and one.stdout.startswith("avoidance vff") and "wall-follow-angle" in one.stdout, "ves plugins LABEL")
 x = run(a.ves, "plugins", "--xml")
