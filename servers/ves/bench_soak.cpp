@@ -170,9 +170,46 @@ int soak(CliContext& ctx, const std::string& scenario, double minutes) {
   std::mutex errorsM;
   std::map<std::string, long> errors;
 
+  // Warm-up ends once every client has made each kind of call once and the
+  // first sweep has been run through (so the database is open and the unit
+  // has built a world), or after the first minute (a third of a shorter
+  // soak), whichever is later: under a sanitizer a third of a short soak can
+  // pass before the first sweep, and its first use was taken for growth.
+  std::atomic<int> warmed{0};
+  std::atomic<double> warmedAt{0};
+  auto firstRound = [&](int t) {
+    for (int kind = 0; kind < 20 && !stop; ++kind) {
+      try {
+        if (kind == 16 && t == 0) {
+          CORBA::String_var id = c->submit(sweep.c_str());
+          for (;;) {  // the first sweep through, before anything is measured
+            CORBA::String_var jobs = c->jobs();
+            if (std::string(jobs.in()).find("state=\"running\"") == std::string::npos || stop) break;
+            std::this_thread::sleep_for(std::chrono::milliseconds(50));  // polling the engine's status
+          }
+        } else if (kind < 6) {
+          CORBA::String_var st = c->state();
+        } else if (kind < 13 && kind >= 11) {
+          ::ves::Bytes_var png = c->frame("top", 160, 120);
+        } else if (kind < 10 && kind >= 6) {
+          c->step(1);
+        }
+        ++calls;
+      } catch (const CORBA::Exception& e) {
+        std::lock_guard<std::mutex> l(errorsM);
+        ++errors[e._name()];
+      } catch (const std::exception& e) {
+        std::lock_guard<std::mutex> l(errorsM);
+        ++errors[e.what()];
+      }
+    }
+    if (++warmed == 8) warmedAt = std::chrono::duration<double>(Clock::now() - start).count();
+  };
+
   std::vector<std::thread> clients;
   for (int t = 0; t < 8; ++t)
     clients.emplace_back([&, t] {
+      firstRound(t);
       for (long i = 0; !stop; ++i) {
         const int kind = static_cast<int>((i * 7 + t) % 20);
         try {
@@ -227,9 +264,10 @@ int soak(CliContext& ctx, const std::string& scenario, double minutes) {
 
   long errorCount = 0;
   for (const auto& [what, n] : errors) errorCount += n;
-  // Growth is measured after warm-up: from the first minute on (or the first
-  // third of a shorter soak), when caches and connection pools are full.
-  const double warm = std::min(60.0, seconds / 3);
+  // Growth is measured after warm-up (above), when caches, connection pools
+  // and the database are there.
+  const bool warmedUp = warmed == 8;
+  const double warm = std::max(std::min(60.0, seconds / 3), warmedUp ? warmedAt.load() : seconds);
   bool flat = true, small = true;
   std::cout << std::fixed << std::setprecision(1) << "soak: " << seconds << " s, 8 clients of mixed calls + 1 dropping "
             << "mid-call, through " << address << "\n"
@@ -256,6 +294,12 @@ int soak(CliContext& ctx, const std::string& scenario, double minutes) {
               << w.rssKiB / 1024.0 << " MiB at " << w.seconds << " s -> " << last.rssKiB / 1024.0 << " MiB at end ("
               << std::showpos << growth << std::noshowpos << " %, peak " << rssMax / 1024.0 << " MiB); fds " << w.fds
               << " -> " << last.fds << " (range " << fdMin << ".." << fdMax << ")\n";
+  }
+  if (!warmedUp) {
+    std::cout << "  warm-up (every call once, the first sweep through) did not end: growth not measured; soak longer\n";
+    small = flat = false;
+  } else {
+    std::cout << std::setprecision(1) << "  warm-up over at " << warm << " s\n";
   }
   std::cout << "  targets: 0 errors " << (errorCount == 0 ? "met" : "MISSED") << ", RSS growth <= 5 % after warm-up "
             << (small ? "met" : "MISSED") << ", fd count flat " << (flat ? "met" : "MISSED") << "\n";
