@@ -18,6 +18,14 @@ def args():
     return p.parse_args()
 
 
+def with_preload(env):
+    """env for a Python interpreter that loads the ves module: under
+    scripts/sanitize address that module is instrumented, and ASan's runtime
+    must come first in the process (VES_PYTHON_PRELOAD names it)."""
+    preload = os.environ.get("VES_PYTHON_PRELOAD")
+    return dict(env, LD_PRELOAD=preload) if preload else env
+
+
 def run(ves, *argv, timeout=600):
     env = dict(os.environ)
     env.pop("DISPLAY", None)

@@ -14,7 +14,7 @@ import os
 import subprocess
 import tempfile
 
-from common import Checks, args, free_port_base, png_pixels, run, start_session, wait_gone
+from common import Checks, args, free_port_base, png_pixels, run, start_session, wait_gone, with_preload
 
 a = args()
 checks = Checks("python_module")
@@ -24,7 +24,7 @@ build = a.build or os.path.dirname(os.path.dirname(a.ves))
 
 
 def py(code, pythonpath, *argv, timeout=300):
-    env = dict(os.environ, PYTHONPATH=pythonpath)
+    env = with_preload(dict(os.environ, PYTHONPATH=pythonpath))
     env.pop("DISPLAY", None)
     return subprocess.run(["/usr/bin/python3", "-c", code, *argv], capture_output=True, text=True, env=env, timeout=timeout)
 
@@ -128,7 +128,7 @@ if r.returncode == 0 and os.path.exists(snap):
 
 # The example, as a user runs it.
 png = os.path.join(tmp, "study.png")
-env = dict(os.environ, PYTHONPATH=os.path.join(build, "python"))
+env = with_preload(dict(os.environ, PYTHONPATH=os.path.join(build, "python")))
 env.pop("DISPLAY", None)
 r = subprocess.run(["/usr/bin/python3", os.path.join(a.source, "share/examples/python/parameter_study.py"), scenario, png],
                    capture_output=True, text=True, env=env, timeout=600)
@@ -210,7 +210,7 @@ try:
                      f"submit() runs a sweep on the session's engine, jobs() reports it done: {j['job']}")
     png = os.path.join(tmp, "remote.png")
     r = subprocess.run(["/usr/bin/python3", os.path.join(a.source, "share/examples/python/remote_control.py"), conductor, png],
-                       capture_output=True, text=True, env=dict(senv, PYTHONPATH=os.path.join(build, "python")), timeout=300)
+                       capture_output=True, text=True, env=with_preload(dict(senv, PYTHONPATH=os.path.join(build, "python"))), timeout=300)
     checks.check(r.returncode == 0 and "completed at frame" in r.stdout and "blocks placed: 24 of 24" in r.stdout
                  and os.path.getsize(png) > 1000, f"remote_control.py: {r.stdout} {r.stderr[-300:]}")
 finally:

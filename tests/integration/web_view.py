@@ -12,8 +12,12 @@ stops reading, or vanishes, never stalls the world or the other browsers."""
 import os
 import sys
 
-if os.path.exists("/usr/bin/python3") and os.path.realpath(sys.executable) != os.path.realpath("/usr/bin/python3"):
-    os.execv("/usr/bin/python3", ["/usr/bin/python3", *sys.argv])  # selenium and aiohttp are Debian's
+# Debian's interpreter (selenium and aiohttp are Debian's); under scripts/sanitize
+# address with ASan's runtime first, since this process loads the ves module.
+_preload = os.environ.get("VES_PYTHON_PRELOAD")
+if os.path.exists("/usr/bin/python3") and (os.path.realpath(sys.executable) != os.path.realpath("/usr/bin/python3") or
+                                           (_preload and os.environ.get("LD_PRELOAD") != _preload)):
+    os.execve("/usr/bin/python3", ["/usr/bin/python3", *sys.argv], dict(os.environ, **({"LD_PRELOAD": _preload} if _preload else {})))
 
 import asyncio
 import json
@@ -162,7 +166,8 @@ try:
     o.binary_location = shutil.which("chromium") or "/usr/bin/chromium"
     for arg in ("--headless=new", "--no-sandbox", "--disable-gpu", "--disable-dev-shm-usage", "--window-size=1100,800"):
         o.add_argument(arg)
-    browser = webdriver.Chrome(service=Service(shutil.which("chromedriver") or "/usr/bin/chromedriver"), options=o)
+    plain = {k: v for k, v in os.environ.items() if k != "LD_PRELOAD"}  # the browser is not ours to instrument
+    browser = webdriver.Chrome(service=Service(shutil.which("chromedriver") or "/usr/bin/chromedriver", env=plain), options=o)
     try:
         wait = WebDriverWait(browser, 60, poll_frequency=0.05)
         text = lambda id_: browser.find_element("id", id_).text
