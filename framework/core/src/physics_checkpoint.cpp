@@ -334,10 +334,15 @@ void Physics::loadState(const std::string& bytes) {
   }
   m.sweep->apply(sweep, [&](int body) -> void* { return m.bodies[static_cast<std::size_t>(body)].get(); });
   for (std::size_t i = 0; i < n; ++i) m.bodies[i]->setBroadphaseHandle(saved[i].in ? m.sweep->handle(saved[i].handle) : nullptr);
+  for (const PairSaved& p : pairs)
+    if (!cache->addOverlappingPair(m.sweep->handle(p.h0), m.sweep->handle(p.h1)))
+      inconsistent("has a pair the filters refuse");  // cannot happen: the filters were checked
+  // Looked up once all are in: adding a pair may grow the cache's table and
+  // move every pair before it (ASan caught the dangling pointers).
   std::vector<btBroadphasePair*> made(pairs.size(), nullptr);
   for (std::size_t k = 0; k < pairs.size(); ++k) {
-    made[k] = cache->addOverlappingPair(m.sweep->handle(pairs[k].h0), m.sweep->handle(pairs[k].h1));
-    if (!made[k]) inconsistent("has a pair the filters refuse");  // cannot happen: the filters were checked
+    made[k] = cache->findPair(m.sweep->handle(pairs[k].h0), m.sweep->handle(pairs[k].h1));
+    if (!made[k]) inconsistent("has a pair the broadphase lost");
   }
   // Algorithms: first those owning manifolds, in the manifolds' order (each
   // makes its manifold as it is constructed, so the dispatcher's array comes
