@@ -12,7 +12,7 @@ import shutil
 import subprocess
 import tempfile
 
-from common import Checks, args, free_port_base, run, start_session
+from common import Checks, args, free_port_base, run, start_session, with_preload
 
 a = args()
 checks = Checks("checkpoint")
@@ -128,7 +128,7 @@ try:
              "c.step(100)\nc.save(sys.argv[3])\nc.restore(sys.argv[3])\nprint(f0, c.state()['frame'])\n")
     py = os.path.join(tmp, "again.xml")
     r = subprocess.run(["/usr/bin/python3", "-c", probe, conductor, saved, py], capture_output=True, text=True,
-                       env=dict(env, PYTHONPATH=os.path.join(build, "python")), timeout=120)
+                       env=with_preload(dict(env, PYTHONPATH=os.path.join(build, "python"))), timeout=120)
     checks.check(r.returncode == 0 and r.stdout.split() == ["800", "900"] and os.path.exists(py),
                  f"Python: restore, step, save, restore: {r.stdout} {r.stderr[-300:]}")
 finally:
