@@ -102,7 +102,7 @@ class Conductor {
   void load(const std::string& file) {
     reader_.readFile(file, "scenario");  // file:line:col for local mistakes, as ves ctl load
     const std::string text = open::readTextFile(file);
-    call([&] { c_->load(text.c_str()); });
+    call([&] { c_->load(text.c_str(), std::filesystem::absolute(file).lexically_normal().c_str()); });
   }
   void start() { call([&] { c_->start(); }); }
   void pause() { call([&] { c_->pause(); }); }

@@ -56,16 +56,17 @@ class ConductorServant final : public POA_ves::Conductor {
     relayRef_ = ::ves::Listener::_narrow(obj);
   }
 
-  void load(const char* xml) override {
+  void load(const char* xml, const char* source) override {
     // Checked here too, so a bad document is refused without bothering the explorer.
-    guarded([&] { reader_.readString(xml, "load request", "scenario"); });
+    guarded([&] { reader_.readString(xml, *source ? source : "load request", "scenario"); });
     {
       Changing c(cache_);
-      forward([&](::ves::Explorer_ptr e) { e->load(xml); });
+      forward([&](::ves::Explorer_ptr e) { e->load(xml, source); });
     }
     cache_.setRunning(false);
     std::lock_guard<std::mutex> l(m_);
     scenario_ = xml;
+    source_ = source;
     sets_.clear();
   }
   void start() override {
@@ -116,6 +117,7 @@ class ConductorServant final : public POA_ves::Conductor {
     const open::Element doc = reader_.readString(xml, "restore request", "checkpoint");
     std::lock_guard<std::mutex> l(m_);
     if (const open::Element* s = doc.child("scenario")) scenario_ = open::toXml(*s);
+    source_.clear();
     sets_.clear();
   }
   char* parameters() override {
@@ -212,17 +214,18 @@ class ConductorServant final : public POA_ves::Conductor {
   // A restarted explorer knows nothing: give it the scenario, the changes made
   // since, and our relay before anything else.
   void catchUp(::ves::Explorer_ptr e) {
-    std::string scenario;
+    std::string scenario, source;
     std::vector<std::pair<std::string, std::string>> sets;
     {
       std::lock_guard<std::mutex> l(m_);
       if (!stale_) return;
       scenario = scenario_;
+      source = source_;
       sets = sets_;
     }
     Changing c(cache_);  // a restarted explorer is back at frame 0
     e->subscribe(relayRef_);
-    if (!scenario.empty()) e->load(scenario.c_str());
+    if (!scenario.empty()) e->load(scenario.c_str(), source.c_str());
     for (const auto& [p, v] : sets) e->set(p.c_str(), v.c_str());
     bool wasLost = false;
     {
@@ -280,7 +283,7 @@ class ConductorServant final : public POA_ves::Conductor {
   std::atomic<bool> engineSubscribed_{false};
   bool stale_ = true;  // the explorer has not heard from us yet
   bool lost_ = false;  // ... because the one we knew went away
-  std::string scenario_;
+  std::string scenario_, source_;
   std::vector<std::pair<std::string, std::string>> sets_;
   // Last: its thread calls back into the members above, so it is made after
   // them and stopped (destroyed) before any of them goes.

@@ -24,7 +24,7 @@ class ExplorerServant final : public POA_ves::Explorer {
   ExplorerServant(WorldHost& host, corba::Notifier& notifier, const open::DocumentReader& reader, corba::Orb& orb)
       : host_(host), notifier_(notifier), reader_(reader), orb_(orb) {}
 
-  void load(const char* xml) override { guarded([&] { host_.load(xml); }); }
+  void load(const char* xml, const char* source) override { guarded([&] { host_.load(xml, source); }); }
   void start() override { guarded([&] { host_.start(); }); }
   void pause() override { guarded([&] { host_.pause(); }); }
   CORBA::ULongLong step(CORBA::ULong n) override { return guarded([&] { return host_.step(n); }); }

@@ -125,9 +125,9 @@ plugin::Simulation& WorldHost::loaded() {
   return *sim_;
 }
 
-void WorldHost::load(const std::string& xml) {
+void WorldHost::load(const std::string& xml, const std::string& source) {
   // Validated on the caller's thread: a bad document never reaches the world.
-  open::Element tree = reader_.readString(xml, "load request", "scenario");
+  open::Element tree = reader_.readString(xml, source.empty() ? "load request" : source, "scenario");
   onWorld([&] { build(tree); });
   publish_(open::eventXml("loaded", 0));
 }

@@ -33,7 +33,8 @@ class WorldHost {
   WorldHost& operator=(const WorldHost&) = delete;
 
   // All throw open::DocumentError or std::invalid_argument for bad requests.
-  void load(const std::string& scenarioXml);
+  // source: the scenario's file (relative files are found next to it), or "".
+  void load(const std::string& scenarioXml, const std::string& source);
   void start();
   void pause();
   std::uint64_t step(std::uint64_t frames);

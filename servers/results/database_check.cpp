@@ -1,5 +1,6 @@
 #include "database_check.h"
 
+#include <cerrno>
 #include <fcntl.h>
 #include <sys/file.h>
 #include <unistd.h>

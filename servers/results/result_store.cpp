@@ -42,6 +42,16 @@ ResultStore::ResultStore(const std::string& file)
       " PRIMARY KEY(sweep_id, run))");
 }
 
+ResultStore::~ResultStore() {
+  try {
+    std::lock_guard<std::mutex> l(m_);
+    db_.exec("PRAGMA wal_checkpoint(TRUNCATE)");
+    db_.exec("PRAGMA journal_mode=DELETE");
+  } catch (const std::exception&) {
+    // Busy with a reader, or a read-only disk: the WAL stays and SQLite reads it next time.
+  }
+}
+
 std::set<std::size_t> ResultStore::begin(const open::Sweep& sweep, const std::string& sweepId,
                                          const std::string& document) {
   std::lock_guard<std::mutex> l(m_);

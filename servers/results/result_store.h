@@ -35,6 +35,11 @@ class ResultStore {
   std::set<std::size_t> begin(const open::Sweep& sweep, const std::string& sweepId, const std::string& document);
   // false if the run was already committed (it is then left as it was).
   bool commit(const std::string& sweepId, const open::Sweep& sweep, const RunRecord& record);
+  // Leaves a database at rest as one file: the WAL is checkpointed into it
+  // and the journal mode put back, so readers (ves report) open no -wal/-shm.
+  ~ResultStore();
+  ResultStore(const ResultStore&) = delete;
+  ResultStore& operator=(const ResultStore&) = delete;
   const std::string& file() const { return db_.file(); }
 
  private:

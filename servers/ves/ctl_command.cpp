@@ -94,7 +94,8 @@ void addCtlCommand(CLI::App& app, CliContext& ctx, int& result) {
     result = guarded([&] {
       if (!a->noCheck) ctx.reader().readFile(a->file, "scenario");  // file:line:col for local mistakes
       const std::string text = open::readTextFile(a->file);
-      return withConductor(*a, [&](::ves::Conductor_ptr c) { c->load(text.c_str()); return kOk; });
+      const std::string source = std::filesystem::absolute(a->file).lexically_normal().string();
+      return withConductor(*a, [&](::ves::Conductor_ptr c) { c->load(text.c_str(), source.c_str()); return kOk; });
     });
   });
   cmd->add_subcommand("start", "run frames continuously")->callback(run([](auto c) { c->start(); return kOk; }));
@@ -165,6 +166,9 @@ void addCtlCommand(CLI::App& app, CliContext& ctx, int& result) {
       if (!(ss >> w >> x >> h) || x != 'x' || !ss.eof())
         throw open::DocumentError("--size " + a->size, "expected WxH, e.g. 640x480");
       open::OutputTarget out("frame", a->file, ownPng(), {a->overwrite, false});  // before asking the explorer to render
+      // The explorer sends PNG bytes; another extension would name them wrongly.
+      if (std::filesystem::path(a->file).extension() != ".png" && std::filesystem::path(a->file).extension() != ".PNG")
+        throw open::DocumentError("frame " + a->file, "a session's pictures are PNG: name a .png file");
       return withConductor(*a, [&](::ves::Conductor_ptr c) {
         ::ves::Bytes_var png = c->frame(a->camera.c_str(), w, h);
         open::writeWhole(out, {reinterpret_cast<const char*>(png->get_buffer()), png->length()});

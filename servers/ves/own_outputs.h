@@ -16,7 +16,16 @@ inline open::OwnFileTest ownPng() {
   // The text chunk encodePng puts right after IHDR.
   return open::startsWithin(std::string("tEXt") + render::kPngSoftwareKey + '\0' + render::kPngSoftwareValue, 64);
 }
-// ffmpeg writes the comment into the metadata at the end of the MP4.
-inline open::OwnFileTest ownVideo() { return open::endsWithin(render::kVideoComment, 4096); }
+// A PNG's text chunk or the comment encodeJpeg puts after the JFIF header.
+inline open::OwnFileTest ownPicture() {
+  return [png = ownPng(), jpeg = open::startsWithin(std::string(render::kPngSoftwareKey) + ": " + render::kPngSoftwareValue, 64)](
+             const std::filesystem::path& p) { return png(p) || jpeg(p); };
+}
+// ffmpeg writes the comment into the metadata: at the end of an MP4 or MOV,
+// in the header of an AVI, Matroska or WebM file.
+inline open::OwnFileTest ownVideo() {
+  return [end = open::endsWithin(render::kVideoComment, 4096), start = open::startsWithin(render::kVideoComment, 1 << 16)](
+             const std::filesystem::path& p) { return end(p) || start(p); };
+}
 
 }  // namespace ves::cli

@@ -27,6 +27,7 @@ class ReportFolder {
 
  private:
   std::filesystem::path out_, staging_;
+  bool created_ = false;
 };
 
 }  // namespace ves::cli

@@ -6,6 +6,7 @@
 #include <sstream>
 #include <cstdio>
 #include "ves/open/document_error.h"
+#include "ves/open/element_difference.h"
 
 #include "checkpoint_folder.h"
 #include "cli_checks.h"
@@ -16,6 +17,7 @@
 #include "ves/plugin/checkpoint.h"
 #include "ves/plugin/run.h"
 #include "ves/plugin/simulation.h"
+#include "ves/render/picture_format.h"
 #include "ves/render/render_settings.h"
 #include "ves/render/renderer.h"
 #include "ves/render/video_encoder.h"
@@ -41,6 +43,7 @@ struct RunArgs {
   bool legend = false;
   int fps = 30;
   bool overwrite = false;
+  bool requireComplete = false;
   bool rendering() const { return !snapshot.empty() || !framesDir.empty() || !record.empty(); }
 };
 
@@ -84,32 +87,67 @@ void writePlacements(std::ostream& out, const core::EventLog& log) {
     if (e.kind == "attach") out << e.frame << ',' << e.agent << ',' << e.entity << ',' << e.cellX << ',' << e.cellY << '\n';
 }
 
+// A checkpoint holds its scenario with every value it ran with: given alone it
+// is continued as it was; given with a scenario (and options), they must be
+// the checkpoint's, and the first value that is not is named.
+open::Scenario restoredScenario(CliContext& ctx, const RunArgs& a, const open::Element& checkpoint,
+                                const std::vector<std::string>& sets) {
+  open::Element saved;
+  try {
+    saved = plugin::checkpointScenario(checkpoint);
+  } catch (const std::runtime_error& e) {
+    throw open::DocumentError(a.restore, e.what());
+  }
+  // Threads and the frame limit change nothing in what happens up to a frame.
+  auto comparable = [](open::Scenario s) {
+    s.run.threads = 0;
+    s.run.framesMax = 0;
+    return s;
+  };
+  if (a.scenario.empty()) {
+    for (const std::string& set : sets) open::applyAssignment(ctx.reader(), saved, set);
+    open::Scenario s = open::Scenario::fromElement(saved);
+    const std::string dir = checkpoint.attributeOr("scenario-directory", "");
+    s.directory = dir.empty() ? std::filesystem::path(a.restore).parent_path() : std::filesystem::path(dir);
+    if (!(comparable(s) == comparable(open::Scenario::fromElement(plugin::checkpointScenario(checkpoint)))))
+      throw open::DocumentError(a.restore, "--set may change only run.threads and run.frames-max of a run restored from a checkpoint");
+    return s;
+  }
+  // Values the command line does not give are the checkpoint's (its seed, say).
+  open::Scenario given = open::loadScenario(ctx.reader(), a.scenario, sets);
+  const open::Scenario fromCheckpoint = open::Scenario::fromElement(saved);
+  auto gives = [&](const std::string& path) {
+    return std::any_of(sets.begin(), sets.end(), [&](const std::string& s) { return s.starts_with(path + "="); });
+  };
+  if (!gives("run.seed")) given.run.seed = fromCheckpoint.run.seed;
+  if (!gives("run.frames-max")) given.run.framesMax = fromCheckpoint.run.framesMax;
+  if (!(comparable(given) == comparable(fromCheckpoint))) {
+    const auto d = open::firstDifference(comparable(fromCheckpoint).toElement(), comparable(given).toElement());
+    throw open::DocumentError(a.restore, "it was made from another scenario than " + a.scenario +
+                                             (d ? " with these options: " + d->path + " is " + d->left + " in the checkpoint, " +
+                                                      d->right + " here (leave out the scenario to continue the checkpoint as it was)"
+                                                : ""));
+  }
+  return given;
+}
+
 int run(CliContext& ctx, const RunArgs& a) {
   std::vector<std::string> sets = a.sets;
   if (a.seed) sets.push_back("run.seed=" + std::to_string(*a.seed));
   if (a.framesMax) sets.push_back("run.frames-max=" + std::to_string(*a.framesMax));
   if (a.threads) sets.push_back("run.threads=" + std::to_string(*a.threads));
-  open::Scenario scenario = open::loadScenario(ctx.reader(), a.scenario, sets);
+  if (a.scenario.empty() && a.restore.empty())
+    throw open::DocumentError("ves run", "give a scenario document, or --restore CHECKPOINT to continue a saved run");
+  // A checkpoint to start from: schema-checked, of this VES, of this very scenario.
+  std::optional<open::Element> restoreFrom;
+  if (!a.restore.empty()) restoreFrom = ctx.reader().readFile(a.restore, "checkpoint");
+  open::Scenario scenario = restoreFrom ? restoredScenario(ctx, a, *restoreFrom, sets) : open::loadScenario(ctx.reader(), a.scenario, sets);
   std::optional<render::RenderOptions> look;
   std::uint64_t every = 1;
   if (a.rendering()) {  // bad options fail before the run
     const render::RenderSettings r = renderOptions(a, scenario);
     look = r.look;
     every = r.every;
-  }
-  // A checkpoint to start from: schema-checked, of this VES, of this very scenario.
-  std::optional<open::Element> restoreFrom;
-  if (!a.restore.empty()) {
-    restoreFrom = ctx.reader().readFile(a.restore, "checkpoint");
-    try {
-      // Threads change nothing in a run, so they may differ.
-      open::Scenario saved = open::Scenario::fromElement(plugin::checkpointScenario(*restoreFrom)), now = scenario;
-      saved.run.threads = now.run.threads = 0;
-      if (!(saved == now))
-        throw std::runtime_error("it was made from another scenario (or other --set values) than " + a.scenario);
-    } catch (const std::runtime_error& e) {
-      throw open::DocumentError(a.restore, e.what());
-    }
   }
   std::optional<CheckpointFolder> checkpoints;
   if (a.checkpointEvery > 0 || !a.checkpointDir.empty()) {
@@ -138,8 +176,23 @@ int run(CliContext& ctx, const RunArgs& a) {
   std::optional<open::OutputTarget> snapshot, record;
   if (!a.placements.empty()) placements.emplace("--placements", a.placements, open::firstLineIs(kPlacementsHeader), rules);
   if (!a.trace.empty()) trace.emplace("--trace", a.trace, open::firstLineIs(kTraceHeader), rules);
-  if (!a.snapshot.empty()) snapshot.emplace("--snapshot", a.snapshot, ownPng(), rules);
+  if (!a.snapshot.empty()) snapshot.emplace("--snapshot", a.snapshot, ownPicture(), rules);
   if (!a.record.empty()) record.emplace("--record", a.record, ownVideo(), open::OutputRules{a.overwrite, true});
+  // The extension decides the encoding; one VES does not write is refused now.
+  auto formatOf = [](const std::string& option, const std::string& file, auto choose) {
+    try {
+      return choose(file);
+    } catch (const std::invalid_argument& e) {
+      throw open::DocumentError(option + " " + file, e.what());
+    }
+  };
+  // A FIFO or a device (/dev/stdout) has no extension: it gets a PNG.
+  const render::PictureFormat snapshotFormat =
+      a.snapshot.empty() || (snapshot->inPlace() && std::filesystem::path(a.snapshot).extension().empty())
+          ? render::PictureFormat::png
+          : formatOf("--snapshot", a.snapshot, render::pictureFormatFor);
+  const render::VideoFormat videoFormat =
+      a.record.empty() ? render::VideoFormat{} : formatOf("--record", a.record, render::videoFormatFor);
   std::optional<FrameFolder> frames;
   if (!a.framesDir.empty()) frames.emplace(a.framesDir, a.overwrite);
   plugin::RunOptions opt;
@@ -168,7 +221,7 @@ int run(CliContext& ctx, const RunArgs& a) {
   std::unique_ptr<render::VideoEncoder> video;
   if (look) {
     renderer = std::make_unique<render::Renderer>(*look);
-    if (record) video = std::make_unique<render::VideoEncoder>(record->writePath(), look->width, look->height, a.fps);
+    if (record) video = std::make_unique<render::VideoEncoder>(record->writePath(), look->width, look->height, a.fps, videoFormat);
     auto before = opt.afterFrame;
     opt.afterFrame = [&, before](const plugin::Simulation& s) {
       if (before) before(s);
@@ -187,8 +240,8 @@ int run(CliContext& ctx, const RunArgs& a) {
   open::Result r = plugin::runToEnd(sim, opt);
   if (renderer) {
     if (snapshot) {
-      const std::vector<std::uint8_t> png = render::encodePng(renderer->render(sim));
-      open::writeWhole(*snapshot, {reinterpret_cast<const char*>(png.data()), png.size()});
+      const std::vector<std::uint8_t> picture = render::encodePicture(renderer->render(sim), snapshotFormat);
+      open::writeWhole(*snapshot, {reinterpret_cast<const char*>(picture.data()), picture.size()});
     }
     if (video) {
       try {
@@ -229,10 +282,13 @@ int run(CliContext& ctx, const RunArgs& a) {
               << static_cast<double>(r.frames) * scenario.run.timestep << " s simulated), " << r.blocksPlaced << "/"
               << r.blocksTotal << " blocks by " << sim.agents().size() << " agents; " << std::setprecision(3)
               << r.wallSeconds << " s wall, " << std::setprecision(0) << fps << " frames/s\n";
-    if (!r.completed) std::cout << "reason: " << r.reason << "\n";
+    if (!r.completed)
+      std::cout << "reason: " << r.reason << (a.requireComplete ? " (--require-complete: exit 1)" : "") << "\n";
     if (r.stuckAgents) std::cout << "stuck agents at the end: " << r.stuckAgents << "\n";
   }
-  return r.completed ? kOk : kFailure;
+  // The run did what was asked once it reached its end, complete or not; a
+  // script that needs completion says so.
+  return r.completed || !a.requireComplete ? kOk : kFailure;
 }
 
 }  // namespace
@@ -240,23 +296,24 @@ int run(CliContext& ctx, const RunArgs& a) {
 void addRunCommand(CLI::App& app, CliContext& ctx, int& result) {
   auto a = std::make_shared<RunArgs>();
   auto* cmd = app.add_subcommand("run", "Run a scenario headless to completion or the frame limit");
-  cmd->add_option("scenario", a->scenario, "scenario document")->required();
+  cmd->add_option("scenario", a->scenario, "scenario document (may be left out with --restore: the checkpoint's own)");
   cmd->add_option("--seed", a->seed, "root seed (same as --set run.seed=N)")->check(wholeAtLeast(0));
   cmd->add_option("--set", a->sets, "PATH=VALUE, e.g. agents.count=4 or agents.sensor[block].range=40")->take_all();
   cmd->add_option("--frames-max", a->framesMax, "frame limit (same as --set run.frames-max=N)")->check(wholeAtLeast(1));
   cmd->add_option("--threads", a->threads, "threads for sensing and control (default: every core; same as --set run.threads=N)")
       ->check(wholeBetween(1, 1024));
   cmd->add_flag("--json", a->json, "print one JSON object");
+  cmd->add_flag("--require-complete", a->requireComplete, "exit 1 when the run ends without completing (default: exit 0 once the run has ended)");
   cmd->add_option("--placements", a->placements, "write frame,agent,block,cell_x,cell_y CSV");
   cmd->add_option("--trace", a->trace, "write per-frame agent poses and modes (CSV)");
   cmd->add_option("--trace-every", a->traceEvery, "trace every K frames")->check(wholeAtLeast(1));
   cmd->add_option("--checkpoint-every", a->checkpointEvery, "write a checkpoint every N frames (with --checkpoint)")->check(wholeAtLeast(1));
   cmd->add_option("--checkpoint", a->checkpointDir, "folder for checkpoint-FRAME.xml files (new, or holding only checkpoints)");
-  cmd->add_option("--restore", a->restore, "start from this checkpoint (of the same scenario and --set values) instead of frame 0");
-  cmd->add_option("--snapshot", a->snapshot, "write the final frame as a PNG (off-screen, no display needed)");
+  cmd->add_option("--restore", a->restore, "start from this checkpoint instead of frame 0; alone it continues the saved run, with a scenario its values must match");
+  cmd->add_option("--snapshot", a->snapshot, "write the final frame as a picture: .png, .jpg or .jpeg (off-screen, no display needed)");
   cmd->add_option("--frames", a->framesDir, "write a PNG every K frames into this new or empty folder");
   cmd->add_flag("--overwrite", a->overwrite, "replace output files VES did not write; --frames may name a folder with files in it (only its frame-*.png are replaced)");
-  cmd->add_option("--record", a->record, "write an H.264 video (MP4) of every K-th frame");
+  cmd->add_option("--record", a->record, "write a film of every K-th frame: .mp4, .mov, .mkv, .avi (H.264) or .webm (VP9)");
   cmd->add_option("--every", a->every, "render every K frames for --frames/--record")->check(wholeAtLeast(1));
   cmd->add_option("--fps", a->fps, "frame rate of the video")->check(wholeBetween(1, 240));
   cmd->add_option("--camera", a->camera, "top | perspective[:az=DEG,el=DEG,dist=LEN] | follow[:AGENT] (default: the scenario's <render>, else top)");

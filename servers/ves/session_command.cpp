@@ -113,7 +113,7 @@ void addSessionCommand(CLI::App& app, CliContext& ctx, int& result) {
         corba::Orb orb(corba::OrbOptions{});
         CORBA::Object_var obj = orb.resolve(conductor.address);
         ::ves::Conductor_var c = ::ves::Conductor::_unchecked_narrow(obj);
-        c->load(text.str().c_str());
+        c->load(text.str().c_str(), std::filesystem::absolute(*scenario).lexically_normal().c_str());
       } catch (const ::ves::Error& e) {
         stopAll();
         throw std::runtime_error(std::string("loading the scenario: ") + e.message.in());

@@ -25,6 +25,7 @@
 #include "ves/corba/orb.h"
 #include "ves/corba/servant_support.h"
 #include "ves/open/document_error.h"
+#include "ves/open/scenario_loader.h"
 #include "ves/open/sweep.h"
 #include "ves/open/xml_writer.h"
 #include "ves/plugin/sweep_check.h"
@@ -35,6 +36,7 @@ namespace fs = std::filesystem;
 
 struct SweepArgs {
   std::string file, db, ce, listen = "127.0.0.1";
+  std::vector<std::string> sets;  // --set PATH=VALUE on the sweep's scenario
   int units = 0;
   bool resume = false;
   // --slurm: the units are a Slurm job array
@@ -93,6 +95,12 @@ SweepCounts parseCounts(const open::DocumentReader& reader, const std::string& j
 int sweep(CliContext& ctx, const SweepArgs& a) {
   // Everything about the sweep is checked here, before anything starts.
   open::Element doc = open::Sweep::resolve(ctx.reader(), a.file);
+  // --set changes the sweep's scenario before its axes vary it (a new sweep id).
+  if (!a.sets.empty()) {
+    open::Element* scenario = doc.child("scenario");
+    if (!scenario) throw open::DocumentError(doc.where(), "the sweep holds no scenario to --set");
+    for (const std::string& set : a.sets) open::applyAssignment(ctx.reader(), *scenario, set);
+  }
   if (!a.db.empty()) doc.setAttribute("database", a.db);
   std::string db = doc.attributeOr("database", "");
   if (db.empty()) throw open::DocumentError(doc.where(), "the sweep names no database; give database=\"FILE\" or --db");
@@ -278,6 +286,7 @@ void addSweepCommand(CLI::App& app, CliContext& ctx, int& result) {
   cmd->add_option("sweep", a->file, "sweep document")->required();
   cmd->add_option("--units", a->units, "local units to start (default: one per core; none with --ce)")
       ->check(wholeBetween(1, 256));
+  cmd->add_option("--set", a->sets, "PATH=VALUE on the sweep's scenario before its axes, e.g. world.placement=uniform")->take_all();
   cmd->add_option("--db", a->db, "results database (default: the sweep's database attribute)");
   cmd->add_option("--ce", a->ce, "submit to a running engine (corbaloc::HOST:PORT/Engine) instead of starting one");
   cmd->add_option("--listen", a->listen, "address local servers listen on");

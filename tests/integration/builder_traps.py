@@ -41,6 +41,6 @@ with concurrent.futures.ThreadPoolExecutor(max_workers=2) as pool:
             filled, problems = check_build_order(shape, read_placements(out))
             checks.check(filled == shape and not problems, f"{tag}: builds the shape: {problems[:3]}")
         j = json.loads(r0.stdout) if r0.stdout.strip() else {}
-        checks.check(r0.returncode == 1 and not j.get("completed", True),
+        checks.check(r0.returncode == 0 and not j.get("completed", True),
                      f"{tag}: stuck without it ({escape}=0: exit {r0.returncode}, {j.get('blocks_placed')} placed)")
 checks.done()

@@ -60,12 +60,12 @@ def refused(name, text, pattern):
 
 r = ves("run", scenario, "--frames-max", "300", "--checkpoint-every", "100", "--checkpoint", "cp")
 saved = open(os.path.join(work, "cp", "checkpoint-000000100.xml")).read()
-checks.check(r.returncode == 1, f"the checkpoint is written ({r.returncode} {r.stderr!r})")
+checks.check(r.returncode == 0, f"the checkpoint is written ({r.returncode} {r.stderr!r})")
 count = struct.unpack_from("<I", base64.b64decode(re.search(r'digest="\d+">([^<]*)<', saved).group(1)), 12)[0]
 
 # The digest recomputed for an unchanged state: it restores (the forger's method works).
 r = ves("run", scenario, "--restore", os.path.join(work, "cp", "checkpoint-000000100.xml"), "--frames-max", "300")
-checks.check(r.returncode == 1 and "300 frames" in r.stdout, f"an untouched checkpoint restores and runs on: {r.stdout!r} {r.stderr!r}")
+checks.check(r.returncode == 0 and "300 frames" in r.stdout, f"an untouched checkpoint restores and runs on: {r.stdout!r} {r.stderr!r}")
 
 
 def wide(core):  # the last entity (an agent, moving) a million feet wide
@@ -94,6 +94,6 @@ big = os.path.join(work, "big", "checkpoint-000000010.xml")
 size = os.path.getsize(big) if os.path.exists(big) else 0
 checks.check(size > (8 << 20), f"a 700-agent checkpoint is over 8 MiB ({size} bytes): {r.stderr[-200:]!r}")
 r = ves("run", scenario, "--set", "agents.count=700", "--restore", big, "--frames-max", "20")
-checks.check(r.returncode == 1 and "20 frames" in r.stdout, f"and it restores: {r.returncode} {r.stdout!r} {r.stderr[-300:]!r}")
+checks.check(r.returncode == 0 and "20 frames" in r.stdout, f"and it restores: {r.returncode} {r.stdout!r} {r.stderr[-300:]!r}")
 subprocess.run(["rm", "-rf", work])
 checks.done()

@@ -36,7 +36,7 @@ with concurrent.futures.ThreadPoolExecutor(max_workers=2) as pool:
                      f"one agent at 10 ft, seed {seed}: completes ({r.returncode} {r.stdout.strip()[:160]})")
     seed, r = one_agent(2, "--set", "agents.controller.search-frames=0", "--frames-max", "150000")
     j = json.loads(r.stdout) if r.stdout.strip() else {}
-    checks.check(r.returncode == 1 and not j.get("completed", True) and j.get("blocks_placed") == 23,
+    checks.check(r.returncode == 0 and not j.get("completed", True) and j.get("blocks_placed") == 23,
                  f"seed 2 without the wander circles with 23 of 24 blocks placed: {r.returncode} {r.stdout.strip()[:160]}")
 
 # The two vff modes are both there and differ.

@@ -23,7 +23,7 @@ def listing(folder):
 
 new = os.path.join(tmp, "new") + "/"  # the README's own form, with a trailing slash
 r = frames(new)
-checks.check(r.returncode == 1 and listing(new) == ["frame-00000010.png", "frame-00000020.png"],
+checks.check(r.returncode == 0 and listing(new) == ["frame-00000010.png", "frame-00000020.png"],
              f"a new folder named with a trailing slash gets the frames: {r.stderr} {listing(new)}")
 empty = os.path.join(tmp, "empty")
 os.mkdir(empty)
@@ -37,7 +37,7 @@ with open(os.path.join(empty, "notes.txt"), "w") as f:
 with open(os.path.join(empty, "frame-mine.png"), "w") as f:
     f.write("not a VES frame name")
 r = frames(empty, "--overwrite", frames_max="10")
-checks.check(r.returncode == 1 and listing(empty) == ["frame-00000010.png", "frame-mine.png", "notes.txt"],
+checks.check(r.returncode == 0 and listing(empty) == ["frame-00000010.png", "frame-mine.png", "notes.txt"],
              f"--overwrite replaces only VES's frame files: {listing(empty)}")
 checks.check(open(os.path.join(empty, "notes.txt")).read() == "mine", "the user's file is untouched")
 

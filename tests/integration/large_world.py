@@ -15,7 +15,7 @@ for agents, blocks, side in [(1100, 600, 201), (14000, 6000, 801)]:
             "--set", f"world.arena-width={side}", "--set", f"world.arena-depth={side}", "--frames-max", "3", "--json",
             timeout=600)
     out = json.loads(r.stdout) if r.returncode in (0, 1) and r.stdout.strip() else {}
-    checks.check(r.returncode == 1 and out.get("frames") == 3 and out.get("agents") == agents,
+    checks.check(r.returncode == 0 and out.get("frames") == 3 and out.get("agents") == agents,
                  f"{agents} agents + {blocks} blocks ({agents + blocks + 6} bodies) build and step 3 frames: "
                  f"{r.returncode} {r.stdout[:200]} {r.stderr[:300]}")
 

@@ -68,7 +68,7 @@ nb = os.path.join(examples, "nearest-block", "nearest-block.xml")
 r = run(nb, os.path.join(work, "nearest-block"))
 checks.check(r.returncode == 0 and json.loads(r.stdout)["completed"], f"nearest-block radius 70 completes: {r.stdout} {r.stderr}")
 r = run(nb, os.path.join(work, "nearest-block"), "--set", "agents.sensor[block].radius=0", "--frames-max", "5000")
-checks.check(r.returncode == 1 and json.loads(r.stdout)["blocks_placed"] == 0, f"nearest-block radius 0 finds nothing: {r.stdout}")
+checks.check(r.returncode == 0 and json.loads(r.stdout)["blocks_placed"] == 0, f"nearest-block radius 0 finds nothing: {r.stdout}")
 
 cb = os.path.join(examples, "compact-builder", "compact-builder.xml")
 shape = read_shape(os.path.join(prefix, "share/ves/shapes/diamond-3.shape"))

@@ -101,6 +101,11 @@ try:
     checks.check(len(attached) == 24 and filled == shape and not problems, f"the session built the shape correctly: {problems[:3]}")
     checks.check(bool(attached) and r.stdout.strip() == f"completed at frame {attached[-1][0]}", f"completion at the last attach: {r.stdout}")
     checks.check(events and events[-1].startswith("completed "), "the watcher saw the completion event")
+    # Stepping a run that has ended says so and fails, as ves run does.
+    after = ctl("step", "50")
+    checks.check(after.returncode == 1 and "the run has ended" in after.stderr and bool(attached) and
+                 after.stdout.strip() == f"frame {attached[-1][0]}",
+                 f"step after completion: exit {after.returncode}, {after.stdout!r} {after.stderr!r}")
 
     # A subscribed client killed with SIGKILL does not disturb the session.
     dead = subprocess.Popen([a.ves, "ctl", "watch"], stdout=subprocess.PIPE, text=True, env=env)

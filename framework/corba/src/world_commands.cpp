@@ -22,7 +22,7 @@ const T& arg(const open::Command& c, const char* name) {
 
 const std::map<std::string, Handler>& table() {
   static const std::map<std::string, Handler> t = {
-      {"load", [](POA_ves::World& w, const open::Command& c) { w.load(open::toXml(arg<open::Element>(c, "scenario")).c_str()); }},
+      {"load", [](POA_ves::World& w, const open::Command& c) { w.load(open::toXml(arg<open::Element>(c, "scenario")).c_str(), ""); }},
       {"start", [](POA_ves::World& w, const open::Command&) { w.start(); }},
       {"pause", [](POA_ves::World& w, const open::Command&) { w.pause(); }},
       {"step",

@@ -1,5 +1,7 @@
 #include "ves/open/document_reader.h"
 
+#include <set>
+
 #include <xercesc/framework/MemBufInputSource.hpp>
 #include <xercesc/framework/XMLGrammarPoolImpl.hpp>
 #include <xercesc/sax/InputSource.hpp>
@@ -119,7 +121,15 @@ class TreeBuilder : public x::DefaultHandler {
   }
 
   void warning(const x::SAXParseException&) override {}
-  void error(const x::SAXParseException& e) override { stop(e); }
+  // A validity error stops the parse, unless errors are being collected (ves
+  // validate): then the parse goes on to find the next, up to a limit.
+  void error(const x::SAXParseException& e) override {
+    if (collected_.size() + 1 >= collectLimit_) stop(e);
+    collected_.push_back(StopParse{static_cast<int>(e.getLineNumber()), static_cast<int>(e.getColumnNumber()),
+                                   utf8(e.getMessage()), utf8(e.getSystemId())});
+  }
+  void collectUpTo(std::size_t limit) { collectLimit_ = limit; }
+  const std::vector<StopParse>& collected() const { return collected_; }
   void fatalError(const x::SAXParseException& e) override { stop(e); }
 
   Element takeRoot() { return std::move(root_); }
@@ -131,6 +141,8 @@ class TreeBuilder : public x::DefaultHandler {
   }
 
   std::string source_;
+  std::size_t collectLimit_ = 1;
+  std::vector<StopParse> collected_;
   const x::Locator* locator_ = nullptr;
   std::vector<Element> stack_;
   Element root_;
@@ -194,6 +206,14 @@ std::string blameAttribute(std::string_view text, int line, int column, const st
 
 // "attribute 'count' of <agents> must be at least 1 (got '0')", or Xerces's
 // own words with where they apply.
+// The element a Xerces message names ("... element 'gravity' ..."), or "".
+std::string quotedElement(const std::string& message) {
+  const std::size_t at = message.find("element '");
+  if (at == std::string::npos) return {};
+  const std::size_t from = at + 9, to = message.find('\'', from);
+  return to == std::string::npos ? std::string() : message.substr(from, to - from);
+}
+
 std::string describeFault(std::string_view text, const StopParse& s) {
   const std::string where = blameAttribute(text, s.line, s.column, s.message);
   const std::string plain = plainSchemaMessage(s.message);
@@ -310,6 +330,23 @@ Element DocumentReader::readFile(const std::filesystem::path& file, std::string_
 Element DocumentReader::readString(std::string_view text, std::string_view sourceName,
                                    std::string_view expectedRoot) const {
   const std::string source(sourceName);
+  return parse(text, source, expectedRoot, 1, nullptr);
+}
+
+std::vector<DocumentError> DocumentReader::allErrors(std::string_view text, std::string_view sourceName,
+                                                     std::string_view expectedRoot, std::size_t limit, Element* root) const {
+  std::vector<DocumentError> found;
+  try {
+    Element e = parse(text, std::string(sourceName), expectedRoot, std::max<std::size_t>(limit, 1), &found);
+    if (root) *root = std::move(e);
+  } catch (const DocumentError& e) {
+    found.push_back(e);
+  }
+  return found;
+}
+
+Element DocumentReader::parse(std::string_view text, const std::string& source, std::string_view expectedRoot,
+                              std::size_t collectLimit, std::vector<DocumentError>* collected) const {
   if (text.size() > sizeLimitFor(expectedRoot))
     throw DocumentError(source, "document is " + std::to_string(text.size()) + " bytes, over the limit of " +
                                     std::to_string(sizeLimitFor(expectedRoot)) + " bytes; refused before parsing");
@@ -322,7 +359,6 @@ Element DocumentReader::readString(std::string_view text, std::string_view sourc
     }
     throw DocumentError(source, line, col, "NUL byte: this is not an XML text document");
   }
-
   std::unique_ptr<x::SAX2XMLReader> reader(
       x::XMLReaderFactory::createXMLReader(x::XMLPlatformUtils::fgMemoryManager, impl_->pool.get()));
   reader->setFeature(x::XMLUni::fgSAX2CoreNameSpaces, true);
@@ -339,15 +375,37 @@ Element DocumentReader::readString(std::string_view text, std::string_view sourc
   reader->setProperty(x::XMLUni::fgXercesSecurityManager, &impl_->security);
 
   TreeBuilder builder(source);
+  builder.collectUpTo(collectLimit);
   reader->setContentHandler(&builder);
   reader->setErrorHandler(&builder);
   reader->setLexicalHandler(&builder);
   reader->setEntityResolver(&builder);
 
   x::MemBufInputSource input(reinterpret_cast<const XMLByte*>(text.data()), text.size(), "document");
+  // Errors collected before the parse ended come first: they are earlier in the file.
+  // One mistake makes several reports: an undeclared element is also out of
+  // its parent's content model and has undeclared attributes; a fault of form
+  // makes the text around it invalid too. Only the first of each is kept.
+  auto flush = [&](const StopParse* fatal) {
+    if (!collected) return;
+    std::set<std::string> undeclared;
+    std::set<std::pair<int, int>> positions;
+    for (const StopParse& c : builder.collected()) {
+      if (fatal && c.line >= fatal->line) break;
+      const std::string element = quotedElement(c.message);
+      if (!element.empty() && undeclared.count(element)) continue;
+      if (c.message.find("no declaration found for element") != std::string::npos) {
+        undeclared.insert(element);
+        if (positions.count({c.line, c.column})) continue;  // an unknown namespace here said it already
+      }
+      positions.insert({c.line, c.column});
+      collected->emplace_back(source, c.line, c.column, describeFault(text, c));
+    }
+  };
   try {
     reader->parse(input);
   } catch (const StopParse& s) {
+    flush(&s);
     throw DocumentError(source, s.line, s.column, describeFault(text, s));
   } catch (const x::SAXParseException& e) {
     throw DocumentError(source, static_cast<int>(e.getLineNumber()), static_cast<int>(e.getColumnNumber()),
@@ -357,6 +415,8 @@ Element DocumentReader::readString(std::string_view text, std::string_view sourc
   } catch (const x::OutOfMemoryException&) {
     throw DocumentError(source, "out of memory while parsing");
   }
+  flush(nullptr);
+  if (collected && !collected->empty()) return {};
   Element root = builder.takeRoot();
   if (!expectedRoot.empty() && root.name != expectedRoot)
     throw DocumentError(source, root.line, root.column,

@@ -24,6 +24,12 @@ void Element::setAttribute(std::string_view key, std::string value) {
   attributes.emplace_back(std::string(key), std::move(value));
 }
 
+const std::string* Element::assignment(std::string_view key) const {
+  for (const auto& [k, v] : assignedBy)
+    if (k == key) return &v;
+  return nullptr;
+}
+
 bool Element::removeAttribute(std::string_view key) {
   auto it = std::find_if(attributes.begin(), attributes.end(),
                          [&](const auto& kv) { return kv.first == key; });

@@ -37,6 +37,7 @@ PluginUse pluginUse(const Element& e) {
     else if (k == "label") use.label = v;
     else use.parameters.emplace_back(k, v);
   }
+  use.assigned.by = e.assignedBy;
   return use;
 }
 
@@ -92,6 +93,12 @@ Element variationElement(const AgentVariation& v) {
 }  // namespace
 
 PluginUse PluginUse::fromElement(const Element& e) { return pluginUse(e); }
+
+const std::string* PluginUse::assignment(std::string_view key) const {
+  for (const auto& [k, v] : assigned.by)
+    if (k == key) return &v;
+  return nullptr;
+}
 
 const std::string* PluginUse::parameter(std::string_view key) const {
   for (const auto& [k, v] : parameters)

@@ -1,5 +1,7 @@
 #include "ves/open/scenario_loader.h"
 
+#include <algorithm>
+
 #include "ves/open/document_error.h"
 #include "ves/open/parameter_path.h"
 #include "ves/open/xml_writer.h"
@@ -52,6 +54,8 @@ void applyAssignment(const DocumentReader& reader, Element& root, const std::str
     throw DocumentError(where, e.message());
   }
   target->setAttribute(path.attribute, value);
+  std::erase_if(target->assignedBy, [&](const auto& kv) { return kv.first == path.attribute; });
+  target->assignedBy.emplace_back(path.attribute, where);
 }
 
 Scenario loadScenario(const DocumentReader& reader, const std::filesystem::path& file,

@@ -1,5 +1,7 @@
 #include "ves/plugin/checkpoint.h"
 
+#include <filesystem>
+
 #include <array>
 #include <cmath>
 #include <optional>
@@ -112,6 +114,8 @@ open::Element saveCheckpoint(const Simulation& sim, const open::Element& scenari
   doc.setAttribute("ves", vesVersion());
   doc.setAttribute("abi", std::to_string(VES_PLUGIN_ABI));
   doc.setAttribute("frame", std::to_string(sim.frame()));
+  if (!sim.scenario().directory.empty())
+    doc.setAttribute("scenario-directory", std::filesystem::absolute(sim.scenario().directory).lexically_normal().string());
   doc.children.push_back(scenarioTree);
   open::Element core;
   core.name = "core";

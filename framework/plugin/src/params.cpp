@@ -29,10 +29,11 @@ std::string known(const std::vector<ParamSpec>& specs) {
 }
 
 Params::Value convert(const ParamSpec& spec, const std::string& text, const std::string& what,
-                      const open::Origin& at) {
+                      const open::Origin& at, const std::string* assignment) {
   auto fail = [&](const std::string& why) {
-    return open::DocumentError(at.source, at.line, at.column,
-                               what + ": parameter '" + spec.name + "' " + why);
+    const std::string message = what + ": parameter '" + spec.name + "' " + why;
+    if (assignment) return open::DocumentError(*assignment, message);
+    return open::DocumentError(at.source, at.line, at.column, message);
   };
   auto checkRange = [&](double v) {
     auto fmt = [](double d) { return open::formatDouble(d); };
@@ -86,7 +87,7 @@ Params Params::resolve(const std::vector<ParamSpec>& specs, const open::PluginUs
   Params p;
   for (const ParamSpec& s : specs) {
     const std::string* given = use.parameter(s.name);
-    p.values_.emplace_back(s.name, convert(s, given ? *given : s.defaultValue, what, use.origin));
+    p.values_.emplace_back(s.name, convert(s, given ? *given : s.defaultValue, what, use.origin, given ? use.assignment(s.name) : nullptr));
   }
   return p;
 }

@@ -25,11 +25,12 @@ void checkSpeeds(const std::vector<ParamSpec>& specs, const Params& params, cons
     if (spec.type != ParamType::real || !isSpeedUnit(spec.unit)) continue;
     const double v = params.real(spec.name);
     if (v <= most) continue;
-    throw open::DocumentError(use.origin.source, use.origin.line, use.origin.column,
-                              what + ": parameter '" + spec.name + "' " + open::formatDouble(v) + " " + spec.unit +
-                                  " moves an agent " + open::formatDouble(v * s.run.timestep) +
-                                  " a step, more than half its size; at most " + open::formatDouble(most) +
-                                  " at this timestep and agent size");
+    const std::string message = what + ": parameter '" + spec.name + "' " + open::formatDouble(v) + " " + spec.unit +
+                                " moves an agent " + open::formatDouble(v * s.run.timestep) +
+                                " a step, more than half its size; at most " + open::formatDouble(most) +
+                                " at this timestep and agent size";
+    if (const std::string* set = use.assignment(spec.name)) throw open::DocumentError(*set, message);
+    throw open::DocumentError(use.origin.source, use.origin.line, use.origin.column, message);
   }
 }
 

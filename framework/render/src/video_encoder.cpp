@@ -17,7 +17,7 @@ std::string quoted(const std::string& s) {
 }
 }  // namespace
 
-VideoEncoder::VideoEncoder(std::filesystem::path file, int width, int height, int fps)
+VideoEncoder::VideoEncoder(std::filesystem::path file, int width, int height, int fps, VideoFormat format)
     : file_(std::move(file)), width_(width), height_(height) {
   // ffmpeg's complaints are kept for the one-line error, not let onto the terminal.
   std::string name = (std::filesystem::temp_directory_path() / "ves-ffmpeg-XXXXXX").string();
@@ -28,8 +28,10 @@ VideoEncoder::VideoEncoder(std::filesystem::path file, int width, int height, in
   // Raw frames in (bottom row first, hence vflip), H.264 out. yuv420p needs even sizes.
   const std::string cmd = "ffmpeg -loglevel error -y -f rawvideo -pix_fmt rgba -s " + std::to_string(width) + "x" +
                           std::to_string(height) + " -r " + std::to_string(fps) +
-                          " -i - -vf " + quoted("vflip,scale=trunc(iw/2)*2:trunc(ih/2)*2") + " -c:v libx264 -preset veryfast -pix_fmt yuv420p -metadata comment=" +
-                          quoted(kVideoComment) + " -f mp4 " + quoted(file_.string()) + " 2>" + quoted(messages_.string());
+                          " -i - -vf " + quoted("vflip,scale=trunc(iw/2)*2:trunc(ih/2)*2") + " -c:v " + format.codec +
+                          (format.codec == "libx264" ? " -preset veryfast" : " -deadline realtime -cpu-used 8 -b:v 2M") +
+                          " -pix_fmt yuv420p -metadata comment=" + quoted(kVideoComment) + " -f " + format.muxer + " " +
+                          quoted(file_.string()) + " 2>" + quoted(messages_.string());
   std::signal(SIGPIPE, SIG_IGN);  // a dead ffmpeg is reported by finish(), not by a signal
   pipe_ = popen(cmd.c_str(), "w");
   if (!pipe_) throw std::runtime_error(file_.string() + ": cannot start ffmpeg (install the ffmpeg package)");

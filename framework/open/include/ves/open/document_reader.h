@@ -7,7 +7,9 @@
 #include <memory>
 #include <string>
 #include <string_view>
+#include <vector>
 
+#include "ves/open/document_error.h"
 #include "ves/open/element.h"
 
 namespace ves::open {
@@ -31,6 +33,12 @@ class DocumentReader {
   Element readString(std::string_view text, std::string_view sourceName,
                      std::string_view expectedRoot = {}) const;
 
+  // Every fault found, in file order, up to `limit` (a schema error lets the
+  // parse go on to the next; a fault of form ends it). Empty when the document
+  // is valid; then *root, if given, receives its tree.
+  std::vector<DocumentError> allErrors(std::string_view text, std::string_view sourceName, std::string_view expectedRoot,
+                                       std::size_t limit, Element* root = nullptr) const;
+
   std::size_t sizeLimit() const { return sizeLimit_; }
   // The limit for a document of this root (checkpoints may be larger).
   std::size_t sizeLimitFor(std::string_view root) const {
@@ -38,6 +46,8 @@ class DocumentReader {
   }
 
  private:
+  Element parse(std::string_view text, const std::string& source, std::string_view expectedRoot, std::size_t collectLimit,
+                std::vector<DocumentError>* collected) const;
   struct Impl;
   std::unique_ptr<Impl> impl_;
   std::size_t sizeLimit_;

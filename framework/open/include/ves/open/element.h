@@ -18,10 +18,15 @@ struct Element {
   std::string source;  // file name or "<string>"
   int line = 0;
   int column = 0;
+  // Attributes a command-line assignment changed, with the assignment as
+  // written ("--set PATH=VALUE"): later checks blame it, not the file.
+  std::vector<std::pair<std::string, std::string>> assignedBy;
 
   const std::string* attribute(std::string_view key) const;
   std::string attributeOr(std::string_view key, std::string_view fallback) const;
   void setAttribute(std::string_view key, std::string value);
+  // The assignment that set `key`, or nullptr when it came from the document.
+  const std::string* assignment(std::string_view key) const;
   bool removeAttribute(std::string_view key);
 
   const Element* child(std::string_view childName) const;

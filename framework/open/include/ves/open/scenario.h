@@ -21,8 +21,16 @@ struct PluginUse {
   std::string plugin;   // registry label
   std::vector<std::pair<std::string, std::string>> parameters;  // every other attribute
   Origin origin;
+  // Parameters set on the command line, with the assignment that set them
+  // ("--set PATH=VALUE"), for errors. Like Origin, never part of identity.
+  struct Assignments {
+    std::vector<std::pair<std::string, std::string>> by;
+    bool operator==(const Assignments&) const { return true; }
+  } assigned;
 
   const std::string* parameter(std::string_view name) const;
+  // "--set PATH=VALUE" when the command line set `name`, else nullptr.
+  const std::string* assignment(std::string_view name) const;
   static PluginUse fromElement(const Element& e);  // an element naming a plugin
   bool operator==(const PluginUse&) const = default;
 };

@@ -19,5 +19,7 @@ struct Image {
 inline constexpr const char* kPngSoftwareKey = "Software";
 inline constexpr const char* kPngSoftwareValue = "VES";
 std::vector<std::uint8_t> encodePng(const Image& image);
+// A JPEG in memory (quality 1-100), with a comment "Software: VES" for the same purpose.
+std::vector<std::uint8_t> encodeJpeg(const Image& image, int quality);
 
 }  // namespace ves::render

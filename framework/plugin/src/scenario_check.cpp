@@ -1,0 +1,56 @@
+#include "ves/plugin/scenario_check.h"
+
+#include <algorithm>
+#include <set>
+
+#include "world_limits.h"
+
+namespace ves::plugin {
+namespace {
+
+std::string describe(const open::PluginUse& use) {
+  std::string s = use.element;
+  if (!use.label.empty()) s += " '" + use.label + "'";
+  return s + " (" + use.plugin + ")";
+}
+
+open::DocumentError at(const open::Origin& o, const std::string& message) {
+  return open::DocumentError(o.source, o.line, o.column, message);
+}
+
+void checkUse(const Registry& r, Kind kind, const open::PluginUse& use, const open::Scenario& s, bool instance,
+              std::vector<open::DocumentError>& out) {
+  try {
+    const PluginInfo& info = r.require(kind, use.plugin, use.origin);
+    const Params params = Params::resolve(info.params, use, describe(use));
+    if (kind == Kind::controller) checkSpeeds(info.params, params, use, describe(use), s);
+    if (instance) info.create(params);
+  } catch (const open::DocumentError& e) {
+    out.push_back(e);
+  } catch (const std::exception& e) {
+    out.push_back(at(use.origin, describe(use) + ": " + e.what()));
+  }
+}
+
+}  // namespace
+
+std::vector<open::DocumentError> pluginErrors(const open::Scenario& s, const Registry& r, std::size_t limit) {
+  std::vector<open::DocumentError> out;
+  // A world's instance is built by the run itself (it may read files).
+  checkUse(r, Kind::world, s.world, s, false, out);
+  std::set<std::string> seen;
+  for (const open::PluginUse& sensor : s.agents.sensors) {
+    if (sensor.label.empty()) out.push_back(at(sensor.origin, "sensor (" + sensor.plugin + ") needs a label so controllers can find it"));
+    else if (!seen.insert(sensor.label).second) out.push_back(at(sensor.origin, "duplicate sensor label '" + sensor.label + "'"));
+    checkUse(r, Kind::sensor, sensor, s, true, out);
+  }
+  checkUse(r, Kind::controller, s.agents.controller, s, true, out);
+  if (s.agents.avoidance) checkUse(r, Kind::avoidance, *s.agents.avoidance, s, true, out);
+  std::stable_sort(out.begin(), out.end(), [](const open::DocumentError& a, const open::DocumentError& b) {
+    return std::pair(a.line(), a.column()) < std::pair(b.line(), b.column());
+  });
+  if (out.size() > limit) out.erase(out.begin() + static_cast<std::ptrdiff_t>(limit), out.end());
+  return out;
+}
+
+}  // namespace ves::plugin
