@@ -72,10 +72,10 @@ session = None
 ran = 0
 try:
     for line in readme_lines(readme):
+        # A line is run whole or not at all (its later commands read what the first made).
+        if any(re.search(key, cmd) for key in NOT_HERE for cmd, _ in commands(line)):
+            continue
         for cmd, background in commands(line):
-            reason = next((why for key, why in NOT_HERE.items() if re.search(key, cmd)), None)
-            if reason:
-                continue
             argv = shlex.split(cmd)
             if argv[0] == "ves":
                 argv[0] = "build/bin/ves"

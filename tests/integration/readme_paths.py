@@ -72,4 +72,8 @@ for readme in readmes:
         named += 1
         checks.check(found(here, token), f"{rel}: names `{token}`, which does not exist")
 checks.check(named > 150, f"paths named in READMEs: {named}")
+# The README's comparison with ARGoS states equal work, and where the figure came from.
+top_readme = open(os.path.join(top, "README.md")).read()
+checks.check('iterations="1"' in top_readme and "start-up left out" in top_readme and "28,100" not in top_readme,
+             "the README compares with ARGoS at equal work, start-up left out")
 checks.done()

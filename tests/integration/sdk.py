@@ -81,6 +81,29 @@ for seed in (1, 2, 3):
         filled, problems = check_build_order(shape, read_placements(out))
         checks.check(filled == shape and not problems, f"compact-builder seed {seed}: {problems[:3]}")
 
+# Every plugin built is installed: the installed diffusion and camera scenarios run.
+for name in ("diffusion-100.xml", "thesis-camera.xml"):
+    r = sh([ves, "run", os.path.join(prefix, "share/ves/scenarios", name), "--frames-max", "30", "--json"])
+    checks.check(r.returncode == 0 and json.loads(r.stdout or "{}").get("frames") == 30, f"installed {name} runs: {r.stderr[-300:]}")
+# A build tree's plugins ahead of the installed ones: the first folder's are taken, with a note.
+build_plugins = os.path.join(a.build, "lib", "ves", "plugins")
+r = sh([ves, "plugins"], extra={"VES_PLUGIN_PATH": build_plugins})
+notes = [l for l in r.stderr.splitlines() if l.startswith("ves: note: ")]
+checks.check(r.returncode == 0 and notes and all("found first" in l and build_plugins in l for l in notes) and "duplicate" not in r.stderr,
+             f"VES_PLUGIN_PATH at a build tree: taken first, one note a module: {r.returncode} {r.stderr[-400:]}")
+# A module that is a symbolic link loads from its target.
+linked = os.path.join(work, "linked")
+os.makedirs(linked)
+os.symlink(os.path.join(work, "nearest-block", "ves-nearest-block.so"), os.path.join(linked, "ves-nearest-block.so"))
+r = sh([ves, "plugins", "nearest-block"], extra={"VES_PLUGIN_PATH": linked})
+checks.check(r.returncode == 0 and "nearest-block" in r.stdout, f"a symlinked module loads: {r.stderr}")
+# An unknown plugin's error says where VES looked.
+r = sh([ves, "run", nb, "--frames-max", "5"], extra={"VES_PLUGIN_PATH": linked + ":" + os.path.join(work, "nowhere")})
+checks.check(r.returncode == 0, f"the linked module serves a scenario: {r.stderr}")
+r = sh([ves, "run", nb, "--frames-max", "5"])
+checks.check(r.returncode == 2 and "unknown sensor plugin 'nearest-block'" in r.stderr and
+             f"plugin folders searched: {os.path.join(prefix, 'lib', 'ves', 'plugins')}" in r.stderr, f"unknown plugin names the folders: {r.stderr}")
+
 # Another ABI: the same source, compiled as if for a different SDK.
 abi = os.path.join(work, "wrong-abi")
 if build(os.path.join(examples, "nearest-block"), abi, ["-DCMAKE_CXX_FLAGS=-DVES_PLUGIN_ABI=41"]):

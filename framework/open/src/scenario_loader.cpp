@@ -54,7 +54,8 @@ void applyAssignment(const DocumentReader& reader, Element& root, const std::str
     throw DocumentError(where, e.message());
   }
   target->setAttribute(path.attribute, value);
-  std::erase_if(target->assignedBy, [&](const auto& kv) { return kv.first == path.attribute; });
+  const std::string attribute = path.attribute;  // clang: no structured bindings in lambdas before C++20's fix
+  std::erase_if(target->assignedBy, [&](const auto& kv) { return kv.first == attribute; });
   target->assignedBy.emplace_back(path.attribute, where);
 }
 

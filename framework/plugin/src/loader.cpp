@@ -3,12 +3,14 @@
 #include <dlfcn.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <cstdlib>
 #include <sstream>
 #include <stdexcept>
 
 #include "ves/open/install_layout.h"
 #include "ves/plugin/abi.h"
+#include "ves/plugin/kind.h"
 
 namespace ves::plugin {
 
@@ -28,9 +30,15 @@ std::vector<std::filesystem::path> Loader::defaultDirectories() {
 
 void Loader::loadAll(Registry& registry) {
   std::vector<std::filesystem::path> modules;
+  std::vector<std::string> searched;
+  std::vector<std::filesystem::path> seen;  // each folder once, however often it is named
   for (const auto& dir : directories_) {
     std::error_code ec;
     if (!std::filesystem::is_directory(dir, ec)) continue;
+    const auto real = std::filesystem::weakly_canonical(dir, ec);
+    if (std::find(seen.begin(), seen.end(), real) != seen.end()) continue;
+    seen.push_back(real);
+    searched.push_back(dir.string());
     std::vector<std::filesystem::path> here;
     for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) {
       const auto name = entry.path().filename().string();
@@ -40,16 +48,26 @@ void Loader::loadAll(Registry& registry) {
     std::sort(here.begin(), here.end());  // deterministic registration order
     modules.insert(modules.end(), here.begin(), here.end());
   }
-  for (const auto& m : modules) loadModule(m, registry);
+  registry.setSearched(searched);
+  std::vector<std::filesystem::path> loaded;
+  for (const auto& m : modules) {
+    std::error_code ec;
+    const auto target = std::filesystem::weakly_canonical(m, ec);
+    if (std::find(loaded.begin(), loaded.end(), target) != loaded.end()) continue;  // a link to a module already in
+    loaded.push_back(target);
+    loadModule(m, registry);
+  }
 }
 
 void Loader::loadModule(const std::filesystem::path& module, Registry& registry) {
   std::error_code ec;
-  auto canonical = std::filesystem::weakly_canonical(module, ec);
+  // The module's own folder must be a plugin folder; a link there may point anywhere.
+  const auto folder = std::filesystem::weakly_canonical(module.parent_path().empty() ? "." : module.parent_path(), ec);
+  const auto canonical = std::filesystem::weakly_canonical(module, ec);
   bool inside = false;
   for (const auto& dir : directories_) {
     auto d = std::filesystem::weakly_canonical(dir, ec);
-    if (canonical.parent_path() == d) inside = true;
+    if (folder == d) inside = true;
   }
   if (!inside) throw std::runtime_error(module.string() + ": not in a plugin directory; refused");
 
@@ -73,10 +91,20 @@ void Loader::loadModule(const std::filesystem::path& module, Registry& registry)
   }
   // Kept open for the life of the process: factories and vtables live there.
   Registry found;
-  reg(found, canonical.c_str());
+  reg(found, module.c_str());
   for (const PluginInfo* p : found.all())
     if (p->abi != VES_PLUGIN_ABI) throw mismatch(p->abi);
-  for (const PluginInfo* p : found.all()) registry.add(*p);
+  std::string shadowed, by;
+  for (const PluginInfo* p : found.all()) {
+    if (const PluginInfo* first = registry.find(p->kind, p->label); first && !first->module.empty()) {
+      shadowed += (shadowed.empty() ? "" : ", ") + std::string(kindName(p->kind)) + " " + p->label;
+      by = first->module;
+      continue;
+    }
+    registry.add(*p);
+  }
+  if (!shadowed.empty())
+    std::fprintf(stderr, "ves: note: %s: %s taken from %s, found first\n", module.c_str(), shadowed.c_str(), by.c_str());
 }
 
 }  // namespace ves::plugin

@@ -33,9 +33,12 @@ const PluginInfo& Registry::require(Kind kind, std::string_view label, const ope
   if (const PluginInfo* i = find(kind, label)) return *i;
   std::string list;
   for (const std::string& l : labels(kind)) list += (list.empty() ? "" : ", ") + l;
+  std::string folders;
+  for (const std::string& f : searched_) folders += (folders.empty() ? "" : ", ") + f;
   throw open::DocumentError(where.source, where.line, where.column,
                             "unknown " + std::string(kindName(kind)) + " plugin '" + std::string(label) +
-                                "'; known: " + (list.empty() ? "none" : list));
+                                "'; known: " + (list.empty() ? "none" : list) +
+                                (folders.empty() ? "" : "; plugin folders searched: " + folders + " (VES_PLUGIN_PATH adds more)"));
 }
 
 std::vector<const PluginInfo*> Registry::all() const {

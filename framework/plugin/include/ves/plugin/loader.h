@@ -1,8 +1,10 @@
 #pragma once
-// Loads plugin modules (ves-*.so) from plugin directories only: the install
-// prefix's lib/ves/plugins (the build tree has the same layout) and the
-// folders in VES_PLUGIN_PATH. Nothing is ever loaded from a path a document or
-// a request names.
+// Loads plugin modules (ves-*.so) from plugin directories only: the folders in
+// VES_PLUGIN_PATH, in order, then the install prefix's lib/ves/plugins (the
+// build tree has the same layout). Nothing is ever loaded from a path a
+// document or a request names. A label met again in a later folder is taken
+// from the first (a user's build ahead of the installed copy), with a one-line
+// note on stderr; a module that is a symbolic link is loaded from its target.
 #include <filesystem>
 #include <vector>
 
@@ -16,7 +18,7 @@ class Loader {
   static std::vector<std::filesystem::path> defaultDirectories();
 
   // Loads every module found; throws std::runtime_error naming the module and
-  // the cause (dlerror text, ABI mismatch, duplicate label).
+  // the cause (dlerror text, ABI mismatch, a label twice in one folder).
   void loadAll(Registry& registry);
   void loadModule(const std::filesystem::path& module, Registry& registry);
 

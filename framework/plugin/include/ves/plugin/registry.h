@@ -17,9 +17,12 @@ class Registry {
   const PluginInfo& require(Kind kind, std::string_view label, const open::Origin& where) const;
   std::vector<const PluginInfo*> all() const;  // sorted by kind, then label
   std::vector<std::string> labels(Kind kind) const;
+  // The plugin folders the loader searched, named when a label is unknown.
+  void setSearched(std::vector<std::string> folders) { searched_ = std::move(folders); }
 
  private:
   std::vector<PluginInfo> items_;
+  std::vector<std::string> searched_;
 };
 
 }  // namespace ves::plugin
