@@ -1,5 +1,7 @@
 #include "remote.h"
 
+#include <optional>
+
 #include <pybind11/stl.h>
 
 #include <chrono>
@@ -104,7 +106,13 @@ class Conductor {
     const std::string text = open::readTextFile(file);
     call([&] { c_->load(text.c_str(), std::filesystem::absolute(file).lexically_normal().c_str()); });
   }
-  void start() { call([&] { c_->start(); }); }
+  void start(std::optional<double> rate) {
+    call([&] {
+      if (rate) c_->setRate(*rate);
+      c_->start();
+    });
+  }
+  void setRate(double rate) { call([&] { c_->setRate(rate); }); }
   void pause() { call([&] { c_->pause(); }); }
   std::uint64_t step(std::uint32_t frames) {
     std::uint64_t f = 0;
@@ -266,7 +274,9 @@ void addRemote(py::module_& m, const py::object&) {
       .def("__next__", [](EventIterator& it) { return it.conductor->nextEvent(std::nullopt); });
   py::class_<Conductor>(m, "Conductor", "A session's conductor, driven with ves ctl's verbs.")
       .def("load", &Conductor::load, py::arg("scenario"), "load a scenario file (checked here first, then by the session)")
-      .def("start", &Conductor::start)
+      .def("start", &Conductor::start, py::arg("rate") = py::none(),
+           "run frames continuously; rate: real time x rate (0: as fast as it can), kept for later starts")
+      .def("rate", &Conductor::setRate, py::arg("rate"), "the pace of the running world: real time x rate (0: unlimited)")
       .def("pause", &Conductor::pause)
       .def("step", &Conductor::step, py::arg("frames") = 1, "advance exactly N frames (fewer if it completes); the frame reached")
       .def("reset", &Conductor::reset)

@@ -73,6 +73,11 @@ class ConductorServant final : public POA_ves::Conductor {
     cache_.setRunning(true);  // first, so no answer from here on is kept
     forward([](::ves::Explorer_ptr e) { e->start(); });
   }
+  void setRate(CORBA::Double rate) override {
+    forward([rate](::ves::Explorer_ptr e) { e->setRate(rate); });
+    std::lock_guard<std::mutex> l(m_);
+    rate_ = rate;  // a restarted explorer keeps the pace
+  }
   void pause() override {
     forward([](::ves::Explorer_ptr e) { e->pause(); });
     cache_.setRunning(false);
@@ -216,17 +221,20 @@ class ConductorServant final : public POA_ves::Conductor {
   void catchUp(::ves::Explorer_ptr e) {
     std::string scenario, source;
     std::vector<std::pair<std::string, std::string>> sets;
+    double rate = 0;
     {
       std::lock_guard<std::mutex> l(m_);
       if (!stale_) return;
       scenario = scenario_;
       source = source_;
       sets = sets_;
+      rate = rate_;
     }
     Changing c(cache_);  // a restarted explorer is back at frame 0
     e->subscribe(relayRef_);
     if (!scenario.empty()) e->load(scenario.c_str(), source.c_str());
     for (const auto& [p, v] : sets) e->set(p.c_str(), v.c_str());
+    if (rate > 0) e->setRate(rate);
     bool wasLost = false;
     {
       std::lock_guard<std::mutex> l(m_);
@@ -285,6 +293,7 @@ class ConductorServant final : public POA_ves::Conductor {
   bool lost_ = false;  // ... because the one we knew went away
   std::string scenario_, source_;
   std::vector<std::pair<std::string, std::string>> sets_;
+  double rate_ = 0;
   // Last: its thread calls back into the members above, so it is made after
   // them and stopped (destroyed) before any of them goes.
   ExplorerWatch watch_;

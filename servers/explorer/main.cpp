@@ -26,6 +26,7 @@ class ExplorerServant final : public POA_ves::Explorer {
 
   void load(const char* xml, const char* source) override { guarded([&] { host_.load(xml, source); }); }
   void start() override { guarded([&] { host_.start(); }); }
+  void setRate(CORBA::Double rate) override { guarded([&] { host_.setRate(rate); }); }
   void pause() override { guarded([&] { host_.pause(); }); }
   CORBA::ULongLong step(CORBA::ULong n) override { return guarded([&] { return host_.step(n); }); }
   void reset() override { guarded([&] { host_.reset(); }); }

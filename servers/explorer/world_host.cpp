@@ -1,5 +1,7 @@
 #include "world_host.h"
 
+#include <cmath>
+
 #include <malloc.h>
 
 #include <algorithm>
@@ -60,6 +62,19 @@ void WorldHost::loop() {
       task();
       l.lock();
       continue;  // requests first; the next frame waits for them
+    }
+    if (!steps_ && rate_ > 0 && sim_) {
+      // A paced world waits for its next frame's time, still serving requests.
+      using Clock = std::chrono::steady_clock;
+      const double ahead = static_cast<double>(sim_->frame() - paceFrame_) * sim_->scenario().run.timestep / rate_;
+      const Clock::time_point due = paceStart_ + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(ahead));
+      const Clock::time_point now = Clock::now();
+      if (now < due) {
+        cv_.wait_until(l, due, [&] { return stop_ || !tasks_.empty() || steps_ || !running_; });
+        continue;
+      }
+      // Behind (a slow world, a long request): go on from now, no burst to catch up.
+      if (now - due > std::chrono::milliseconds(250)) paceStart_ = now, paceFrame_ = sim_->frame();
     }
     l.unlock();
     if (steps_) {
@@ -136,6 +151,22 @@ void WorldHost::start() {
   onWorld([&] {
     loaded();
     running_ = true;
+    repace();
+  });
+  cv_.notify_all();
+}
+
+void WorldHost::repace() {
+  paceStart_ = std::chrono::steady_clock::now();
+  paceFrame_ = sim_ ? sim_->frame() : 0;
+}
+
+void WorldHost::setRate(double rate) {
+  if (!std::isfinite(rate) || rate < 0 || rate > kFastestRate)
+    throw std::invalid_argument("rate must be a number from 0 (as fast as it can) to 1000000, got " + std::to_string(rate));
+  onWorld([&] {
+    rate_ = rate;
+    repace();
   });
   cv_.notify_all();
 }
@@ -238,8 +269,14 @@ std::vector<std::uint8_t> WorldHost::framePng(const std::string& camera, int wid
   // encoded here, so the world waits only for the drawing.
   const render::Image image = onWorld([&] {
     plugin::Simulation& s = loaded();
-    const std::string key = camera + "/" + std::to_string(width) + "x" + std::to_string(height);
+    // One renderer a kind of camera and size: a perspective dragged round (a
+    // new azimuth every picture) moves its camera instead of building a scene.
+    const std::string kind = o.camera.kind == render::CameraSpec::Kind::top           ? "top"
+                             : o.camera.kind == render::CameraSpec::Kind::perspective ? "perspective"
+                                                                                      : "follow";
+    const std::string key = kind + "/" + std::to_string(width) + "x" + std::to_string(height);
     auto it = std::find_if(renderers_.begin(), renderers_.end(), [&](const auto& r) { return r.first == key; });
+    if (it != renderers_.end()) it->second->setCamera(o.camera);
     if (it == renderers_.end()) {
       // A few views stay ready; a client asking for size after size must not
       // pile up off-screen buffers (up to 64 MiB each).

@@ -3,6 +3,7 @@
 // operation on it (load, step, state, render...) run on that thread between
 // frames, so requests never see or touch a half-done frame and the off-screen
 // GL context stays on one thread. Knows nothing of CORBA.
+#include <chrono>
 #include <condition_variable>
 #include <deque>
 #include <functional>
@@ -36,6 +37,10 @@ class WorldHost {
   // source: the scenario's file (relative files are found next to it), or "".
   void load(const std::string& scenarioXml, const std::string& source);
   void start();
+  // Real time x rate while running (0: unpaced); throws std::invalid_argument
+  // for a rate that is negative, not finite or over kFastestRate.
+  void setRate(double rate);
+  static constexpr double kFastestRate = 1e6;
   void pause();
   std::uint64_t step(std::uint64_t frames);
   void reset();
@@ -74,6 +79,11 @@ class WorldHost {
   std::list<std::pair<std::string, std::unique_ptr<render::Renderer>>> renderers_;  // most recently used first
   bool running_ = false;
   bool completedSent_ = false;
+  // Pacing (world thread): frame paceFrame_ was due at paceStart_.
+  double rate_ = 0;
+  std::chrono::steady_clock::time_point paceStart_;
+  std::uint64_t paceFrame_ = 0;
+  void repace();
   std::shared_ptr<Steps> steps_;  // world thread only
 
   std::mutex m_;

@@ -13,6 +13,7 @@
 #include "ves/corba/orb.h"
 #include "ves/corba/servant_support.h"
 #include "ves/open/document_error.h"
+#include "ves/open/value_text.h"
 #include "ves/open/state.h"
 #include "ves/open/document_reader.h"
 #include "ves/open/sweep.h"
@@ -28,11 +29,20 @@ std::string defaultConductor() {
 
 struct CtlArgs {
   std::string conductor = defaultConductor();
-  std::string file, path, value, camera = "top", size = "640x480", until;
+  std::string file, path, value, camera = "top", size = "640x480", until, rate;
   unsigned long frames = 1;
   double timeout = 600;
   bool noCheck = false, overwrite = false;
 };
+
+// "unlimited" (or 0) is as fast as the world goes; else real time x RATE.
+double parseRate(const std::string& text) {
+  if (text == "unlimited") return 0;
+  const auto v = open::toDouble(text);
+  if (!v || *v < 0 || *v > 1e6)
+    throw open::DocumentError("rate " + text, "expected a number from 0 to 1000000 (1: real time) or 'unlimited'");
+  return *v;
+}
 
 // Prints each event as one line: KIND FRAME [name=value ...].
 class EventPrinter final : public POA_ves::Listener {
@@ -98,7 +108,19 @@ void addCtlCommand(CLI::App& app, CliContext& ctx, int& result) {
       return withConductor(*a, [&](::ves::Conductor_ptr c) { c->load(text.c_str(), source.c_str()); return kOk; });
     });
   });
-  cmd->add_subcommand("start", "run frames continuously")->callback(run([](auto c) { c->start(); return kOk; }));
+  auto* start = cmd->add_subcommand("start", "run frames continuously (at the session's pace; --rate sets it first)");
+  start->add_option("--rate", a->rate, "real time x RATE, or 'unlimited' (as fast as it can)");
+  start->callback(run([a](auto c) {
+    if (!a->rate.empty()) c->setRate(parseRate(a->rate));
+    c->start();
+    return kOk;
+  }));
+  auto* rate = cmd->add_subcommand("rate", "the pace of the running world: real time x RATE, or 'unlimited'");
+  rate->add_option("rate", a->rate, "e.g. 1 (real time), 0.5, 10, unlimited")->required();
+  rate->callback(run([a](auto c) {
+    c->setRate(parseRate(a->rate));
+    return kOk;
+  }));
   cmd->add_subcommand("pause", "stop running")->callback(run([](auto c) { c->pause(); return kOk; }));
   auto* step = cmd->add_subcommand("step", "advance exactly N frames");
   step->add_option("frames", a->frames)->required()->check(wholeBetween(0, 4294967295LL));

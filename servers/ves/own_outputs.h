@@ -10,7 +10,15 @@
 namespace ves::cli {
 
 inline constexpr const char* kPlacementsHeader = "frame,agent,block,cell_x,cell_y";
-inline constexpr const char* kTraceHeader = "frame,agent,x,y,mode,holding";
+// heading: radians, counter-clockwise from +x (the body's yaw).
+inline constexpr const char* kTraceHeader = "frame,agent,x,y,mode,holding,heading";
+inline constexpr const char* kOldTraceHeader = "frame,agent,x,y,mode,holding";  // before the heading column
+
+inline open::OwnFileTest ownTrace() {
+  return [now = open::firstLineIs(kTraceHeader), old = open::firstLineIs(kOldTraceHeader)](const std::filesystem::path& p) {
+    return now(p) || old(p);
+  };
+}
 
 inline open::OwnFileTest ownPng() {
   // The text chunk encodePng puts right after IHDR.

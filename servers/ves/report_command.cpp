@@ -34,7 +34,7 @@ using results::Value;
 
 struct ReportArgs {
   std::vector<std::string> dbs;
-  std::string db, out = ".", sweep, sweepB;
+  std::string db, out = ".", sweep, sweepB, format = "png";
   bool plots = true;
 };
 
@@ -117,7 +117,7 @@ int report(const ReportArgs& a, CliContext& ctx) {
   }
   if (a.plots) {
     const ReportLabels labels = reportLabels(xName, yName, loaded.document, ctx.reader(), ctx.registry());
-    if (runAnalysisScript("plots.py", tmp, {labels.x, labels.y, labels.time}) != 0) {
+    if (runAnalysisScript("plots.py", tmp, {labels.x, labels.y, labels.time, a.format}) != 0) {
       std::cout << listing() << written << "\n";
       throw std::runtime_error("the plotting script failed, so there are no plots (" + pythonInterpreter() +
                                ", needs python3-matplotlib); the tables are written");
@@ -125,8 +125,8 @@ int report(const ReportArgs& a, CliContext& ctx) {
   }
   fs::remove(tmp / "table.csv");
   fs::remove(tmp / "fits.csv");
-  for (const char* png : {"contour.png", "side-views.png", "fits.png"})
-    if (fs::exists(tmp / png)) written += std::string(" ") + png;
+  for (const char* figure : {"contour", "side-views", "fits"})
+    if (fs::exists(tmp / (std::string(figure) + "." + a.format))) written += std::string(" ") + figure + "." + a.format;
   moveOut();
   std::cout << listing() << written << "\n";
   return kOk;
@@ -146,6 +146,8 @@ void addReportCommand(CLI::App& app, CliContext& ctx, int& result) {
   cmd->add_option("--sweep", a->sweep, "sweep id or name (default: the latest in the database; with two, of A)");
   cmd->add_option("--sweep-b", a->sweepB, "with two databases: sweep id or name of B (default: the latest)");
   cmd->add_flag("!--no-plots", a->plots, "write only the CSV and Markdown tables");
+  cmd->add_option("--format", a->format, "the figures' format: png (default), svg or pdf")
+      ->check(CLI::IsMember({"png", "svg", "pdf"}));
   cmd->callback([&result, &ctx, a] {
     result = guarded([&] {
       if (a->dbs.size() == 2) return compareReport({a->dbs[0], a->dbs[1], a->out, a->sweep, a->sweepB, a->plots}, ctx.reader(), ctx.registry());

@@ -78,7 +78,7 @@ ReportLabels reportLabels(const std::string& xPath, const std::string& yPath, co
       if (const std::string* t = run->attribute("timestep")) step = open::toDouble(*t).value_or(step);
   char hz[32];
   std::snprintf(hz, sizeof hz, "%g", std::round(1.0 / step * 100) / 100);
-  return {label(xPath), label(yPath), std::string("time to completion (frames; s at ") + hz + " Hz)"};
+  return {label(xPath), label(yPath), std::string("time to completion (frames; ") + hz + " frames = 1 s)"};
 }
 
 }  // namespace ves::cli

@@ -175,7 +175,7 @@ int run(CliContext& ctx, const RunArgs& a) {
   std::optional<open::OutputStream> placements, trace;
   std::optional<open::OutputTarget> snapshot, record;
   if (!a.placements.empty()) placements.emplace("--placements", a.placements, open::firstLineIs(kPlacementsHeader), rules);
-  if (!a.trace.empty()) trace.emplace("--trace", a.trace, open::firstLineIs(kTraceHeader), rules);
+  if (!a.trace.empty()) trace.emplace("--trace", a.trace, ownTrace(), rules);
   if (!a.snapshot.empty()) snapshot.emplace("--snapshot", a.snapshot, ownPicture(), rules);
   if (!a.record.empty()) record.emplace("--record", a.record, ownVideo(), open::OutputRules{a.overwrite, true});
   // The extension decides the encoding; one VES does not write is refused now.
@@ -204,7 +204,7 @@ int run(CliContext& ctx, const RunArgs& a) {
       for (const plugin::Agent& ag : s.agents()) {
         core::Vec2 p = ag.position(s.world());
         trace->stream() << s.frame() << ',' << ag.index() << ',' << p.x << ',' << p.y << ',' << ag.mode << ','
-                        << (s.worldPlugin().agentHolding(ag.index()) ? 1 : 0) << '\n';
+                        << (s.worldPlugin().agentHolding(ag.index()) ? 1 : 0) << ',' << ag.heading(s.world()) << '\n';
       }
     };
   }
@@ -305,7 +305,7 @@ void addRunCommand(CLI::App& app, CliContext& ctx, int& result) {
   cmd->add_flag("--json", a->json, "print one JSON object");
   cmd->add_flag("--require-complete", a->requireComplete, "exit 1 when the run ends without completing (default: exit 0 once the run has ended)");
   cmd->add_option("--placements", a->placements, "write frame,agent,block,cell_x,cell_y CSV");
-  cmd->add_option("--trace", a->trace, "write per-frame agent poses and modes (CSV)");
+  cmd->add_option("--trace", a->trace, "write per-frame agent positions, modes and headings (CSV: frame,agent,x,y,mode,holding,heading; heading in rad from +x)");
   cmd->add_option("--trace-every", a->traceEvery, "trace every K frames")->check(wholeAtLeast(1));
   cmd->add_option("--checkpoint-every", a->checkpointEvery, "write a checkpoint every N frames (with --checkpoint)")->check(wholeAtLeast(1));
   cmd->add_option("--checkpoint", a->checkpointDir, "folder for checkpoint-FRAME.xml files (new, or holding only checkpoints)");

@@ -4,8 +4,9 @@ cell means `ves report` wrote into DIR/table.csv, one fit per value of the
 second axis, with scipy's curve_fit. Usage:
     fits.py DIR
 Writes DIR/fits.csv: the second axis's value, A, T1, K, R^2 (1 - SSE/SST of
-the cell means), the number of points, and the standard errors of A, T1 and K
-(from the covariance of the fit, scaled by the residuals). The fit is
+the cell means), the number of points, the standard errors of A, T1 and K
+(from the covariance of the fit, scaled by the residuals), and a note when
+there are fewer than FEW_POINTS points (three a parameter). The fit is
 unweighted, as the thesis fitted its means: weighting each mean by its
 standard error lets the many tight points of the plateau decide the curve,
 and the model, which has no term for the plateau's slow drift, then misses
@@ -52,6 +53,11 @@ def fit(n, t):
     return p, errs, r2
 
 
+# Three parameters need about three points each before R^2 says anything:
+# with fewer, a curve through every point gives R^2 = 1.000 and means nothing.
+FEW_POINTS = 9
+
+
 def main():
     out = sys.argv[1]
     with open(os.path.join(out, "table.csv"), newline="") as f:
@@ -68,15 +74,16 @@ def main():
         if len({p[0] for p in pts}) < 3:
             continue
         (a, t1, k), (ea, et1, ek), r2 = fit([p[0] for p in pts], [p[1] for p in pts])
+        note = f"only {len(pts)} points for 3 parameters: R² means little" if len(pts) < FEW_POINTS else ""
         lines.append([f"{y:.12g}", f"{a:.10g}", f"{t1:.10g}", f"{k:.10g}", f"{r2:.10g}", str(len(pts)),
-                      f"{ea:.6g}", f"{et1:.6g}", f"{ek:.6g}"])
+                      f"{ea:.6g}", f"{et1:.6g}", f"{ek:.6g}", note])
     if not lines:
         print(f"ves report: warning: no fit of T(N) = A + T1*exp(-K*N): it needs 3 or more values of {xname}"
               f" per {yname if yname != '(none)' else 'series'}; fits.csv is not written", file=sys.stderr)
         return
     with open(os.path.join(out, "fits.csv"), "w", newline="") as f:
         w = csv.writer(f, lineterminator="\n")
-        w.writerow([yname, "A", "T1", "K", "R2", "points", "A_se", "T1_se", "K_se"])
+        w.writerow([yname, "A", "T1", "K", "R2", "points", "A_se", "T1_se", "K_se", "note"])
         w.writerows(lines)
 
 

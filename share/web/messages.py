@@ -10,7 +10,10 @@ MAX_STEP = 100000           # frames in one step request
 SIZES = (16, 1920)          # frame width and height, pixels
 MAX_DEPTH = 8               # nesting of a message's JSON (json.loads recurses)
 # Matched whole (fullmatch): "$" would also pass "follow:1\n".
-CAMERA = re.compile(r"top|perspective|follow(:[0-9]{1,6})?")
+NUMBER = r"-?[0-9]{1,4}(\.[0-9]{1,3})?"
+# Presets, and a perspective orbited and zoomed with the mouse.
+CAMERA = re.compile(rf"top|perspective(:az={NUMBER},el={NUMBER},zoom={NUMBER})?|follow(:[0-9]{{1,6}})?")
+RATES = (0.25, 0.5, 1, 2, 4, 16, 64, 0)  # 0: unlimited
 
 
 class BadRequest(Exception):
@@ -71,8 +74,9 @@ def _depth(text):
     return deepest
 
 
-def parse(text, parameters):
-    """A checked request: (op, args). parameters: the session's list, by path."""
+def parse(text, parameters, scenarios=()):
+    """A checked request: (op, args). parameters: the session's list, by path;
+    scenarios: the names of the shipped scenarios a page may load."""
     if len(text) > MAX_MESSAGE:
         raise BadRequest(f"message longer than {MAX_MESSAGE} bytes")
     if _depth(text) > MAX_DEPTH:
@@ -84,8 +88,20 @@ def parse(text, parameters):
     if not isinstance(msg, dict) or not isinstance(msg.get("op"), str):
         raise BadRequest("expected an object with an 'op'")
     op = msg["op"]
-    if op in ("start", "pause", "reset"):
+    if op == "start" or op == "rate":
+        rate = msg.get("rate")
+        if op == "start" and rate is None:
+            return op, ()
+        if isinstance(rate, bool) or not isinstance(rate, (int, float)) or rate not in RATES:
+            raise BadRequest(f"{op}: 'rate' must be one of {', '.join(str(r) for r in RATES)} (0: unlimited)")
+        return op, (float(rate),)
+    if op in ("pause", "reset"):
         return op, ()
+    if op == "load":
+        name = msg.get("scenario")
+        if not isinstance(name, str) or name not in scenarios:
+            raise BadRequest("load: 'scenario' must be one of the shipped scenarios")
+        return op, (name,)
     if op == "step":
         return op, (_integer(msg, "frames", 1, MAX_STEP),)
     if op == "set":
@@ -96,6 +112,10 @@ def parse(text, parameters):
     if op == "view":
         camera = msg.get("camera")
         if not isinstance(camera, str) or not CAMERA.fullmatch(camera):
-            raise BadRequest("view: camera must be top, perspective or follow:N")
+            raise BadRequest("view: camera must be top, perspective[:az=A,el=E,zoom=Z] or follow:N")
+        if ":az=" in camera:
+            az, el, zoom = (float(kv.split("=")[1]) for kv in camera.split(":")[1].split(","))
+            if not (-360 <= az <= 360 and 1 <= el <= 90 and 0.05 <= zoom <= 50):
+                raise BadRequest("view: az within ±360, el 1 to 90, zoom 0.05 to 50")
         return op, (camera, _integer(msg, "width", *SIZES), _integer(msg, "height", *SIZES))
-    raise BadRequest(f"unknown op {op[:40]!r}; known: start, pause, step, reset, set, view")
+    raise BadRequest(f"unknown op {op[:40]!r}; known: start, rate, pause, step, reset, set, view, load")

@@ -20,6 +20,13 @@ from link import SessionLink
 from messages import BadRequest, parse
 
 STATIC = pathlib.Path(__file__).resolve().parent / "static"
+# The shipped scenarios a page may load, by name (installed beside web/; in a
+# build tree, share/ves/scenarios too). Nothing else is ever loaded from a page.
+SCENARIOS = pathlib.Path(__file__).resolve().parent.parent / "scenarios"
+
+
+def shipped_scenarios():
+    return {p.name: str(p) for p in sorted(SCENARIOS.glob("*.xml"))} if SCENARIOS.is_dir() else {}
 SEND_TIMEOUT = 10.0    # a browser that takes longer to take one frame is dropped
 FRAME_HEADER = struct.Struct("<dd")  # request time (ms since the epoch), world frame
 
@@ -101,13 +108,18 @@ async def push_status(link, ws):
         await link.changed.wait()
 
 
-async def handle(link, viewer, text):
-    op, args = parse(text, link.parameters)
+async def handle(link, viewer, text, scenarios):
+    op, args = parse(text, link.parameters, scenarios)
     if op == "view":
         viewer.view = args
         viewer.wanted.set()
         return op
-    await link.call(op, *args)
+    if op == "load":
+        await link.call("load", scenarios[args[0]])
+    elif op == "rate":
+        await link.call("rate", *args)
+    else:
+        await link.call(op, *args)
     viewer.wanted.set()
     return op
 
@@ -143,6 +155,7 @@ def allowed_hosts(listen, port):
 
 def make_app(link, token, fps, hosts):
     """hosts: a set filled once the port is known (see allowed_hosts), or None."""
+    scenarios = shipped_scenarios()
     @web.middleware
     async def check_host(request, handler):
         if hosts.get("allowed") is not None and request.host.lower() not in hosts["allowed"]:
@@ -160,6 +173,7 @@ def make_app(link, token, fps, hosts):
         ws = web.WebSocketResponse(heartbeat=20, max_msg_size=64 * 1024)
         await ws.prepare(request)
         viewer = Viewer(ws)
+        await ws.send_json({"type": "scenarios", "list": list(scenarios)})
         tasks = [asyncio.create_task(pump_frames(link, viewer, fps)), asyncio.create_task(push_status(link, ws))]
         try:
             async for msg in ws:
@@ -167,7 +181,7 @@ def make_app(link, token, fps, hosts):
                     await ws.send_json({"type": "error", "message": "expected a text message"})
                     continue
                 try:
-                    await ws.send_json({"type": "ack", "op": await handle(link, viewer, msg.data)})
+                    await ws.send_json({"type": "ack", "op": await handle(link, viewer, msg.data, scenarios)})
                 except (BadRequest, ves.Error) as e:
                     await ws.send_json({"type": "error", "message": getattr(e, "message", None) or str(e)})
         finally:

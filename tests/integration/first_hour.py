@@ -123,6 +123,27 @@ r = ves("sweep", os.path.join(src, "xml/sweeps/thesis-quick.xml"), "--db", "q.sq
 checks.check(r.returncode == 0, f"a sweep with --set: {r.stderr[-300:]}")
 r = ves("report", "q.sqlite", "--out", "report/")
 checks.check(r.returncode == 0 and os.path.exists(os.path.join(tmp, "report", "table.md")), f"--out report/ is made: {r.stderr}")
+# 12. Figures: a coarse grid is a heat map with its values; lines show on white; any of three formats.
+r = ves("report", "q.sqlite", "--out", "figures", "--format", "svg")
+figures = os.path.join(tmp, "figures")
+svg = lambda name: open(os.path.join(figures, name)).read() if os.path.exists(os.path.join(figures, name)) else ""
+table = {(row.split(",")[0], row.split(",")[1]): row.split(",")[4] for row in open(os.path.join(figures, "table.csv")).read().splitlines()[1:]} \
+    if os.path.exists(os.path.join(figures, "table.csv")) else {}
+one = next(iter(table.values()), "0")
+checks.check(r.returncode == 0 and "contour.svg side-views.svg fits.svg" in r.stdout, f"--format svg: {r.stdout} {r.stderr}")
+checks.check(f"{round(float(one)):,}" in svg("contour.svg") and "<image" in svg("contour.svg"),
+             f"a 7 x 3 grid is drawn as a heat map of cells with their values ({round(float(one)):,} written in)")
+checks.check("time to completion (frames; 60 frames = 1 s)" in svg("side-views.svg"), "the time axis in words")
+checks.check("#fde725" not in svg("side-views.svg") and "#fde725" not in svg("fits.svg"), "no line in viridis' pale yellow")
+fits_rows = open(os.path.join(figures, "fits.csv")).read().splitlines() if os.path.exists(os.path.join(figures, "fits.csv")) else []
+checks.check(fits_rows and fits_rows[0].endswith(",note") and all("only 7 points for 3 parameters" in l for l in fits_rows[1:]) and
+             "R² means little" in svg("fits.svg") and "R²=1.000" not in svg("fits.svg"),
+             f"a fit of 7 points for 3 parameters carries a warning in fits.csv and the figure: {fits_rows[:2]}")
+r = ves("report", "q.sqlite", "--out", "figures-pdf", "--format", "pdf")
+pdf = os.path.join(tmp, "figures-pdf", "contour.pdf")
+checks.check(r.returncode == 0 and os.path.exists(pdf) and open(pdf, "rb").read(5) == b"%PDF-", f"--format pdf: {r.stderr}")
+r = ves("report", "q.sqlite", "--out", "figures-x", "--format", "bmp")
+checks.check(r.returncode == 2 and not os.path.exists(os.path.join(tmp, "figures-x")), f"--format bmp refused: {r.stderr.strip()}")
 r = ves("report", "q.sqlite", "--out", "no/such/report")
 checks.check(r.returncode == 2 and "folder 'no/such' does not exist" in r.stderr, f"--out under a missing folder: {r.stderr.strip()}")
 r = ves("run", scenario, "--frames-max", "20", "--frames", "fr/", "--every", "10", "--size", "64x48")

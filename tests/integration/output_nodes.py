@@ -64,7 +64,7 @@ r = ves(*short, "--placements", "mynull", "--trace", "myfifo")
 reader.join(timeout=60)
 checks.check(r.returncode in (0, 1) and not r.stderr.strip(), f"a run into a null device and a FIFO runs: {r.returncode} {r.stderr!r}")
 checks.check(kind("mynull") == "char" and kind("myfifo") == "fifo", f"the nodes stay nodes: {kind('mynull')}, {kind('myfifo')}")
-checks.check(got.get("fifo", b"").startswith(b"frame,agent,x,y,mode,holding\n1,0,"), f"the trace went through the FIFO: {got.get('fifo', b'')[:60]!r}")
+checks.check(got.get("fifo", b"").startswith(b"frame,agent,x,y,mode,holding,heading\n1,0,"), f"the trace went through the FIFO: {got.get('fifo', b'')[:60]!r}")
 checks.check(not [n for n in os.listdir(work) if "partial" in n], f"no staging file left: {os.listdir(work)}")
 
 # A full device: the write fails, the command says so in one line, exit 1.

@@ -120,17 +120,21 @@ checks.check(len(steps) >= 6, f"guide has its steps ({len(steps)})")
 script = ""
 for kind, filename, body in steps:
     if filename:
+        os.makedirs(os.path.dirname(os.path.join(folder, filename)), exist_ok=True)
         with open(os.path.join(folder, filename), "w") as f:
             f.write(body)
     else:
         script += body
 r = sh("set -e\n" + script, cwd=folder, extra={"VES_PREFIX": prefix})
 checks.check(r.returncode == 0, f"guide commands run: {(r.stdout + r.stderr)[-800:]}")
-last = r.stdout.strip().splitlines()[-1] if r.stdout.strip() else "{}"
-try:
-    checks.check(json.loads(last)["completed"], f"the guide's scenario completes: {last}")
-except ValueError:
-    checks.check(False, f"the guide's last step printed JSON: {last}")
+results = [json.loads(l) for l in r.stdout.splitlines() if l.startswith("{")]
+checks.check(len(results) == 2, f"the guide's two runs printed JSON: {r.stdout[-400:]}")
+if len(results) == 2:
+    checks.check(results[0]["completed"], f"the guide's sensor scenario completes: {results[0]}")
+    checks.check(results[1]["frames"] == 600 and results[1]["agents"] == 25, f"the guide's controller runs to its limit: {results[1]}")
+trace = os.path.join(folder, "shy", "shy-trace.csv")
+modes = {line.split(",")[4] for line in open(trace).read().splitlines()[1:]} if os.path.exists(trace) else set()
+checks.check(modes == {"cruise", "shy"}, f"the guide's controller cruises and turns away: {modes}")
 checks.check("sensor octo-sonar — Eight-ray sonar" in r.stdout, "ves plugins shows the guide's plugin")
 
 # Installed binaries find plugins and schemas relative to the prefix, wherever it is.

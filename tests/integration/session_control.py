@@ -62,6 +62,31 @@ try:
                  ctl("state").stdout.count("<agent ") == 5, "and by a set (back to frame 0 with 5 agents)")
     checks.check(ctl("set", "agents.count", "24").returncode == 0 and ctl("step", "74").returncode == 0 and
                  state_frame() == 74, "back as it was")
+    # A pace: the running world's simulated time at real time x RATE.
+    checks.check(ctl("reset").returncode == 0 and ctl("start", "--rate", "1").returncode == 0, "start --rate 1")
+    t0, f0 = time.monotonic(), state_frame()
+    time.sleep(1.5)  # the interval the pace is measured over
+    f1, t1 = state_frame(), time.monotonic()
+    per_second = (f1 - f0) / (t1 - t0)
+    checks.check(30 <= per_second <= 75, f"at real time the world runs about 60 frames a second: {per_second:.1f}")
+    checks.check(ctl("rate", "4").returncode == 0, "rate 4")
+    t0, f0 = time.monotonic(), state_frame()
+    time.sleep(1.0)
+    per_second = (state_frame() - f0) / (time.monotonic() - t0)
+    checks.check(150 <= per_second <= 300, f"at 4x real time about 240 frames a second: {per_second:.1f}")
+    checks.check(ctl("step", "30").stdout.strip().startswith("frame "), "a step while paced (it pauses the world, as ever)")
+    checks.check(ctl("start", "--rate", "unlimited").returncode == 0, "start --rate unlimited")
+    r = ctl("wait-complete", "--timeout", "60")
+    checks.check(r.returncode == 0, f"unpaced, the run completes at once: {r.stdout} {r.stderr}")
+    for bad in ("-1", "fast", "2e6"):
+        r = ctl("rate", bad)
+        checks.check(r.returncode == 2 and len(r.stderr.strip().splitlines()) == 1 and "rate" in r.stderr, f"rate {bad} refused: {r.stderr.strip()}")
+    raw = os.path.join(tmp, "rate.xml")
+    with open(raw, "w") as f:
+        f.write('<command name="rate"><data name="rate"><double>1e9</double></data></command>')
+    r = ctl("raw", raw)
+    checks.check(r.returncode == 2 and "rate must be" in r.stderr, f"the explorer refuses a rate of 1e9 too: {r.stderr.strip()}")
+    checks.check(ctl("set", "agents.count", "24").returncode == 0 and ctl("step", "74").returncode == 0, "back to frame 74")
     png = os.path.join(tmp, "f.png")
     r = ctl("frame", png, "--camera", "top", "--size", "320x200")
     checks.check(r.returncode == 0 and os.path.exists(png), f"frame: {r.stderr}")
@@ -120,14 +145,15 @@ try:
     checks.check(time.monotonic() - t0 < 60, "no stall")
 
     # Hostile requests are refused; the servers keep serving.
+    import re
     bad = os.path.join(tmp, "bad.xml")
     hostile = [
-        ("malformed", "<scenario name='x'><run>\n</scenario>", r"load request:2:"),
+        # A refused load names the file it came from (the explorer's own check, --no-check).
+        ("malformed", "<scenario name='x'><run>\n</scenario>", re.escape(bad) + r":2:"),
         ("oversize", "<scenario name='x'>" + " " * (9 << 20) + "</scenario>", "over the limit"),
         ("entity bomb", '<?xml version="1.0"?>\n<!DOCTYPE s [<!ENTITY a "aaaa"><!ENTITY b "&a;&a;&a;&a;">]>\n<scenario name="&b;"/>', "DOCTYPE"),
         ("plugin as path", open(scenario).read().replace('plugin="builder"', 'plugin="/tmp/evil.so"'), "attribute 'plugin' of <controller>"),
     ]
-    import re
     for what, text, pattern in hostile:
         with open(bad, "w") as f:
             f.write(text)
@@ -138,7 +164,7 @@ try:
     with open(cmd, "w") as f:
         f.write('<command name="teleport"/>')
     r = ctl("raw", cmd)
-    checks.check(r.returncode == 2 and "unknown command 'teleport'; known: load, pause, reset, set, start, state, step" in r.stderr, f"unknown command: {r.stderr}")
+    checks.check(r.returncode == 2 and "unknown command 'teleport'; known: load, pause, rate, reset, set, start, state, step" in r.stderr, f"unknown command: {r.stderr}")
     with open(cmd, "w") as f:
         f.write('<command name="step"><data name="frames"><integer>5</integer></data></command>')
     r = ctl("raw", cmd)

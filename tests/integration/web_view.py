@@ -21,6 +21,7 @@ if os.path.exists("/usr/bin/python3") and (os.path.realpath(sys.executable) != o
 
 import asyncio
 import json
+import time
 import shutil
 import socket
 import subprocess
@@ -31,6 +32,7 @@ import urllib.request
 import aiohttp
 from selenium import webdriver
 from selenium.webdriver.chrome.service import Service
+from selenium.webdriver.common.action_chains import ActionChains
 from selenium.webdriver.support.ui import Select, WebDriverWait
 
 from common import Checks, args, free_port_base, read_until, run, start_session
@@ -124,7 +126,10 @@ try:
                        "size": json.dumps({"op": "view", "camera": "top", "width": 100000, "height": 480}),
                        "long": json.dumps({"op": "start", "pad": "x" * 5000}),
                        "deep": "[" * 3000 + "]" * 3000, "deepobj": '{"op": "start", "x": ' + "[" * 1500 + "]" * 1500 + "}",
-                       "camera-newline": json.dumps({"op": "view", "camera": "follow:1\n", "width": 64, "height": 48})}
+                       "camera-newline": json.dumps({"op": "view", "camera": "follow:1\n", "width": 64, "height": 48}),
+                       "rate": json.dumps({"op": "rate", "rate": 3}), "ratebool": json.dumps({"op": "start", "rate": True}),
+                       "load": json.dumps({"op": "load", "scenario": "../../etc/passwd"}),
+                       "orbit": json.dumps({"op": "view", "camera": "perspective:az=999,el=1,zoom=1", "width": 64, "height": 48})}
                 for name, text in bad.items():
                     await ws.send_str(text)
                     while True:
@@ -177,9 +182,23 @@ try:
         wait.until(lambda d: text("frame") == "0" and shown()[0] == "0")
         checks.check(text("blocks") == "0 / 24" and text("run-state") == "paused", f"the page shows frame 0: {text('blocks')}")
         first = shown()
+        hud = text("hud")
+        checks.check("simulated frames/s" in hud and "pictures/s" in hud, f"the header names what each rate counts: {hud}")
+        label = browser.find_element("id", "follow").find_element("xpath", "..").text
+        checks.check(label.strip().startswith("agent"), f"the follow box has a label: {label!r}")
+        checks.check(Select(browser.find_element("id", "rate")).first_selected_option.text == "real time", "the page's pace is real time")
         browser.find_element("id", "start").click()
-        wait.until(lambda d: text("frame").isdigit() and int(text("frame")) > 200 and shown()[0] not in (None, "0"))
+        wait.until(lambda d: text("frame").isdigit() and int(text("frame")) > 60 and shown()[0] not in (None, "0"))
         checks.check(shown()[1] != first[1] and c.state()["running"], "start: the frame counter and the picture change")
+        t0, f0 = time.monotonic(), c.state()["frame"]
+        time.sleep(1.5)  # the interval the pace is measured over
+        per_second = (c.state()["frame"] - f0) / (time.monotonic() - t0)
+        checks.check(30 <= per_second <= 75, f"Start on the page runs the world at real time: {per_second:.1f} frames/s")
+        wait.until(lambda d: text("world-rate").replace(".", "").isdigit() and 30 <= float(text("world-rate")) <= 90)
+        checks.check(True, "the header shows the simulated frames a second")
+        Select(browser.find_element("id", "rate")).select_by_value("0")
+        wait.until(lambda d: text("world-rate").isdigit() and int(text("world-rate")) > 600)
+        checks.check(True, f"the pace set to unlimited on the page: {text('world-rate')} simulated frames/s")
 
         # A socket that asks for big pictures and never reads them, and one that
         # vanishes without closing: the world and the page go on.
@@ -193,7 +212,7 @@ try:
                      b"Sec-WebSocket-Key: dGhlIHNhbXBsZSBub25jZQ==\r\nSec-WebSocket-Version: 13\r\n\r\n")
         gone.close()
         c.reset()
-        c.start()
+        c.start(rate=0)
         f0 = c.state()["frame"]
         wait.until(lambda d: c.state()["frame"] > f0 + 1500 and int(shown()[0] or 0) > f0 + 1000)
         checks.check(True, "a reader that stalls and one that vanished: the world and the browser's pictures go on")
@@ -240,17 +259,36 @@ try:
         Select(browser.find_element("id", "camera")).select_by_value("perspective")
         wait.until(lambda d: shown()[1] != before[1])
         checks.check(True, "the perspective camera: a new picture")
+        # The free camera: dragging orbits, the wheel zooms; each a new picture.
+        before = shown()
+        picture = browser.find_element("id", "view")
+        ActionChains(browser).click_and_hold(picture).move_by_offset(60, 20).release().perform()
+        wait.until(lambda d: shown()[1] != before[1])
+        checks.check(Select(browser.find_element("id", "camera")).first_selected_option.get_attribute("value") == "perspective",
+                     "a drag on the picture orbits a perspective camera: a new picture")
+        before = shown()
+        ActionChains(browser).scroll_to_element(picture).scroll_by_amount(0, -300).perform()
+        wait.until(lambda d: shown()[1] != before[1])
+        checks.check(True, "the wheel zooms: a new picture")
         Select(browser.find_element("id", "camera")).select_by_value("top")
         # The picture for the README: the thesis case at work.
         c.set("agents.count", 12)
         c.set("agents.sensor[block].range", 70)
         wait.until(lambda d: "agents.count = 12" in browser.find_element("id", "param-path").text)
         checks.check(True, "a set by another client: the page's form shows the new value")
+        Select(browser.find_element("id", "rate")).select_by_value("16")
         browser.find_element("id", "start").click()
         wait.until(lambda d: int(text("blocks").split(" /")[0]) >= 12 and shown()[0] != "0")
         browser.save_screenshot(shot)
         checks.check(os.path.getsize(shot) > 20000, f"a screenshot of the page: {shot}")
         browser.find_element("id", "pause").click()
+        # Another shipped scenario, loaded from the page.
+        names = [o.get_attribute("value") for o in Select(browser.find_element("id", "scenario-name")).options]
+        checks.check("cross-41.xml" in names and "thesis-testcase.xml" in names, f"the page lists the shipped scenarios: {names}")
+        Select(browser.find_element("id", "scenario-name")).select_by_value("cross-41.xml")
+        browser.find_element("id", "load").click()
+        wait.until(lambda d: c.state().get("scenario") == "cross-41" and text("frame") == "0")
+        checks.check(True, "Load: the session runs the chosen shipped scenario")
     finally:
         browser.quit()
 

@@ -78,10 +78,27 @@ TEST(Loader, UnknownLabelListsTheKnownOnes) {
   }
 }
 
-TEST(Loader, DuplicateLabelNamesBothModules) {
+// A label found again in a later folder (a build tree ahead of the install,
+// or the other way round) is taken from the first folder; nothing is refused.
+TEST(Loader, ALabelInALaterFolderGivesWayToTheFirst) {
   auto dirs = builtIn();
   dirs.push_back(fs::path(VES_TEST_PLUGINS) / "duplicate");
-  std::string e = loadError(dirs);
+  plugin::Registry r;
+  plugin::Loader(dirs).loadAll(r);
+  const plugin::PluginInfo* hold = r.find(plugin::Kind::sensor, "hold");
+  ASSERT_NE(hold, nullptr);
+  EXPECT_NE(hold->module.find("ves-sensors.so"), std::string::npos) << hold->module;
+}
+
+// Twice in one folder is a packaging mistake: refused, naming both modules.
+TEST(Loader, DuplicateLabelInOneFolderNamesBothModules) {
+  const fs::path dir = fs::temp_directory_path() / ("ves-twice-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const fs::path sensors = builtIn().back() / "ves-sensors.so";  // the installed folder (the build tree's)
+  fs::copy_file(sensors, dir / "ves-sensors.so");
+  fs::copy_file(fs::path(VES_TEST_PLUGINS) / "duplicate" / "ves-duplicate.so", dir / "ves-duplicate.so");
+  std::string e = loadError({dir});
+  fs::remove_all(dir);
   EXPECT_NE(e.find("duplicate sensor plugin label 'hold'"), std::string::npos) << e;
   EXPECT_NE(e.find("ves-sensors.so"), std::string::npos) << e;
   EXPECT_NE(e.find("ves-duplicate.so"), std::string::npos) << e;

@@ -2,6 +2,7 @@
 // pixel colours at the projected positions of blocks, agents and the floor.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdlib>
 
 #include "scenario_worlds.h"
@@ -426,4 +427,27 @@ TEST_F(RenderTest, TheEyeViewSeesWhatIsInFrontAndNothingBehind) {
   for (core::EntityId id : hidden) still += id == b, wallPixels += id == wall;
   EXPECT_EQ(still, 0);
   EXPECT_GT(wallPixels, pixels);
+}
+
+// Every mode a scenario uses gets a colour of its own: the shipped controllers'
+// modes (builders and diffusion robots may share a world) and a user's own, in
+// the order they appear. Two near-identical pinks for "avoid" and "turn" were the bug.
+TEST(ModePalette, EveryModeOfAScenarioGetsItsOwnColour) {
+  render::ModePalette palette;
+  const std::vector<std::string> modes = {"search", "fetch", "carry", "build", "wander", "escape", "straight", "turn",
+                                          "avoid", "cruise", "shy", "rest", "dock", "flee", "home", "idle"};
+  std::vector<core::Colour> colours;
+  for (const std::string& m : modes) colours.push_back(palette.colour(m));
+  for (std::size_t i = 0; i < modes.size(); ++i)
+    for (std::size_t j = i + 1; j < modes.size(); ++j) {
+      const double d = std::fabs(colours[i].r - colours[j].r) + std::fabs(colours[i].g - colours[j].g) +
+                       std::fabs(colours[i].b - colours[j].b);
+      EXPECT_GE(d, 0.3) << modes[i] << " and " << modes[j] << " look alike";
+    }
+  // Stable: a mode keeps its colour.
+  const core::Colour again = palette.colour("avoid");
+  EXPECT_EQ(again.r, colours[8].r);
+  EXPECT_EQ(again.g, colours[8].g);
+  // The shipped modes' colours are fixed, whatever came first.
+  EXPECT_EQ(palette.colour("carry").g, render::modeColour("carry").g);
 }

@@ -24,6 +24,7 @@ const std::map<std::string, Handler>& table() {
   static const std::map<std::string, Handler> t = {
       {"load", [](POA_ves::World& w, const open::Command& c) { w.load(open::toXml(arg<open::Element>(c, "scenario")).c_str(), ""); }},
       {"start", [](POA_ves::World& w, const open::Command&) { w.start(); }},
+      {"rate", [](POA_ves::World& w, const open::Command& c) { w.setRate(arg<double>(c, "rate")); }},
       {"pause", [](POA_ves::World& w, const open::Command&) { w.pause(); }},
       {"step",
        [](POA_ves::World& w, const open::Command& c) {

@@ -96,7 +96,11 @@ void Loader::loadModule(const std::filesystem::path& module, Registry& registry)
     if (p->abi != VES_PLUGIN_ABI) throw mismatch(p->abi);
   std::string shadowed, by;
   for (const PluginInfo* p : found.all()) {
-    if (const PluginInfo* first = registry.find(p->kind, p->label); first && !first->module.empty()) {
+    // A label met again in a later folder gives way to the first; twice in one
+    // folder is a packaging mistake, refused by the registry (naming both).
+    const PluginInfo* first = registry.find(p->kind, p->label);
+    if (first && !first->module.empty() &&
+        std::filesystem::weakly_canonical(std::filesystem::path(first->module).parent_path(), ec) != folder) {
       shadowed += (shadowed.empty() ? "" : ", ") + std::string(kindName(p->kind)) + " " + p->label;
       by = first->module;
       continue;

@@ -28,7 +28,7 @@ CameraPose cameraPose(const RenderOptions& o, const plugin::Simulation& sim) {
     }
     case CameraSpec::Kind::perspective: {
       const double az = o.camera.azimuth * M_PI / 180, el = o.camera.elevation * M_PI / 180;
-      const double d = o.camera.distance > 0 ? o.camera.distance : 1.2 * size;
+      const double d = (o.camera.distance > 0 ? o.camera.distance : 1.2 * size) / o.camera.zoom;
       const osg::Vec3d eye(cx + d * std::cos(el) * std::sin(az), cy - d * std::cos(el) * std::cos(az), d * std::sin(el));
       // Up is north for a camera straight above, the sky otherwise.
       const osg::Vec3d up = el > 89.5 * M_PI / 180 ? osg::Vec3d(-std::sin(az), std::cos(az), 0) : osg::Vec3d(0, 0, 1);

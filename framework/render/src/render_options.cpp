@@ -28,18 +28,21 @@ void orbit(CameraSpec& c, const std::string& text, std::string_view params) {
     const std::string key = item.substr(0, eq);
     double v = 0;
     if (eq == std::string::npos || !real(std::string_view(item).substr(eq + 1), v))
-      throw std::invalid_argument("camera '" + text + "': expected az=DEGREES, el=DEGREES or dist=LENGTH, got '" + item + "'");
+      throw std::invalid_argument("camera '" + text + "': expected az=DEGREES, el=DEGREES, dist=LENGTH or zoom=FACTOR, got '" + item + "'");
     if (key == "az") {
       if (v < -360 || v > 360) throw std::invalid_argument("camera '" + text + "': az must be between -360 and 360");
       c.azimuth = v;
     } else if (key == "el") {
       if (v < 1 || v > 90) throw std::invalid_argument("camera '" + text + "': el must be between 1 and 90");
       c.elevation = v;
+    } else if (key == "zoom") {
+      if (v < 0.05 || v > 50) throw std::invalid_argument("camera '" + text + "': zoom must be between 0.05 and 50");
+      c.zoom = v;
     } else if (key == "dist") {
       if (v <= 0 || v > 1e6) throw std::invalid_argument("camera '" + text + "': dist must be above 0 and at most 1e6");
       c.distance = v;
     } else {
-      throw std::invalid_argument("camera '" + text + "': unknown '" + key + "' (az, el, dist)");
+      throw std::invalid_argument("camera '" + text + "': unknown '" + key + "' (az, el, dist, zoom)");
     }
   }
 }

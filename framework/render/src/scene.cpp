@@ -183,7 +183,7 @@ void Scene::updateBoxes(const plugin::Simulation& sim) {
     if (agent >= 0) {
       const std::string& mode = sim.agents()[static_cast<std::size_t>(agent)].mode;
       modesSeen_.insert(mode);
-      colour = modeColour(mode);
+      colour = palette_.colour(mode);
     } else if (isWall(e)) {
       z1 = std::min(z1, z0 + rimHeight_);
       colour = {e.colour.r * 0.8f, e.colour.g * 0.8f, e.colour.b * 0.8f, 1};
@@ -349,7 +349,7 @@ bool Scene::update(const plugin::Simulation& sim, const CameraPose& pose, DirtyR
     for (LineBand& b : lineBands_) b.cull->rect = screenRect(b.world, viewProjection);
   lines_.update(sim, visuals);
   labels_.update(sim);
-  panels_.update(sim, visuals, pose.unitsPerPixel, modesSeen_);
+  panels_.update(sim, visuals, pose.unitsPerPixel, modesSeen_, palette_);
   panelChanges_.clear();
   panels_.changes(panelChanges_);
   for (const PixelRect& r : panelChanges_) changed.add({r.x0 * scale_, r.y0 * scale_, r.x1 * scale_, r.y1 * scale_});

@@ -22,6 +22,7 @@
 #include "overlay_lines.h"
 #include "scissor_passes.h"
 #include "screen_panels.h"
+#include "ves/render/mode_palette.h"
 #include "ves/plugin/simulation.h"
 #include "ves/render/render_options.h"
 #include "ves/render/visual_hook.h"
@@ -94,6 +95,7 @@ class Scene {
   OverlayLines lines_;
   AgentLabels labels_;
   ScreenPanels panels_;
+  ModePalette palette_;  // every mode this picture shows its own colour
   osg::ref_ptr<ScissorPasses> passes_;
   osg::ref_ptr<osg::Geode> shadowFrame_;  // fixes the shadow map's projection (see buildShadowFrame)
   osg::BoundingBoxd frame_;

@@ -159,7 +159,7 @@ void ScreenPanels::panelBehind(float x0, float y0, float x1, float y1) {
 }
 
 void ScreenPanels::update(const plugin::Simulation& sim, const plugin::Visuals& visuals, double unitsPerPixel,
-                          const std::set<std::string>& modes) {
+                          const std::set<std::string>& modes, ModePalette& palette) {
   used_ = 0;
   lastPieces_ = std::move(pieces_);
   pieces_.clear();
@@ -180,7 +180,7 @@ void ScreenPanels::update(const plugin::Simulation& sim, const plugin::Visuals& 
   }
   if (options_.legend) {
     std::vector<std::pair<std::string, osg::Vec4>> rows;
-    for (const std::string& m : modes) rows.emplace_back(m.empty() ? "(no mode)" : m, vec(modeColour(m)));
+    for (const std::string& m : modes) rows.emplace_back(m.empty() ? "(no mode)" : m, vec(palette.colour(m)));
     for (const plugin::VisualLegendEntry& e : visuals.legend) rows.emplace_back(e.name, vec(e.colour));
     float widest = 0;
     const float top = h - 8 - pad;

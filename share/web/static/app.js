@@ -47,7 +47,13 @@ function showPicture(buffer) {
   img.src = url;
 }
 
+let lastStatus = null;  // for the world's simulated frames a second
 function showStatus(s) {
+  if (lastStatus && s.time > lastStatus.time && s.frame >= lastStatus.frame && s.time - lastStatus.time > 0.05) {
+    const rate = (s.frame - lastStatus.frame) / (s.time - lastStatus.time);
+    $("world-rate").textContent = rate >= 100 ? Math.round(rate) : rate.toFixed(1);
+  }
+  if (!lastStatus || s.time - lastStatus.time > 0.4 || s.frame < lastStatus.frame) lastStatus = { frame: s.frame, time: s.time };
   status = s;
   $("scenario").textContent = s.scenario || "";
   $("frame").textContent = s.frame;
@@ -117,9 +123,39 @@ function showParameter(keepField = false) {
   $("param-input").replaceChildren(input);
 }
 
+// The free camera: a perspective orbited by dragging and zoomed by the wheel,
+// starting from the preset perspective (az 30, el 38).
+const orbit = { az: 30, el: 38, zoom: 1, free: false };
+function cameraText() {
+  if ($("camera").value === "follow") return `follow:${$("follow").value}`;
+  if ($("camera").value === "perspective" && orbit.free)
+    return `perspective:az=${orbit.az.toFixed(1)},el=${orbit.el.toFixed(1)},zoom=${orbit.zoom.toFixed(2)}`;
+  return $("camera").value;
+}
+let dragging = null;
+$("view").addEventListener("mousedown", (e) => { dragging = { x: e.clientX, y: e.clientY }; e.preventDefault(); });
+window.addEventListener("mouseup", () => { dragging = null; });
+window.addEventListener("mousemove", (e) => {
+  if (!dragging) return;
+  const dx = e.clientX - dragging.x, dy = e.clientY - dragging.y;
+  dragging = { x: e.clientX, y: e.clientY };
+  orbit.az = ((orbit.az - dx * 0.4) % 360 + 360) % 360;
+  orbit.el = Math.min(90, Math.max(1, orbit.el + dy * 0.3));
+  orbit.free = true;
+  $("camera").value = "perspective";
+  view();
+});
+$("view").addEventListener("wheel", (e) => {
+  e.preventDefault();
+  orbit.zoom = Math.min(50, Math.max(0.05, orbit.zoom * Math.pow(1.1, -e.deltaY / 100)));
+  orbit.free = true;
+  $("camera").value = "perspective";
+  view();
+}, { passive: false });
+
 function view() {
   const [width, height] = $("size").value.split("x").map(Number);
-  const camera = $("camera").value === "follow" ? `follow:${$("follow").value}` : $("camera").value;
+  const camera = cameraText();
   $("view").width = width; $("view").height = height;
   send({ op: "view", camera, width, height });
 }
@@ -133,13 +169,16 @@ ws.onmessage = (e) => {
   else if (m.type === "parameters") showParameters(m.list);
   else if (m.type === "error") say(m.message);
   else if (m.type === "ack") say(`done: ${m.op}`, true);
+  else if (m.type === "scenarios") $("scenario-name").replaceChildren(...m.list.map((n) => new Option(n, n)));
 };
 
-$("start").onclick = () => send({ op: "start" });
+$("start").onclick = () => send({ op: "start", rate: Number($("rate").value) });
+$("rate").onchange = () => send({ op: "rate", rate: Number($("rate").value) });
+$("load").onclick = () => send({ op: "load", scenario: $("scenario-name").value });
 $("pause").onclick = () => send({ op: "pause" });
 $("reset").onclick = () => send({ op: "reset" });
 $("step").onclick = () => send({ op: "step", frames: Number($("step-frames").value) });
-$("camera").onchange = view;
+$("camera").onchange = () => { orbit.free = false; view(); };
 $("follow").onchange = view;
 $("size").onchange = view;
 $("param-path").onchange = () => showParameter();

@@ -13,7 +13,8 @@ struct CameraSpec {
   // (degrees, 0 = looking north from the south, counter-clockwise), elevation
   // (degrees above the floor) and distance (world units; 0 = fit the arena).
   double azimuth = 30, elevation = 38, distance = 0;
-  // "top", "perspective[:az=A,el=E,dist=D]" (any subset), "follow" or "follow:N".
+  double zoom = 1;  // the distance divided by this (a view's wheel: closer without knowing the arena's size)
+  // "top", "perspective[:az=A,el=E,dist=D,zoom=Z]" (any subset), "follow" or "follow:N".
   static CameraSpec parse(const std::string& text);
 };
 

@@ -27,6 +27,9 @@ class Renderer {
   std::optional<core::Vec2> project(double x, double y, double z) const;
 
   const RenderOptions& options() const { return options_; }
+  // Another pose of the same kind of camera for the next picture (drawn whole,
+  // as for any camera that moved): a view dragged round keeps its renderer.
+  void setCamera(const CameraSpec& camera) { options_.camera = camera; }
   // The share of the last picture that was drawn again (1: all of it; less
   // when only what changed was redrawn).
   double redrawnShare() const;
