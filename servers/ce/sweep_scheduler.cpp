@@ -162,6 +162,7 @@ void SweepScheduler::dispatch(UnitSlot& unit) {
     job.name = "job";
     job.setAttribute("sweep", j.id);
     job.setAttribute("run", std::to_string(run.index));
+    if (!j.spec.scenarioDirectory.empty()) job.setAttribute("scenario-directory", j.spec.scenarioDirectory);
     job.children.push_back(j.spec.runScenario(run));
     const std::string jobXml = open::toXml(job);
     omniORB::setClientCallTimeout(unit.ref.in(), static_cast<CORBA::ULong>(j.spec.runTimeoutSeconds * 1000));

@@ -49,6 +49,7 @@ char* UnitServant::run(const char* jobXml) {
     answer = corba::guarded([&] {
       open::Element job = reader_.readString(jobXml, "job", "job");
       open::Scenario scenario = open::Scenario::fromElement(*job.child("scenario"));
+      scenario.directory = job.attributeOr("scenario-directory", "");
       // A sweep's parallelism is its units, one a core: a run takes one
       // thread unless its scenario asks for more.
       if (scenario.run.threads == 0) scenario.run.threads = 1;

@@ -63,6 +63,14 @@ finally:
     ves("ctl", "shutdown", env=env)
     session.wait(timeout=60)
 
+# ... and in a sweep, whose units find the shape where the scenario is.
+with open(os.path.join(mine, "tee-sweep.xml"), "w") as f:
+    f.write('<sweep name="tee" scenario="tee.xml" repetitions="2" base-seed="1" database="tee.sqlite">'
+            '<axis path="agents.count"><value>1</value><value>2</value></axis></sweep>')
+r = ves("sweep", os.path.join(mine, "tee-sweep.xml"), "--units", "1")
+checks.check(r.returncode == 0 and "4 runs (4 run now, 0 already done, 0 failed" in r.stdout,
+             f"a sweep of a scenario with its own shape: {r.stdout[-300:]} {r.stderr[-300:]}")
+
 # 2. A checkpoint continued alone, or with its scenario (its seed need not be repeated).
 r = ves("run", scenario, "--seed", "21", "--checkpoint-every", "1000", "--checkpoint", "ck", "--placements", "whole.csv")
 checks.check(r.returncode == 0, f"a run with checkpoints: {r.stderr}")

@@ -114,7 +114,7 @@ try:
         # Data, not an empty frame: many colours (a colour map, several curves) and real ink.
         checks.check(len(colours) > 40 and inked > total * 0.05, f"{png} shows data: {len(colours)} colours, {inked}/{total} inked")
     fits = open(os.path.join(out, "fits.csv")).read().splitlines()
-    checks.check(fits[0] == "agents.sensor[block].range,A,T1,K,R2,points,A_se,T1_se,K_se" and len(fits) == 4,
+    checks.check(fits[0] == "agents.sensor[block].range,A,T1,K,R2,points,A_se,T1_se,K_se,note" and len(fits) == 4,
                  f"a fit per range, with standard errors: {fits}")
     print("\n".join(fits))
 

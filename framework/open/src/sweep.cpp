@@ -67,6 +67,7 @@ Sweep Sweep::fromElement(const Element& root) {
   s.repetitions = static_cast<std::uint64_t>(toInteger(root.attributeOr("repetitions", "1")).value_or(1));
   s.baseSeed = std::stoull(root.attributeOr("base-seed", "1"));
   s.database = root.attributeOr("database", "");
+  s.scenarioDirectory = root.attributeOr("scenario-directory", "");
   s.runTimeoutSeconds = toDouble(root.attributeOr("run-timeout", "600")).value_or(600);
   for (const Element* a : root.childrenNamed("axis")) {
     SweepAxis axis;
@@ -119,6 +120,7 @@ Element Sweep::resolve(const DocumentReader& reader, const std::filesystem::path
       throw DocumentError(root.where(), "scenario \"" + *ref + "\" cannot be read (looked for " + p.string() + ")");
     Element scenario = reader.readFile(p, "scenario");
     root.removeAttribute("scenario");
+    root.setAttribute("scenario-directory", std::filesystem::absolute(p).parent_path().lexically_normal().string());
     // The scenario goes first, after an optional description, as the schema orders them.
     auto at = root.children.begin();
     if (at != root.children.end() && at->name == "description") ++at;

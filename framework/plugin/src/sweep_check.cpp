@@ -7,15 +7,24 @@
 
 namespace ves::plugin {
 
+namespace {
+// The scenario as a run of the sweep builds it: its own files found where the sweep says.
+open::Scenario scenarioOf(const open::Sweep& sweep, const open::Element& tree) {
+  open::Scenario s = open::Scenario::fromElement(tree);
+  if (!sweep.scenarioDirectory.empty()) s.directory = sweep.scenarioDirectory;
+  return s;
+}
+}  // namespace
+
 void checkSweep(const open::Sweep& sweep, const open::DocumentReader& reader, const Registry& registry) {
   // The scenario alone first, so its own faults are not blamed on an axis.
-  { Simulation base(open::Scenario::fromElement(sweep.scenario), registry); }
+  { Simulation base(scenarioOf(sweep, sweep.scenario), registry); }
   for (const open::SweepAxis& axis : sweep.axes) {
     for (const std::string& value : axis.values) {
       try {
         open::Element changed = sweep.scenario;
         open::applyAssignment(reader, changed, axis.path + "=" + value);
-        Simulation check(open::Scenario::fromElement(changed), registry);
+        Simulation check(scenarioOf(sweep, changed), registry);
       } catch (const open::DocumentError& e) {
         throw open::DocumentError(axis.where, "axis " + axis.path + " value " + value + ": " + e.message());
       }
@@ -26,7 +35,7 @@ void checkSweep(const open::Sweep& sweep, const open::DocumentReader& reader, co
     try {
       open::Element changed = sweep.scenario;
       open::applyAssignment(reader, changed, axis.path + "=" + sweep.legacyKept);
-      Simulation check(open::Scenario::fromElement(changed), registry);
+      Simulation check(scenarioOf(sweep, changed), registry);
     } catch (const open::DocumentError& e) {
       throw open::DocumentError(axis.where, "legacy-kept " + sweep.legacyKept + " for " + axis.path + ": " + e.message());
     }

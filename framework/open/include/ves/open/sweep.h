@@ -35,6 +35,11 @@ struct Sweep {
   std::uint64_t repetitions = 1;
   std::uint64_t baseSeed = 1;
   std::string database;
+  // Where the scenario's own files (a shape beside it) are found: the folder
+  // of the scenario file resolve() read, as an absolute path. Units on other
+  // hosts need that folder at the same path (a shared file system). Not part
+  // of id(): the same sweep from another folder is the same sweep.
+  std::string scenarioDirectory;
   double runTimeoutSeconds = 600;
   // "newest-agent": ranges as the thesis's own sweep driver assigned them. It
   // stepped the range axis for a fixed agent count, then went back to the
