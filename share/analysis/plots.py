@@ -22,6 +22,7 @@ import matplotlib
 matplotlib.use("Agg")
 matplotlib.rcParams["svg.fonttype"] = "none"  # words stay words in an SVG: a paper's editor can change them
 import matplotlib.pyplot as plt  # noqa: E402
+from matplotlib.ticker import FuncFormatter  # noqa: E402
 from scipy.stats import t as student  # noqa: E402
 
 
@@ -37,6 +38,9 @@ def ci95(sd, n):
 
 
 COARSE = 8  # fewer values than this on an axis: a heat map, not a contour
+
+
+THOUSANDS = FuncFormatter(lambda v, _: f"{v:,.0f}")  # frames as 25,000, not 25000
 
 
 def line_colour(i, n):
@@ -71,6 +75,7 @@ def side_view(ax, along, lines, cell, along_label, line_label, time_label):
                     fmt="o-", ms=3, capsize=2, lw=1, color=line_colour(i, len(shown)), label=f"{line:g}")
     ax.set_xlabel(along_label)
     ax.set_ylabel(time_label)
+    ax.yaxis.set_major_formatter(THOUSANDS)
     ax.set_title(f"one line per {line_label}" + ("" if len(shown) == len(lines) else " (every few shown)"))
     ax.grid(alpha=0.3)
     ax.legend(fontsize="small", title=line_label, title_fontsize="small")
@@ -102,7 +107,7 @@ def main():
                 if v is not None:
                     ax.text(i, j, f"{v:,.0f}", ha="center", va="center", fontsize=8,
                             color="white" if v < 0.6 * top else "black")
-        fig.colorbar(im, ax=ax, label=tlabel)
+        fig.colorbar(im, ax=ax, label=tlabel, format=THOUSANDS)
     elif len(xs) >= 2 and len(ys) >= 2 and levels:
         grid = [[mean.get((x, y), math.nan) for x in xs] for y in ys]
         cs = ax.contourf(xs, ys, grid, levels=levels, cmap="viridis")
@@ -152,6 +157,7 @@ def main():
                 (f"({note})" if note else f"R²={r2:.3f}"))
     ax.set_xlabel(xlabel)
     ax.set_ylabel(tlabel)
+    ax.yaxis.set_major_formatter(THOUSANDS)
     ax.set_title("T(N) = A + T1·exp(−K·N), ± one standard error; bars: 95 % CI")
     ax.grid(alpha=0.3)
     ax.legend(fontsize="x-small", title=ylabel, title_fontsize="x-small")

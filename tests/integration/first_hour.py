@@ -183,5 +183,15 @@ film = subprocess.run(["bash", "-c", f"set -e; '{a.ves}' run '{scenario}' --reco
                       capture_output=True, text=True, cwd=tmp, timeout=300)
 checks.check(film.returncode == 0 and film.stdout.strip() == "after", f"a short film does not stop a set -e script: {film.stderr}")
 
+# 13. The trace has each robot's heading.
+r = ves("run", os.path.join(src, "xml/scenarios/diffusion-100.xml"), "--frames-max", "40", "--trace", "t.csv")
+rows = [l.split(",") for l in open(os.path.join(tmp, "t.csv")).read().splitlines()] if r.returncode == 0 else [[]]
+checks.check(rows[0] == ["frame", "agent", "x", "y", "mode", "holding", "heading"], f"--trace names its columns, heading last: {rows[0]}")
+turned = {}
+for row in rows[1:]:
+    turned.setdefault(row[1], set()).add(row[6])
+checks.check(len(turned) == 100 and sum(len(h) > 1 for h in turned.values()) > 5 and
+             all(-3.15 <= float(row[6]) <= 3.15 for row in rows[1:]), "headings in radians, and turning robots' change")
+
 shutil.rmtree(tmp, ignore_errors=True)
 checks.done()
