@@ -1,5 +1,7 @@
 #include "ves/core/rng.h"
 
+#include <cmath>
+
 namespace ves::core {
 
 std::uint64_t splitmix64(std::uint64_t& state) {
@@ -40,6 +42,12 @@ std::uint64_t Rng::next() {  // xoshiro256**
 double Rng::uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
 
 double Rng::uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
+
+double Rng::normal() {
+  const double u = 1.0 - uniform();  // (0, 1]: log(u) is finite
+  const double v = uniform();
+  return std::sqrt(-2.0 * std::log(u)) * std::cos(2.0 * 3.14159265358979323846 * v);
+}
 
 std::uint64_t Rng::below(std::uint64_t n) {
   if (n == 0) return 0;

@@ -16,6 +16,8 @@
 #include "eye_library.h"
 #include "ves/plugin/agent.h"
 #include "ves/plugin/plugin_state.h"
+#include "ves/plugin/reading_noise.h"
+#include "ves/plugin/reading_noise.h"
 #include "ves/plugin/register.h"
 
 namespace ves::plugins::camera {
@@ -35,10 +37,12 @@ class CameraSensor final : public plugin::DetectorSensor {
         every_(static_cast<std::uint64_t>(p.integer("every"))),
         minPixels_(static_cast<int>(p.integer("min-pixels"))),
         holdFrames_(p.integer("hold-frames")),
-        senseWhile_(p.text("sense-while")) {}
+        senseWhile_(p.text("sense-while")),
+        noise_(p.real("noise")) {}
 
   void bind(const plugin::Agent& agent) override {
     senseWhile_.bind(agent);
+    noise_.bind(agent, *this);
     phase_ = static_cast<std::uint64_t>(agent.index()) % every_;  // spread the agents' pictures over the frames
     eye_ = std::make_unique<Eye>(width_, height_, fov_, kFarthest);
   }
@@ -102,6 +106,7 @@ class CameraSensor final : public plugin::DetectorSensor {
     s.put("last-seen", lastSeen_);
     s.put("ignored", static_cast<std::uint64_t>(ignored_));
     s.put("ignore-until", ignoreUntil_);
+    noise_.saveState(s);
   }
   void loadState(const plugin::PluginState& s) override {
     angle_ = s.real("angle");
@@ -111,6 +116,7 @@ class CameraSensor final : public plugin::DetectorSensor {
     lastSeen_ = s.natural("last-seen");
     ignored_ = s.entity("ignored");
     ignoreUntil_ = s.natural("ignore-until");
+    noise_.loadState(s);
   }
 
  private:
@@ -128,7 +134,7 @@ class CameraSensor final : public plugin::DetectorSensor {
   }
   void refresh(const core::World& w, core::Vec2 o) {
     const auto& b = w.entities()[target_->entity].box;
-    target_->position = {b.x, b.y};
+    target_->position = {b.x + noise_.draw(w), b.y + noise_.draw(w)};
     target_->distance = (target_->position - o).length();
   }
 
@@ -141,6 +147,7 @@ class CameraSensor final : public plugin::DetectorSensor {
   int minPixels_;
   std::int64_t holdFrames_;
   sensors::SenseWhile senseWhile_;
+  plugin::ReadingNoise noise_;
   std::unique_ptr<Eye> eye_;
   double angle_ = 0;
   std::optional<plugin::Detection> target_;
@@ -163,6 +170,7 @@ VES_PLUGIN(sensor, CameraSensor, "camera",
            ves::param::integer("every", 6, "frames between pictures", 1, 100000),
            ves::param::integer("min-pixels", 2, "pixels a blob needs to count", 1),
            ves::param::integer("hold-frames", 600, "frames a target may stay unseen before it is dropped (-1: never)", -1),
-           ves::param::text("sense-while", "always", "always, LABEL or !LABEL of a binary sensor: sense only while it is on (off)"))
+           ves::param::text("sense-while", "always", "always, LABEL or !LABEL of a binary sensor: sense only while it is on (off)"),
+           ves::param::real("noise", 0, "ft", "standard deviation of Gaussian noise on each coordinate of the target's reported position (0: none)", 0.0))
 
 }  // namespace ves::plugins::camera

@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "ves/plugin/agent.h"
+#include "ves/plugin/reading_noise.h"
 #include "ves/plugin/register.h"
 
 namespace ves::plugins::diffusion {
@@ -15,7 +16,8 @@ class ProximityRing final : public plugin::ProximitySensor {
       : reach_(p.real("reach")),
         height_(p.real("height")),
         phase_(p.real("phase") * std::numbers::pi / 180),
-        ring_(static_cast<int>(p.integer("rays")), phase_) {
+        ring_(static_cast<int>(p.integer("rays")), phase_),
+        noise_(p.real("noise")) {
     const int n = ring_.size();
     for (int k = 0; k < n; ++k) {
       angles_.push_back(phase_ + 2 * std::numbers::pi * k / n);
@@ -24,6 +26,8 @@ class ProximityRing final : public plugin::ProximitySensor {
     readings_.assign(static_cast<std::size_t>(n), 0);
     hits_.resize(static_cast<std::size_t>(n));
   }
+
+  void bind(const plugin::Agent& agent) override { noise_.bind(agent, *this); }
 
   // Only the readings are kept up to date every frame (10,000 robots' sensor
   // state must stay small to stay in cache); rays() is worked out when asked.
@@ -35,6 +39,9 @@ class ProximityRing final : public plugin::ProximitySensor {
     ctx.world.castRing(origin_, ring_, radius_ + reach_, height_, ctx.agent.body(), hits_.data());
     for (std::size_t k = 0; k < hits_.size(); ++k)
       readings_[k] = hits_[k] ? std::clamp(1 - (hits_[k].distance - radius_) / reach_, 0.0, 1.0) : 0.0;
+    // As ARGoS's noise_level: on every reading, then kept within 0..1.
+    if (noise_.on())
+      for (double& r : readings_) r = std::clamp(r + noise_.draw(ctx.world), 0.0, 1.0);
   }
 
   std::span<const plugin::RayReading> rays() const override {
@@ -50,6 +57,7 @@ class ProximityRing final : public plugin::ProximitySensor {
  private:
   double reach_, height_, phase_;
   core::RayRing ring_;
+  plugin::ReadingNoise noise_;
   core::Vec2 origin_;
   double radius_ = 0;
   std::vector<core::RayHit> hits_;
@@ -63,6 +71,7 @@ VES_PLUGIN(sensor, ProximityRing, "proximity-ring",
            ves::param::integer("rays", 24, "number of rays, equally spaced", 1, 720),
            ves::param::real("reach", 0.1, "world units", "how far beyond the body's edge a ray reaches", 1e-6),
            ves::param::real("phase", 7.5, "deg", "angle of the first ray from straight ahead, counter-clockwise"),
-           ves::param::real("height", 0.05, "world units", "height of the rays above the floor", 0.0))
+           ves::param::real("height", 0.05, "world units", "height of the rays above the floor", 0.0),
+           ves::param::real("noise", 0, "", "standard deviation of Gaussian noise on each reading, kept within 0..1 (0: none)", 0.0, 1.0))
 
 }  // namespace ves::plugins::diffusion

@@ -15,6 +15,7 @@
 #include "colour.h"
 #include "sense_while.h"
 #include "ves/plugin/plugin_state.h"
+#include "ves/plugin/reading_noise.h"
 #include "ves/plugin/agent.h"
 #include "ves/plugin/register.h"
 
@@ -30,10 +31,12 @@ class ColourDetector final : public plugin::DetectorSensor {
         step_(p.real("step") * std::numbers::pi / 180),
         height_(p.real("height")),
         holdFrames_(p.integer("hold-frames")),
-        senseWhile_(p.text("sense-while")) {}
+        senseWhile_(p.text("sense-while")),
+        noise_(p.real("noise")) {}
 
   void bind(const plugin::Agent& agent) override {
     senseWhile_.bind(agent);
+    noise_.bind(agent, *this);
   }
 
   void sense(const plugin::SenseContext& ctx) override {
@@ -44,7 +47,8 @@ class ColourDetector final : public plugin::DetectorSensor {
     if (!target_) sweep(w, o, ctx.agent.body());
     if (target_) {
       const auto& b = w.entities()[target_->entity].box;
-      target_->position = {b.x, b.y};
+      // Noise on what is reported, not on what is tracked: the ray still finds the thing.
+      target_->position = {b.x + noise_.draw(w), b.y + noise_.draw(w)};
       target_->distance = (target_->position - o).length();
     }
   }
@@ -61,6 +65,7 @@ class ColourDetector final : public plugin::DetectorSensor {
     s.put("last-seen", lastSeen_);
     s.put("ignored", static_cast<std::uint64_t>(ignored_));
     s.put("ignore-until", ignoreUntil_);
+    noise_.saveState(s);
   }
   void loadState(const plugin::PluginState& s) override {
     angle_ = s.real("angle");
@@ -71,6 +76,7 @@ class ColourDetector final : public plugin::DetectorSensor {
     lastSeen_ = s.natural("last-seen");
     ignored_ = s.entity("ignored");
     ignoreUntil_ = s.natural("ignore-until");
+    noise_.loadState(s);
   }
   void forget(std::uint64_t ignoreFrames) override {
     if (target_ && ignoreFrames) {
@@ -139,6 +145,7 @@ class ColourDetector final : public plugin::DetectorSensor {
   double range_, sweep_, step_, height_;
   std::int64_t holdFrames_;
   SenseWhile senseWhile_;
+  plugin::ReadingNoise noise_;
   double angle_ = 0;
   std::optional<plugin::Detection> target_;
   std::uint64_t lastSeen_ = 0;
@@ -155,6 +162,7 @@ VES_PLUGIN(sensor, ColourDetector, "colour-detector",
            ves::param::real("step", 1.12, "deg", "angle between successive rays of the sweep", 0.01, 360.0),
            ves::param::real("height", 0.5, "ft", "height of the ray above the floor", 0.0),
            ves::param::integer("hold-frames", 300, "frames a hidden target is remembered (-1: until it is gone)", -1),
-           ves::param::text("sense-while", "always", "sense only while the binary sensor LABEL is on (LABEL) or off (!LABEL); 'always'"))
+           ves::param::text("sense-while", "always", "sense only while the binary sensor LABEL is on (LABEL) or off (!LABEL); 'always'"),
+           ves::param::real("noise", 0, "ft", "standard deviation of Gaussian noise on each coordinate of the target's reported position (0: none)", 0.0))
 
 }  // namespace ves::plugins::sensors

@@ -4,6 +4,7 @@
 #include <numbers>
 
 #include "ves/plugin/plugin_state.h"
+#include "ves/plugin/reading_noise.h"
 #include "ves/plugin/agent.h"
 #include "ves/plugin/register.h"
 
@@ -14,7 +15,8 @@ class SonarRing final : public plugin::RaySetSensor {
   explicit SonarRing(const plugin::Params& p)
       : range_(p.real("range")),
         height_(p.real("height")),
-        ring_(static_cast<int>(p.integer("rays")), p.real("phase") * std::numbers::pi / 180) {
+        ring_(static_cast<int>(p.integer("rays")), p.real("phase") * std::numbers::pi / 180),
+        noise_(p.real("noise")) {
     for (int i = 0; i < ring_.size(); ++i) {
       plugin::RayReading r;
       r.direction = ring_.directions()[static_cast<std::size_t>(i)];
@@ -24,6 +26,8 @@ class SonarRing final : public plugin::RaySetSensor {
     }
   }
 
+  void bind(const plugin::Agent& agent) override { noise_.bind(agent, *this); }
+
   void sense(const plugin::SenseContext& ctx) override {
     const core::Vec2 o = ctx.agent.position(ctx.world);
     thread_local std::vector<core::RayHit> hits;  // scratch of this thread: agents' sensors stay small
@@ -32,6 +36,7 @@ class SonarRing final : public plugin::RaySetSensor {
     for (std::size_t i = 0; i < rays_.size(); ++i) {
       rays_[i].origin = o;
       rays_[i].hit = hits[i];
+      noise_.perturb(ctx.world, rays_[i]);
     }
   }
 
@@ -39,12 +44,19 @@ class SonarRing final : public plugin::RaySetSensor {
   // Readings are made anew each frame before anyone reads them; they are kept
   // all the same, so a restored world's first picture shows them.
   bool savesState() const override { return true; }
-  void saveState(plugin::PluginState& s) const override { plugin::saveRays(s, rays_); }
-  void loadState(const plugin::PluginState& s) override { plugin::loadRays(s, rays_); }
+  void saveState(plugin::PluginState& s) const override {
+    plugin::saveRays(s, rays_);
+    noise_.saveState(s);
+  }
+  void loadState(const plugin::PluginState& s) override {
+    plugin::loadRays(s, rays_);
+    noise_.loadState(s);
+  }
 
  private:
   double range_, height_;
   core::RayRing ring_;
+  plugin::ReadingNoise noise_;
   std::vector<plugin::RayReading> rays_;
 };
 
@@ -52,6 +64,7 @@ VES_PLUGIN(sensor, SonarRing, "sonar-ring", "Ring of horizontal rays around the 
            ves::param::integer("rays", 18, "number of rays, equally spaced", 1, 720),
            ves::param::real("range", 72.12, "ft", "length of each ray", 0.0),
            ves::param::real("phase", 0, "deg", "direction of the first ray (0 = east, counter-clockwise)"),
-           ves::param::real("height", 0.5, "ft", "height of the rays above the floor", 0.0))
+           ves::param::real("height", 0.5, "ft", "height of the rays above the floor", 0.0),
+           ves::param::real("noise", 0, "ft", "standard deviation of Gaussian noise on each hit's distance (0: none)", 0.0))
 
 }  // namespace ves::plugins::sensors

@@ -17,6 +17,9 @@ class Rng {
   double uniform();                      // [0, 1)
   double uniform(double lo, double hi);  // [lo, hi)
   std::uint64_t below(std::uint64_t n);  // [0, n), unbiased
+  // Standard normal (Box-Muller on two uniforms; VES's own, so the same
+  // numbers on every standard library).
+  double normal();
 
   // The stream's whole state, for checkpoints.
   std::array<std::uint64_t, 4> state() const { return {s_[0], s_[1], s_[2], s_[3]}; }
