@@ -3,16 +3,11 @@
 #include <algorithm>
 #include <set>
 
+#include "describe_use.h"
 #include "world_limits.h"
 
 namespace ves::plugin {
 namespace {
-
-std::string describe(const open::PluginUse& use) {
-  std::string s = use.element;
-  if (!use.label.empty()) s += " '" + use.label + "'";
-  return s + " (" + use.plugin + ")";
-}
 
 open::DocumentError at(const open::Origin& o, const std::string& message) {
   return open::DocumentError(o.source, o.line, o.column, message);

@@ -1,4 +1,5 @@
 #include "ves/plugin/simulation.h"
+#include "describe_use.h"
 
 #include "fault_schedule.h"
 #include "world_limits.h"
@@ -22,12 +23,6 @@
 
 namespace ves::plugin {
 namespace {
-
-std::string describe(const open::PluginUse& use) {
-  std::string s = use.element;
-  if (!use.label.empty()) s += " '" + use.label + "'";
-  return s + " (" + use.plugin + ")";
-}
 
 // A checked, ready-to-instantiate plugin use.
 struct Prepared {
