@@ -1,6 +1,6 @@
 #include "ves/plugin/simulation.h"
-#include "describe_use.h"
 
+#include "describe_use.h"
 #include "fault_schedule.h"
 #include "world_limits.h"
 
