@@ -66,7 +66,10 @@ void checkResultsDatabase(const std::string& where, const std::string& file, Dat
     throw;
   } catch (const std::runtime_error& e) {
     const std::string why = e.what();
-    throw refuse("cannot be read as a database (" + why.substr(why.find(": ") == std::string::npos ? 0 : why.find(": ") + 2) + ")");
+    const std::string sqlite = why.substr(why.find(": ") == std::string::npos ? 0 : why.find(": ") + 2);
+    // A file SQLite finds corrupt before its own check can run (a damaged header page).
+    if (why.find("malformed") != std::string::npos) throw refuse("is damaged (SQLite: " + sqlite + ")");
+    throw refuse("cannot be read as a database (" + sqlite + ")");
   }
   if (tables.empty() && use == DatabaseUse::write) return;  // a new, empty SQLite file
   bool ours = tables == kTables;

@@ -400,7 +400,9 @@ TEST_F(RenderTest, LegendAndOneAgentsRays) {
   EXPECT_THROW(bad.parseOverlays("trails:1"), std::invalid_argument);
   EXPECT_THROW(bad.setMsaa(3), std::invalid_argument);
   EXPECT_THROW(render::CameraSpec::parse("perspective:el=0"), std::invalid_argument);
-  EXPECT_THROW(render::CameraSpec::parse("perspective:zoom=2"), std::invalid_argument);
+  EXPECT_THROW(render::CameraSpec::parse("perspective:tilt=2"), std::invalid_argument);
+  EXPECT_THROW(render::CameraSpec::parse("perspective:zoom=0"), std::invalid_argument);  // 0.05 to 50
+  EXPECT_NO_THROW(render::CameraSpec::parse("perspective:az=10,el=20,zoom=2"));
 }
 
 TEST_F(RenderTest, TheEyeViewSeesWhatIsInFrontAndNothingBehind) {
