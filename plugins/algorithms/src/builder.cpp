@@ -21,7 +21,7 @@ class Builder final : public plugin::Controller {
  public:
   explicit Builder(const plugin::Params& p)
       : speed_(p.real("speed")), slowSpeed_(p.real("slow-speed")),
-        slowRadius_(p.real("slow-radius")), closeBlock_(p.real("close-block")), closeSite_(p.real("close-site")),
+        slowRadius_(p.real("slow-radius")), slowAtBlocks_(p.text("slow-zone") == "site-and-blocks"), closeBlock_(p.real("close-block")), closeSite_(p.real("close-site")),
         siteGain_(p.real("site-gain")),
         follower_({p.real("follow-speed"), p.real("overshoot"), p.real("align-tolerance"), static_cast<int>(p.integer("lost-frames"))}),
         cooldownFrames_(static_cast<int>(p.integer("cooldown-frames"))),
@@ -71,7 +71,7 @@ class Builder final : public plugin::Controller {
       searching_ = !det;
       if (!det && wanders(ctx, pos)) return;
       if (det && det->distance <= closeBlock_ && touching(det->entity)) site_->requestPickUp(a.index(), det->entity);
-      if (det && det->distance <= slowRadius_) {
+      if (slowAtBlocks_ && det && det->distance <= slowRadius_) {
         // Final approach: straight at the block. Obstacles beside it (the
         // structure, a wall) would otherwise hold the agent off.
         heading_ = (det->position - pos).normalized();
@@ -279,7 +279,9 @@ class Builder final : public plugin::Controller {
     }
   }
 
-  double speed_, slowSpeed_, slowRadius_, closeBlock_, closeSite_, siteGain_;
+  double speed_, slowSpeed_, slowRadius_;
+  bool slowAtBlocks_;  // slow-zone: also on the final approach to a free block (straight at it)
+  double closeBlock_, closeSite_, siteGain_;
   vc::PerimeterFollower follower_;
   int cooldownFrames_, giveUpFrames_, stallFrames_;
   int escape_ = 0;
@@ -315,6 +317,11 @@ VES_PLUGIN(controller, Builder, "builder",
            ves::param::real("follow-speed", 2.0, "ft/s", "speed while following the perimeter", 0.0),
            ves::param::real("slow-speed", 1.0, "ft/s", "speed when holding a block near the site", 0.0),
            ves::param::real("slow-radius", 3.0, "ft", "distance to the site below which slow-speed applies", 0.0),
+           ves::param::text("slow-zone", "site-and-blocks",
+                            "where slow-speed applies: site-and-blocks (carrying near the site, and straight at a free block "
+                            "on the final approach) or site (only carrying near the site; blocks approached at full speed, "
+                            "as the 2008 builder did with slow-radius 1.614)",
+                            {"site-and-blocks", "site"}),
            ves::param::real("close-block", 1.5, "ft", "centre distance at which a touched block can be picked up", 0.0),
            ves::param::real("close-site", 1.614, "ft", "distance to the site at which build mode starts", 0.0),
            ves::param::real("site-gain", 8.0, "ft^2", "extra site attraction: F_ct = 1 + gain/d^2", 0.0),

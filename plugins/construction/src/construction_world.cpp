@@ -70,7 +70,8 @@ class ConstructionWorld final : public plugin::WorldPlugin, public vc::Site {
         wallMargin_(p.real("wall-margin")),
         floorDamping_(p.real("floor-damping")),
         reach_(p.real("reach")),
-        cellSize_(p.real("grid-cell")) {}
+        cellSize_(p.real("grid-cell")),
+        placement2008_(p.text("placement") == "2008") {}
 
   std::vector<std::string> partNames() const override { return constructionParts(); }
 
@@ -137,6 +138,22 @@ class ConstructionWorld final : public plugin::WorldPlugin, public vc::Site {
                                     " leaves no room to place blocks and agents in a " + open::formatDouble(width_) + " x " +
                                     open::formatDouble(depth_) + " arena");
     }
+    if (placement2008_) {
+      // The 2008 grid: +-20.5 ft, outside the +-5.1 ft square round the seed.
+      const open::Origin& w = s.world.origin;
+      auto refuse = [&](const std::string& why) {
+        return open::DocumentError(w.source, w.line, w.column, "world (construction): placement=\"2008\" " + why);
+      };
+      const double piece = std::max(blockSize_, s.agents.size) / 2;
+      if (std::min(width_, depth_) / 2 - k2008Reach - piece < 0.5)
+        throw refuse("places within +-20.5 ft of the seed: the arena must be at least " + open::formatDouble(2 * (k2008Reach + piece + 0.5)) +
+                     " ft across");
+      for (vc::Cell cell : shape_.cells()) {
+        const Vec2 p = cellCentre(cell);
+        if (std::max(std::fabs(p.x), std::fabs(p.y)) + blockSize_ / 2 > k2008KeepOut - piece)
+          throw refuse("keeps only the +-5.1 ft square round the seed free: shape cell " + vc::cellText(cell) + " reaches beyond it");
+      }
+    }
     core::WorldConfig c = plugin::arenaConfig(arena(), cellSize_, s.world.origin);
     // ground, four walls, the seed and the free blocks, the agents
     c.bodies = 5 + 1 + static_cast<std::size_t>(blocks.count) + static_cast<std::size_t>(s.agents.count);
@@ -177,12 +194,16 @@ class ConstructionWorld final : public plugin::WorldPlugin, public vc::Site {
     vc::Cell lo = shape_.min(), hi = shape_.max();
     Keepout keep{cellCentre(lo).x - hb - clearance_, cellCentre(lo).y - hb - clearance_,
                  cellCentre(hi).x + hb + clearance_, cellCentre(hi).y + hb + clearance_};
+    if (placement2008_) keep = {-k2008KeepOut, -k2008KeepOut, k2008KeepOut, k2008KeepOut};
     Placement place(-hw + wallMargin_, -hd + wallMargin_, hw - wallMargin_, hd - wallMargin_, keep, spacing_);
+    auto next = [&](core::Rng& rng, const char* what, int i) {
+      return placement2008_ ? place.next2008(rng, what, i) : place.next(rng, what, i);
+    };
     core::Rng blockRng = w.seeds().stream("placement.blocks");
     core::Rng agentRng = w.seeds().stream("placement.agents");
     try {
       for (int i = 0; i < blocks.count; ++i) {
-        core::BoxEntity b = blockBody(place.next(blockRng, "block", i), blocks.mass);
+        core::BoxEntity b = blockBody(next(blockRng, "block", i), blocks.mass);
         b.colour = kFree;
         remember(w.addBox(b), Role::freeBlock);
       }
@@ -190,7 +211,7 @@ class ConstructionWorld final : public plugin::WorldPlugin, public vc::Site {
       std::vector<EntityId> agents;
       const double ha = s.agents.size / 2;
       for (int i = 0; i < s.agents.count; ++i) {
-        Vec2 p = place.next(agentRng, "agent", i);
+        Vec2 p = next(agentRng, "agent", i);
         core::BoxEntity a;
         // Agents never rotate: their sensors are fixed to world axes.
         a.body = {p.x, p.y, ha, 0, ha, ha, ha, s.agents.mass, blocks.friction, 0, 0, 0, false};
@@ -458,6 +479,8 @@ class ConstructionWorld final : public plugin::WorldPlugin, public vc::Site {
   }
 
   double width_, depth_, wallHeight_, wallFriction_, clearance_, spacing_, wallMargin_, floorDamping_, reach_, cellSize_;
+  bool placement2008_;
+  static constexpr double k2008Reach = 20.5, k2008KeepOut = 5.1;  // ft, REFERENCE §2b
   double blockSize_ = 1, agentTop_ = 1;
   ConstructionSpec spec_;
   vc::Shape shape_;
@@ -487,6 +510,11 @@ VES_PLUGIN(world, ConstructionWorld, "construction",
            ves::param::real("wall-margin", 1.5, "ft", "least distance from a wall to a placed centre", 0.5),
            ves::param::real("floor-damping", 0.9, "1/s", "floor friction on free blocks, as linear damping", 0.0, 1.0),
            ves::param::real("reach", 1.5, "ft", "largest centre distance at which an agent can pick up a block", 0.5),
-           ves::param::real("grid-cell", 2.0, "ft", "cell size of the ray grid", 0.25, 8.0))
+           ves::param::real("grid-cell", 2.0, "ft", "cell size of the ray grid", 0.25, 8.0),
+           ves::param::text("placement", "uniform",
+                            "start positions: uniform (anywhere inside wall-margin, outside the shape's box and clearance) or 2008 "
+                            "(the 2008 plugin's: a 0.5 ft grid within +-20.5 ft, the band near each axis twice as dense, outside "
+                            "+-5.1 ft; clearance and wall-margin unused)",
+                            {"uniform", "2008"}))
 
 }  // namespace ves::plugins::construction

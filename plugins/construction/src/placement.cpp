@@ -16,30 +16,51 @@ void Placement::reserve(core::Vec2 p) {
   taken_.push_back(p);
 }
 
+bool Placement::clearOf(core::Vec2 p) const {
+  if (p.x > keepout_.minX && p.x < keepout_.maxX && p.y > keepout_.minY && p.y < keepout_.maxY) return false;
+  for (int dy = -1; dy <= 1; ++dy)
+    for (int dx = -1; dx <= 1; ++dx) {
+      auto it = buckets_.find(cellOf(p, dx, dy));
+      if (it == buckets_.end()) continue;
+      for (std::size_t i : it->second) {
+        const core::Vec2 q = taken_[i];
+        // Boxes are upright at placement, so they are apart when either axis gap is.
+        if (std::fabs(p.x - q.x) < spacing_ && std::fabs(p.y - q.y) < spacing_) return false;
+      }
+    }
+  return true;
+}
+
+namespace {
+[[noreturn]] void crowded(const char* what, int index) {
+  throw std::runtime_error(std::string("cannot place ") + what + " " + std::to_string(index) +
+                           ": the arena is too crowded for the requested blocks and agents");
+}
+}  // namespace
+
 core::Vec2 Placement::next(core::Rng& rng, const char* what, int index) {
   for (int attempt = 0; attempt < 20000; ++attempt) {
     core::Vec2 p{rng.uniform(minX_, maxX_), rng.uniform(minY_, maxY_)};
-    if (p.x > keepout_.minX && p.x < keepout_.maxX && p.y > keepout_.minY && p.y < keepout_.maxY) continue;
-    bool clear = true;
-    for (int dy = -1; dy <= 1 && clear; ++dy)
-      for (int dx = -1; dx <= 1 && clear; ++dx) {
-        auto it = buckets_.find(cellOf(p, dx, dy));
-        if (it == buckets_.end()) continue;
-        for (std::size_t i : it->second) {
-          const core::Vec2 q = taken_[i];
-          // Boxes are upright at placement, so they are apart when either axis gap is.
-          if (std::fabs(p.x - q.x) < spacing_ && std::fabs(p.y - q.y) < spacing_) {
-            clear = false;
-            break;
-          }
-        }
-      }
-    if (!clear) continue;
+    if (!clearOf(p)) continue;
     reserve(p);
     return p;
   }
-  throw std::runtime_error(std::string("cannot place ") + what + " " + std::to_string(index) +
-                           ": the arena is too crowded for the requested blocks and agents");
+  crowded(what, index);
+}
+
+core::Vec2 Placement::next2008(core::Rng& rng, const char* what, int index) {
+  auto coordinate = [&rng] {
+    const double magnitude = 0.5 * static_cast<double>(rng.below(52)) - 5.0;
+    return rng.below(2) ? magnitude : -magnitude;
+  };
+  for (int attempt = 0; attempt < 20000; ++attempt) {
+    const double x = coordinate();
+    const core::Vec2 p{x, coordinate()};
+    if (!clearOf(p)) continue;
+    reserve(p);
+    return p;
+  }
+  crowded(what, index);
 }
 
 }  // namespace ves::plugins::construction

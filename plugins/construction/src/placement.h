@@ -22,6 +22,12 @@ class Placement {
   // Another position at least `spacing` (on both axes' larger gap) from every
   // earlier one. Throws std::runtime_error when the arena is too crowded.
   core::Vec2 next(core::Rng& rng, const char* what, int index);
+  // The 2008 plugin's draw instead of a uniform one: each coordinate
+  // sign * (0.5 k - 5) with k uniform in 0..51 and a fair sign (a 0.5 ft grid
+  // within +-20.5 ft, the band |c| < 5 drawn twice as often), redrawn while in
+  // the keep-out square or within `spacing` of an earlier position on both
+  // axes (REFERENCE §2b). The arena and keep-out must hold that grid.
+  core::Vec2 next2008(core::Rng& rng, const char* what, int index);
   void reserve(core::Vec2 p);
 
  private:
@@ -29,6 +35,7 @@ class Placement {
   // from the 3 x 3 cells around, so the same positions are accepted as by a
   // test against every earlier one, at any count.
   long long cellOf(core::Vec2 p, int dx, int dy) const;
+  bool clearOf(core::Vec2 p) const;  // outside the keep-out and apart from every earlier position
   double minX_, minY_, maxX_, maxY_;
   Keepout keepout_;
   double spacing_;

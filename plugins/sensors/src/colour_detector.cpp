@@ -6,7 +6,10 @@
 // senses only while (or, with '!', only while not) a binary sensor of the
 // same agent is on, as the 2008 builder swept its block detector only
 // empty-handed and its site detector only when carrying; in between it keeps
-// its angle and its target.
+// its angle, and its target unless target-rule is "trip": then, as in the
+// 2008 code, a target lives for one trip (sensing that resumes starts a fresh
+// sweep from the kept angle) and a nearer object of the colour on the line of
+// sight to the target takes over.
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -32,7 +35,8 @@ class ColourDetector final : public plugin::DetectorSensor {
         height_(p.real("height")),
         holdFrames_(p.integer("hold-frames")),
         senseWhile_(p.text("sense-while")),
-        noise_(p.real("noise")) {}
+        noise_(p.real("noise")),
+        tripRule_(p.text("target-rule") == "trip") {}
 
   void bind(const plugin::Agent& agent) override {
     senseWhile_.bind(agent);
@@ -40,7 +44,12 @@ class ColourDetector final : public plugin::DetectorSensor {
   }
 
   void sense(const plugin::SenseContext& ctx) override {
-    if (!senseWhile_.allows()) return;
+    if (!senseWhile_.allows()) {
+      paused_ = true;
+      return;
+    }
+    if (tripRule_ && paused_) target_.reset();  // a new trip: a fresh sweep
+    paused_ = false;
     const core::World& w = ctx.world;
     const core::Vec2 o = ctx.agent.position(w);
     if (target_) track(w, o, ctx.agent.body());
@@ -65,6 +74,7 @@ class ColourDetector final : public plugin::DetectorSensor {
     s.put("last-seen", lastSeen_);
     s.put("ignored", static_cast<std::uint64_t>(ignored_));
     s.put("ignore-until", ignoreUntil_);
+    s.put("paused", paused_);
     noise_.saveState(s);
   }
   void loadState(const plugin::PluginState& s) override {
@@ -76,6 +86,7 @@ class ColourDetector final : public plugin::DetectorSensor {
     lastSeen_ = s.natural("last-seen");
     ignored_ = s.entity("ignored");
     ignoreUntil_ = s.natural("ignore-until");
+    paused_ = s.has("paused") && s.boolean("paused");
     noise_.loadState(s);
   }
   void forget(std::uint64_t ignoreFrames) override {
@@ -99,6 +110,11 @@ class ColourDetector final : public plugin::DetectorSensor {
     const core::Vec2 to = core::Vec2{b.x, b.y} - o;
     core::RayHit hit = w.cast(o, to.normalized(), range_, height_, self);
     if (hit.entity == e) {
+      lastSeen_ = w.frame();
+      angle_ = std::atan2(to.y, to.x);
+    } else if (tripRule_ && hit && matches(w, hit.entity)) {
+      // Nearer on the same line of sight: it takes over.
+      target_ = plugin::Detection{hit.entity, {}, 0};
       lastSeen_ = w.frame();
       angle_ = std::atan2(to.y, to.x);
     } else if (holdFrames_ >= 0 && w.frame() - lastSeen_ > static_cast<std::uint64_t>(holdFrames_)) {
@@ -146,6 +162,8 @@ class ColourDetector final : public plugin::DetectorSensor {
   std::int64_t holdFrames_;
   SenseWhile senseWhile_;
   plugin::ReadingNoise noise_;
+  bool tripRule_;
+  bool paused_ = false;  // sense-while held it back last frame
   double angle_ = 0;
   std::optional<plugin::Detection> target_;
   std::uint64_t lastSeen_ = 0;
@@ -163,6 +181,10 @@ VES_PLUGIN(sensor, ColourDetector, "colour-detector",
            ves::param::real("height", 0.5, "ft", "height of the ray above the floor", 0.0),
            ves::param::integer("hold-frames", 300, "frames a hidden target is remembered (-1: until it is gone)", -1),
            ves::param::text("sense-while", "always", "sense only while the binary sensor LABEL is on (LABEL) or off (!LABEL); 'always'"),
-           ves::param::real("noise", 0, "ft", "standard deviation of Gaussian noise on each coordinate of the target's reported position (0: none)", 0.0))
+           ves::param::real("noise", 0, "ft", "standard deviation of Gaussian noise on each coordinate of the target's reported position (0: none)", 0.0),
+           ves::param::text("target-rule", "track",
+                            "track (keep the target through pauses; a hidden one for hold-frames) or trip (2008: a target lasts "
+                            "one trip, each resumed sweep starts afresh, a nearer object of the colour in the way takes over)",
+                            {"track", "trip"}))
 
 }  // namespace ves::plugins::sensors
