@@ -14,7 +14,8 @@ a = args()
 checks = Checks("readme_paths")
 top = a.source
 EXT = r"\.(h|cpp|py|md|xml|xsd|idl|txt|cmake|sh|json|shape|sqlite|png|html|js|css)$"
-INSTALLED = ("share/ves/", "lib/", "include/", "bin/", "P/", "PREFIX/")
+# The installed tree, and the folders builds make (build/, build-fuzz/, ...): not in a clone.
+INSTALLED = ("share/ves/", "lib/", "include/", "bin/", "P/", "PREFIX/", "build/", "build-")
 SKIP_DIRS = {"build", "build-fuzz", "build-tsan", "build-asan", "out", ".git"}
 # Names that stand for a user's own file or a file a command makes, not one of the tree.
 MADE = re.compile(r"^(my-|out\.|trace\.|p\.csv|now\.|final\.|f\.png|run\.mp4|top\.png|orbit\.|report/|ck/|frames/|artifact/|kinds/|robustness/|"
