@@ -113,4 +113,31 @@ checks.check(r.returncode == 0 and "warning: no fit" in r.stderr and not os.path
 r = run(a.ves, "report", os.path.join(tmp, "nope.sqlite"))
 checks.check(r.returncode == 2 and "nope.sqlite: no such database" in r.stderr and not os.path.exists(os.path.join(tmp, "nope.sqlite")),
              f"a missing database is a clear error and is not created: {r.stderr}")
+# A fine grid (8 x 8): contours, each labelled with its level; no heat map.
+fine = os.path.join(tmp, "fine.sqlite")
+c = sqlite3.connect(fine)
+c.execute("CREATE TABLE sweeps(id TEXT PRIMARY KEY, name TEXT NOT NULL, scenario TEXT NOT NULL, runs INTEGER NOT NULL,"
+          " repetitions INTEGER NOT NULL, base_seed INTEGER NOT NULL, axes TEXT NOT NULL, document TEXT NOT NULL,"
+          " submitted TEXT NOT NULL)")
+c.execute('CREATE TABLE runs(sweep_id TEXT NOT NULL, run INTEGER NOT NULL, repetition INTEGER NOT NULL, seed INTEGER NOT NULL,'
+          ' frames INTEGER, completed INTEGER NOT NULL, reason TEXT, blocks_placed INTEGER, blocks_total INTEGER,'
+          ' stuck_agents INTEGER, failure TEXT, attempts INTEGER NOT NULL, wall_seconds REAL, unit TEXT, host TEXT,'
+          ' finished_at TEXT, "agents.count", "agents.sensor[block].range", PRIMARY KEY(sweep_id, run))')
+c.execute("INSERT INTO sweeps VALUES('fine', 'fine', 'thesis-testcase', 0, 2, 1, 'agents.count,agents.sensor[block].range', '', '2026-01-01')")
+run_no = 0
+for n in range(1, 9):
+    for rng in range(10, 90, 10):
+        for rep in range(2):
+            f = round(A + T1 * math.exp(-K * n) * (1 + 20 / rng)) + rep
+            c.execute("INSERT INTO runs VALUES(?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)",
+                      ("fine", run_no, rep, run_no, f, 1, None, 24, 24, 0, None, 1, 0.1, "u", "h", "t", n, rng))
+            run_no += 1
+c.commit()
+c.close()
+r = run(a.ves, "report", fine, "--out", os.path.join(tmp, "fine"), "--format", "svg")
+contour = open(os.path.join(tmp, "fine", "contour.svg")).read() if r.returncode == 0 else ""
+# Each level is written on the colour bar once; a labelled contour line writes it again.
+labels = [t for t in ("4,000", "5,000", "6,000", "8,000", "10,000", "15,000") if contour.count(f">{t}<") >= 2]
+checks.check(r.returncode == 0 and "<image" not in contour and len(labels) >= 3,
+             f"an 8 x 8 grid: contours labelled with their levels ({labels}), not a heat map: {r.stderr[-200:]}")
 checks.done()
