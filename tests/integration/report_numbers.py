@@ -15,16 +15,24 @@ from common import Checks, args, run
 
 a = args()
 checks = Checks("report_numbers")
+
+
+def hand_database(path):
+    """A results database with the schema servers/results writes, empty."""
+    c = sqlite3.connect(path)
+    c.execute("CREATE TABLE sweeps(id TEXT PRIMARY KEY, name TEXT NOT NULL, scenario TEXT NOT NULL, runs INTEGER NOT NULL,"
+              " repetitions INTEGER NOT NULL, base_seed INTEGER NOT NULL, axes TEXT NOT NULL, document TEXT NOT NULL,"
+              " submitted TEXT NOT NULL)")
+    c.execute('CREATE TABLE runs(sweep_id TEXT NOT NULL, run INTEGER NOT NULL, repetition INTEGER NOT NULL, seed INTEGER NOT NULL,'
+              ' frames INTEGER, completed INTEGER NOT NULL, reason TEXT, blocks_placed INTEGER, blocks_total INTEGER,'
+              ' stuck_agents INTEGER, failure TEXT, attempts INTEGER NOT NULL, wall_seconds REAL, unit TEXT, host TEXT,'
+              ' finished_at TEXT, "agents.count", "agents.sensor[block].range", PRIMARY KEY(sweep_id, run))')
+    return c
+
+
 tmp = tempfile.mkdtemp(prefix="ves-report-")
 db = os.path.join(tmp, "hand.sqlite")
-c = sqlite3.connect(db)
-c.execute("CREATE TABLE sweeps(id TEXT PRIMARY KEY, name TEXT NOT NULL, scenario TEXT NOT NULL, runs INTEGER NOT NULL,"
-          " repetitions INTEGER NOT NULL, base_seed INTEGER NOT NULL, axes TEXT NOT NULL, document TEXT NOT NULL,"
-          " submitted TEXT NOT NULL)")
-c.execute('CREATE TABLE runs(sweep_id TEXT NOT NULL, run INTEGER NOT NULL, repetition INTEGER NOT NULL, seed INTEGER NOT NULL,'
-          ' frames INTEGER, completed INTEGER NOT NULL, reason TEXT, blocks_placed INTEGER, blocks_total INTEGER,'
-          ' stuck_agents INTEGER, failure TEXT, attempts INTEGER NOT NULL, wall_seconds REAL, unit TEXT, host TEXT,'
-          ' finished_at TEXT, "agents.count", "agents.sensor[block].range", PRIMARY KEY(sweep_id, run))')
+c = hand_database(db)
 c.execute("INSERT INTO sweeps VALUES('abc', 'hand', 'thesis-testcase', 0, 3, 1, 'agents.count,agents.sensor[block].range', '', '2026-01-01')")
 # An older sweep in the same file must not be picked by default.
 c.execute("INSERT INTO sweeps VALUES('old', 'older', 'thesis-testcase', 0, 3, 1, 'agents.count', '', '2025-01-01')")
@@ -115,14 +123,7 @@ checks.check(r.returncode == 2 and "nope.sqlite: no such database" in r.stderr a
              f"a missing database is a clear error and is not created: {r.stderr}")
 # A fine grid (8 x 8): contours, each labelled with its level; no heat map.
 fine = os.path.join(tmp, "fine.sqlite")
-c = sqlite3.connect(fine)
-c.execute("CREATE TABLE sweeps(id TEXT PRIMARY KEY, name TEXT NOT NULL, scenario TEXT NOT NULL, runs INTEGER NOT NULL,"
-          " repetitions INTEGER NOT NULL, base_seed INTEGER NOT NULL, axes TEXT NOT NULL, document TEXT NOT NULL,"
-          " submitted TEXT NOT NULL)")
-c.execute('CREATE TABLE runs(sweep_id TEXT NOT NULL, run INTEGER NOT NULL, repetition INTEGER NOT NULL, seed INTEGER NOT NULL,'
-          ' frames INTEGER, completed INTEGER NOT NULL, reason TEXT, blocks_placed INTEGER, blocks_total INTEGER,'
-          ' stuck_agents INTEGER, failure TEXT, attempts INTEGER NOT NULL, wall_seconds REAL, unit TEXT, host TEXT,'
-          ' finished_at TEXT, "agents.count", "agents.sensor[block].range", PRIMARY KEY(sweep_id, run))')
+c = hand_database(fine)
 c.execute("INSERT INTO sweeps VALUES('fine', 'fine', 'thesis-testcase', 0, 2, 1, 'agents.count,agents.sensor[block].range', '', '2026-01-01')")
 run_no = 0
 for n in range(1, 9):
