@@ -193,5 +193,12 @@ for row in rows[1:]:
 checks.check(len(turned) == 100 and sum(len(h) > 1 for h in turned.values()) > 5 and
              all(-3.15 <= float(row[6]) <= 3.15 for row in rows[1:]), "headings in radians, and turning robots' change")
 
+# Stuck agents are counted in body lengths: healthy 0.17 m robots are not stuck; robots that never move are.
+import json
+r = ves("run", os.path.join(src, "xml/scenarios/diffusion-100.xml"), "--frames-max", "1200", "--json")
+checks.check(r.returncode == 0 and json.loads(r.stdout)["stuck_agents"] <= 5, f"diffusion robots wandering are not stuck: {r.stdout[:200]}")
+r = ves("run", scenario, "--frames-max", "700", "--set", "agents.controller.speed=0", "--json")
+checks.check(r.returncode == 0 and json.loads(r.stdout)["stuck_agents"] == 24, f"builders that never move are: {r.stdout[:200]}")
+
 shutil.rmtree(tmp, ignore_errors=True)
 checks.done()

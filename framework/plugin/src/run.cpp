@@ -39,9 +39,10 @@ open::Result runToEnd(Simulation& sim, const RunOptions& o) {
   else if (!r.completed)
     r.reason = "frame limit " + std::to_string(o.framesMax) + " reached with " + std::to_string(r.blocksPlaced) + " of " +
                std::to_string(r.blocksTotal) + " blocks placed";
+  const double stuck = o.stuckBodyLengths * sim.scenario().agents.size;
   for (std::size_t i = 0; i < n; ++i) {
     r.blocksPerAgent.push_back(sim.worldPlugin().agentScore(static_cast<int>(i)));
-    if ((sim.agents()[i].position(sim.world()) - previous[i]).length() < o.stuckDistance && sim.frame() >= o.stuckWindow)
+    if ((sim.agents()[i].position(sim.world()) - previous[i]).length() < stuck && sim.frame() >= o.stuckWindow)
       ++r.stuckAgents;
   }
   r.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

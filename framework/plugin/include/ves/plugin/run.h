@@ -11,10 +11,11 @@ namespace ves::plugin {
 
 struct RunOptions {
   std::uint64_t framesMax = 200000;
-  // An agent that moved less than stuckDistance over the last stuckWindow
-  // frames of the run counts as stuck.
+  // An agent that moved less than stuckBodyLengths of its own size over the
+  // last stuckWindow frames of the run counts as stuck (in body lengths, so a
+  // metre-scale world's healthy robots are not counted as stuck).
   std::uint64_t stuckWindow = 600;
-  double stuckDistance = 1.0;
+  double stuckBodyLengths = 1.0;
   std::function<void(const Simulation&)> afterFrame;  // observers: traces, renderers
 };
 
