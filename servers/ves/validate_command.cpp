@@ -3,7 +3,6 @@
 // sweeps as ves sweep checks them before any run. It reports every fault it
 // can find (up to kMostErrors a file), in file order: all schema faults first
 // (the document's form decides what else can be read), then every plugin use's.
-#include <filesystem>
 #include <iostream>
 
 #include "commands.h"
@@ -38,11 +37,8 @@ void addValidateCommand(CLI::App& app, CliContext& ctx, int& result) {
     int worst = kOk;
     for (const std::string& f : *files) {
       int code = guarded([&] {
-        std::error_code ec;
-        if (std::filesystem::is_directory(f, ec)) throw open::DocumentError(f, "is a directory, not a document");
         open::Element root;
-        const std::string text = open::readTextFile(f);
-        if (auto errors = ctx.reader().allErrors(text, f, {}, kMostErrors, &root); !errors.empty()) return report(f, errors);
+        if (auto errors = ctx.reader().allErrorsInFile(f, kMostErrors, &root); !errors.empty()) return report(f, errors);
         if (root.name == "scenario") {
           const open::Scenario scenario = open::Scenario::fromElement(root);
           if (auto errors = plugin::pluginErrors(scenario, ctx.registry(), kMostErrors); !errors.empty()) return report(f, errors);

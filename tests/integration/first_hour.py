@@ -4,8 +4,10 @@ alone; picture and film formats by extension; every validation error at once,
 in file order; output folders made when missing; databases left as one file;
 a run that reached its end exits 0 (--require-complete for scripts that need
 completion); sweeps take --set."""
+import json
 import os
 import shutil
+import sqlite3
 import subprocess
 import tempfile
 
@@ -67,6 +69,8 @@ finally:
 with open(os.path.join(mine, "tee-sweep.xml"), "w") as f:
     f.write('<sweep name="tee" scenario="tee.xml" repetitions="2" base-seed="1" database="tee.sqlite">'
             '<axis path="agents.count"><value>1</value><value>2</value></axis></sweep>')
+r = ves("validate", tee, os.path.join(mine, "tee-sweep.xml"))
+checks.check(r.returncode == 0 and r.stdout.count(": ok (") == 2, f"ves validate finds the shape beside the scenario: {r.stdout} {r.stderr}")
 r = ves("sweep", os.path.join(mine, "tee-sweep.xml"), "--units", "1")
 checks.check(r.returncode == 0 and "4 runs (4 run now, 0 already done, 0 failed" in r.stdout,
              f"a sweep of a scenario with its own shape: {r.stdout[-300:]} {r.stderr[-300:]}")
@@ -165,7 +169,6 @@ checks.check(r.returncode == 2 and "nowhere" in r.stderr and not os.path.exists(
 checks.check(not [f for f in os.listdir(tmp) if f.endswith(("-wal", "-shm"))], f"no -wal/-shm after sweep and report: {os.listdir(tmp)}")
 # 15. The sweep's --set reached its runs (another sweep id than without it).
 r = ves("report", "q.sqlite", "--out", "report2")
-import sqlite3
 documents = [row[0] for row in sqlite3.connect(f"file:{os.path.join(tmp, 'q.sqlite')}?mode=ro", uri=True).execute("SELECT document FROM sweeps")]
 checks.check(len(documents) == 1 and 'rate="0.3"' in documents[0], "the sweep's scenario carries the --set value")
 checks.check(r.returncode == 0, f"the --set sweep reports: {r.stderr}")
@@ -194,7 +197,6 @@ checks.check(len(turned) == 100 and sum(len(h) > 1 for h in turned.values()) > 5
              all(-3.15 <= float(row[6]) <= 3.15 for row in rows[1:]), "headings in radians, and turning robots' change")
 
 # Stuck agents are counted in body lengths: healthy 0.17 m robots are not stuck; robots that never move are.
-import json
 r = ves("run", os.path.join(src, "xml/scenarios/diffusion-100.xml"), "--frames-max", "1200", "--json")
 checks.check(r.returncode == 0 and json.loads(r.stdout)["stuck_agents"] <= 5, f"diffusion robots wandering are not stuck: {r.stdout[:200]}")
 r = ves("run", scenario, "--frames-max", "700", "--set", "agents.controller.speed=0", "--json")

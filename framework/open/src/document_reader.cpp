@@ -311,7 +311,7 @@ DocumentReader::~DocumentReader() {
   x::XMLPlatformUtils::Terminate();
 }
 
-Element DocumentReader::readFile(const std::filesystem::path& file, std::string_view expectedRoot) const {
+std::string DocumentReader::fileText(const std::filesystem::path& file, std::string_view expectedRoot) const {
   const std::string name = file.string();
   std::error_code ec;
   if (std::filesystem::is_directory(file, ec)) throw DocumentError(name, "is a directory, not a document");
@@ -324,7 +324,15 @@ Element DocumentReader::readFile(const std::filesystem::path& file, std::string_
   if (!in) throw DocumentError(name, "cannot open for reading");
   std::string text(size, '\0');
   in.read(text.data(), static_cast<std::streamsize>(size));
-  return readString(text, name, expectedRoot);
+  return text;
+}
+
+Element DocumentReader::readFile(const std::filesystem::path& file, std::string_view expectedRoot) const {
+  return readString(fileText(file, expectedRoot), file.string(), expectedRoot);
+}
+
+std::vector<DocumentError> DocumentReader::allErrorsInFile(const std::filesystem::path& file, std::size_t limit, Element* root) const {
+  return allErrors(fileText(file, {}), file.string(), {}, limit, root);
 }
 
 Element DocumentReader::readString(std::string_view text, std::string_view sourceName,

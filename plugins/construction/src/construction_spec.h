@@ -2,13 +2,16 @@
 // The construction world's own scenario elements (xml/schema/worlds/construction.xsd),
 // read from the scenario's world parts: exactly one <blocks>, one <shape>, one
 // <structure>, each error naming the file, line and column.
+#include <filesystem>
 #include <string>
 #include <vector>
 
 #include "ves/open/origin.h"
+#include "ves/construction/shape.h"
 #include "ves/open/scenario.h"
 
 namespace ves::plugins::construction {
+namespace vc = ves::construction;
 
 struct BlockSettings {
   int count = 0;
@@ -32,6 +35,10 @@ struct ConstructionSpec {
 
   static ConstructionSpec fromScenario(const open::Scenario& s);  // throws open::DocumentError
 };
+
+// The shape a <shape> asks for: its rows, or its file beside the scenario or in
+// share/ves/shapes, and its seed. Throws open::DocumentError at the <shape>.
+vc::Shape loadShape(const ShapeSpec& spec, const std::filesystem::path& scenarioDirectory);
 
 // The element names the construction world takes.
 inline const std::vector<std::string>& constructionParts() {

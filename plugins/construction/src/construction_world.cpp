@@ -3,9 +3,7 @@
 // pick-up or an attach needs, how a carried block rides, when the run is done.
 #include <algorithm>
 #include <cstdio>
-#include <charconv>
 #include <cmath>
-#include <fstream>
 #include <optional>
 #include <sstream>
 #include <unordered_map>
@@ -38,24 +36,6 @@ const core::Colour kWall{0.55f, 0.55f, 0.6f, 0.35f};
 
 enum class Role : std::uint8_t { none, wall, freeBlock, carried, attached, agent };
 
-// Any path a scenario names: only a regular file of sensible size is read
-// (not a folder, a FIFO that would block, or /dev/zero that never ends).
-std::vector<std::string> readShapeFile(const std::filesystem::path& p) {
-  constexpr std::uintmax_t kMaxShapeBytes = 1 << 20;
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(p, ec)) throw std::invalid_argument("'" + p.string() + "' is not a file");
-  if (std::filesystem::file_size(p, ec) > kMaxShapeBytes)
-    throw std::invalid_argument("'" + p.string() + "' is over " + std::to_string(kMaxShapeBytes) + " bytes");
-  std::ifstream in(p);
-  std::vector<std::string> rows;
-  std::string line;
-  while (std::getline(in, line)) {
-    while (!line.empty() && (line.back() == '\r' || line.back() == ' ')) line.pop_back();
-    if (line.empty() || line[0] == ';') continue;  // ';' starts a comment line
-    rows.push_back(line);
-  }
-  return rows;
-}
 }  // namespace
 
 class ConstructionWorld final : public plugin::WorldPlugin, public vc::Site {
@@ -77,38 +57,9 @@ class ConstructionWorld final : public plugin::WorldPlugin, public vc::Site {
 
   core::WorldConfig configure(const open::Scenario& s, const plugin::Registry& registry) override {
     spec_ = ConstructionSpec::fromScenario(s);
+    shape_ = loadShape(spec_.shape, s.directory);
     const open::Origin& at = spec_.shape.origin;
     auto fail = [&](const std::string& why) { return open::DocumentError(at.source, at.line, at.column, why); };
-    std::vector<std::string> rows = spec_.shape.rows;
-    if (!spec_.shape.file.empty()) {
-      if (!rows.empty()) throw fail("<shape> takes either a file or rows, not both");
-      std::filesystem::path f = s.directory / spec_.shape.file;
-      if (!std::filesystem::exists(f)) f = open::shareDir() / "shapes" / spec_.shape.file;
-      if (!std::filesystem::exists(f))
-        throw fail("shape file '" + spec_.shape.file + "' not found next to the scenario or in share/ves/shapes");
-      try {
-        rows = readShapeFile(f);
-      } catch (const std::invalid_argument& e) {
-        throw fail(std::string("shape file ") + e.what());
-      }
-    }
-    std::optional<std::pair<int, int>> seed;
-    if (!spec_.shape.seed.empty()) {
-      // The schema allows only "digits,digits"; the numbers may still be too long.
-      const std::string& t = spec_.shape.seed;
-      const auto comma = t.find(',');
-      int c = 0, r = 0;
-      const auto a = std::from_chars(t.data(), t.data() + comma, c);
-      const auto b = std::from_chars(t.data() + comma + 1, t.data() + t.size(), r);
-      if (a.ec != std::errc() || b.ec != std::errc() || c > 100000 || r > 100000)
-        throw fail("seed '" + t + "' is out of range (column and row at most 100000)");
-      seed = {c, r};
-    }
-    try {
-      shape_ = vc::Shape::fromRows(rows, seed);
-    } catch (const std::invalid_argument& e) {
-      throw fail(std::string("shape: ") + e.what());
-    }
     const open::PluginUse& su = spec_.structure;
     const plugin::PluginInfo& info = registry.require(plugin::Kind::structure, su.plugin, su.origin);
     auto params = plugin::Params::resolve(info.params, su, "structure (" + su.plugin + ")");
@@ -139,20 +90,12 @@ class ConstructionWorld final : public plugin::WorldPlugin, public vc::Site {
                                     open::formatDouble(depth_) + " arena");
     }
     if (placement2008_) {
-      // The 2008 grid: +-20.5 ft, outside the +-5.1 ft square round the seed.
+      double reach = 0;
+      for (vc::Cell cell : shape_.cells()) reach = std::max({reach, std::fabs(cellCentre(cell).x), std::fabs(cellCentre(cell).y)});
+      const std::string why = Placement::why2008CannotHold(std::min(width_, depth_) / 2, reach + blockSize_ / 2,
+                                                           std::max(blockSize_, s.agents.size) / 2);
       const open::Origin& w = s.world.origin;
-      auto refuse = [&](const std::string& why) {
-        return open::DocumentError(w.source, w.line, w.column, "world (construction): placement=\"2008\" " + why);
-      };
-      const double piece = std::max(blockSize_, s.agents.size) / 2;
-      if (std::min(width_, depth_) / 2 - k2008Reach - piece < 0.5)
-        throw refuse("places within +-20.5 ft of the seed: the arena must be at least " + open::formatDouble(2 * (k2008Reach + piece + 0.5)) +
-                     " ft across");
-      for (vc::Cell cell : shape_.cells()) {
-        const Vec2 p = cellCentre(cell);
-        if (std::max(std::fabs(p.x), std::fabs(p.y)) + blockSize_ / 2 > k2008KeepOut - piece)
-          throw refuse("keeps only the +-5.1 ft square round the seed free: shape cell " + vc::cellText(cell) + " reaches beyond it");
-      }
+      if (!why.empty()) throw open::DocumentError(w.source, w.line, w.column, "world (construction): placement=\"2008\" " + why);
     }
     core::WorldConfig c = plugin::arenaConfig(arena(), cellSize_, s.world.origin);
     // ground, four walls, the seed and the free blocks, the agents
@@ -194,7 +137,7 @@ class ConstructionWorld final : public plugin::WorldPlugin, public vc::Site {
     vc::Cell lo = shape_.min(), hi = shape_.max();
     Keepout keep{cellCentre(lo).x - hb - clearance_, cellCentre(lo).y - hb - clearance_,
                  cellCentre(hi).x + hb + clearance_, cellCentre(hi).y + hb + clearance_};
-    if (placement2008_) keep = {-k2008KeepOut, -k2008KeepOut, k2008KeepOut, k2008KeepOut};
+    if (placement2008_) keep = {-Placement::k2008KeepOut, -Placement::k2008KeepOut, Placement::k2008KeepOut, Placement::k2008KeepOut};
     Placement place(-hw + wallMargin_, -hd + wallMargin_, hw - wallMargin_, hd - wallMargin_, keep, spacing_);
     auto next = [&](core::Rng& rng, const char* what, int i) {
       return placement2008_ ? place.next2008(rng, what, i) : place.next(rng, what, i);
@@ -480,7 +423,6 @@ class ConstructionWorld final : public plugin::WorldPlugin, public vc::Site {
 
   double width_, depth_, wallHeight_, wallFriction_, clearance_, spacing_, wallMargin_, floorDamping_, reach_, cellSize_;
   bool placement2008_;
-  static constexpr double k2008Reach = 20.5, k2008KeepOut = 5.1;  // ft, REFERENCE §2b
   double blockSize_ = 1, agentTop_ = 1;
   ConstructionSpec spec_;
   vc::Shape shape_;

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <string>
 
+#include "ves/open/xml_writer.h"
+
 namespace ves::plugins::construction {
 
 long long Placement::cellOf(core::Vec2 p, int dx, int dy) const {
@@ -46,6 +48,15 @@ core::Vec2 Placement::next(core::Rng& rng, const char* what, int index) {
     return p;
   }
   crowded(what, index);
+}
+
+std::string Placement::why2008CannotHold(double narrowerHalfSide, double shapeReach, double piece) {
+  const auto ft = [](double v) { return open::formatDouble(v); };
+  if (narrowerHalfSide - k2008Reach - piece < 0.5)
+    return "places within +-20.5 ft of the seed: the arena must be at least " + ft(2 * (k2008Reach + piece + 0.5)) + " ft across";
+  if (shapeReach > k2008KeepOut - piece)
+    return "keeps only the +-5.1 ft square round the seed free: the shape reaches " + ft(shapeReach) + " ft from it";
+  return "";
 }
 
 core::Vec2 Placement::next2008(core::Rng& rng, const char* what, int index) {

@@ -2,6 +2,7 @@
 // Random, seeded placement of free blocks and agents: inside the arena, away
 // from the walls and the structure's footprint, apart from each other.
 #include <stdexcept>
+#include <string>
 #include <unordered_map>
 #include <vector>
 
@@ -28,6 +29,11 @@ class Placement {
   // the keep-out square or within `spacing` of an earlier position on both
   // axes (REFERENCE §2b). The arena and keep-out must hold that grid.
   core::Vec2 next2008(core::Rng& rng, const char* what, int index);
+  // Why next2008 cannot serve a world, or "": its grid (+-20.5 ft) must fit the
+  // arena's narrower half-side, and the shape (its farthest edge from the seed)
+  // stay inside the keep-out square; `piece` is the larger half-size of a block or agent.
+  static std::string why2008CannotHold(double narrowerHalfSide, double shapeReach, double piece);
+  static constexpr double k2008Reach = 20.5, k2008KeepOut = 5.1;  // ft, REFERENCE §2b
   void reserve(core::Vec2 p);
 
  private:

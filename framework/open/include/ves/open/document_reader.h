@@ -38,6 +38,9 @@ class DocumentReader {
   // is valid; then *root, if given, receives its tree.
   std::vector<DocumentError> allErrors(std::string_view text, std::string_view sourceName, std::string_view expectedRoot,
                                        std::size_t limit, Element* root = nullptr) const;
+  // The same for a file; a folder, an unreadable or an over-size file throws
+  // DocumentError first, as readFile does.
+  std::vector<DocumentError> allErrorsInFile(const std::filesystem::path& file, std::size_t limit, Element* root = nullptr) const;
 
   std::size_t sizeLimit() const { return sizeLimit_; }
   // The limit for a document of this root (checkpoints may be larger).
@@ -46,6 +49,8 @@ class DocumentReader {
   }
 
  private:
+  // A file's whole text, after readFile's checks (folder, readable, size).
+  std::string fileText(const std::filesystem::path& file, std::string_view expectedRoot) const;
   Element parse(std::string_view text, const std::string& source, std::string_view expectedRoot, std::size_t collectLimit,
                 std::vector<DocumentError>* collected) const;
   struct Impl;
