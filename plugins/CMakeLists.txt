@@ -1,5 +1,6 @@
 add_subdirectory(construction)
 add_subdirectory(sensors)
+add_subdirectory(actuators)
 add_subdirectory(algorithms)
 add_subdirectory(diffusion)
 add_subdirectory(camera)

@@ -86,7 +86,8 @@ refused("late.xml", forge(saved, late, lambda t: t.replace('frame="100"', f'fram
         "beyond the scenario's frame limit")
 refused("index.xml", saved.replace('<agent index="0"', '<agent index="99999999999999999999"', 1),
         "names agent '99999999999999999999', which does not exist")
-refused("command.xml", re.sub(r'(<agent index="0"[^>]* vx=")[^"]*', r"\g<1>1e300", saved, count=1), "agent 0 an impossible command")
+refused("command.xml", re.sub(r'(<state of="agent" agent="0" part="actuator" label="drive">\s*<value key="vx">)[^<]*', r"\g<1>1e300",
+                              saved, count=1), "agent 0's actuator 'drive': state value 'vx' is an impossible command")
 
 # A world whose checkpoint is larger than the old 8 MiB limit: saved and restored.
 r = ves("run", scenario, "--set", "agents.count=700", "--frames-max", "20", "--checkpoint-every", "10", "--checkpoint", "big")

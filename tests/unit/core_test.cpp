@@ -3,6 +3,7 @@
 #include <cmath>
 #include <numbers>
 #include <thread>
+#include <type_traits>
 
 #include <LinearMath/btAabbUtil2.h>
 
@@ -13,8 +14,13 @@ using namespace ves::core;
 TEST(FrameLoop, PhasesRunInOrderEveryFrame) {
   World w(WorldConfig{});
   std::vector<std::string> seen;
-  for (Phase p : {Phase::post, Phase::sense, Phase::physics, Phase::act, Phase::control})  // registered out of order
-    w.addSystem(p, phaseName(p), [&seen, p](World& world) { seen.push_back(std::to_string(world.frame()) + phaseName(p)); });
+  auto mark = [&seen](Phase p) { return [&seen, p](const World& world) { seen.push_back(std::to_string(world.frame()) + phaseName(p)); }; };
+  // Registered out of order.
+  w.addSystem(WritePhase::post, "post", mark(Phase::post));
+  w.addSystem(ReadPhase::sense, "sense", mark(Phase::sense));
+  w.addSystem(WritePhase::physics, "physics", mark(Phase::physics));
+  w.addSystem(WritePhase::act, "act", mark(Phase::act));
+  w.addSystem(ReadPhase::control, "control", mark(Phase::control));
   w.step();
   w.step();
   std::vector<std::string> want = {"1sense", "1control", "1act", "1physics", "1post",
@@ -23,17 +29,34 @@ TEST(FrameLoop, PhasesRunInOrderEveryFrame) {
   EXPECT_EQ(w.frame(), 2u);
 }
 
+TEST(FrameLoop, SystemsOfAPhaseRunByPriorityThenInOrderAdded) {
+  World w(WorldConfig{});
+  std::string seen;
+  w.addSystem(WritePhase::act, "c", [&](World&) { seen += 'c'; }, 100);
+  w.addSystem(WritePhase::act, "a", [&](World&) { seen += 'a'; });
+  w.addSystem(WritePhase::act, "d", [&](World&) { seen += 'd'; }, 100);
+  w.addSystem(WritePhase::act, "b", [&](World&) { seen += 'b'; });
+  w.addSystem(WritePhase::act, "first", [&](World&) { seen += '0'; }, -5);
+  w.step();
+  EXPECT_EQ(seen, "0abcd");
+}
+
+// The sense and control phases run their systems in parallel over agents:
+// only a system that takes a const World may be added to them.
+static_assert(!std::is_constructible_v<World::Reader, void (*)(World&)>, "a sense or control system could change the world");
+static_assert(std::is_constructible_v<World::Reader, void (*)(const World&)>);
+
 TEST(FrameLoop, PhysicsResultsAreVisibleInPost) {
   World w(WorldConfig{});
   BoxEntity b;
   b.body.mass = 1;
   EntityId id = w.addBox(b);
   double xInAct = -1, xInPost = -1;
-  w.addSystem(Phase::act, "push", [&](World& world) {
+  w.addSystem(WritePhase::act, "push", [&](World& world) {
     world.setVelocity(id, {6, 0});
     xInAct = world.entities()[id].box.x;
   });
-  w.addSystem(Phase::post, "look", [&](World& world) { xInPost = world.entities()[id].box.x; });
+  w.addSystem(WritePhase::post, "look", [&](World& world) { xInPost = world.entities()[id].box.x; });
   w.step();
   EXPECT_DOUBLE_EQ(xInAct, 0.0);
   EXPECT_NEAR(xInPost, 0.1, 1e-3);  // 6 ft/s for 1/60 s
@@ -415,7 +438,7 @@ TEST(RayGrid, FollowsMovingBodies) {
   b.body.mass = 1;
   b.body.x = -5;
   EntityId id = w.addBox(b);
-  w.addSystem(Phase::act, "push", [id](World& world) { world.setVelocity(id, {30, 0}); });
+  w.addSystem(WritePhase::act, "push", [id](World& world) { world.setVelocity(id, {30, 0}); });
   for (int i = 0; i < 30; ++i) w.step();  // 15 ft east
   const double x = w.entities()[id].box.x;
   EXPECT_NEAR(x, 10, 0.05);

@@ -70,7 +70,7 @@ TEST_F(RenderTest, TopViewShowsBlocksAgentsAndFloorInTheirColours) {
   for (const plugin::Agent& a : sim->agents()) {
     const core::Footprint& f = w.entities()[a.body()].box;
     // Behind the nose (the white arrowhead), on the agent's top.
-    const core::Vec2 back = core::Vec2{f.x, f.y} - a.command.velocity.normalized() * 0.35;
+    const core::Vec2 back = core::Vec2{f.x, f.y} - a.commandedVelocity().normalized() * 0.35;
     auto p = r.project(back.x, back.y, f.z1);
     if (!p) continue;
     EXPECT_TRUE(looksLike(at(img, *p), render::modeColour(a.mode))) << "agent " << a.index() << " in mode " << a.mode;
@@ -212,7 +212,7 @@ TEST_F(RenderTest, ACarriedBlockAndItsAgentBothShowFromAbove) {
   Rgb block = at(img, *r.project(f.x - d.x * 0.15, f.y - d.y * 0.15, 2));
   EXPECT_GT(std::min({block.r, block.g, block.b}), 0.7) << "the block on top";
   // Beside it (off the nose, which points along the velocity): the agent.
-  const core::Vec2 v = a.command.velocity.normalized(), across{-v.y, v.x};
+  const core::Vec2 v = a.commandedVelocity().normalized(), across{-v.y, v.x};
   const core::Vec2 rim = core::Vec2{f.x, f.y} + across * 0.42 - v * 0.2;
   EXPECT_TRUE(looksLike(at(img, *r.project(rim.x, rim.y, f.z1)), render::modeColour("carry")));
   (void)side;

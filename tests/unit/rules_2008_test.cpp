@@ -62,7 +62,7 @@ TEST(Rules2008, NoSlowDownOnTheWayToAFreeBlock) {
       const plugin::Agent& a = sim->agents()[0];
       if (a.mode != "fetch") continue;
       ++fetching;
-      slow += a.command.velocity.length() < 3.9;
+      slow += a.commandedVelocity().length() < 3.9;
     }
     ASSERT_GT(fetching, 100) << zone;
     if (std::string(zone) == "site") EXPECT_EQ(slow, 0) << "frames slower than 4 ft/s while fetching";

@@ -10,8 +10,9 @@
   <world plugin="diffusion" arena-width="32" arena-depth="32" boxes="100" box-size="0.3"
          cylinders="100" cylinder-radius="0.15"/>
   <agents count="1000" size="0.17" mass="1.6">
-    <controller plugin="diffusion" alpha="7.5" delta="0.1" velocity="0.05" wheel-base="0.14"/>
+    <controller plugin="diffusion" alpha="7.5" delta="0.1" velocity="0.05"/>
     <sensor label="proximity" plugin="proximity-ring" rays="24" reach="0.1"/>
+    <actuator label="wheels" plugin="differential-drive" wheel-base="0.14"/>
   </agents>
   <render camera="top" width="1024" height="1024"/>
 </scenario>

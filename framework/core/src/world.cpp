@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstring>
 #include <stdexcept>
+#include <utility>
 
 #include "physics_state.h"
 
@@ -81,8 +82,20 @@ Vec2 World::velocity(EntityId id) const {
 }
 void World::setSpin(EntityId id, double radiansPerSecond) { physics_.setSpin(entities_[id].body, radiansPerSecond); }
 
-void World::addSystem(Phase phase, std::string name, System system) {
-  systems_[static_cast<std::size_t>(phase)].push_back({std::move(name), std::move(system)});
+void World::addSystem(ReadPhase phase, std::string name, Reader system, int priority) {
+  insert(phaseOf(phase), {std::move(name), [run = std::move(system)](World& w) { run(std::as_const(w)); }, priority});
+}
+
+void World::addSystem(WritePhase phase, std::string name, Writer system, int priority) {
+  insert(phaseOf(phase), {std::move(name), std::move(system), priority});
+}
+
+void World::insert(Phase phase, Named system) {
+  auto& list = systems_[static_cast<std::size_t>(phase)];
+  // After every system of the same or a lower priority.
+  auto at = std::upper_bound(list.begin(), list.end(), system.priority,
+                             [](int priority, const Named& s) { return priority < s.priority; });
+  list.insert(at, std::move(system));
 }
 
 void World::setForEach(Physics::ForEach forEach) {

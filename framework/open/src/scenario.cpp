@@ -50,7 +50,7 @@ Element pluginElement(const PluginUse& use) {
   return e;
 }
 
-// path is controller.P, avoidance.P or sensor[LABEL].P (the schema checks the form).
+// path is controller.P, avoidance.P, sensor[LABEL].P or actuator[LABEL].P (the schema checks the form).
 AgentVariation variation(const Element& e) {
   AgentVariation v;
   v.origin = originOf(e);
@@ -69,13 +69,16 @@ AgentVariation variation(const Element& e) {
   if (head.starts_with("sensor[") && head.ends_with("]")) {
     v.element = "sensor";
     v.label = head.substr(7, head.size() - 8);
+  } else if (head.starts_with("actuator[") && head.ends_with("]")) {
+    v.element = "actuator";
+    v.label = head.substr(9, head.size() - 10);
   } else {
     v.element = head;
   }
-  if (v.parameter.empty() || (v.element != "sensor" && v.element != "controller" && v.element != "avoidance") ||
+  if (v.parameter.empty() || (v.element != "sensor" && v.element != "actuator" && v.element != "controller" && v.element != "avoidance") ||
       v.parameter == "plugin" || v.parameter == "label")
     throw DocumentError(e.source, e.line, e.column,
-                        "<vary>: path must be controller.NAME, avoidance.NAME or sensor[LABEL].NAME, got '" + path + "'");
+                        "<vary>: path must be controller.NAME, avoidance.NAME, sensor[LABEL].NAME or actuator[LABEL].NAME, got '" + path + "'");
   v.value = e.attributeOr("value", "");
   return v;
 }
@@ -85,7 +88,7 @@ Element variationElement(const AgentVariation& v) {
   e.name = "vary";
   e.setAttribute("first", std::to_string(v.first));
   e.setAttribute("last", std::to_string(v.last));
-  e.setAttribute("path", (v.element == "sensor" ? "sensor[" + v.label + "]" : v.element) + "." + v.parameter);
+  e.setAttribute("path", (v.label.empty() ? v.element : v.element + "[" + v.label + "]") + "." + v.parameter);
   e.setAttribute("value", v.value);
   return e;
 }
@@ -134,6 +137,7 @@ Scenario Scenario::fromElement(const Element& root) {
         if (a.name == "controller") s.agents.controller = pluginUse(a);
         else if (a.name == "avoidance") s.agents.avoidance = pluginUse(a);
         else if (a.name == "sensor") s.agents.sensors.push_back(pluginUse(a));
+        else if (a.name == "actuator") s.agents.actuators.push_back(pluginUse(a));
         else if (a.name == "vary") s.agents.variations.push_back(variation(a));
       }
     } else if (c.name == "faults") {
@@ -183,6 +187,7 @@ Element Scenario::toElement() const {
   a.children.push_back(pluginElement(agents.controller));
   if (agents.avoidance) a.children.push_back(pluginElement(*agents.avoidance));
   for (const PluginUse& s : agents.sensors) a.children.push_back(pluginElement(s));
+  for (const PluginUse& x : agents.actuators) a.children.push_back(pluginElement(x));
   for (const AgentVariation& v : agents.variations) a.children.push_back(variationElement(v));
   root.children.push_back(std::move(a));
   if (faults) {

@@ -16,6 +16,13 @@ std::string Agent::sensorLabels() const {
   return s.empty() ? "no sensors" : s;
 }
 
+std::string Agent::actuatorLabels() const {
+  std::string s;
+  for (const auto& [l, _] : actuators_) s += (s.empty() ? "" : ", ") + l;
+  return s.empty() ? "no actuators" : s;
+}
+
+void Agent::addActuator(std::string label, std::unique_ptr<Actuator> a) { actuators_.emplace_back(std::move(label), std::move(a)); }
 void Agent::addSensor(std::string label, std::unique_ptr<Sensor> s) { sensors_.emplace_back(std::move(label), std::move(s)); }
 void Agent::setController(std::unique_ptr<Controller> c) { controller_ = std::move(c); }
 void Agent::setAvoidance(std::unique_ptr<Avoidance> a) { avoidance_ = std::move(a); }

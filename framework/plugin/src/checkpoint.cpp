@@ -73,6 +73,8 @@ std::vector<Part> partsOf(const Simulation& sim) {
     parts.push_back({a.controller(), "agent", "controller", "", who + "controller", a.index()});
     if (a.avoidance()) parts.push_back({a.avoidance(), "agent", "avoidance", "", who + "avoidance", a.index()});
     for (const auto& [label, s] : a.sensors()) parts.push_back({s.get(), "agent", "sensor", label, who + "sensor '" + label + "'", a.index()});
+    for (const auto& [label, x] : a.actuators())
+      parts.push_back({x.get(), "agent", "actuator", label, who + "actuator '" + label + "'", a.index()});
   }
   return parts;
 }
@@ -130,10 +132,6 @@ open::Element saveCheckpoint(const Simulation& sim, const open::Element& scenari
     e.name = "agent";
     e.setAttribute("index", std::to_string(a.index()));
     e.setAttribute("mode", a.mode);
-    e.setAttribute("vx", exactReal(a.command.velocity.x));
-    e.setAttribute("vy", exactReal(a.command.velocity.y));
-    e.setAttribute("spin", exactReal(a.command.spin));
-    e.setAttribute("spinning", std::to_string(int(sim.spinning()[static_cast<std::size_t>(a.index())])));
     doc.children.push_back(std::move(e));
   }
   // Poses and velocities for people and tools; the exact state is in <core>.
@@ -179,7 +177,6 @@ void restoreCheckpoint(Simulation& sim, const open::Element& doc) {
   if (sim.frame() > sim.scenario().run.framesMax)
     throw std::runtime_error("the checkpoint's frame " + std::to_string(sim.frame()) + " is beyond the scenario's frame limit (" +
                              std::to_string(sim.scenario().run.framesMax) + ")");
-  std::vector<std::uint8_t> spinning = sim.spinning();
   std::size_t agentsSeen = 0;
   for (const open::Element* e : doc.childrenNamed("agent")) {
     const std::string index = e->attributeOr("index", "");
@@ -190,16 +187,9 @@ void restoreCheckpoint(Simulation& sim, const open::Element& doc) {
     const int i = static_cast<int>(*parsed);
     Agent& a = sim.agents()[static_cast<std::size_t>(i)];
     a.mode = e->attributeOr("mode", "");
-    a.command.velocity = {parseExactReal("vx", e->attributeOr("vx", "")), parseExactReal("vy", e->attributeOr("vy", ""))};
-    a.command.spin = parseExactReal("spin", e->attributeOr("spin", ""));
-    for (double v : {a.command.velocity.x, a.command.velocity.y, a.command.spin})
-      if (!std::isfinite(v) || std::fabs(v) > 1e6)
-        throw std::runtime_error("the checkpoint gives agent " + index + " an impossible command");
-    spinning[static_cast<std::size_t>(i)] = e->attributeOr("spinning", "0") == "1";
     ++agentsSeen;
   }
   if (agentsSeen != sim.agents().size()) throw std::runtime_error("the checkpoint has another number of agents");
-  sim.setSpinning(std::move(spinning));
   // Each part's state, matched by where it sits.
   const std::vector<open::Element> states = [&] {
     std::vector<open::Element> v;

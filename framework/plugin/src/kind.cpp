@@ -9,12 +9,13 @@ std::string_view kindName(Kind k) {
     case Kind::controller: return "controller";
     case Kind::structure: return "structure";
     case Kind::avoidance: return "avoidance";
+    case Kind::actuator: return "actuator";
   }
   return "?";
 }
 
 std::optional<Kind> kindFromName(std::string_view n) {
-  for (Kind k : {Kind::world, Kind::sensor, Kind::controller, Kind::structure, Kind::avoidance})
+  for (Kind k : {Kind::world, Kind::sensor, Kind::controller, Kind::structure, Kind::avoidance, Kind::actuator})
     if (kindName(k) == n) return k;
   return std::nullopt;
 }

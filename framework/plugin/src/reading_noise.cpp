@@ -4,12 +4,11 @@
 
 namespace ves::plugin {
 
-void ReadingNoise::bind(const Agent& agent, const Sensor& self) {
-  std::string label;
-  for (const auto& [l, s] : agent.sensors())
-    if (s.get() == &self) label = l;
-  purpose_ = "noise." + label;
-  agent_ = static_cast<std::uint64_t>(agent.index());
+void ReadingNoise::bind(const BindContext& ctx, std::string_view aspect) {
+  // Sensors' streams keep the names they had before actuators had noise.
+  purpose_ = (ctx.kind == Kind::actuator ? "noise.actuator." : "noise.") + std::string(ctx.label);
+  if (!aspect.empty()) purpose_ += "." + std::string(aspect);
+  agent_ = static_cast<std::uint64_t>(ctx.agent.index());
 }
 
 double ReadingNoise::drawNow(const core::World& world) {

@@ -33,11 +33,13 @@ std::vector<open::DocumentError> pluginErrors(const open::Scenario& s, const Reg
   std::vector<open::DocumentError> out;
   // A world's instance is built by the run itself (it may read files).
   checkUse(r, Kind::world, s.world, s, false, out);
-  std::set<std::string> seen;
-  for (const open::PluginUse& sensor : s.agents.sensors) {
-    if (sensor.label.empty()) out.push_back(at(sensor.origin, "sensor (" + sensor.plugin + ") needs a label so controllers can find it"));
-    else if (!seen.insert(sensor.label).second) out.push_back(at(sensor.origin, "duplicate sensor label '" + sensor.label + "'"));
-    checkUse(r, Kind::sensor, sensor, s, true, out);
+  for (auto [uses, kind] : {std::pair{&s.agents.sensors, Kind::sensor}, std::pair{&s.agents.actuators, Kind::actuator}}) {
+    std::set<std::string> seen;
+    for (const open::PluginUse& u : *uses) {
+      if (u.label.empty()) out.push_back(at(u.origin, u.element + " (" + u.plugin + ") needs a label so controllers can find it"));
+      else if (!seen.insert(u.label).second) out.push_back(at(u.origin, "duplicate " + u.element + " label '" + u.label + "'"));
+      checkUse(r, kind, u, s, true, out);
+    }
   }
   checkUse(r, Kind::controller, s.agents.controller, s, true, out);
   if (s.agents.avoidance) checkUse(r, Kind::avoidance, *s.agents.avoidance, s, true, out);

@@ -18,6 +18,7 @@
 #include <thread>
 
 #include "ves/open/document_error.h"
+#include "ves/plugin/actuator.h"
 #include "ves/plugin/avoidance.h"
 #include "ves/plugin/controller.h"
 
@@ -122,12 +123,15 @@ struct Simulation::Parallel {
 
 // One agent's plugins, checked: the scenario's, or a variation's copy of them.
 struct Simulation::PluginSet {
-  std::vector<Prepared> sensors;
+  std::vector<Prepared> sensors, actuators;
   Prepared controller;
   std::optional<Prepared> avoidance;
 };
 
 namespace {
+
+// The agents' host runs after the world's own systems of a phase.
+constexpr int kAgentsPriority = 100;
 
 open::PluginUse varied(open::PluginUse use, const open::AgentVariation& v) {
   use.origin = v.origin;  // errors in the new value point at the <vary>
@@ -140,8 +144,21 @@ open::PluginUse varied(open::PluginUse use, const open::AgentVariation& v) {
   return use;
 }
 
+bool labelled(std::string_view element) { return element == "sensor" || element == "actuator"; }
+
 bool targets(const open::AgentVariation& v, const open::PluginUse& use) {
-  return v.element == use.element && (v.element != "sensor" || v.label == use.label);
+  return v.element == use.element && (!labelled(v.element) || v.label == use.label);
+}
+
+template <class F>
+void bindAt(const open::PluginUse& use, F&& bind) {
+  try {
+    bind();
+  } catch (const open::DocumentError&) {
+    throw;
+  } catch (const std::exception& e) {
+    rethrowAt(use, e);
+  }
 }
 
 }  // namespace
@@ -149,22 +166,45 @@ bool targets(const open::AgentVariation& v, const open::PluginUse& use) {
 Simulation::Simulation(const open::Scenario& scenario, const Registry& registry) : scenario_(scenario) {
   // Check every label and parameter first: nothing is built for a bad scenario.
   Prepared world = prepare(registry, Kind::world, scenario_.world);
-  PluginSet base;
-  std::set<std::string> seen;
-  for (const open::PluginUse& s : scenario_.agents.sensors) {
-    if (s.label.empty())
-      throw open::DocumentError(s.origin.source, s.origin.line, s.origin.column,
-                                "sensor (" + s.plugin + ") needs a label so controllers can find it");
-    if (!seen.insert(s.label).second)
-      throw open::DocumentError(s.origin.source, s.origin.line, s.origin.column, "duplicate sensor label '" + s.label + "'");
-    base.sensors.push_back(checked<Sensor>(registry, Kind::sensor, s));
+  worldPlugin_ = world.make<WorldPlugin>();
+
+  // The agents' devices: the scenario's, then the world's equipment it did
+  // not declare a device of the same label for.
+  auto declared = [](const std::vector<open::PluginUse>& uses, std::vector<const open::PluginUse*>& out) {
+    std::set<std::string> seen;
+    for (const open::PluginUse& u : uses) {
+      if (u.label.empty())
+        throw open::DocumentError(u.origin.source, u.origin.line, u.origin.column,
+                                  u.element + " (" + u.plugin + ") needs a label so controllers can find it");
+      if (!seen.insert(u.label).second)
+        throw open::DocumentError(u.origin.source, u.origin.line, u.origin.column, "duplicate " + u.element + " label '" + u.label + "'");
+      out.push_back(&u);
+    }
+  };
+  declared(scenario_.agents.sensors, sensorUses_);
+  declared(scenario_.agents.actuators, actuatorUses_);
+  for (open::PluginUse& e : worldPlugin_->equipment()) {
+    auto& uses = e.element == "actuator" ? actuatorUses_ : sensorUses_;
+    if (std::any_of(uses.begin(), uses.end(), [&e](const open::PluginUse* u) { return u->label == e.label; })) continue;
+    e.origin = scenario_.agents.origin;  // the world's device, for the <agents> element's agents
+    equipmentUses_.push_back(std::move(e));
+    uses.push_back(&equipmentUses_.back());
   }
+
   auto speedsChecked = [this](Prepared p) {
     checkSpeeds(p.info->params, p.params, *p.use, describe(*p.use), scenario_);
     return p;
   };
-  base.controller = speedsChecked(checked<Controller>(registry, Kind::controller, scenario_.agents.controller));
-  if (scenario_.agents.avoidance) base.avoidance = checked<Avoidance>(registry, Kind::avoidance, *scenario_.agents.avoidance);
+  // One agent's plugin set, each use passed through `use` (a variation's copy).
+  auto makeSet = [&](auto&& use) {
+    auto set = std::make_unique<PluginSet>();
+    for (const open::PluginUse* s : sensorUses_) set->sensors.push_back(checked<Sensor>(registry, Kind::sensor, use(*s)));
+    for (const open::PluginUse* a : actuatorUses_) set->actuators.push_back(checked<Actuator>(registry, Kind::actuator, use(*a)));
+    set->controller = speedsChecked(checked<Controller>(registry, Kind::controller, use(scenario_.agents.controller)));
+    if (scenario_.agents.avoidance) set->avoidance = checked<Avoidance>(registry, Kind::avoidance, use(*scenario_.agents.avoidance));
+    return set;
+  };
+  sets_.push_back(makeSet([](const open::PluginUse& u) -> const open::PluginUse& { return u; }));
 
   // Agents that <vary> get their own checked copies, one per distinct set of
   // variations that covers them.
@@ -175,13 +215,14 @@ Simulation::Simulation(const open::Scenario& scenario, const Registry& registry)
       fail("agent " + std::to_string(v.last) + " does not exist (there are " + std::to_string(scenario_.agents.count) +
            " agents, numbered from 0)");
     bool found = targets(v, scenario_.agents.controller) || (scenario_.agents.avoidance && targets(v, *scenario_.agents.avoidance));
-    for (const open::PluginUse& s : scenario_.agents.sensors) found = found || targets(v, s);
-    if (!found) fail(v.element == "sensor" ? "the agents have no sensor labelled '" + v.label + "'" : "the agents have no <" + v.element + ">");
+    for (const auto* uses : {&sensorUses_, &actuatorUses_})
+      for (const open::PluginUse* u : *uses) found = found || targets(v, *u);
+    if (!found)
+      fail(labelled(v.element) ? "the agents have no " + v.element + " labelled '" + v.label + "'" : "the agents have no <" + v.element + ">");
   }
   // Between consecutive first/last+1 bounds every agent has the same
   // variations: one segment each, so a billion agents cost nothing here.
   std::map<std::vector<std::size_t>, std::size_t> setOf;
-  sets_.push_back(std::make_unique<PluginSet>(std::move(base)));
   std::set<int> bounds{0};
   for (const open::AgentVariation& v : vars) bounds.insert(v.first), bounds.insert(v.last + 1);
   for (int i : bounds) {
@@ -192,8 +233,8 @@ Simulation::Simulation(const open::Scenario& scenario, const Registry& registry)
     std::size_t set = 0;
     if (!key.empty()) {
       auto [it, fresh] = setOf.emplace(key, sets_.size());
-      if (fresh) {
-        auto variant = [&](const open::PluginUse& use) -> const open::PluginUse& {
+      if (fresh)
+        sets_.push_back(makeSet([&](const open::PluginUse& use) -> const open::PluginUse& {
           open::PluginUse u = use;
           bool changed = false;
           for (std::size_t k : key)
@@ -201,19 +242,12 @@ Simulation::Simulation(const open::Scenario& scenario, const Registry& registry)
           if (!changed) return use;
           variedUses_.push_back(std::move(u));
           return variedUses_.back();
-        };
-        auto made = std::make_unique<PluginSet>();
-        for (const open::PluginUse& s : scenario_.agents.sensors) made->sensors.push_back(checked<Sensor>(registry, Kind::sensor, variant(s)));
-        made->controller = speedsChecked(checked<Controller>(registry, Kind::controller, variant(scenario_.agents.controller)));
-        if (scenario_.agents.avoidance) made->avoidance = checked<Avoidance>(registry, Kind::avoidance, variant(*scenario_.agents.avoidance));
-        sets_.push_back(std::move(made));
-      }
+        }));
       set = it->second;
     }
     segments_.emplace_back(i, set);
   }
 
-  worldPlugin_ = world.make<WorldPlugin>();
   const std::vector<std::string> takes = worldPlugin_->partNames();
   for (const open::Element& part : scenario_.worldParts)
     if (std::find(takes.begin(), takes.end(), part.name) == takes.end()) {
@@ -242,6 +276,7 @@ Simulation::Simulation(const open::Scenario& scenario, const Registry& registry)
     Agent a(static_cast<int>(i), bodies[i]);
     const PluginSet& set = pluginsOf(static_cast<int>(i));
     for (const Prepared& s : set.sensors) a.addSensor(s.use->label, s.make<Sensor>());
+    for (const Prepared& x : set.actuators) a.addActuator(x.use->label, x.make<Actuator>());
     a.setController(set.controller.make<Controller>());
     if (set.avoidance) a.setAvoidance(set.avoidance->make<Avoidance>());
     agents_.push_back(std::move(a));
@@ -249,30 +284,19 @@ Simulation::Simulation(const open::Scenario& scenario, const Registry& registry)
   worldPlugin_->bindAgents(agents_);
   for (Agent& a : agents_) {
     const PluginSet& set = pluginsOf(a.index());
-    for (std::size_t k = 0; k < set.sensors.size(); ++k) {
-      try {
-        a.sensors()[k].second->bind(a);
-      } catch (const open::DocumentError&) {
-        throw;
-      } catch (const std::exception& e) {
-        rethrowAt(*set.sensors[k].use, e);
-      }
-    }
-    try {
-      if (a.avoidance()) a.avoidance()->bind(a);
-    } catch (const open::DocumentError&) {
-      throw;
-    } catch (const std::exception& e) {
-      rethrowAt(*scenario_.agents.avoidance, e);
-    }
-    try {
-      ControlContext cc{*world_, a, *worldPlugin_};
+    for (std::size_t k = 0; k < set.sensors.size(); ++k)
+      bindAt(*set.sensors[k].use, [&] {
+        a.sensors()[k].second->bind({a, a.sensors()[k].first, Kind::sensor, *worldPlugin_, *world_});
+      });
+    for (std::size_t k = 0; k < set.actuators.size(); ++k)
+      bindAt(*set.actuators[k].use, [&] {
+        a.actuators()[k].second->bind({a, a.actuators()[k].first, Kind::actuator, *worldPlugin_, *world_});
+      });
+    if (a.avoidance()) bindAt(*set.avoidance->use, [&] { a.avoidance()->bind(a); });
+    bindAt(*set.controller.use, [&] {
+      ControlContext cc{a, 0, world_->timestep(), world_->seeds()};
       a.controller()->bind(cc);
-    } catch (const open::DocumentError&) {
-      throw;
-    } catch (const std::exception& e) {
-      rethrowAt(scenario_.agents.controller, e);
-    }
+    });
   }
 
   parallel_ = std::make_unique<Parallel>(scenario_.run.threads);
@@ -282,26 +306,25 @@ Simulation::Simulation(const open::Scenario& scenario, const Registry& registry)
     faults_ = std::make_unique<FaultSchedule>(*scenario_.faults, world_->seeds(), static_cast<int>(agents_.size()),
                                               scenario_.run.timestep);
   // A failed or paused agent neither senses nor decides; it stands still.
-  world_->addSystem(core::Phase::sense, "sensors", [this](core::World& w) {
+  world_->addSystem(core::ReadPhase::sense, "sensors", [this](const core::World& w) {
     parallel_->overAgents(agents_, [this, &w](Agent& a) {
       if (faults_ && down(a.index(), w.frame())) return;
       SenseContext sc{w, a};
       for (const auto& [label, s] : a.sensors()) s->sense(sc);
     });
-  });
-  world_->addSystem(core::Phase::control, "controllers", [this](core::World& w) {
+  }, kAgentsPriority);
+  world_->addSystem(core::ReadPhase::control, "controllers", [this](const core::World& w) {
     parallel_->overAgents(agents_, [this, &w](Agent& a) {
       if (faults_ && down(a.index(), w.frame())) {
         a.mode = failed_[static_cast<std::size_t>(a.index())] || faults_->failed(a.index(), w.frame()) ? "failed" : "paused";
-        a.command = {};
+        for (const auto& [label, x] : a.actuators()) x->halt();
         return;
       }
-      ControlContext cc{w, a, *worldPlugin_};
+      ControlContext cc{a, w.frame(), w.timestep(), w.seeds()};
       a.controller()->control(cc);
     });
-  });
-  spinning_.assign(agents_.size(), 0);
-  world_->addSystem(core::Phase::act, "velocities", [this](core::World& w) {
+  }, kAgentsPriority);
+  world_->addSystem(core::WritePhase::act, "actuators", [this](core::World& w) {
     if (faults_)
       for (Agent& a : agents_) {
         auto& f = failed_[static_cast<std::size_t>(a.index())];
@@ -310,16 +333,13 @@ Simulation::Simulation(const open::Scenario& scenario, const Registry& registry)
         ++failedCount_;
         w.log().add({w.frame(), "agent-failed", a.index(), core::kNoEntity, 0, 0, {}});
       }
-    // Each agent sets only its own body.
-    parallel_->overAgents(agents_, [this, &w](Agent& a) {
-      w.setVelocity(a.body(), a.command.velocity);
-      // Spin is set only for agents that use it (and once more to stop), so
-      // bodies that never turn are left to physics as before.
-      auto& was = spinning_[static_cast<std::size_t>(a.index())];
-      if (a.command.spin != 0 || was) w.setSpin(a.body(), a.command.spin);
-      was = a.command.spin != 0;
+    // Each agent's actuators set only its own body.
+    parallel_->overAgents(agents_, [&w](Agent& a) {
+      a.commanded_ = {};
+      ActContext ac{w, a, a.commanded_};
+      for (const auto& [label, x] : a.actuators()) x->act(ac);
     });
-  });
+  }, kAgentsPriority);
 }
 
 const Simulation::PluginSet& Simulation::pluginsOf(int agent) const {

@@ -60,7 +60,7 @@ void OverlayLines::update(const plugin::Simulation& sim, const plugin::Visuals& 
       }
     }
     if (options_.forces.includes(a.index()))
-      add(p, p + a.command.velocity * 0.75, top, top, osg::Vec4(0.1f, 0.2f, 1, 1));
+      add(p, p + a.commandedVelocity() * 0.75, top, top, osg::Vec4(0.1f, 0.2f, 1, 1));
     if (options_.camera.kind == CameraSpec::Kind::follow && options_.camera.agent == a.index()) {
       const double r = 1.6 * std::max(f.hx, f.hy);  // a ring on the floor around the followed agent
       for (int k = 0; k < 32; ++k) {

@@ -218,7 +218,7 @@ void Scene::updateNoses(const plugin::Simulation& sim) {
   for (const plugin::Agent& a : sim.agents()) {
     const core::Footprint& f = w.entities()[a.body()].box;
     const core::Vec2 p{f.x, f.y};
-    core::Vec2 d = a.command.velocity.length() > 1e-9 ? a.command.velocity.normalized() : a.facing(w);
+    core::Vec2 d = a.commandedVelocity().length() > 1e-9 ? a.commandedVelocity().normalized() : a.facing(w);
     const core::Vec2 side{-d.y, d.x};
     const double r = std::min(f.hx, f.hy);
     const float z = float(f.z1 + 0.01 * r);

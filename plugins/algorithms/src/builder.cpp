@@ -6,8 +6,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "ves/construction/devices.h"
 #include "ves/construction/perimeter_follower.h"
-#include "ves/construction/site.h"
 #include "ves/plugin/plugin_state.h"
 #include "ves/plugin/register.h"
 
@@ -31,51 +31,55 @@ class Builder final : public plugin::Controller {
         trapRadius_(p.real("trap-radius")),
         searchFrames_(static_cast<int>(p.integer("search-frames"))),
         dockTries_(static_cast<int>(p.integer("dock-tries"))),
-        labels_{p.text("block-sensor"), p.text("site-sensor"), p.text("hold-sensor"), p.text("perimeter-sensor")} {}
+        labels_{p.text("block-sensor"), p.text("site-sensor"), p.text("hold-sensor"), p.text("perimeter-sensor"),
+                p.text("position-sensor"), p.text("link-sensor"), p.text("drive"), p.text("gripper")} {}
 
   void bind(plugin::ControlContext& ctx) override {
-    site_ = dynamic_cast<vc::Site*>(&ctx.worldPlugin);
-    if (!site_) throw std::runtime_error("needs a construction world");
     const plugin::Agent& a = ctx.agent;
-    blocks_ = &a.requireSensor<plugin::DetectorSensor>(labels_[0], "controller 'builder'");
-    sites_ = &a.requireSensor<plugin::DetectorSensor>(labels_[1], "controller 'builder'");
-    hold_ = &a.requireSensor<plugin::BinarySensor>(labels_[2], "controller 'builder'");
-    perimeter_ = &a.requireSensor<plugin::RaySetSensor>(labels_[3], "controller 'builder'");
+    const char* who = "controller 'builder'";
+    blocks_ = &a.requireSensor<plugin::DetectorSensor>(labels_[0], who);
+    sites_ = &a.requireSensor<plugin::DetectorSensor>(labels_[1], who);
+    hold_ = &a.requireSensor<plugin::BinarySensor>(labels_[2], who);
+    perimeter_ = &a.requireSensor<plugin::RaySetSensor>(labels_[3], who);
+    position_ = &a.requireSensor<plugin::PositioningSensor>(labels_[4], who);
+    link_ = &a.requireSensor<vc::BlockLink>(labels_[5], who);
+    drive_ = &a.requireActuator<plugin::HolonomicActuator>(labels_[6], who);
+    gripper_ = &a.requireActuator<vc::Gripper>(labels_[7], who);
     if (!a.avoidance()) throw std::runtime_error("needs an <avoidance> plugin");
-    core::Rng rng = ctx.world.seeds().stream("builder.heading", static_cast<std::uint64_t>(a.index()));
+    core::Rng rng = ctx.seeds.stream("builder.heading", static_cast<std::uint64_t>(a.index()));
     heading_ = core::fromAngle(rng.uniform(0, 2 * std::numbers::pi));
-    escapeRng_ = ctx.world.seeds().stream("builder.escape", static_cast<std::uint64_t>(a.index()));
-    wanderRng_ = ctx.world.seeds().stream("builder.wander", static_cast<std::uint64_t>(a.index()));
-    stallCheck_ = trapCentre_ = a.position(ctx.world);
+    escapeRng_ = ctx.seeds.stream("builder.escape", static_cast<std::uint64_t>(a.index()));
+    wanderRng_ = ctx.seeds.stream("builder.wander", static_cast<std::uint64_t>(a.index()));
+    stallCheck_ = trapCentre_ = position_->position();
   }
 
   void control(plugin::ControlContext& ctx) override {
     plugin::Agent& a = ctx.agent;
-    const Vec2 pos = a.position(ctx.world);
+    const Vec2 pos = position_->position();
     if (cooldown_ > 0) --cooldown_;
     if (escaping(ctx, pos)) return;
     if (!hold_->active()) {
       building_ = false;
-      noHeadway(std::nullopt, ctx.world.frame());
+      noHeadway(std::nullopt, ctx.frame);
       docks_ = 0;
       auto det = blocks_->detection();
       // No target sticks for ever: one not reached in time is passed over.
-      if (det && det->entity != fetching_) fetching_ = det->entity, fetchSince_ = ctx.world.frame();
-      if (det && ctx.world.frame() - fetchSince_ > static_cast<std::uint64_t>(giveUpFrames_)) {
+      if (det && det->entity != fetching_) fetching_ = det->entity, fetchSince_ = ctx.frame;
+      if (det && ctx.frame - fetchSince_ > static_cast<std::uint64_t>(giveUpFrames_)) {
         blocks_->forget(static_cast<std::uint64_t>(giveUpFrames_));
         fetching_ = kNoEntity;
         det.reset();
       }
       a.mode = det ? "fetch" : "search";
-      if (det || !searching_) searchSince_ = ctx.world.frame(), wander_.reset();
+      if (det || !searching_) searchSince_ = ctx.frame, wander_.reset();
       searching_ = !det;
       if (!det && wanders(ctx, pos)) return;
-      if (det && det->distance <= closeBlock_ && touching(det->entity)) site_->requestPickUp(a.index(), det->entity);
+      if (det && det->distance <= closeBlock_ && touching(det->entity)) gripper_->pickUp(det->entity);
       if (slowAtBlocks_ && det && det->distance <= slowRadius_) {
         // Final approach: straight at the block. Obstacles beside it (the
         // structure, a wall) would otherwise hold the agent off.
         heading_ = (det->position - pos).normalized();
-        a.command.velocity = heading_ * slowSpeed_;
+        move(heading_ * slowSpeed_);
         return;
       }
       navigate(ctx, pos, det, 1.0, speed_);
@@ -93,13 +97,13 @@ class Builder final : public plugin::Controller {
     }
     if (!building_ && det && det->distance <= closeSite_ && cooldown_ == 0) startBuilding(*det);
     if (building_) {
-      noHeadway(std::nullopt, ctx.world.frame());
+      noHeadway(std::nullopt, ctx.frame);
       a.mode = "build";
       build(ctx, pos);
       return;
     }
     a.mode = "carry";
-    if (noHeadway(det, ctx.world.frame())) return startEscape(ctx.world.frame(), pos);
+    if (noHeadway(det, ctx.frame)) return startEscape(ctx.frame, pos);
     double gain = det ? 1.0 + siteGain_ / std::max(det->distance * det->distance, 1e-6) : 1.0;
     navigate(ctx, pos, det, gain, det && det->distance <= slowRadius_ ? slowSpeed_ : speed_);
   }
@@ -162,9 +166,18 @@ class Builder final : public plugin::Controller {
       q.target = det->position;
       q.targetEntity = det->entity;
     }
-    heading_ = ctx.agent.avoidance()->steer(ctx.world, ctx.agent, q);
-    ctx.agent.command.velocity = heading_ * speed;
+    steer(ctx, q, speed);
   }
+
+  // Where avoidance says to go at `speed`, given the agent's actual motion.
+  void steer(plugin::ControlContext& ctx, plugin::SteerRequest& q, double speed) {
+    q.velocity = position_->velocity();
+    heading_ = ctx.agent.avoidance()->steer(ctx.agent, q);
+    move(heading_ * speed);
+  }
+
+  // The builder thinks in the world frame; its drive takes the body's.
+  void move(Vec2 worldVelocity) { drive_->setVelocity(position_->toBody(worldVelocity)); }
 
   // A short-sighted searcher can circle the structure for ever: walls and
   // structure balance on a closed orbit that never comes within sensor range
@@ -172,10 +185,10 @@ class Builder final : public plugin::Controller {
   // a random point of the arena, and again from there, until it sees one.
   bool wanders(plugin::ControlContext& ctx, Vec2 pos) {
     if (searchFrames_ == 0) return false;
-    const std::uint64_t f = ctx.world.frame();
+    const std::uint64_t f = ctx.frame;
     if (!wander_ && f - searchSince_ < static_cast<std::uint64_t>(searchFrames_)) return false;
     if (!wander_ || (*wander_ - pos).length() < 1.5 || f - wanderSince_ > static_cast<std::uint64_t>(searchFrames_)) {
-      const core::WorldConfig& c = ctx.world.config();
+      const plugin::PositioningSensor::Area c = position_->area();
       const double m = 2.0;  // keep off the walls
       wander_ = Vec2{wanderRng_.uniform(c.minX + m, c.maxX - m), wanderRng_.uniform(c.minY + m, c.maxY - m)};
       wanderSince_ = f;
@@ -185,8 +198,7 @@ class Builder final : public plugin::Controller {
     q.origin = pos;
     q.heading = heading_;
     q.target = *wander_;
-    heading_ = ctx.agent.avoidance()->steer(ctx.world, ctx.agent, q);
-    ctx.agent.command.velocity = heading_ * speed_;
+    steer(ctx, q, speed_);
     return true;
   }
 
@@ -197,7 +209,7 @@ class Builder final : public plugin::Controller {
   // trap-frames: VFF can hold an agent jittering in a local minimum (the site
   // beyond a cluster of free blocks) where it never stalls.
   bool escaping(plugin::ControlContext& ctx, Vec2 pos) {
-    const std::uint64_t f = ctx.world.frame();
+    const std::uint64_t f = ctx.frame;
     if (escape_ > 0) {
       --escape_;
       ctx.agent.mode = "escape";
@@ -207,8 +219,7 @@ class Builder final : public plugin::Controller {
       // A point far along the escape heading: avoidance that, with no
       // target, keeps the agent's actual course (vff mode 2008) still turns.
       q.target = pos + escapeHeading_ * 1000.0;
-      heading_ = ctx.agent.avoidance()->steer(ctx.world, ctx.agent, q);
-      ctx.agent.command.velocity = heading_ * speed_;
+      steer(ctx, q, speed_);
       return true;
     }
     if ((pos - trapCentre_).length() > trapRadius_) trapCentre_ = pos, trapSince_ = f;
@@ -264,10 +275,10 @@ class Builder final : public plugin::Controller {
 
   void build(plugin::ControlContext& ctx, Vec2 pos) {
     using Outcome = vc::PerimeterFollower::Outcome;
-    const vc::PerimeterFollower::Step s = follower_.step(ctx.world, *site_, ctx.agent.index(), pos, perimeter_->rays());
+    const vc::PerimeterFollower::Step s = follower_.step(*link_, *gripper_, pos, ctx.timestep, perimeter_->rays());
     switch (s.outcome) {
       case Outcome::following:
-        ctx.agent.command.velocity = s.velocity;
+        move(s.velocity);
         if (s.steering) heading_ = s.velocity.normalized();
         return;
       case Outcome::obstacle:  // avoid it first, come back later
@@ -299,8 +310,11 @@ class Builder final : public plugin::Controller {
   std::uint64_t closestSince_ = 0;
   EntityId fetching_ = kNoEntity;
   std::uint64_t fetchSince_ = 0;
-  std::string labels_[4];
-  vc::Site* site_ = nullptr;
+  std::string labels_[8];
+  const plugin::PositioningSensor* position_ = nullptr;
+  vc::BlockLink* link_ = nullptr;
+  plugin::HolonomicActuator* drive_ = nullptr;
+  vc::Gripper* gripper_ = nullptr;
   plugin::DetectorSensor* blocks_ = nullptr;
   plugin::DetectorSensor* sites_ = nullptr;
   const plugin::BinarySensor* hold_ = nullptr;
@@ -338,6 +352,10 @@ VES_PLUGIN(controller, Builder, "builder",
            ves::param::text("block-sensor", "block", "label of the free-block detector"),
            ves::param::text("site-sensor", "site", "label of the structure detector"),
            ves::param::text("hold-sensor", "hold", "label of the hold sensor"),
-           ves::param::text("perimeter-sensor", "perimeter", "label of the perimeter sensor"))
+           ves::param::text("perimeter-sensor", "perimeter", "label of the perimeter sensor"),
+           ves::param::text("position-sensor", "position", "label of the positioning sensor"),
+           ves::param::text("link-sensor", "link", "label of the block link"),
+           ves::param::text("drive", "drive", "label of the holonomic drive"),
+           ves::param::text("gripper", "gripper", "label of the gripper"))
 
 }  // namespace ves::plugins::algorithms

@@ -44,7 +44,8 @@ class VirtualForceField final : public plugin::Avoidance {
     sonar_ = &agent.requireSensor<plugin::RaySetSensor>(sensorLabel_, "avoidance 'vff'");
   }
 
-  Vec2 steer(const core::World& w, const plugin::Agent& agent, const plugin::SteerRequest& q) override {
+  Vec2 steer(const plugin::Agent& agent, const plugin::SteerRequest& q) override {
+    (void)agent;
     // Eq. 1: repulsion from every sonar hit except the target itself.
     Vec2 r;
     bool seen = false;
@@ -55,7 +56,7 @@ class VirtualForceField final : public plugin::Avoidance {
       r += ray.direction * (-repulsion_ / (d * d));
       seen = true;
     }
-    return textMode_ ? steerAsText(r, q) : steerAs2008(r, seen, w.velocity(agent.body()), q);
+    return textMode_ ? steerAsText(r, q) : steerAs2008(r, seen, q.velocity, q);
   }
 
   bool wallFollowing() const { return wallFollowing_; }

@@ -40,10 +40,10 @@ class CameraSensor final : public plugin::DetectorSensor {
         senseWhile_(p.text("sense-while")),
         noise_(p.real("noise")) {}
 
-  void bind(const plugin::Agent& agent) override {
-    senseWhile_.bind(agent);
-    noise_.bind(agent, *this);
-    phase_ = static_cast<std::uint64_t>(agent.index()) % every_;  // spread the agents' pictures over the frames
+  void bind(const plugin::BindContext& ctx) override {
+    senseWhile_.bind(ctx.agent);
+    noise_.bind(ctx);
+    phase_ = static_cast<std::uint64_t>(ctx.agent.index()) % every_;  // spread the agents' pictures over the frames
     eye_ = std::make_unique<Eye>(width_, height_, fov_, kFarthest);
   }
 

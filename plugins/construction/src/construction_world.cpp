@@ -55,6 +55,13 @@ class ConstructionWorld final : public plugin::WorldPlugin, public vc::Site {
 
   std::vector<std::string> partNames() const override { return constructionParts(); }
 
+  // The thesis's agents: they know where they are, move in any direction
+  // without turning, pick blocks up and ask the blocks they touch.
+  std::vector<open::PluginUse> equipment() const override {
+    return {plugin::device("sensor", "position", "positioning"), plugin::device("sensor", "link", "block-link"),
+            plugin::device("actuator", "drive", "holonomic"), plugin::device("actuator", "gripper", "gripper")};
+  }
+
   core::WorldConfig configure(const open::Scenario& s, const plugin::Registry& registry) override {
     spec_ = ConstructionSpec::fromScenario(s);
     shape_ = loadShape(spec_.shape, s.directory);
@@ -169,8 +176,8 @@ class ConstructionWorld final : public plugin::WorldPlugin, public vc::Site {
       pickUpRequests_.assign(agents.size(), {});
       attachRequests_.assign(agents.size(), {});
       agentTop_ = 2 * ha;
-      w.addSystem(core::Phase::act, "construction.pick-up", [this](core::World&) { pickUps(); });
-      w.addSystem(core::Phase::post, "construction.attach", [this](core::World&) { post(); });
+      w.addSystem(core::WritePhase::act, "construction.pick-up", [this](core::World&) { pickUps(); });
+      w.addSystem(core::WritePhase::post, "construction.attach", [this](core::World&) { post(); });
       return agents;
     } catch (const std::runtime_error& e) {
       throw open::DocumentError(s.world.origin.source, s.world.origin.line, s.world.origin.column, e.what());

@@ -27,7 +27,7 @@ PerimeterFollower::Step PerimeterFollower::move(Face f, double gap) const {
   return {Outcome::following, v, true};
 }
 
-PerimeterFollower::Step PerimeterFollower::step(const core::World& w, Site& site, int agent, Vec2 pos,
+PerimeterFollower::Step PerimeterFollower::step(BlockLink& link, Gripper& gripper, Vec2 pos, double timestep,
                                                 std::span<const plugin::RayReading> perimeter) {
   bool contact[4] = {false, false, false, false};
   EntityId touched[4][2] = {{kNoEntity, kNoEntity}, {kNoEntity, kNoEntity}, {kNoEntity, kNoEntity}, {kNoEntity, kNoEntity}};
@@ -35,7 +35,7 @@ PerimeterFollower::Step PerimeterFollower::step(const core::World& w, Site& site
   int slot[4] = {0, 0, 0, 0};
   for (const plugin::RayReading& r : perimeter) {
     if (!r.hit) continue;
-    if (!site.isStructure(r.hit.entity)) return {Outcome::obstacle, {}, false};  // another agent or a loose block
+    if (!link.isStructure(r.hit.entity)) return {Outcome::obstacle, {}, false};  // another agent or a loose block
     contact[r.group] = true;
     touched[r.group][slot[r.group]++ & 1] = r.hit.entity;
     gap[r.group] = std::min(gap[r.group], r.hit.distance);
@@ -47,20 +47,21 @@ PerimeterFollower::Step PerimeterFollower::step(const core::World& w, Site& site
       // Convex corner: go on a little until clear of the block (the rays
       // start inside the corners), then turn left around it; the structure
       // will be on the face opposite the old direction of travel.
-      const int overshoot = static_cast<int>(std::ceil(s_.overshoot / (s_.speed * w.timestep())));
+      const int overshoot = static_cast<int>(std::ceil(s_.overshoot / (s_.speed * timestep)));
       if (lost_ <= overshoot) return {Outcome::following, dirOf(clockwise(face_)) * s_.speed, false};
       if (lost_ == overshoot + 1) face_ = opposite(clockwise(face_));
       return move(face_, -1);
     }
     // Docking: go to the nearest open face of the block we were sent to.
-    if (dockTarget_ == kNoEntity || !site.isStructure(dockTarget_)) return {Outcome::lost, {}, false};
+    if (dockTarget_ == kNoEntity || !link.isStructure(dockTarget_)) return {Outcome::lost, {}, false};
     if (++lost_ > 4 * s_.lostFrames) return {Outcome::gaveUp, {}, false};
-    const auto& b = w.entities()[dockTarget_].box;
+    const Vec2 centre = link.centre(dockTarget_);
+    const double half = link.halfSize(dockTarget_);
     Vec2 best{};
     double bestD = 1e18;
     for (Face f : kFaces) {
-      if (site.hasNeighbour(dockTarget_, f)) continue;
-      Vec2 p = Vec2{b.x, b.y} + dirOf(f) * (2 * b.hx);
+      if (link.hasNeighbour(dockTarget_, f)) continue;
+      Vec2 p = centre + dirOf(f) * (2 * half);
       double d = (p - pos).lengthSquared();
       if (d < bestD) bestD = d, best = p;
     }
@@ -71,7 +72,7 @@ PerimeterFollower::Step PerimeterFollower::step(const core::World& w, Site& site
   lost_ = 0;
   for (const auto& pair : touched)
     for (EntityId b : pair)
-      if (b != kNoEntity) site.touch(agent, b);
+      if (b != kNoEntity) link.touch(b);
   if (!contact[static_cast<int>(face_)])
     for (Face f : kFaces)
       if (contact[static_cast<int>(f)]) {
@@ -87,13 +88,12 @@ PerimeterFollower::Step PerimeterFollower::step(const core::World& w, Site& site
   bool aligned = false;
   for (EntityId b : touched[static_cast<int>(face_)]) {
     if (b == kNoEntity) continue;
-    const auto& bb = w.entities()[b].box;
-    if (std::fabs((pos - Vec2{bb.x, bb.y}).dot(along)) > s_.alignTolerance) continue;
+    if (std::fabs((pos - link.centre(b)).dot(along)) > s_.alignTolerance) continue;
     aligned = true;
     const Face toward = opposite(face_);
     if (asked_.first == b && asked_.second == toward) continue;  // once per pass
     asked_ = {b, toward};
-    if (site.side(agent, b, toward) == SideState::attachable) site.requestAttach(agent, b, toward);
+    if (link.side(b, toward) == SideState::attachable) gripper.attach(b, toward);
   }
   if (!aligned) asked_ = {kNoEntity, Face::east};
   return out;

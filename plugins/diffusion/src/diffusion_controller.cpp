@@ -1,8 +1,7 @@
 // argos3-examples' footbot_diffusion: average the proximity readings as
 // vectors; if the average is short and points nearly straight ahead, drive
 // both wheels at the cruise speed; otherwise turn away from the obstacle by
-// stopping the wheel on its far side. Differential drive: the wheel speeds
-// become a forward speed and a spin.
+// stopping the wheel on its far side, through a differential drive.
 #include <cmath>
 #include <numbers>
 
@@ -15,10 +14,11 @@ class Diffusion final : public plugin::Controller {
  public:
   explicit Diffusion(const plugin::Params& p)
       : alpha_(p.real("alpha") * std::numbers::pi / 180), delta_(p.real("delta")), speed_(p.real("velocity")),
-        wheelBase_(p.real("wheel-base")), label_(p.text("proximity-sensor")) {}
+        label_(p.text("proximity-sensor")), wheelsLabel_(p.text("wheels")) {}
 
   void bind(plugin::ControlContext& ctx) override {
     proximity_ = &ctx.agent.requireSensor<plugin::ProximitySensor>(label_, "controller 'diffusion'");
+    wheels_ = &ctx.agent.requireActuator<plugin::DifferentialDriveActuator>(wheelsLabel_, "controller 'diffusion'");
   }
 
   void control(plugin::ControlContext& ctx) override {
@@ -33,15 +33,15 @@ class Diffusion final : public plugin::Controller {
       if (angle > 0) right = 0;  // obstacle on the left: turn right
       else left = 0;
     }
-    ctx.agent.command.velocity = ctx.agent.facing(ctx.world) * ((left + right) / 2);
-    ctx.agent.command.spin = (right - left) / wheelBase_;
+    wheels_->setWheelSpeeds(left, right);
     ctx.agent.mode = left == right ? "straight" : "turn";
   }
 
  private:
-  double alpha_, delta_, speed_, wheelBase_;
-  std::string label_;
+  double alpha_, delta_, speed_;
+  std::string label_, wheelsLabel_;
   const plugin::ProximitySensor* proximity_ = nullptr;
+  plugin::DifferentialDriveActuator* wheels_ = nullptr;
 };
 
 VES_PLUGIN(controller, Diffusion, "diffusion",
@@ -49,7 +49,7 @@ VES_PLUGIN(controller, Diffusion, "diffusion",
            ves::param::real("alpha", 7.5, "deg", "half-width of the go-straight cone", 0.0, 180.0),
            ves::param::real("delta", 0.1, "", "longest averaged proximity vector that still counts as clear", 0.0),
            ves::param::real("velocity", 0.05, "world units/s", "wheel speed (5 cm/s in metres)", 0.0),
-           ves::param::real("wheel-base", 0.14, "world units", "distance between the wheels", 1e-6),
-           ves::param::text("proximity-sensor", "proximity", "label of the proximity ring"))
+           ves::param::text("proximity-sensor", "proximity", "label of the proximity ring"),
+           ves::param::text("wheels", "wheels", "label of the differential drive"))
 
 }  // namespace ves::plugins::diffusion

@@ -32,6 +32,11 @@ class DiffusionWorld final : public plugin::WorldPlugin {
         friction_(p.real("friction")), trials_(static_cast<int>(p.integer("placement-trials"))),
         cellSize_(p.real("grid-cell")) {}
 
+  // The foot-bot's: a positioning sensor and two wheels 14 cm apart.
+  std::vector<open::PluginUse> equipment() const override {
+    return {plugin::device("sensor", "position", "positioning"), plugin::device("actuator", "wheels", "differential-drive")};
+  }
+
   core::WorldConfig configure(const open::Scenario& s, const plugin::Registry&) override {
     core::WorldConfig c = plugin::arenaConfig(arena(), cellSize_, s.world.origin);
     // ground, four walls, the obstacles, the robots

@@ -27,7 +27,7 @@ class ProximityRing final : public plugin::ProximitySensor {
     hits_.resize(static_cast<std::size_t>(n));
   }
 
-  void bind(const plugin::Agent& agent) override { noise_.bind(agent, *this); }
+  void bind(const plugin::BindContext& ctx) override { noise_.bind(ctx); }
 
   // Only the readings are kept up to date every frame (10,000 robots' sensor
   // state must stay small to stay in cache); rays() is worked out when asked.

@@ -38,9 +38,9 @@ class ColourDetector final : public plugin::DetectorSensor {
         noise_(p.real("noise")),
         tripRule_(p.text("target-rule") == "trip") {}
 
-  void bind(const plugin::Agent& agent) override {
-    senseWhile_.bind(agent);
-    noise_.bind(agent, *this);
+  void bind(const plugin::BindContext& ctx) override {
+    senseWhile_.bind(ctx.agent);
+    noise_.bind(ctx);
   }
 
   void sense(const plugin::SenseContext& ctx) override {

@@ -16,7 +16,7 @@ class RayProximity final : public plugin::RaySetSensor {
     ray_.range = p.real("range");
   }
 
-  void bind(const plugin::Agent& agent) override { noise_.bind(agent, *this); }
+  void bind(const plugin::BindContext& ctx) override { noise_.bind(ctx); }
 
   void sense(const plugin::SenseContext& ctx) override {
     ray_.origin = ctx.agent.position(ctx.world);

@@ -26,7 +26,7 @@ class SonarRing final : public plugin::RaySetSensor {
     }
   }
 
-  void bind(const plugin::Agent& agent) override { noise_.bind(agent, *this); }
+  void bind(const plugin::BindContext& ctx) override { noise_.bind(ctx); }
 
   void sense(const plugin::SenseContext& ctx) override {
     const core::Vec2 o = ctx.agent.position(ctx.world);

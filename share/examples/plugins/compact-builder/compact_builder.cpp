@@ -1,7 +1,7 @@
-// A whole Communicating Blocks builder on one page, from SDK parts: the
-// scenario's avoidance plugin (VFF) for travel, the SDK's PerimeterFollower at
-// the structure. Unlike the built-in builder it never slows down near the site
-// and has no escape for jams; compare their frame counts.
+// A whole Communicating Blocks builder on one page, from SDK parts: VFF for
+// travel, the SDK's PerimeterFollower at the structure, and only its agent's
+// devices (sensors in, drive and gripper out). Unlike the built-in builder it
+// never slows near the site and has no escape for jams; compare frame counts.
 #include <ves/construction/perimeter_follower.h>
 #include <ves/plugin/register.h>
 
@@ -15,18 +15,19 @@ class CompactBuilder final : public plugin::Controller {
         follower_({p.real("follow-speed"), 0.12, 0.25, 45}) {}
 
   void bind(plugin::ControlContext& ctx) override {
-    site_ = dynamic_cast<vc::Site*>(&ctx.worldPlugin);
-    if (!site_ || !ctx.agent.avoidance()) throw std::runtime_error("needs a construction world and an <avoidance>");
-    blocks_ = &ctx.agent.requireSensor<plugin::DetectorSensor>("block", "compact-builder");
-    structure_ = &ctx.agent.requireSensor<plugin::DetectorSensor>("site", "compact-builder");
-    hold_ = &ctx.agent.requireSensor<plugin::BinarySensor>("hold", "compact-builder");
-    perimeter_ = &ctx.agent.requireSensor<plugin::RaySetSensor>("perimeter", "compact-builder");
+    const plugin::Agent& a = ctx.agent;
+    const char* me = "compact-builder";
+    if (!a.avoidance()) throw std::runtime_error("needs an <avoidance>");
+    blocks_ = &a.requireSensor<plugin::DetectorSensor>("block", me), structure_ = &a.requireSensor<plugin::DetectorSensor>("site", me);
+    hold_ = &a.requireSensor<plugin::BinarySensor>("hold", me), perimeter_ = &a.requireSensor<plugin::RaySetSensor>("perimeter", me);
+    position_ = &a.requireSensor<plugin::PositioningSensor>("position", me), link_ = &a.requireSensor<vc::BlockLink>("link", me);
+    drive_ = &a.requireActuator<plugin::HolonomicActuator>("drive", me), gripper_ = &a.requireActuator<vc::Gripper>("gripper", me);
   }
 
   void control(plugin::ControlContext& ctx) override {
     plugin::Agent& a = ctx.agent;
-    const core::Vec2 me = a.position(ctx.world);
-    const std::uint64_t now = ctx.world.frame();
+    const core::Vec2 me = position_->position();
+    const std::uint64_t now = ctx.frame;
     if (!hold_->active()) {
       building_ = false;
       a.mode = "fetch";
@@ -35,8 +36,8 @@ class CompactBuilder final : public plugin::Controller {
       if (b && now - since_ > patience_) blocks_->forget(patience_), b.reset();  // out of reach: try another
       if (b) {
         for (const plugin::RayReading& r : perimeter_->rays())
-          if (r.hit.entity == b->entity) site_->requestPickUp(a.index(), b->entity);
-        if (b->distance < 2.5) return void(a.command.velocity = (b->position - me).normalized() * speed_);
+          if (r.hit.entity == b->entity) gripper_->pickUp(b->entity);
+        if (b->distance < 2.5) return move((b->position - me).normalized() * speed_);
       }
       return travel(ctx, me, b, 1.0);
     }
@@ -44,8 +45,8 @@ class CompactBuilder final : public plugin::Controller {
     if (!building_ && s && s->distance < 1.7) building_ = true, follower_.start(s->entity);
     if (building_) {
       a.mode = "build";
-      auto step = follower_.step(ctx.world, *site_, a.index(), me, perimeter_->rays());
-      if (step.outcome == vc::PerimeterFollower::Outcome::following) return void(a.command.velocity = step.velocity);
+      auto step = follower_.step(*link_, *gripper_, me, ctx.timestep, perimeter_->rays());
+      if (step.outcome == vc::PerimeterFollower::Outcome::following) return move(step.velocity);
       building_ = false;
     }
     a.mode = "carry";
@@ -59,14 +60,20 @@ class CompactBuilder final : public plugin::Controller {
     q.heading = heading_;
     q.attraction = pull;
     if (to) q.target = to->position, q.targetEntity = to->entity;
-    heading_ = ctx.agent.avoidance()->steer(ctx.world, ctx.agent, q);
-    ctx.agent.command.velocity = heading_ * speed_;
+    q.velocity = position_->velocity();
+    heading_ = ctx.agent.avoidance()->steer(ctx.agent, q);
+    move(heading_ * speed_);
   }
+  // World-frame velocity to the drive, which takes the body's.
+  void move(core::Vec2 v) { drive_->setVelocity(position_->toBody(v)); }
 
   double speed_;
   std::uint64_t patience_, since_ = 0;
   vc::PerimeterFollower follower_;
-  vc::Site* site_ = nullptr;
+  const plugin::PositioningSensor* position_ = nullptr;
+  vc::BlockLink* link_ = nullptr;
+  plugin::HolonomicActuator* drive_ = nullptr;
+  vc::Gripper* gripper_ = nullptr;  // devices the construction world gives every agent
   plugin::DetectorSensor *blocks_ = nullptr, *structure_ = nullptr;
   const plugin::BinarySensor* hold_ = nullptr;
   const plugin::RaySetSensor* perimeter_ = nullptr;

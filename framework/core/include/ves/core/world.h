@@ -22,6 +22,13 @@ namespace ves::core {
 enum class Phase : int { sense = 0, control, act, physics, post };
 inline constexpr int kPhaseCount = 5;
 const char* phaseName(Phase p);
+// The phases split by what their systems may touch, so the type system keeps
+// the parallel ones read-only (gz-sim's PreUpdate/Update/PostUpdate): sense
+// and control systems get a const World, act, physics and post a mutable one.
+enum class ReadPhase : int { sense = 0, control = 1 };
+enum class WritePhase : int { act = 2, physics = 3, post = 4 };
+constexpr Phase phaseOf(ReadPhase p) { return static_cast<Phase>(p); }
+constexpr Phase phaseOf(WritePhase p) { return static_cast<Phase>(p); }
 
 struct WorldConfig {
   double minX = -25.5, minY = -25.5, maxX = 25.5, maxY = 25.5;  // region the grid covers
@@ -62,8 +69,12 @@ class World {
   // entities without a body). A read: safe from the sense and control phases.
   Vec2 velocity(EntityId id) const;
 
-  using System = std::function<void(World&)>;
-  void addSystem(Phase phase, std::string name, System system);
+  using Reader = std::function<void(const World&)>;
+  using Writer = std::function<void(World&)>;
+  // Within a phase systems run by ascending priority, in the order added for
+  // equal priorities (world plugins use 0, the agents' host 100).
+  void addSystem(ReadPhase phase, std::string name, Reader system, int priority = 0);
+  void addSystem(WritePhase phase, std::string name, Writer system, int priority = 0);
   void step();  // one frame
 
   // Between steps: frames run so far. During a step: the number of the frame
@@ -116,7 +127,8 @@ class World {
   SeedSequence seeds_;
   EventLog log_;
   std::uint64_t frame_ = 0;
-  struct Named { std::string name; System run; };
+  struct Named { std::string name; Writer run; int priority; };
+  void insert(Phase phase, Named system);
   std::array<std::vector<Named>, kPhaseCount> systems_;
   std::vector<EntityId> dynamic_;  // entities physics may move
   std::vector<std::uint8_t> moved_;  // by index in dynamic_: the last step moved it

@@ -52,8 +52,8 @@ struct RunSettings {
 // original sweep driver's newest agent with a shorter sensor range).
 struct AgentVariation {
   int first = 0, last = 0;  // agent indices, inclusive
-  std::string element;      // "controller", "avoidance" or "sensor"
-  std::string label;        // the sensor's label (sensors only)
+  std::string element;      // "controller", "avoidance", "sensor" or "actuator"
+  std::string label;        // the sensor's or actuator's label
   std::string parameter;
   std::string value;
   Origin origin;
@@ -67,6 +67,7 @@ struct AgentSettings {
   PluginUse controller;
   std::optional<PluginUse> avoidance;
   std::vector<PluginUse> sensors;
+  std::vector<PluginUse> actuators;  // besides those the world equips its agents with
   std::vector<AgentVariation> variations;  // in document order; later ones win
   Origin origin;  // the <agents> element
   bool operator==(const AgentSettings&) const = default;

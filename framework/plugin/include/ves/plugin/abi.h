@@ -3,8 +3,9 @@
 // loader refuses a module whose value differs from its own. Bump it whenever a
 // plugin interface or a type plugins exchange changes layout (2: castRing takes
 // a core::RayRing; the grid's per-view arrays changed; 3: Sensor::bind; 6: open::AgentSettings
-// carries its origin). The line below is read
+// carries its origin; 7: actuators, and controllers see only their agent's
+// devices: ControlContext without World or WorldPlugin, Sensor::bind(BindContext)). The line below is read
 // by the install step: keep it a bare number.
 #ifndef VES_PLUGIN_ABI
-#define VES_PLUGIN_ABI 6
+#define VES_PLUGIN_ABI 7
 #endif

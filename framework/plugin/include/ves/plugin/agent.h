@@ -1,7 +1,8 @@
 #pragma once
-// An agent: one body in the world with its sensors (by label), controller and
-// optional avoidance. Controllers write `command` in the control phase; the
-// host applies the velocity in the act phase.
+// An agent: one body in the world with its sensors and actuators (by label),
+// controller and optional avoidance. The controller reads the sensors and
+// sets the actuators' commands in the control phase; the actuators carry them
+// out in the act phase.
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -10,17 +11,14 @@
 #include <vector>
 
 #include "ves/core/world.h"
+#include "ves/plugin/actuator.h"
 #include "ves/plugin/sensor.h"
 
 namespace ves::plugin {
 
 class Controller;
 class Avoidance;
-
-struct AgentCommand {
-  core::Vec2 velocity;  // world units a second (ft/s in the construction world), world frame
-  double spin = 0;      // rad/s about z, for bodies that turn (e.g. differential drive)
-};
+class Simulation;
 
 class Agent {
  public:
@@ -31,6 +29,8 @@ class Agent {
 
   int index() const { return index_; }
   core::EntityId body() const { return body_; }
+  // The host's views of the body (controllers have no World: they use a
+  // positioning sensor).
   core::Vec2 position(const core::World& w) const {
     const auto& b = w.entities()[body_].box;
     return {b.x, b.y};
@@ -57,20 +57,42 @@ class Agent {
   }
   std::string sensorLabels() const;
 
+  // The actuator with this label if it implements A, else nullptr.
+  template <class A>
+  A* actuator(std::string_view label) const {
+    for (const auto& [l, x] : actuators_)
+      if (l == label) return dynamic_cast<A*>(x.get());
+    return nullptr;
+  }
+  template <class A>
+  A& requireActuator(std::string_view label, std::string_view who) const {
+    if (A* x = actuator<A>(label)) return *x;
+    throw std::runtime_error(std::string(who) + " needs an actuator labelled '" + std::string(label) +
+                             "' of the right kind; the agent has: " + actuatorLabels());
+  }
+  std::string actuatorLabels() const;
+
   void addSensor(std::string label, std::unique_ptr<Sensor> s);
   const std::vector<std::pair<std::string, std::unique_ptr<Sensor>>>& sensors() const { return sensors_; }
+  void addActuator(std::string label, std::unique_ptr<Actuator> a);
+  const std::vector<std::pair<std::string, std::unique_ptr<Actuator>>>& actuators() const { return actuators_; }
   Controller* controller() const { return controller_.get(); }
   Avoidance* avoidance() const { return avoidance_.get(); }
   void setController(std::unique_ptr<Controller> c);
   void setAvoidance(std::unique_ptr<Avoidance> a);
 
-  AgentCommand command;
   std::string mode;  // what the controller says it is doing, for state and traces
+  // What its motion actuators asked of physics in the last act phase (world
+  // frame), for pictures; zero for an agent standing still.
+  core::Vec2 commandedVelocity() const { return commanded_; }
 
  private:
+  friend class Simulation;  // the act phase writes commanded_
   int index_;
   core::EntityId body_;
+  core::Vec2 commanded_;
   std::vector<std::pair<std::string, std::unique_ptr<Sensor>>> sensors_;
+  std::vector<std::pair<std::string, std::unique_ptr<Actuator>>> actuators_;
   std::unique_ptr<Controller> controller_;
   std::unique_ptr<Avoidance> avoidance_;
 };

@@ -2,7 +2,6 @@
 #include <optional>
 
 #include "ves/core/vec2.h"
-#include "ves/core/world.h"
 #include "ves/plugin/agent.h"
 #include "ves/plugin/plugin.h"
 
@@ -14,6 +13,7 @@ struct SteerRequest {
   core::EntityId targetEntity = core::kNoEntity;   // not an obstacle
   double attraction = 1.0;                          // magnitude of the target force
   core::Vec2 heading{1, 0};                         // current direction of travel (unit)
+  core::Vec2 velocity;                              // the agent's velocity (its positioning sensor's)
 };
 
 // Obstacle avoidance: turns a wish into a unit direction of travel. Called by
@@ -21,7 +21,7 @@ struct SteerRequest {
 class Avoidance : public Plugin {
  public:
   virtual void bind(const Agent& agent) { (void)agent; }
-  virtual core::Vec2 steer(const core::World& world, const Agent& agent, const SteerRequest& request) = 0;
+  virtual core::Vec2 steer(const Agent& agent, const SteerRequest& request) = 0;
 };
 
 }  // namespace ves::plugin

@@ -1,21 +1,29 @@
 #pragma once
+// Controllers see their agent's devices only, as in ARGoS's control
+// interface: they read sensors and write actuators, both found by label at
+// bind(). No World and no world plugin reach a controller, so one written
+// against sensor and actuator interfaces runs on any world that offers them
+// and could be moved to a robot.
+#include <cstdint>
+
+#include "ves/core/rng.h"
 #include "ves/plugin/agent.h"
 #include "ves/plugin/plugin.h"
-#include "ves/plugin/world_plugin.h"
 
 namespace ves::plugin {
 
 struct ControlContext {
-  const core::World& world;  // read-only: only the act and physics phases change the world
-  Agent& agent;
-  WorldPlugin& worldPlugin;
+  Agent& agent;                      // its sensors, actuators and reported mode
+  std::uint64_t frame;               // the frame being run, from 1 (0 at bind)
+  double timestep;                   // seconds a frame
+  const core::SeedSequence& seeds;   // the run's random streams: seeds.stream(purpose, agent.index())
 };
 
-// Runs in the control phase: reads the agent's sensors, sets agent.command and
-// asks the world for actions through the world's own interface.
+// Runs in the control phase, in parallel over agents: each controller touches
+// only its own agent's devices.
 class Controller : public Plugin {
  public:
-  // Once, before the first frame: look up sensors and world services here.
+  // Once, before the first frame: look up sensors and actuators here.
   virtual void bind(ControlContext& ctx) { (void)ctx; }
   virtual void control(ControlContext& ctx) = 0;
 };

@@ -7,7 +7,7 @@ namespace ves::plugin {
 // No observer kind: what watches a run (traces, renderers, placements) is the
 // runner's (RunOptions::afterFrame), because an observer a scenario could name
 // would let a document sent to a server write files there.
-enum class Kind { world, sensor, controller, structure, avoidance };
+enum class Kind { world, sensor, controller, structure, avoidance, actuator };
 
 std::string_view kindName(Kind k);
 std::optional<Kind> kindFromName(std::string_view name);  // also the scenario element names

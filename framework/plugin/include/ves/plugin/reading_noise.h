@@ -1,5 +1,5 @@
 #pragma once
-// Gaussian noise on a sensor's readings, as Stage and Gazebo put on every
+// Gaussian noise on a sensor's readings or an actuator's commands, as Stage and Gazebo put on every
 // sensor and ARGoS on its proximity sensors: a standard deviation in the
 // reading's own unit (a `noise` parameter, 0 by default). Each agent's sensor
 // draws from a stream of its own, named by the sensor's label and the agent's
@@ -12,6 +12,7 @@
 #include "ves/core/rng.h"
 #include "ves/core/world.h"
 #include "ves/plugin/agent.h"
+#include "ves/plugin/bind_context.h"
 #include "ves/plugin/plugin_state.h"
 #include "ves/plugin/sensor.h"
 
@@ -23,8 +24,10 @@ class ReadingNoise {
   bool on() const { return sigma_ > 0; }
   double sigma() const { return sigma_; }
 
-  // In the sensor's bind(): which sensor of which agent this is.
-  void bind(const Agent& agent, const Sensor& self);
+  // In the device's bind(): which sensor or actuator of which agent this is;
+  // a device with noise on two readings names the second's `aspect`, for a
+  // stream of its own.
+  void bind(const BindContext& ctx, std::string_view aspect = {});
   // A draw of N(0, sigma^2); sigma 0 gives 0 and draws nothing. Inline, so a
   // sensor without noise pays one test a reading, not a call.
   double draw(const core::World& world) { return on() ? drawNow(world) : 0.0; }

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "ves/plugin/abi.h"
+#include "ves/plugin/actuator.h"
 #include "ves/plugin/avoidance.h"
 #include "ves/plugin/controller.h"
 #include "ves/plugin/plugin_info.h"
@@ -29,6 +30,7 @@ template <> struct KindBase<Kind::world> { using type = WorldPlugin; };
 template <> struct KindBase<Kind::sensor> { using type = Sensor; };
 template <> struct KindBase<Kind::controller> { using type = Controller; };
 template <> struct KindBase<Kind::avoidance> { using type = Avoidance; };
+template <> struct KindBase<Kind::actuator> { using type = Actuator; };
 
 template <Kind K, class T>
 struct Registration {

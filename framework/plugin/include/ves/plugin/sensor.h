@@ -6,6 +6,7 @@
 #include <span>
 
 #include "ves/core/world.h"
+#include "ves/plugin/bind_context.h"
 #include "ves/plugin/plugin.h"
 
 namespace ves::plugin {
@@ -19,9 +20,10 @@ struct SenseContext {
 
 class Sensor : public Plugin {
  public:
-  // Once, after all of the agent's sensors exist and before the first frame:
-  // look up sibling sensors here (they sense in declaration order).
-  virtual void bind(const Agent& agent) { (void)agent; }
+  // Once, after all of the agent's sensors and actuators exist and before
+  // the first frame: look up sibling sensors here (they sense in declaration
+  // order) and the world's services for this agent.
+  virtual void bind(const BindContext& ctx) { (void)ctx; }
   virtual void sense(const SenseContext& ctx) = 0;
 };
 
@@ -61,6 +63,33 @@ class DetectorSensor : public Sensor {
   virtual std::optional<Detection> detection() const = 0;
   // Drop the current target and pass over that entity for `ignoreFrames`.
   virtual void forget(std::uint64_t ignoreFrames = 0) = 0;
+};
+
+// The agent's own pose (ARGoS's positioning sensor): where it is, which way
+// it faces and how it moves, in the world frame.
+class PositioningSensor : public Sensor {
+ public:
+  struct Area {  // where an agent can be: the world's extents
+    double minX = 0, minY = 0, maxX = 0, maxY = 0;
+  };
+  virtual core::Vec2 position() const = 0;
+  virtual double heading() const = 0;       // rad, counter-clockwise from +x
+  virtual core::Vec2 facing() const = 0;    // unit vector of heading()
+  virtual core::Vec2 velocity() const = 0;  // world units a second, as the last physics step left it
+  virtual Area area() const = 0;
+
+  // A world-frame vector in the agent's body frame (x ahead, y to the left),
+  // and back; unchanged, bit for bit, for an agent facing +x.
+  core::Vec2 toBody(core::Vec2 v) const {
+    const core::Vec2 f = facing();
+    if (f.x == 1 && f.y == 0) return v;
+    return {v.x * f.x + v.y * f.y, -v.x * f.y + v.y * f.x};
+  }
+  core::Vec2 toWorld(core::Vec2 v) const {
+    const core::Vec2 f = facing();
+    if (f.x == 1 && f.y == 0) return v;
+    return {v.x * f.x - v.y * f.y, v.x * f.y + v.y * f.x};
+  }
 };
 
 // On/off sensors (holding a block, bumper pressed).

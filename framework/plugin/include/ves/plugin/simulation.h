@@ -41,9 +41,6 @@ class Simulation {
   WorldPlugin& worldPlugin() { return *worldPlugin_; }
   const WorldPlugin& worldPlugin() const { return *worldPlugin_; }
   const open::Scenario& scenario() const { return scenario_; }
-  // For checkpoints: which agents had a spin set last frame.
-  const std::vector<std::uint8_t>& spinning() const { return spinning_; }
-  void setSpinning(std::vector<std::uint8_t> s) { spinning_ = std::move(s); }
 
   open::State state(bool running = false) const;
   int threads() const;  // threads the sense and control phases run on
@@ -54,12 +51,13 @@ class Simulation {
   std::unique_ptr<WorldPlugin> worldPlugin_;
   std::unique_ptr<core::World> world_;
   std::vector<Agent> agents_;
-  std::vector<std::uint8_t> spinning_;  // by agent: spin was set last frame
   struct PluginSet;
   std::vector<std::unique_ptr<PluginSet>> sets_;  // [0]: the scenario's; others: <vary> copies
   std::vector<std::pair<int, std::size_t>> segments_;  // (first agent, index into sets_), ascending
   const PluginSet& pluginsOf(int agent) const;
   std::deque<open::PluginUse> variedUses_;        // the copies' plugin uses (stable addresses)
+  std::deque<open::PluginUse> equipmentUses_;     // the world's devices the scenario did not declare
+  std::vector<const open::PluginUse*> sensorUses_, actuatorUses_;  // declared, then the world's
   std::unique_ptr<FaultSchedule> faults_;  // null without <faults> agent faults
   std::vector<std::uint8_t> failed_;      // by agent, as of the last act phase
   int failedCount_ = 0;

@@ -5,6 +5,7 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "ves/core/world.h"
@@ -23,6 +24,17 @@ struct BuildContext {
   const Registry& registry;
 };
 
+// One device of a world's equipment: element "sensor" or "actuator".
+inline open::PluginUse device(std::string element, std::string label, std::string plugin,
+                              std::vector<std::pair<std::string, std::string>> parameters = {}) {
+  open::PluginUse u;
+  u.element = std::move(element);
+  u.label = std::move(label);
+  u.plugin = std::move(plugin);
+  u.parameters = std::move(parameters);
+  return u;
+}
+
 class WorldPlugin : public Plugin {
  public:
   // Names of the scenario elements this world takes beyond <world> and
@@ -34,6 +46,11 @@ class WorldPlugin : public Plugin {
   virtual core::WorldConfig configure(const open::Scenario& scenario, const Registry& registry) = 0;
   // Creates the world's entities and systems; returns the agents' bodies.
   virtual std::vector<core::EntityId> build(BuildContext& ctx) = 0;
+  // The devices every agent of this world is built with (its drive, its
+  // positioning sensor, a gripper): plugin uses with element "sensor" or
+  // "actuator". A scenario's <sensor> or <actuator> of the same label takes
+  // the place of one (to add noise, or another drive).
+  virtual std::vector<open::PluginUse> equipment() const { return {}; }
   // Called once all agents exist, before the first frame.
   virtual void bindAgents(std::span<Agent> agents) { (void)agents; }
 

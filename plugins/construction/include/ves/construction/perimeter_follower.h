@@ -8,8 +8,7 @@
 #include <span>
 #include <utility>
 
-#include "ves/construction/site.h"
-#include "ves/core/world.h"
+#include "ves/construction/devices.h"
 #include "ves/plugin/plugin_state.h"
 #include "ves/plugin/sensor.h"
 
@@ -40,8 +39,10 @@ class PerimeterFollower {
 
   // Start at the structure block the agent was heading for.
   void start(core::EntityId dockTarget);
-  // One frame, from the agent's position and its perimeter rays (group = face).
-  Step step(const core::World& world, Site& site, int agent, core::Vec2 position,
+  // One frame, from the agent's position and its perimeter rays (group =
+  // face), asking the blocks through the agent's link and attaching with its
+  // gripper.
+  Step step(BlockLink& link, Gripper& gripper, core::Vec2 position, double timestep,
             std::span<const plugin::RayReading> perimeter);
   // For the owning controller's checkpoint (keys prefixed "follow.").
   void saveState(plugin::PluginState& s) const;
