@@ -179,8 +179,8 @@ class Conductor {
       const open::State s = stateNow();
       if (s.completed) return s.frame;
       if (std::chrono::steady_clock::now() > deadline)
-        raiseError(3, "not completed after " + std::to_string(timeout) + " s (frame " + std::to_string(s.frame) + ", " +
-                          std::to_string(s.blocksPlaced) + "/" + std::to_string(s.blocksTotal) + " blocks)");
+        raiseError(3, "not completed after " + std::to_string(timeout) + " s (frame " + std::to_string(s.frame) +
+                          (s.metrics.empty() ? "" : ", " + open::metricsText(s.metrics)) + ")");
       py::gil_scoped_release free;
       std::this_thread::sleep_for(std::chrono::milliseconds(20));  // polling the world's state, as ves ctl does
     }

@@ -2,6 +2,7 @@
 // process. Scenarios load and validate exactly as for `ves run` (same reader,
 // same plugins, same seeds), so a Simulation stepped to its end gives the
 // frames and placements `ves run` gives.
+#include <cmath>
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
@@ -34,14 +35,34 @@ std::string valueText(const py::handle& v) {
   throw py::type_error("values must be str, int, float or bool");
 }
 
+// A state as Python sees it: its groups, its measures by name (also at the
+// top level, state["blocks_placed"], where no other key has the name) and
+// each agent with its own values of the agent measures.
 py::dict stateDict(const open::State& s) {
+  // A count reads as one (24, not 24.0); no value is None.
+  auto value = [](const std::optional<double>& v) -> py::object {
+    if (!v) return py::none();
+    if (std::floor(*v) == *v && std::fabs(*v) < 9e15) return py::int_(static_cast<long long>(*v));
+    return py::float_(*v);
+  };
+  py::dict metrics;
+  for (const open::MetricResult& m : s.metrics) metrics[py::str(m.name)] = value(m.value);
+  py::list groups;
+  for (const open::GroupResult& g : s.groups) groups.append(py::dict(py::arg("name") = g.name, py::arg("agents") = g.agents));
   py::list agents;
-  for (const open::AgentState& a : s.agents)
-    agents.append(py::dict(py::arg("index") = a.index, py::arg("x") = a.x, py::arg("y") = a.y, py::arg("mode") = a.mode,
-                           py::arg("holding") = a.holding, py::arg("blocks_placed") = a.blocksPlaced));
-  return py::dict(py::arg("scenario") = s.scenario, py::arg("frame") = s.frame, py::arg("running") = s.running,
-                  py::arg("completed") = s.completed, py::arg("blocks_placed") = s.blocksPlaced,
-                  py::arg("blocks_total") = s.blocksTotal, py::arg("agents") = agents);
+  for (const open::AgentState& a : s.agents) {
+    py::dict d(py::arg("index") = a.index, py::arg("group") = a.group, py::arg("x") = a.x, py::arg("y") = a.y,
+               py::arg("mode") = a.mode);
+    for (const open::MetricResult& m : s.metrics)
+      if (static_cast<std::size_t>(a.index) < m.agents.size() && !d.contains(m.name)) d[py::str(m.name)] = value(m.agents[static_cast<std::size_t>(a.index)]);
+    agents.append(d);
+  }
+  py::dict out(py::arg("scenario") = s.scenario, py::arg("frame") = s.frame, py::arg("running") = s.running,
+               py::arg("completed") = s.completed, py::arg("progress") = s.progress, py::arg("groups") = groups, py::arg("metrics") = metrics,
+               py::arg("agents") = agents);
+  for (const open::MetricResult& m : s.metrics)
+    if (!out.contains(m.name)) out[py::str(m.name)] = value(m.value);
+  return out;
 }
 
 namespace {

@@ -100,7 +100,7 @@ void WorldHost::advance() {
   sim_->step();
   const std::uint64_t f = sim_->frame();
   if (f % 600 == 0)
-    publish_(open::eventXml("progress", f, {{"blocks-placed", std::to_string(sim_->worldPlugin().progress())}}));
+    publish_(open::eventXml("progress", f, {{"progress", sim_->worldPlugin().progressText()}}));
   if (completedSent_) return;
   if (sim_->completed()) {
     completedSent_ = true;

@@ -72,7 +72,10 @@ void checkResultsDatabase(const std::string& where, const std::string& file, Dat
     throw refuse("cannot be read as a database (" + sqlite + ")");
   }
   if (tables.empty() && use == DatabaseUse::write) return;  // a new, empty SQLite file
-  bool ours = tables == kTables;
+  // The measures' table came later: a database has it, or is one of before it.
+  std::set<std::string> core = tables;
+  core.erase("metrics");
+  bool ours = core == kTables;
   for (const std::string& c : kRunColumns) ours = ours && columns.count(c);
   if (!ours) {
     std::string list;

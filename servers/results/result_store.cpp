@@ -37,9 +37,15 @@ ResultStore::ResultStore(const std::string& file)
   db_.exec(
       "CREATE TABLE IF NOT EXISTS runs(sweep_id TEXT NOT NULL REFERENCES sweeps(id), run INTEGER NOT NULL,"
       " repetition INTEGER NOT NULL, seed INTEGER NOT NULL, frames INTEGER, completed INTEGER NOT NULL,"
-      " reason TEXT, blocks_placed INTEGER, blocks_total INTEGER, stuck_agents INTEGER, failure TEXT,"
+      " reason TEXT, stuck_agents INTEGER, failure TEXT,"
       " attempts INTEGER NOT NULL, wall_seconds REAL, unit TEXT, host TEXT, finished_at TEXT,"
       " PRIMARY KEY(sweep_id, run))");
+  // The measures a run's world and controllers declared: one row a metric
+  // (grp '') and, with several groups, one a group too. A database of an
+  // older VES gains the table and keeps its own columns.
+  db_.exec(
+      "CREATE TABLE IF NOT EXISTS metrics(sweep_id TEXT NOT NULL, run INTEGER NOT NULL, grp TEXT NOT NULL,"
+      " position INTEGER NOT NULL, name TEXT NOT NULL, unit TEXT, value REAL, PRIMARY KEY(sweep_id, run, grp, name))");
 }
 
 ResultStore::~ResultStore() {
@@ -75,9 +81,9 @@ std::set<std::size_t> ResultStore::begin(const open::Sweep& sweep, const std::st
 
 bool ResultStore::commit(const std::string& sweepId, const open::Sweep& sweep, const RunRecord& rec) {
   std::string sql =
-      "INSERT OR IGNORE INTO runs(sweep_id, run, repetition, seed, frames, completed, reason, blocks_placed,"
-      " blocks_total, stuck_agents, failure, attempts, wall_seconds, unit, host, finished_at";
-  std::string marks = "?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?";
+      "INSERT OR IGNORE INTO runs(sweep_id, run, repetition, seed, frames, completed, reason,"
+      " stuck_agents, failure, attempts, wall_seconds, unit, host, finished_at";
+  std::string marks = "?,?,?,?,?,?,?,?,?,?,?,?,?,?";
   for (const open::SweepAxis& a : sweep.axes) {
     sql += ',';
     sql += quoteIdentifier(a.path);
@@ -94,8 +100,6 @@ bool ResultStore::commit(const std::string& sweepId, const open::Sweep& sweep, c
                           orNull(static_cast<std::int64_t>(rec.result.frames)),
                           static_cast<std::int64_t>(ran && rec.result.completed ? 1 : 0),
                           ran && !rec.result.reason.empty() ? Value{rec.result.reason} : Value{},
-                          orNull(static_cast<std::int64_t>(rec.result.blocksPlaced)),
-                          orNull(static_cast<std::int64_t>(rec.result.blocksTotal)),
                           orNull(static_cast<std::int64_t>(rec.result.stuckAgents)),
                           ran ? Value{} : Value{rec.failure},
                           static_cast<std::int64_t>(rec.attempts),
@@ -105,8 +109,31 @@ bool ResultStore::commit(const std::string& sweepId, const open::Sweep& sweep, c
                           nowUtc()};
   for (const std::string& v : r.values) p.push_back(typedValue(v));
   std::lock_guard<std::mutex> l(m_);
-  db_.query(sql, p);
-  return db_.changes() > 0;
+  // The run and its measures together, or neither.
+  db_.exec("BEGIN");
+  try {
+    db_.query(sql, p);
+    const bool fresh = db_.changes() > 0;
+    if (fresh && ran) {
+      const auto& groups = rec.result.groups;
+      for (std::size_t k = 0; k < rec.result.metrics.size(); ++k) {
+        const open::MetricResult& m = rec.result.metrics[k];
+        auto row = [&](const std::string& grp, const std::optional<double>& v) {
+          db_.query("INSERT OR IGNORE INTO metrics VALUES(?,?,?,?,?,?,?)",
+                    {sweepId, static_cast<std::int64_t>(r.index), grp, static_cast<std::int64_t>(k), m.name, m.unit,
+                     v ? Value{*v} : Value{}});
+        };
+        row("", m.value);
+        if (groups.size() > 1)
+          for (std::size_t g = 0; g < m.groups.size() && g < groups.size(); ++g) row(groups[g].name, m.groups[g]);
+      }
+    }
+    db_.exec("COMMIT");
+    return fresh;
+  } catch (...) {
+    db_.exec("ROLLBACK");
+    throw;
+  }
 }
 
 }  // namespace ves::results

@@ -211,8 +211,8 @@ void addCtlCommand(CLI::App& app, CliContext& ctx, int& result) {
         return kOk;
       }
       if (std::chrono::steady_clock::now() > deadline) {
-        std::cerr << "ves: not completed after " << a->timeout << " s (frame " << st.frame << ", " << st.blocksPlaced << "/"
-                  << st.blocksTotal << " blocks)\n";
+        std::cerr << "ves: not completed after " << a->timeout << " s (frame " << st.frame
+                  << (st.metrics.empty() ? "" : ", " + open::metricsText(st.metrics)) << ")\n";
         return kFailure;
       }
       std::this_thread::sleep_for(std::chrono::milliseconds(20));  // polling the world's state, not standing in for it

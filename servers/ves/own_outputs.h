@@ -1,7 +1,9 @@
 #pragma once
 // How `ves` knows its own output files, so re-running a command over them
 // replaces them while a user's file of the same name is refused.
+#include <fstream>
 #include <string>
+#include <string_view>
 
 #include "ves/open/output_target.h"
 #include "ves/render/image.h"
@@ -10,13 +12,19 @@
 namespace ves::cli {
 
 inline constexpr const char* kPlacementsHeader = "frame,agent,block,cell_x,cell_y";
-// heading: radians, counter-clockwise from +x (the body's yaw).
-inline constexpr const char* kTraceHeader = "frame,agent,x,y,mode,holding,heading";
-inline constexpr const char* kOldTraceHeader = "frame,agent,x,y,mode,holding";  // before the heading column
-
+// A trace's header: frame,agent,x,y,mode, the agent measures traced (the
+// world's chosen ones, or --trace-columns), heading (radians, counter-
+// clockwise from +x). A file whose first line is any such header (older
+// VES's included) is a trace VES wrote.
+inline constexpr const char* kTraceStart = "frame,agent,x,y,mode";
 inline open::OwnFileTest ownTrace() {
-  return [now = open::firstLineIs(kTraceHeader), old = open::firstLineIs(kOldTraceHeader)](const std::filesystem::path& p) {
-    return now(p) || old(p);
+  return [](const std::filesystem::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    std::string line;
+    if (!std::getline(in, line) || line.rfind(kTraceStart, 0) != 0) return false;
+    for (char c : line.substr(std::string_view(kTraceStart).size()))
+      if (!(c == ',' || c == '_' || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9'))) return false;
+    return true;
   };
 }
 

@@ -9,7 +9,7 @@ namespace ves::cli {
 namespace {
 
 void printText(const plugin::PluginInfo& p) {
-  std::cout << plugin::kindName(p.kind) << " " << p.label << " — " << p.doc << "\n";
+  std::cout << p.kindWord() << " " << p.label << " — " << p.doc << "\n";
   for (const plugin::ParamSpec& s : p.params) {
     std::cout << "    " << s.name << " (" << plugin::typeName(s.type) << ", default " << s.defaultValue;
     if (!s.unit.empty()) std::cout << " " << s.unit;
@@ -23,7 +23,7 @@ void printText(const plugin::PluginInfo& p) {
 open::Element asElement(const plugin::PluginInfo& p) {
   open::Element e;
   e.name = "plugin";
-  e.setAttribute("kind", std::string(plugin::kindName(p.kind)));
+  e.setAttribute("kind", p.kindWord());
   e.setAttribute("label", p.label);
   e.setAttribute("module", p.module);
   open::Element doc;

@@ -1,5 +1,6 @@
 #include "report_cells.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <stdexcept>
@@ -12,7 +13,17 @@ namespace ves::cli {
 using results::asDouble;
 using results::asText;
 
-SweepCells loadSweepCells(const std::string& dbPath, const std::string& sweep) {
+namespace {
+
+std::string listOf(const std::vector<std::string>& names) {
+  std::string out;
+  for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
+  return out.empty() ? "none" : out;
+}
+
+}  // namespace
+
+SweepCells loadSweepCells(const std::string& dbPath, const std::string& sweep, const MetricChoice& choice) {
   // Missing, not VES's, or damaged (SQLite's integrity check): named as such
   // instead of surfacing SQLite's words.
   results::checkResultsDatabase("", dbPath, results::DatabaseUse::read);
@@ -34,16 +45,49 @@ SweepCells loadSweepCells(const std::string& dbPath, const std::string& sweep) {
   if (axes.empty()) throw open::DocumentError(dbPath, "sweep " + name + " has no axes to tabulate");
   const std::string x = results::quoteIdentifier(axes[0]);
   const std::string y = axes.size() > 1 ? results::quoteIdentifier(axes[1]) : "0";
-  // Mean and standard deviation over completed runs; runs that hit the frame
-  // limit or failed are counted but not averaged.
-  auto rows = db.query("SELECT " + x + ", " + y +
-                           ", COUNT(*), SUM(completed), AVG(CASE WHEN completed=1 THEN frames END),"
-                           " SUM(CASE WHEN completed=1 THEN frames*1.0*frames END),"
-                           " SUM(CASE WHEN completed=1 THEN 1 ELSE 0 END)"
-                           " FROM runs WHERE sweep_id = ? GROUP BY 1, 2 ORDER BY 1, 2",
-                       {id});
-  if (rows.empty()) throw open::DocumentError(dbPath, "sweep " + name + " has no runs yet");
+  // Which measure: the one asked for, else the world's first; a database of
+  // a VES before measures has only frames to completion.
+  const bool measured = !db.query("SELECT name FROM sqlite_master WHERE type='table' AND name='metrics'").empty();
+  std::vector<std::string> metrics, groups;
+  if (measured) {
+    for (const auto& r : db.query("SELECT name FROM metrics WHERE sweep_id = ? GROUP BY name ORDER BY MIN(position)", {id}))
+      metrics.push_back(asText(r[0]));
+    for (const auto& r : db.query("SELECT DISTINCT grp FROM metrics WHERE sweep_id = ? AND grp != '' ORDER BY grp", {id}))
+      groups.push_back(asText(r[0]));
+  }
   SweepCells out;
+  if (!choice.name.empty() && metrics.empty())
+    throw open::DocumentError("--metric " + choice.name, "sweep " + name + " in " + dbPath +
+                                                             " has no measures recorded (made by a VES before measures); "
+                                                             "leave out --metric for its frames to completion");
+  if (!choice.name.empty() && std::find(metrics.begin(), metrics.end(), choice.name) == metrics.end())
+    throw open::DocumentError("--metric " + choice.name, "sweep " + name + " has no measure '" + choice.name + "'; it has: " + listOf(metrics));
+  if (!choice.group.empty() && std::find(groups.begin(), groups.end(), choice.group) == groups.end())
+    throw open::DocumentError("--group " + choice.group, "sweep " + name + " has no group '" + choice.group + "' with values of its own; it has: " + listOf(groups));
+  std::vector<std::vector<results::Value>> rows;
+  if (!metrics.empty()) {
+    out.metric = choice.name.empty() ? metrics.front() : choice.name;
+    out.group = choice.group;
+    const auto unit = db.query("SELECT unit FROM metrics WHERE sweep_id = ? AND name = ? LIMIT 1", {id, out.metric});
+    out.unit = unit.empty() ? "" : asText(unit[0][0]);
+    // Mean and standard deviation over the runs with a value (a time to
+    // completion has none for a run that did not complete).
+    rows = db.query("SELECT " + x + ", " + y +
+                        ", COUNT(*), COUNT(m.value), AVG(m.value), SUM(m.value*m.value), COUNT(m.value)"
+                        " FROM runs LEFT JOIN metrics m ON m.sweep_id = runs.sweep_id AND m.run = runs.run"
+                        " AND m.grp = ? AND m.name = ? WHERE runs.sweep_id = ? GROUP BY 1, 2 ORDER BY 1, 2",
+                    {out.group, out.metric, id});
+  } else {
+    // Mean and standard deviation over completed runs; runs that hit the frame
+    // limit or failed are counted but not averaged.
+    rows = db.query("SELECT " + x + ", " + y +
+                        ", COUNT(*), SUM(completed), AVG(CASE WHEN completed=1 THEN frames END),"
+                        " SUM(CASE WHEN completed=1 THEN frames*1.0*frames END),"
+                        " SUM(CASE WHEN completed=1 THEN 1 ELSE 0 END)"
+                        " FROM runs WHERE sweep_id = ? GROUP BY 1, 2 ORDER BY 1, 2",
+                    {id});
+  }
+  if (rows.empty()) throw open::DocumentError(dbPath, "sweep " + name + " has no runs yet");
   out.id = id;
   out.name = name;
   out.xName = axes[0];

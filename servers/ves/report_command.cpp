@@ -4,6 +4,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -35,6 +36,7 @@ using results::Value;
 struct ReportArgs {
   std::vector<std::string> dbs;
   std::string db, out = ".", sweep, sweepB, format = "png";
+  MetricChoice metric;
   bool plots = true;
 };
 
@@ -64,7 +66,15 @@ namespace {
 int report(const ReportArgs& a, CliContext& ctx) {
   ReportFolder::check(a.out);
   if (hasCategoryAxis(a.db, a.sweep)) return categoryReport({a.db, a.out, a.sweep, a.plots}, ctx);
-  const SweepCells loaded = loadSweepCells(a.db, a.sweep);
+  if (!a.metric.group.empty() && a.metric.name.empty()) throw open::DocumentError("--group", "needs --metric: which measure of the group");
+  const SweepCells loaded = loadSweepCells(a.db, a.sweep, a.metric);
+  // "time to completion (frames)", "blocks placed (blocks), group builders"
+  std::string words = loaded.metric;
+  std::replace(words.begin(), words.end(), '_', ' ');
+  const std::string measure = loaded.metric.empty() ? "frames to completion"
+                                                    : words + (loaded.unit.empty() ? "" : " (" + loaded.unit + ")") +
+                                                          (loaded.group.empty() ? "" : ", group " + loaded.group);
+  const std::string column = loaded.metric.empty() ? "frames" : loaded.metric;
   const std::vector<ReportCell>& cells = loaded.cells;
   const std::string &id = loaded.id, &name = loaded.name;
   // Written into a staging folder, then moved into --out: the tables first, so
@@ -75,7 +85,8 @@ int report(const ReportArgs& a, CliContext& ctx) {
   const std::string &xName = loaded.xName, &yName = loaded.yName;
   {
     std::ofstream csv(tmp / "table.csv");
-    csv << xName << ',' << (yName.empty() ? "(none)" : yName) << ",runs,completed,mean_frames,sd_frames\n";
+    csv << xName << ',' << (yName.empty() ? "(none)" : yName) << ",runs," << (loaded.metric.empty() ? "completed" : "with_value")
+        << ",mean_" << column << ",sd_" << column << '\n';
     for (const ReportCell& c : cells)
       csv << num(c.x, 12) << ',' << num(c.y, 12) << ',' << c.runs << ',' << c.completed << ','
           << (c.completed ? num(c.mean, 10) : "") << ',' << (c.completed ? num(c.sd, 10) : "") << '\n';
@@ -87,9 +98,10 @@ int report(const ReportArgs& a, CliContext& ctx) {
     std::map<std::pair<double, double>, const ReportCell*> at;
     for (const ReportCell& c : cells) at[{c.x, c.y}] = &c;
     std::ofstream md(tmp / "table.md");
-    md << "# " << name << ": mean frames to completion (standard deviation)\n\n"
-       << "Rows: " << xName << (yName.empty() ? "" : "; columns: " + yName) << ". Completed runs only; "
-       << "a cell with incomplete runs shows how many completed, e.g. [4/5].\n\n";
+    md << "# " << name << ": mean " << measure << " (standard deviation)\n\n"
+       << "Rows: " << xName << (yName.empty() ? "" : "; columns: " + yName) << ". "
+       << (loaded.metric.empty() ? "Completed runs only; a cell with incomplete runs shows how many completed, e.g. [4/5].\n\n"
+                                 : "Runs with a value only; a cell where some runs have none shows how many have one, e.g. [4/5].\n\n");
     writeMarkdownGrid(md, xName, yName, xs, ys, [&](double xv, double yv) -> std::optional<std::string> {
       auto it = at.find({xv, yv});
       if (it == at.end() || !it->second->completed) return std::nullopt;
@@ -117,7 +129,11 @@ int report(const ReportArgs& a, CliContext& ctx) {
   }
   if (a.plots) {
     const ReportLabels labels = reportLabels(xName, yName, loaded.document, ctx.reader(), ctx.registry());
-    if (runAnalysisScript("plots.py", tmp, {labels.x, labels.y, labels.time, a.format}) != 0) {
+    // A measure in frames says how long one is.
+    std::string valueLabel = loaded.metric.empty() ? labels.time : measure;
+    if (!loaded.metric.empty() && loaded.unit == "frames")
+      valueLabel.replace(valueLabel.find("(frames)"), 8, "(frames; " + labels.frames + ")");
+    if (runAnalysisScript("plots.py", tmp, {labels.x, labels.y, valueLabel, a.format}) != 0) {
       std::cout << listing() << written << "\n";
       throw std::runtime_error("the plotting script failed, so there are no plots (" + pythonInterpreter() +
                                ", needs python3-matplotlib); the tables are written");
@@ -146,6 +162,9 @@ void addReportCommand(CLI::App& app, CliContext& ctx, int& result) {
   cmd->add_option("--sweep", a->sweep, "sweep id or name (default: the latest in the database; with two, of A)");
   cmd->add_option("--sweep-b", a->sweepB, "with two databases: sweep id or name of B (default: the latest)");
   cmd->add_flag("!--no-plots", a->plots, "write only the CSV and Markdown tables");
+  cmd->add_option("--metric", a->metric.name,
+                  "the measure to tabulate, plot and fit, one the sweep's world or controllers declared (default: the world's first)");
+  cmd->add_option("--group", a->metric.group, "with --metric: that group's value instead of the run's");
   cmd->add_option("--format", a->format, "the figures' format: png (default), svg or pdf")
       ->check(CLI::IsMember({"png", "svg", "pdf"}));
   cmd->callback([&result, &ctx, a] {

@@ -17,9 +17,8 @@ std::string unitOf(const std::string& path, const open::Element* scenario, const
     const open::Element* e = open::findElement(*scenario, p);
     if (!e) return "";
     const std::string* plugin = e->attribute("plugin");
-    const auto kind = plugin::kindFromName(e->name);
-    if (!plugin || !kind) return "";
-    if (const plugin::PluginInfo* info = registry.find(*kind, *plugin))
+    if (!plugin) return "";
+    if (const plugin::PluginInfo* info = registry.forElement(e->name, *plugin))
       for (const plugin::ParamSpec& s : info->params)
         if (s.name == p.attribute) return s.unit;
   } catch (const std::exception&) {
@@ -78,7 +77,8 @@ ReportLabels reportLabels(const std::string& xPath, const std::string& yPath, co
       if (const std::string* t = run->attribute("timestep")) step = open::toDouble(*t).value_or(step);
   char hz[32];
   std::snprintf(hz, sizeof hz, "%g", std::round(1.0 / step * 100) / 100);
-  return {label(xPath), label(yPath), std::string("time to completion (frames; ") + hz + " frames = 1 s)"};
+  return {label(xPath), label(yPath), std::string("time to completion (frames; ") + hz + " frames = 1 s)",
+          std::string(hz) + " frames = 1 s"};
 }
 
 }  // namespace ves::cli

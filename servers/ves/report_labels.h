@@ -11,7 +11,8 @@ namespace ves::cli {
 
 struct ReportLabels {
   std::string x, y;  // the two axes (y empty for a one-axis sweep)
-  std::string time;  // "time to completion (frames; s at 60 Hz)"
+  std::string time;  // "time to completion (frames; 60 frames = 1 s)"
+  std::string frames;  // "60 frames = 1 s": how long a frame is, for measures in frames
 };
 
 // sweepDocument: the <sweep> text stored with the results (may be empty, as in

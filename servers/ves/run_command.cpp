@@ -2,6 +2,9 @@
 #include <iomanip>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <cmath>
+#include "ves/plugin/measure.h"
+#include <algorithm>
 #include <optional>
 #include <sstream>
 #include <cstdio>
@@ -34,6 +37,7 @@ struct RunArgs {
   std::string restore, checkpointDir;
   std::uint64_t checkpointEvery = 0;
   std::uint64_t traceEvery = 1;
+  std::optional<std::string> traceColumns;  // agent measures, comma-separated; default: the world's
   // rendering
   std::string snapshot, framesDir, record;
   // Given on the command line, these override the scenario's <render>.
@@ -47,6 +51,31 @@ struct RunArgs {
   bool rendering() const { return !snapshot.empty() || !framesDir.empty() || !record.empty(); }
 };
 
+// The agent measures a trace has a column for: those asked for (each one an
+// agent measure of this run), else those the world and controllers chose.
+std::vector<std::string> traceColumns(const plugin::Simulation& sim, const std::optional<std::string>& asked) {
+  std::vector<std::string> names, chosen;
+  for (const plugin::MetricSpec& m : plugin::metricSpecs(sim))
+    if (m.scope == plugin::MetricSpec::Scope::agent) {
+      names.push_back(m.name);
+      if (m.trace) chosen.push_back(m.name);
+    }
+  if (!asked) return chosen;
+  std::vector<std::string> out;
+  std::stringstream in(*asked);
+  for (std::string c; std::getline(in, c, ',');) {
+    if (c.empty()) continue;
+    if (std::find(names.begin(), names.end(), c) == names.end()) {
+      std::string list;
+      for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;
+      throw open::DocumentError("--trace-columns " + *asked,
+                                "'" + c + "' is not an agent measure of this run (it has: " + (list.empty() ? "none" : list) + ")");
+    }
+    out.push_back(c);
+  }
+  return out;
+}
+
 // The scenario's <render> defaults, then the command line's options.
 render::RenderSettings renderOptions(const RunArgs& a, const open::Scenario& scenario) {
   render::RenderSettings r = render::renderSettings(scenario);
@@ -56,7 +85,7 @@ render::RenderSettings renderOptions(const RunArgs& a, const open::Scenario& sce
     if (a.overlay) {
       render::RenderOptions fresh;
       fresh.parseOverlays(*a.overlay);  // the command line's list replaces the scenario's
-      o.dataline = fresh.dataline, o.ids = fresh.ids, o.legend = fresh.legend;
+      o.worldOverlays = fresh.worldOverlays, o.ids = fresh.ids, o.legend = fresh.legend;
       o.rays = fresh.rays, o.forces = fresh.forces, o.trail = fresh.trail;
     }
     if (a.msaa) o.setMsaa(*a.msaa);
@@ -166,6 +195,11 @@ int run(CliContext& ctx, const RunArgs& a) {
     if (std::string why = plugin::checkpointProblem(sim); !why.empty()) throw open::DocumentError("--checkpoint-every", why);
     checkpoints.emplace(a.checkpointDir);
   }
+  if (look) try {
+      look->checkWorldOverlays(sim.worldPlugin(), scenario.world.plugin);
+    } catch (const std::invalid_argument& e) {
+      throw open::DocumentError("--overlay " + a.overlay.value_or("(the scenario's)"), e.what());
+    }
   if (look && look->camera.kind == render::CameraSpec::Kind::follow &&
       look->camera.agent >= static_cast<int>(sim.agents().size()))
     throw open::DocumentError("--camera " + a.camera.value_or("(the scenario's)"), "there are only " + std::to_string(sim.agents().size()) + " agents");
@@ -198,13 +232,26 @@ int run(CliContext& ctx, const RunArgs& a) {
   plugin::RunOptions opt;
   opt.framesMax = scenario.run.framesMax;
   if (trace) {
-    trace->stream() << kTraceHeader << '\n' << std::setprecision(9);
-    opt.afterFrame = [&trace, every = a.traceEvery](const plugin::Simulation& s) {
+    const std::vector<std::string> columns = traceColumns(sim, a.traceColumns);
+    trace->stream() << kTraceStart;
+    for (const std::string& c : columns) trace->stream() << ',' << c;
+    trace->stream() << ",heading\n" << std::setprecision(9);
+    opt.afterFrame = [&trace, every = a.traceEvery, columns](const plugin::Simulation& s) {
       if (s.frame() % every) return;
+      std::vector<const open::MetricResult*> values;
+      const std::vector<open::MetricResult> measured = columns.empty() ? std::vector<open::MetricResult>{} : plugin::measure(s);
+      for (const std::string& c : columns)
+        for (const open::MetricResult& m : measured)
+          if (m.name == c) values.push_back(&m);
       for (const plugin::Agent& ag : s.agents()) {
         core::Vec2 p = ag.position(s.world());
-        trace->stream() << s.frame() << ',' << ag.index() << ',' << p.x << ',' << p.y << ',' << ag.mode << ','
-                        << (s.worldPlugin().agentHolding(ag.index()) ? 1 : 0) << ',' << ag.heading(s.world()) << '\n';
+        trace->stream() << s.frame() << ',' << ag.index() << ',' << p.x << ',' << p.y << ',' << ag.mode;
+        for (const open::MetricResult* m : values) {
+          trace->stream() << ',';
+          const auto& v = m->agents[static_cast<std::size_t>(ag.index())];
+          if (v) trace->stream() << *v;
+        }
+        trace->stream() << ',' << ag.heading(s.world()) << '\n';
       }
     };
   }
@@ -260,27 +307,55 @@ int run(CliContext& ctx, const RunArgs& a) {
   if (trace) trace->commit();
 
   const double fps = r.wallSeconds > 0 ? static_cast<double>(r.frames) / r.wallSeconds : 0;
+  const std::string progress = sim.worldPlugin().progressText();
   if (a.json) {
     nlohmann::json j;
     j["scenario"] = r.scenario;
     j["seed"] = r.seed;
     j["frames"] = r.frames;
     j["completed"] = r.completed;
-    j["blocks_placed"] = r.blocksPlaced;
-    j["blocks_total"] = r.blocksTotal;
     j["agents"] = sim.agents().size();
-    j["blocks_per_agent"] = r.blocksPerAgent;
+    // Each declared measure under "metrics" (and, where no other key has its
+    // name, at the top level too); agent measures also by group and by agent.
+    nlohmann::json metrics = nlohmann::json::object(), perAgent = nlohmann::json::object();
+    auto value = [](const std::optional<double>& v) {
+      if (!v) return nlohmann::json(nullptr);
+      // A count reads as one: 24, not 24.0.
+      if (std::floor(*v) == *v && std::fabs(*v) < 9e15) return nlohmann::json(static_cast<std::int64_t>(*v));
+      return nlohmann::json(*v);
+    };
+    for (const open::MetricResult& m : r.metrics) {
+      metrics[m.name] = value(m.value);
+
+      if (!m.agents.empty()) {
+        nlohmann::json list = nlohmann::json::array();
+        for (const auto& v : m.agents) list.push_back(value(v));
+        perAgent[m.name] = list;
+      }
+    }
+    nlohmann::json groups = nlohmann::json::array();
+    for (std::size_t g = 0; g < r.groups.size(); ++g) {
+      nlohmann::json gm = nlohmann::json::object();
+      for (const open::MetricResult& m : r.metrics)
+        if (g < m.groups.size()) gm[m.name] = value(m.groups[g]);
+      groups.push_back({{"name", r.groups[g].name}, {"agents", r.groups[g].agents}, {"metrics", gm}});
+    }
+    j["groups"] = groups;
+    j["metrics"] = metrics;
+    j["metrics_per_agent"] = perAgent;
     j["stuck_agents"] = r.stuckAgents;
     j["wall_seconds"] = r.wallSeconds;
     j["frames_per_second"] = fps;
     j["simulated_seconds"] = static_cast<double>(r.frames) * scenario.run.timestep;
     if (!r.completed) j["reason"] = r.reason;
+    for (const open::MetricResult& m : r.metrics)
+      if (!j.contains(m.name)) j[m.name] = value(m.value);
     std::cout << j.dump() << "\n";
   } else {
     std::cout << r.scenario << " seed " << r.seed << ": " << (r.completed ? "completed" : "not completed") << " in "
               << r.frames << " frames (" << std::fixed << std::setprecision(1)
-              << static_cast<double>(r.frames) * scenario.run.timestep << " s simulated), " << r.blocksPlaced << "/"
-              << r.blocksTotal << " blocks by " << sim.agents().size() << " agents; " << std::setprecision(3)
+              << static_cast<double>(r.frames) * scenario.run.timestep << " s simulated), "
+              << (progress.empty() ? "" : progress + " by ") << sim.agents().size() << " agents; " << std::setprecision(3)
               << r.wallSeconds << " s wall, " << std::setprecision(0) << fps << " frames/s\n";
     if (!r.completed)
       std::cout << "reason: " << r.reason << (a.requireComplete ? " (--require-complete: exit 1)" : "") << "\n";
@@ -305,8 +380,10 @@ void addRunCommand(CLI::App& app, CliContext& ctx, int& result) {
   cmd->add_flag("--json", a->json, "print one JSON object");
   cmd->add_flag("--require-complete", a->requireComplete, "exit 1 when the run ends without completing (default: exit 0 once the run has ended)");
   cmd->add_option("--placements", a->placements, "write frame,agent,block,cell_x,cell_y CSV");
-  cmd->add_option("--trace", a->trace, "write per-frame agent positions, modes and headings (CSV: frame,agent,x,y,mode,holding,heading; heading in rad from +x)");
+  cmd->add_option("--trace", a->trace, "write per-frame agent positions, modes, measures and headings (CSV: frame,agent,x,y,mode,MEASURES...,heading; heading in rad from +x)");
   cmd->add_option("--trace-every", a->traceEvery, "trace every K frames")->check(wholeAtLeast(1));
+  cmd->add_option("--trace-columns", a->traceColumns,
+                  "agent measures to trace, comma-separated (default: the world's, e.g. holding; '' for none)");
   cmd->add_option("--checkpoint-every", a->checkpointEvery, "write a checkpoint every N frames (with --checkpoint)")->check(wholeAtLeast(1));
   cmd->add_option("--checkpoint", a->checkpointDir, "folder for checkpoint-FRAME.xml files (new, or holding only checkpoints)");
   cmd->add_option("--restore", a->restore, "start from this checkpoint instead of frame 0; alone it continues the saved run, with a scenario its values must match");
@@ -318,7 +395,7 @@ void addRunCommand(CLI::App& app, CliContext& ctx, int& result) {
   cmd->add_option("--fps", a->fps, "frame rate of the video")->check(wholeBetween(1, 240));
   cmd->add_option("--camera", a->camera, "top | perspective[:az=DEG,el=DEG,dist=LEN] | follow[:AGENT] (default: the scenario's <render>, else top)");
   cmd->add_option("--size", a->size, "image size WxH (default 640x480)");
-  cmd->add_option("--overlay", a->overlay, "comma list: dataline, ids, legend, rays[:AGENT], forces[:AGENT], trails[:K]");
+  cmd->add_option("--overlay", a->overlay, "comma list: ids, legend, rays[:AGENT], forces[:AGENT], trails[:K], and the world's own (construction: dataline)");
   cmd->add_option("--msaa", a->msaa, "anti-aliasing samples per pixel: 0, 2, 4 (default) or 8");
   cmd->add_option("--shadows", a->shadows, "on (default) | off: shadows in the 3-D views");
   cmd->add_flag("--legend", a->legend, "draw the legend of behaviour modes and block states");

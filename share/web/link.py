@@ -1,10 +1,11 @@
 """The web server's one link to a session's conductor. CORBA calls block, so
 each runs in a worker thread (the ves module lets go of the GIL meanwhile);
-one watcher polls the world's state for every browser at once, and one
-thread reads the session's events: attach events make the blocks-vs-frames
-history (exact frames, where polling would see a fast world in steps), and
-loaded, reset and set say a new world began, so no browser,
-fast or slow, adds load per frame beyond the pictures it asks for."""
+one watcher polls the world's state for every browser at once and keeps the
+history of the measure the plot shows (the world's first that has a value
+when the world begins: blocks placed in the construction world, mean
+displacement in the diffusion world), and one thread reads the session's
+events: loaded, reset and set say a new world began. So no browser, fast or
+slow, adds load per frame beyond the pictures it asks for."""
 import asyncio
 import threading
 import time
@@ -19,7 +20,8 @@ class SessionLink:
         self.address = address
         self.conductor = ves.connect(address)  # raises ves.Error if nobody answers
         self.status = {}
-        self.history = []        # (frame, blocks placed), a point each time the count changes
+        self.history = []        # (frame, value of the plotted measure), a point each time it changes
+        self.metric = None       # the measure plotted in this world
         self.epoch = 0           # counts new worlds: a browser's history starts again when it changes
         self.parameters_epoch = 0  # the world the parameter list was read from
         self.parameters = {}     # path -> the conductor's description
@@ -66,25 +68,24 @@ class SessionLink:
                 continue
             if e is None:
                 continue
-            if e["kind"] == "attach":
-                self.loop.call_soon_threadsafe(self._attached, int(e["frame"]))
-            elif e["kind"] in ("loaded", "reset", "set"):
+            if e["kind"] in ("loaded", "reset", "set"):
                 self.loop.call_soon_threadsafe(self._new_world)
 
     def _new_world(self):
-        self.history, self.epoch = [(0, 0)], self.epoch + 1
-
-    def _attached(self, frame):
-        if self.history and frame < self.history[-1][0]:
-            self.history, self.epoch = [(0, 0)], self.epoch + 1  # an attach from a new world before the poll saw it
-        placed = (self.history[-1][1] if self.history else 0) + 1
-        self.history.append((frame, placed))
+        self.history, self.metric, self.epoch = [], None, self.epoch + 1
 
     def _record(self, s):
-        frame, placed = int(s["frame"]), int(s["blocks_placed"])
-        if not self.history or frame < self.status.get("frame", 0) or (placed == 0 and self.history[-1][1] > 0):
-            self.history, self.epoch = [(0, placed)], self.epoch + 1  # a new world (load, reset, set)
-        self.status = {"frame": frame, "blocks_placed": placed, "blocks_total": int(s["blocks_total"]),
+        frame = int(s["frame"])
+        if self.status and frame < self.status.get("frame", 0):
+            self._new_world()  # a load, reset or set the event reader has not told yet
+        metrics = s.get("metrics", {})
+        if self.metric not in metrics:
+            self.metric = next((name for name, v in metrics.items() if v is not None), None)
+        value = metrics.get(self.metric)
+        if value is not None and (not self.history or self.history[-1][1] != value):
+            self.history.append((frame, value))
+        self.status = {"frame": frame, "progress": s.get("progress", ""), "metric": self.metric or "",
+                       "metric_max": max([v for _, v in self.history] + [1]),
                        "running": bool(s["running"]), "completed": bool(s["completed"]),
                        "agents": len(s.get("agents", [])), "scenario": s.get("scenario", ""),
                        "time": time.time()}

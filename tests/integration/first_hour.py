@@ -189,7 +189,17 @@ checks.check(film.returncode == 0 and film.stdout.strip() == "after", f"a short 
 # 13. The trace has each robot's heading.
 r = ves("run", os.path.join(src, "xml/scenarios/diffusion-100.xml"), "--frames-max", "40", "--trace", "t.csv")
 rows = [l.split(",") for l in open(os.path.join(tmp, "t.csv")).read().splitlines()] if r.returncode == 0 else [[]]
-checks.check(rows[0] == ["frame", "agent", "x", "y", "mode", "holding", "heading"], f"--trace names its columns, heading last: {rows[0]}")
+checks.check(rows[0] == ["frame", "agent", "x", "y", "mode", "turning", "heading"],
+             f"--trace names its columns (the diffusion controller's measure 'turning' among them), heading last: {rows[0]}")
+turning = {row[5] for row in rows[1:]}
+checks.check(turning == {"0", "1"}, f"and each robot's value of it: {turning}")
+r = ves("run", os.path.join(src, "xml/scenarios/diffusion-100.xml"), "--frames-max", "40", "--trace", "t2.csv", "--trace-columns", "mean_displacement")
+rows = [l.split(",") for l in open(os.path.join(tmp, "t2.csv")).read().splitlines()] if r.returncode == 0 else [[]]
+checks.check(rows[0] == ["frame", "agent", "x", "y", "mode", "mean_displacement", "heading"] and float(rows[-1][5]) > 0,
+             f"--trace-columns picks the agent measures traced: {rows[0]} {rows[-1]}")
+r = ves("run", os.path.join(src, "xml/scenarios/diffusion-100.xml"), "--trace", "t3.csv", "--trace-columns", "food")
+checks.check(r.returncode == 2 and "'food' is not an agent measure of this run (it has: mean_displacement, turning)" in r.stderr
+             and not os.path.exists(os.path.join(tmp, "t3.csv")), f"an unknown trace column is refused before the run: {r.stderr.strip()}")
 turned = {}
 for row in rows[1:]:
     turned.setdefault(row[1], set()).add(row[6])

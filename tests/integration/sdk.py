@@ -132,6 +132,9 @@ checks.check(len(results) == 2, f"the guide's two runs printed JSON: {r.stdout[-
 if len(results) == 2:
     checks.check(results[0]["completed"], f"the guide's sensor scenario completes: {results[0]}")
     checks.check(results[1]["frames"] == 600 and results[1]["agents"] == 25, f"the guide's controller runs to its limit: {results[1]}")
+    shy = results[1].get("metrics", {}).get("shy")
+    checks.check(shy is not None and 0 <= shy <= 1 and "mean_displacement" in results[1]["metrics"],
+                 f"the guide's controller's measure reaches --json beside the world's: {results[1].get('metrics')}")
 trace = os.path.join(folder, "shy", "shy-trace.csv")
 modes = {line.split(",")[4] for line in open(trace).read().splitlines()[1:]} if os.path.exists(trace) else set()
 checks.check(modes == {"cruise", "shy"}, f"the guide's controller cruises and turns away: {modes}")

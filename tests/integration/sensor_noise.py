@@ -1,5 +1,6 @@
-"""Noise on the reading sensors (`noise`: a Gaussian standard deviation in the
-reading's unit, 0 by default): noise 0 leaves a run byte for byte as it was;
+"""Noise on the reading sensors and the motion actuators (`noise`: a Gaussian
+standard deviation in the reading's or command's unit, 0 by default): noise 0
+leaves a run byte for byte as it was;
 noise changes courses; the same seed gives the same bytes on 1 and 2 threads;
 a checkpointed noisy run continues exactly; a negative noise is refused."""
 import filecmp
@@ -51,6 +52,45 @@ r = run(a.ves, "run", diffusion, "--frames-max", "200", "--threads", "1", "--tra
 checks.check(os.path.exists(base) and open(base).read() == traces[("0", "1")], "proximity noise 0 is the plain run")
 checks.check(traces[("0.05", "1")] != traces[("0", "1")], "proximity noise changes the robots' courses")
 checks.check(traces[("0.05", "1")] == traces[("0.05", "2")] and traces[("0.05", "1")], "and is the same on 1 and 2 threads")
+
+# The devices the worlds give their agents, declared to set their noise: the
+# thesis agents' positioning sensor and holonomic drive.
+with open(thesis) as f:
+    text = f.read()
+
+
+def declared(name, position, drive):
+    devices = (f'<sensor label="position" plugin="positioning" noise="{position}"/>'
+               f'<actuator label="drive" plugin="holonomic" noise="{drive}"/></agents>')
+    path = out(name)
+    with open(path, "w") as f:
+        f.write(text.replace("</agents>", devices, 1))
+    return path
+
+
+for name, position, drive in (("devices-0", "0", "0"), ("position", "0.05", "0"), ("drive", "0", "0.2")):
+    runs = {}
+    for threads in ("1", "2"):
+        r = run(a.ves, "run", declared(name + ".xml", position, drive), "--threads", threads, "--placements", out(f"{name}-{threads}.csv"))
+        checks.check(r.returncode == 0, f"{name}, {threads} threads: {r.stderr.strip()[-300:]}")
+        runs[threads] = open(out(f"{name}-{threads}.csv")).read() if os.path.exists(out(f"{name}-{threads}.csv")) else ""
+    if name == "devices-0":
+        checks.check(runs["1"] == plain and runs["2"] == plain, "positioning and drive declared with noise 0: the same placements byte for byte")
+    else:
+        checks.check(runs["1"] and runs["1"] != plain, f"noise on the {name}: the run changes")
+        checks.check(runs["1"] == runs["2"], f"noise on the {name}: the same bytes on 1 and 2 threads")
+
+# The diffusion robots' wheels.
+wheels = {}
+for sigma, threads in (("0", "1"), ("0.005", "1"), ("0.005", "2")):
+    name = f"wheels-{sigma}-{threads}.csv"
+    r = run(a.ves, "run", diffusion, "--frames-max", "200", "--threads", threads, "--set", f"agents.actuator[wheels].noise={sigma}",
+            "--trace", out(name), "--trace-every", "20")
+    checks.check(r.returncode == 0, f"wheels, noise {sigma}, {threads} threads: {r.stderr[-300:]}")
+    wheels[(sigma, threads)] = open(out(name)).read() if os.path.exists(out(name)) else ""
+checks.check(wheels[("0", "1")] == traces[("0", "1")], "wheel noise 0 is the plain run")
+checks.check(wheels[("0.005", "1")] != wheels[("0", "1")], "wheel noise changes the robots' courses")
+checks.check(wheels[("0.005", "1")] == wheels[("0.005", "2")] and wheels[("0.005", "1")], "and is the same on 1 and 2 threads")
 
 # A noisy run checkpointed and restored goes on exactly as the uninterrupted one.
 ck = out("ck")

@@ -33,7 +33,7 @@ with concurrent.futures.ThreadPoolExecutor(max_workers=os.cpu_count() or 2) as p
             continue
         j = json.loads(r.stdout)
         checks.check(j["completed"] and j["blocks_placed"] == 24, f"{tag}: completed")
-        checks.check(j["agents"] == agents and sum(j["blocks_per_agent"]) == 24, f"{tag}: per-agent counts")
+        checks.check(j["agents"] == agents and sum(j["metrics_per_agent"]["blocks_placed"]) == 24, f"{tag}: per-agent counts")
         placements = read_placements(out)
         checks.check(len(placements) == 24 and placements[-1][0] == j["frames"], f"{tag}: last placement is the run's end")
         filled, problems = check_build_order(shape, placements)

@@ -33,7 +33,7 @@ std::unique_ptr<construction::Structure> structurePlugin(const std::string& labe
     plugin::Loader(plugin::Loader::defaultDirectories()).loadAll(r);
     return r;
   }();
-  const plugin::PluginInfo* info = reg.find(plugin::Kind::structure, label);
+  const plugin::PluginInfo* info = reg.findPart("structure", label);
   open::PluginUse use;
   use.element = "structure";
   use.plugin = label;

@@ -48,11 +48,11 @@ const char* kMinimal = R"(<scenario name="s">
 TEST(Scenario, RoundTripsThroughXml) {
   Scenario s = loadScenario(reader(), scenarioPath());
   EXPECT_EQ(s.name, "thesis-testcase");
-  EXPECT_EQ(s.agents.count, 24);
-  ASSERT_EQ(s.agents.sensors.size(), 5u);
+  EXPECT_EQ(s.groups[0].count, 24);
+  ASSERT_EQ(s.groups[0].sensors.size(), 5u);
   Scenario back = Scenario::fromElement(reader().readString(toXml(s.toElement()), "round-trip"));
   EXPECT_EQ(s, back);
-  back.agents.count = 3;
+  back.groups[0].count = 3;
   EXPECT_FALSE(s == back);
 }
 
@@ -65,12 +65,12 @@ TEST(Scenario, VariationsAndBroadphaseRoundTrip) {
   Scenario s = Scenario::fromElement(reader().readString(text, "vary.xml"));
   EXPECT_EQ(s.run.broadphase, "dynamic-tree");
   EXPECT_EQ(s.run.physicsRegions, 4);
-  ASSERT_EQ(s.agents.variations.size(), 2u);
-  EXPECT_EQ(s.agents.variations[0].element, "sensor");
-  EXPECT_EQ(s.agents.variations[0].label, "block");
-  EXPECT_EQ(s.agents.variations[0].parameter, "range");
-  EXPECT_EQ(s.agents.variations[1].element, "controller");
-  EXPECT_EQ(s.agents.variations[1].last, 0);  // last defaults to first
+  ASSERT_EQ(s.groups[0].variations.size(), 2u);
+  EXPECT_EQ(s.groups[0].variations[0].element, "sensor");
+  EXPECT_EQ(s.groups[0].variations[0].label, "block");
+  EXPECT_EQ(s.groups[0].variations[0].parameter, "range");
+  EXPECT_EQ(s.groups[0].variations[1].element, "controller");
+  EXPECT_EQ(s.groups[0].variations[1].last, 0);  // last defaults to first
   Scenario back = Scenario::fromElement(reader().readString(toXml(s.toElement()), "round-trip"));
   EXPECT_EQ(s, back);
   EXPECT_EQ(back.run.physicsRegions, 4);
@@ -98,11 +98,11 @@ TEST(Sweep, LegacyRangeGivesOlderAgentsTheKeptRange) {
     const Scenario p = Scenario::fromElement(plain.runScenario(r));
     if (r.values[0] == "3" && r.values[1] == "10") {
       ++varied;
-      ASSERT_EQ(s.agents.variations.size(), 1u);
-      EXPECT_EQ(s.agents.variations[0].first, 0);
-      EXPECT_EQ(s.agents.variations[0].last, 1);
-      EXPECT_EQ(s.agents.variations[0].label, "block");
-      EXPECT_EQ(s.agents.variations[0].value, "70");
+      ASSERT_EQ(s.groups[0].variations.size(), 1u);
+      EXPECT_EQ(s.groups[0].variations[0].first, 0);
+      EXPECT_EQ(s.groups[0].variations[0].last, 1);
+      EXPECT_EQ(s.groups[0].variations[0].label, "block");
+      EXPECT_EQ(s.groups[0].variations[0].value, "70");
     } else {
       EXPECT_EQ(s, p) << r.values[0] << " agents, range " << r.values[1];
     }
@@ -121,9 +121,9 @@ TEST(Sweep, LegacyRangeGivesOlderAgentsTheKeptRange) {
 
 TEST(Scenario, SetPathsChangeAttributes) {
   Scenario s = loadScenario(reader(), scenarioPath(), {"agents.count=7", "agents.sensor[block].range=12.5", "run.seed=9"});
-  EXPECT_EQ(s.agents.count, 7);
+  EXPECT_EQ(s.groups[0].count, 7);
   EXPECT_EQ(s.run.seed, 9u);
-  EXPECT_EQ(*s.agents.sensors[1].parameter("range"), "12.5");
+  EXPECT_EQ(*s.groups[0].sensors[1].parameter("range"), "12.5");
 }
 
 TEST(Scenario, UnknownSetPathNamesWhatIsThere) {
@@ -169,9 +169,10 @@ TEST(State, RoundTrips) {
   s.scenario = "x";
   s.frame = 1234;
   s.running = true;
-  s.blocksPlaced = 3;
-  s.blocksTotal = 24;
-  s.agents.push_back({0, 1.5, -2.25, "build", true, 2});
+  s.progress = "3 of 24 blocks placed";
+  s.groups = {{"builders", 2}, {"wanderers", 1}};
+  s.metrics = {{"blocks_placed", "blocks", 3, {2, 1}, {2, std::nullopt, 1}}, {"time_to_completion", "frames", std::nullopt, {}, {}}};
+  s.agents.push_back({0, 1, 1.5, -2.25, "build"});
   State back = State::fromElement(reader().readString(toXml(s.toElement()), "state", "state"));
   EXPECT_EQ(s, back);
 }
@@ -184,7 +185,8 @@ TEST(Result, RoundTrips) {
   r.completed = false;
   r.reason = "frame limit";
   r.wallSeconds = 0.375;
-  r.blocksPerAgent = {1, 0, 3};
+  r.groups = {{"", 3}};
+  r.metrics = {{"blocks_placed", "blocks", 4, {4}, {1, 0, 3}}, {"share", "", 0.125, {}, {}}};
   Result back = Result::fromElement(reader().readString(toXml(r.toElement()), "result", "result"));
   EXPECT_EQ(r, back);
 }

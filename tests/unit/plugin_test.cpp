@@ -10,6 +10,7 @@
 #include "ves/open/scenario_loader.h"
 #include "ves/open/parameter_path.h"
 #include "ves/open/xml_writer.h"
+#include "scenario_worlds.h"
 #include "ves/plugin/checkpoint.h"
 #include "ves/plugin/loader.h"
 #include "ves/plugin/parameter_catalogue.h"
@@ -57,7 +58,7 @@ TEST(Loader, FindsEveryBuiltInPlugin) {
            {plugin::Kind::sensor, "colour-detector"},
            {plugin::Kind::sensor, "hold"},
            {plugin::Kind::sensor, "perimeter"},
-           {plugin::Kind::structure, "communicating-blocks"},
+           {plugin::Kind::part, "communicating-blocks"},
            {plugin::Kind::avoidance, "vff"},
            {plugin::Kind::controller, "builder"}}) {
     const plugin::PluginInfo* p = registry().find(kind, label);
@@ -155,15 +156,16 @@ TEST(Params, DefaultsTypesAndLimits) {
 TEST(Simulation, BuildsTheThesisCase) {
   plugin::Simulation sim(thesis({"agents.count=3"}), registry());
   EXPECT_EQ(sim.agents().size(), 3u);
-  EXPECT_EQ(sim.worldPlugin().total(), 24);
-  EXPECT_EQ(sim.worldPlugin().progress(), 0);
+  EXPECT_EQ(tests::metricNow(sim, "blocks_total"), 24);
+  EXPECT_EQ(tests::metricNow(sim, "blocks_placed"), 0);
+  EXPECT_EQ(tests::metricNow(sim, "time_to_completion"), -1) << "no value before completion";
   for (int i = 0; i < 10; ++i) sim.step();
   EXPECT_EQ(sim.state().frame, 10u);
 }
 
 TEST(Simulation, ControllerMissingASensorIsAClearError) {
   open::Scenario s = thesis();
-  s.agents.sensors.erase(s.agents.sensors.begin() + 4);  // perimeter
+  s.groups[0].sensors.erase(s.groups[0].sensors.begin() + 4);  // perimeter
   try {
     plugin::Simulation sim(s, registry());
     FAIL();
@@ -245,7 +247,7 @@ TEST(PhysicsCheckpoint, ReloadedWorldStepsOnBitForBit) {
     for (core::EntityId id = 0; id < ea.size(); ++id)
       differ += ea[id].box.x != eb[id].box.x || ea[id].box.y != eb[id].box.y || ea[id].box.yaw != eb[id].box.yaw;
     EXPECT_EQ(differ, 0) << "from frame " << frame;
-    EXPECT_EQ(a.worldPlugin().progress(), b.worldPlugin().progress());
+    EXPECT_EQ(tests::metricNow(a, "blocks_placed"), tests::metricNow(b, "blocks_placed"));
   }
 }
 

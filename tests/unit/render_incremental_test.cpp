@@ -41,7 +41,7 @@ double compare(const Case& c, int frames, int stepsBetween, double* shadowShare 
   whole.incremental = false;
   render::Renderer inc(o), full(whole);
   double share = 0, shadow = 0;
-  const std::size_t placedBefore = sim->worldPlugin().progress();
+  const double placedBefore = tests::metricNow(*sim, "blocks_placed");
   for (int f = 0; f < frames; ++f) {
     for (int s = 0; s < stepsBetween && !sim->completed(); ++s) sim->step();
     const render::Image& a = inc.render(*sim);
@@ -59,7 +59,7 @@ double compare(const Case& c, int frames, int stepsBetween, double* shadowShare 
       return 1;
     }
   }
-  EXPECT_GT(sim->worldPlugin().progress(), placedBefore) << c.name << ": no block attached while compared";
+  EXPECT_GT(tests::metricNow(*sim, "blocks_placed"), placedBefore) << c.name << ": no block attached while compared";
   if (shadowShare) *shadowShare = shadow / (frames - 1);
   return share / (frames - 1);
 }

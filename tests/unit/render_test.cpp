@@ -103,7 +103,7 @@ TEST_F(RenderTest, TopViewShowsBlocksAgentsAndFloorInTheirColours) {
 
 TEST_F(RenderTest, AttachedBlocksAreDarkAndTheDataLineColoursFaces) {
   auto sim = thesis(24);
-  while (sim->worldPlugin().progress() < 6) sim->step();
+  while (tests::metricNow(*sim, "blocks_placed") < 6) sim->step();
   render::RenderOptions o;
   o.hud = false;
   o.parseOverlays("dataline");
@@ -137,7 +137,7 @@ TEST_F(RenderTest, PluginsCanAddTheirOwnNodes) {
   marker.element = "sensor";
   marker.label = "marker";
   marker.plugin = "test-marker";
-  s.agents.sensors.push_back(marker);
+  s.groups[0].sensors.push_back(marker);
   plugin::Simulation sim(s, reg);
   sim.step();
   render::RenderOptions o;
@@ -199,7 +199,7 @@ TEST_F(RenderTest, ACarriedBlockAndItsAgentBothShowFromAbove) {
   for (int i = 0; i < 20000 && carrier < 0; ++i) {
     sim->step();
     for (const plugin::Agent& a : sim->agents())
-      if (sim->worldPlugin().agentHolding(a.index()) && a.mode == "carry") carrier = a.index();
+      if (tests::agentMetricNow(*sim, "holding", a.index()) == 1 && a.mode == "carry") carrier = a.index();
   }
   ASSERT_GE(carrier, 0);
   render::RenderOptions o;

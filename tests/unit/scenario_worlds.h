@@ -8,6 +8,7 @@
 #include "ves/open/document_reader.h"
 #include "ves/open/scenario_loader.h"
 #include "ves/plugin/loader.h"
+#include "ves/plugin/measure.h"
 #include "ves/plugin/simulation.h"
 
 namespace ves::tests {
@@ -28,6 +29,20 @@ inline open::Scenario scenario(const std::string& file, const std::vector<std::s
 
 inline std::unique_ptr<plugin::Simulation> world(const std::string& file, const std::vector<std::string>& sets) {
   return std::make_unique<plugin::Simulation>(scenario(file, sets), installedPlugins());
+}
+
+// A declared measure's value now (-1 when the run has none).
+inline double metricNow(const plugin::Simulation& sim, const std::string& name) {
+  for (const open::MetricResult& m : plugin::measure(sim))
+    if (m.name == name) return m.value.value_or(-1);
+  return -1;
+}
+
+// Agent `agent`'s value of an agent measure now (-1 when it has none).
+inline double agentMetricNow(const plugin::Simulation& sim, const std::string& name, int agent) {
+  for (const open::MetricResult& m : plugin::measure(sim))
+    if (m.name == name && static_cast<std::size_t>(agent) < m.agents.size()) return m.agents[static_cast<std::size_t>(agent)].value_or(-1);
+  return -1;
 }
 
 }  // namespace ves::tests

@@ -71,8 +71,6 @@ btManifoldPoint getPoint(ByteReader& r) {
 std::string Physics::checkpointProblem() const {
   if (split_) return "checkpoints are for worlds in one physics region (run physics-regions=\"1\")";
   if (!impl_->sweep) return "checkpoints need the sweep-and-prune broadphase (worlds of up to 8,192 bodies, broadphase=\"sized\")";
-  for (const BoxBody& s : impl_->specs)
-    if (s.round) return "checkpoints are for worlds of boxes; this one has round bodies";
   return "";
 }
 

@@ -10,6 +10,11 @@ bool nameChar(char c) {
 }
 }  // namespace
 
+std::string identity(const Element& e) {
+  if (const std::string* l = e.attribute("label")) return *l;
+  return e.attributeOr("name", "");
+}
+
 ParameterPath ParameterPath::parse(std::string_view text) {
   ParameterPath path;
   path.text = std::string(text);
@@ -48,7 +53,7 @@ const Element* findElement(const Element& root, const ParameterPath& path) {
     int matches = 0;
     for (const Element& c : at->children) {
       if (c.name != step.element) continue;
-      if (!step.label.empty() && c.attributeOr("label", "") != step.label) continue;
+      if (!step.label.empty() && identity(c) != step.label) continue;
       if (!next) next = &c;
       ++matches;
     }

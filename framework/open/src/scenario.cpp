@@ -1,6 +1,9 @@
 #include "ves/open/scenario.h"
 
 #include <algorithm>
+#include <cmath>
+#include <map>
+#include <sstream>
 
 #include "ves/open/document_error.h"
 #include "ves/open/value_text.h"
@@ -93,7 +96,106 @@ Element variationElement(const AgentVariation& v) {
   return e;
 }
 
+AgentSettings group(const Element& c) {
+  AgentSettings g;
+  g.origin = originOf(c);
+  g.name = c.attributeOr("name", "");
+  g.count = static_cast<int>(intAttr(c, "count", 1));
+  g.size = realAttr(c, "size", 1.0);
+  g.mass = realAttr(c, "mass", 1.0);
+  g.shape = c.attributeOr("shape", "");
+  for (const Element& a : c.children) {
+    if (a.name == "controller") g.controller = pluginUse(a);
+    else if (a.name == "avoidance") g.avoidance = pluginUse(a);
+    else if (a.name == "sensor") g.sensors.push_back(pluginUse(a));
+    else if (a.name == "actuator") g.actuators.push_back(pluginUse(a));
+    else if (a.name == "vary") g.variations.push_back(variation(a));
+    else if (a.name == "place") {
+      std::istringstream in(a.attributeOr("region", ""));
+      AgentRegion r;
+      r.origin = originOf(a);
+      if (!(in >> r.minX >> r.minY >> r.maxX >> r.maxY) || !(in >> std::ws).eof() || !std::isfinite(r.minX) ||
+          !std::isfinite(r.minY) || !std::isfinite(r.maxX) || !std::isfinite(r.maxY))
+        throw DocumentError(a.source, a.line, a.column, "<place region> must be four numbers: x0 y0 x1 y1");
+      if (r.maxX <= r.minX || r.maxY <= r.minY)
+        throw DocumentError(a.source, a.line, a.column, "<place region> must have x1 > x0 and y1 > y0");
+      g.region = r;
+    } else if (a.name == "pose") {
+      AgentPose pose;
+      pose.origin = originOf(a);
+      pose.x = realAttr(a, "x", 0);
+      pose.y = realAttr(a, "y", 0);
+      pose.heading = realAttr(a, "heading", 0);
+      g.poses.push_back(pose);
+    }
+  }
+  if (!g.poses.empty() && static_cast<int>(g.poses.size()) != g.count)
+    throw DocumentError(g.poses.front().origin.source, g.poses.front().origin.line, g.poses.front().origin.column,
+                        g.title() + " has " + std::to_string(g.poses.size()) + " <pose> elements for " + std::to_string(g.count) +
+                            " agents: give one for each agent, or none");
+  return g;
+}
+
+Element groupElement(const AgentSettings& g) {
+  Element a;
+  a.name = "agents";
+  if (!g.name.empty()) a.setAttribute("name", g.name);
+  a.setAttribute("count", std::to_string(g.count));
+  a.setAttribute("size", formatDouble(g.size));
+  a.setAttribute("mass", formatDouble(g.mass));
+  if (!g.shape.empty()) a.setAttribute("shape", g.shape);
+  a.children.push_back(pluginElement(g.controller));
+  if (g.avoidance) a.children.push_back(pluginElement(*g.avoidance));
+  for (const PluginUse& s : g.sensors) a.children.push_back(pluginElement(s));
+  for (const PluginUse& x : g.actuators) a.children.push_back(pluginElement(x));
+  for (const AgentVariation& v : g.variations) a.children.push_back(variationElement(v));
+  if (g.region) {
+    Element r;
+    r.name = "place";
+    r.setAttribute("region", formatDouble(g.region->minX) + " " + formatDouble(g.region->minY) + " " + formatDouble(g.region->maxX) +
+                                 " " + formatDouble(g.region->maxY));
+    a.children.push_back(std::move(r));
+  }
+  for (const AgentPose& p : g.poses) {
+    Element e;
+    e.name = "pose";
+    e.setAttribute("x", formatDouble(p.x));
+    e.setAttribute("y", formatDouble(p.y));
+    e.setAttribute("heading", formatDouble(p.heading));
+    a.children.push_back(std::move(e));
+  }
+  return a;
+}
+
+// Several groups: each named, no name twice.
+void checkGroups(const std::vector<AgentSettings>& groups) {
+  std::map<std::string, const AgentSettings*> seen;
+  for (const AgentSettings& g : groups) {
+    const Origin& o = g.origin;
+    if (groups.size() > 1 && g.name.empty())
+      throw DocumentError(o.source, o.line, o.column,
+                          "<agents> needs a name: this scenario has " + std::to_string(groups.size()) + " groups of agents");
+    if (!g.name.empty() && !seen.emplace(g.name, &g).second)
+      throw DocumentError(o.source, o.line, o.column,
+                          "duplicate group name '" + g.name + "' (first at line " + std::to_string(seen[g.name]->origin.line) + ")");
+  }
+}
+
 }  // namespace
+
+int Scenario::agentCount() const {
+  int n = 0;
+  for (const AgentSettings& g : groups) n += g.count;
+  return n;
+}
+
+std::pair<const AgentSettings*, int> Scenario::groupOf(int index) const {
+  for (const AgentSettings& g : groups) {
+    if (index < g.count) return {&g, index};
+    index -= g.count;
+  }
+  return {nullptr, -1};
+}
 
 PluginUse PluginUse::fromElement(const Element& e) { return pluginUse(e); }
 
@@ -129,25 +231,15 @@ Scenario Scenario::fromElement(const Element& root) {
     } else if (c.name == "world") {
       s.world = pluginUse(c);
     } else if (c.name == "agents") {
-      s.agents.origin = originOf(c);
-      s.agents.count = static_cast<int>(intAttr(c, "count", 1));
-      s.agents.size = realAttr(c, "size", 1.0);
-      s.agents.mass = realAttr(c, "mass", 1.0);
-      for (const Element& a : c.children) {
-        if (a.name == "controller") s.agents.controller = pluginUse(a);
-        else if (a.name == "avoidance") s.agents.avoidance = pluginUse(a);
-        else if (a.name == "sensor") s.agents.sensors.push_back(pluginUse(a));
-        else if (a.name == "actuator") s.agents.actuators.push_back(pluginUse(a));
-        else if (a.name == "vary") s.agents.variations.push_back(variation(a));
-      }
+      s.groups.push_back(group(c));
     } else if (c.name == "faults") {
       FaultSettings f;
       f.origin = originOf(c);
       f.agentFailure = realAttr(c, "agent-failure", 0);
       f.pauseRate = realAttr(c, "pause-rate", 0);
       f.pauseSeconds = realAttr(c, "pause-seconds", 10);
-      f.messageLoss = realAttr(c, "message-loss", 0);
-      f.misread = realAttr(c, "misread", 0);
+      for (const auto& [k, v] : c.attributes)
+        if (k != "agent-failure" && k != "pause-rate" && k != "pause-seconds") f.world.emplace_back(k, v);
       s.faults = f;
     } else if (c.name == "render") {
       s.render = c;
@@ -155,6 +247,7 @@ Scenario Scenario::fromElement(const Element& root) {
       s.worldParts.push_back(c);  // schema-valid, so a member of world-part
     }
   }
+  checkGroups(s.groups);
   return s;
 }
 
@@ -179,25 +272,14 @@ Element Scenario::toElement() const {
   root.children.push_back(std::move(r));
   root.children.push_back(pluginElement(world));
   for (const Element& part : worldParts) root.children.push_back(part);
-  Element a;
-  a.name = "agents";
-  a.setAttribute("count", std::to_string(agents.count));
-  a.setAttribute("size", formatDouble(agents.size));
-  a.setAttribute("mass", formatDouble(agents.mass));
-  a.children.push_back(pluginElement(agents.controller));
-  if (agents.avoidance) a.children.push_back(pluginElement(*agents.avoidance));
-  for (const PluginUse& s : agents.sensors) a.children.push_back(pluginElement(s));
-  for (const PluginUse& x : agents.actuators) a.children.push_back(pluginElement(x));
-  for (const AgentVariation& v : agents.variations) a.children.push_back(variationElement(v));
-  root.children.push_back(std::move(a));
+  for (const AgentSettings& g : groups) root.children.push_back(groupElement(g));
   if (faults) {
     Element f;
     f.name = "faults";
     f.setAttribute("agent-failure", formatDouble(faults->agentFailure));
     f.setAttribute("pause-rate", formatDouble(faults->pauseRate));
     f.setAttribute("pause-seconds", formatDouble(faults->pauseSeconds));
-    f.setAttribute("message-loss", formatDouble(faults->messageLoss));
-    f.setAttribute("misread", formatDouble(faults->misread));
+    for (const auto& [k, v] : faults->world) f.setAttribute(k, v);
     root.children.push_back(std::move(f));
   }
   if (render) root.children.push_back(*render);
@@ -216,7 +298,7 @@ bool Scenario::operator==(const Scenario& o) const {
          worldParts.size() == o.worldParts.size() &&
          std::equal(worldParts.begin(), worldParts.end(), o.worldParts.begin(),
                     [](const Element& x, const Element& y) { return x.sameContent(y); }) &&
-         agents == o.agents && faults == o.faults &&
+         groups == o.groups && faults == o.faults &&
          render.has_value() == o.render.has_value() && (!render || render->sameContent(*o.render));
 }
 

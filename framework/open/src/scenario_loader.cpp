@@ -16,7 +16,7 @@ std::string siblingsHint(const Element& root, const ParameterPath& path) {
   for (const PathStep& step : path.elements) {
     const Element* next = nullptr;
     for (const Element& c : at->children)
-      if (c.name == step.element && (step.label.empty() || c.attributeOr("label", "") == step.label)) {
+      if (c.name == step.element && (step.label.empty() || identity(c) == step.label)) {
         next = &c;
         break;
       }
@@ -24,13 +24,29 @@ std::string siblingsHint(const Element& root, const ParameterPath& path) {
       std::string have;
       for (const Element& c : at->children) {
         std::string n = c.name;
-        if (const std::string* l = c.attribute("label")) n += "[" + *l + "]";
+        if (const std::string id = identity(c); !id.empty()) n += "[" + id + "]";
         if (have.find(n) == std::string::npos) have += (have.empty() ? "" : ", ") + n;
       }
       return "no <" + step.element + (step.label.empty() ? "" : " label=\"" + step.label + "\"") + "> under " +
              (prefix.empty() ? "<" + root.name + ">" : prefix) + "; there: " + (have.empty() ? "nothing" : have);
     }
     prefix += (prefix.empty() ? "" : ".") + step.element + (step.label.empty() ? "" : "[" + step.label + "]");
+    at = next;
+  }
+  // Found all the way: a step without a [label] matched several elements.
+  at = &root;
+  for (const PathStep& step : path.elements) {
+    std::string names;
+    int matches = 0;
+    const Element* next = nullptr;
+    for (const Element& c : at->children)
+      if (c.name == step.element && (step.label.empty() || identity(c) == step.label)) {
+        if (!next) next = &c;
+        ++matches;
+        names += (names.empty() ? "" : ", ") + step.element + "[" + identity(c) + "]";
+      }
+    if (step.label.empty() && matches > 1)
+      return "there are " + std::to_string(matches) + " <" + step.element + "> elements: name one, " + names;
     at = next;
   }
   return "the path is ambiguous: give the element's [label]";

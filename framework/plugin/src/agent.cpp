@@ -5,7 +5,7 @@
 
 namespace ves::plugin {
 
-Agent::Agent(int index, core::EntityId body) : index_(index), body_(body) {}
+Agent::Agent(int index, core::EntityId body, int group) : index_(index), body_(body), group_(group) {}
 Agent::~Agent() = default;
 Agent::Agent(Agent&&) noexcept = default;
 Agent& Agent::operator=(Agent&&) noexcept = default;

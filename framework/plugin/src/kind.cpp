@@ -7,7 +7,7 @@ std::string_view kindName(Kind k) {
     case Kind::world: return "world";
     case Kind::sensor: return "sensor";
     case Kind::controller: return "controller";
-    case Kind::structure: return "structure";
+    case Kind::part: return "part";
     case Kind::avoidance: return "avoidance";
     case Kind::actuator: return "actuator";
   }
@@ -15,7 +15,7 @@ std::string_view kindName(Kind k) {
 }
 
 std::optional<Kind> kindFromName(std::string_view n) {
-  for (Kind k : {Kind::world, Kind::sensor, Kind::controller, Kind::structure, Kind::avoidance, Kind::actuator})
+  for (Kind k : {Kind::world, Kind::sensor, Kind::controller, Kind::part, Kind::avoidance, Kind::actuator})
     if (kindName(k) == n) return k;
   return std::nullopt;
 }

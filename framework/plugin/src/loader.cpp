@@ -101,7 +101,7 @@ void Loader::loadModule(const std::filesystem::path& module, Registry& registry)
     const PluginInfo* first = registry.find(p->kind, p->label);
     if (first && !first->module.empty() &&
         std::filesystem::weakly_canonical(std::filesystem::path(first->module).parent_path(), ec) != folder) {
-      shadowed += (shadowed.empty() ? "" : ", ") + std::string(kindName(p->kind)) + " " + p->label;
+      shadowed += (shadowed.empty() ? "" : ", ") + p->kindWord() + " " + p->label;
       by = first->module;
       continue;
     }

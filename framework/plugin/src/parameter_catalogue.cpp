@@ -1,5 +1,6 @@
 #include "ves/plugin/parameter_catalogue.h"
 
+#include "ves/open/parameter_path.h"
 #include "ves/open/xml_writer.h"
 #include "ves/plugin/kind.h"
 
@@ -23,16 +24,15 @@ const std::vector<std::pair<std::string, ParamSpec>>& coreSettings() {  // (elem
 }
 
 std::string stepOf(const open::Element& e) {
-  const std::string* label = e.attribute("label");
-  return label ? e.name + "[" + *label + "]" : e.name;
+  const std::string id = open::identity(e);  // a sensor's label, a group's name
+  return id.empty() ? e.name : e.name + "[" + id + "]";
 }
 
 void walk(const open::Element& e, const std::string& prefix, const Registry& registry,
           std::vector<SettableParameter>& out) {
   const std::string* plugin = e.attribute("plugin");
-  const std::optional<Kind> kind = kindFromName(e.name);
-  if (plugin && kind) {
-    if (const PluginInfo* info = registry.find(*kind, *plugin)) {
+  if (plugin) {
+    if (const PluginInfo* info = registry.forElement(e.name, *plugin)) {
       for (const ParamSpec& spec : info->params)
         out.push_back({prefix + "." + spec.name, info->label, spec, e.attributeOr(spec.name, spec.defaultValue)});
     }

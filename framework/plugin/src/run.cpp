@@ -2,6 +2,8 @@
 
 #include <chrono>
 
+#include "ves/plugin/measure.h"
+
 namespace ves::plugin {
 
 open::Result runToEnd(Simulation& sim, const RunOptions& o) {
@@ -31,20 +33,19 @@ open::Result runToEnd(Simulation& sim, const RunOptions& o) {
   r.seed = sim.scenario().run.seed;
   r.frames = sim.frame();
   r.completed = sim.completed() || (!sim.worldPlugin().hasGoal() && sim.frame() >= o.framesMax);
-  r.blocksPlaced = sim.worldPlugin().progress();
-  r.blocksTotal = sim.worldPlugin().total();
+  // "(frame N, 12 of 24 blocks placed)": how far the world got, in its words.
+  const std::string progress = sim.worldPlugin().progressText();
   if (!r.completed && hopeless)
-    r.reason = *hopeless + " (frame " + std::to_string(r.frames) + ", " + std::to_string(sim.worldPlugin().progress()) + " of " +
-               std::to_string(sim.worldPlugin().total()) + " blocks placed)";
+    r.reason = *hopeless + " (frame " + std::to_string(r.frames) + (progress.empty() ? "" : ", " + progress) + ")";
   else if (!r.completed)
-    r.reason = "frame limit " + std::to_string(o.framesMax) + " reached with " + std::to_string(r.blocksPlaced) + " of " +
-               std::to_string(r.blocksTotal) + " blocks placed";
-  const double stuck = o.stuckBodyLengths * sim.scenario().agents.size;
+    r.reason = "frame limit " + std::to_string(o.framesMax) + " reached" + (progress.empty() ? "" : " with " + progress);
   for (std::size_t i = 0; i < n; ++i) {
-    r.blocksPerAgent.push_back(sim.worldPlugin().agentScore(static_cast<int>(i)));
+    const double stuck = o.stuckBodyLengths * sim.scenario().groups[static_cast<std::size_t>(sim.agents()[i].group())].size;
     if ((sim.agents()[i].position(sim.world()) - previous[i]).length() < stuck && sim.frame() >= o.stuckWindow)
       ++r.stuckAgents;
   }
+  r.groups = groupsOf(sim.scenario());
+  r.metrics = measure(sim);
   r.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;
 }

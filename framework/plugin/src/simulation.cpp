@@ -21,6 +21,7 @@
 #include "ves/plugin/actuator.h"
 #include "ves/plugin/avoidance.h"
 #include "ves/plugin/controller.h"
+#include "ves/plugin/measure.h"
 
 namespace ves::plugin {
 namespace {
@@ -163,13 +164,13 @@ void bindAt(const open::PluginUse& use, F&& bind) {
 
 }  // namespace
 
-Simulation::Simulation(const open::Scenario& scenario, const Registry& registry) : scenario_(scenario) {
-  // Check every label and parameter first: nothing is built for a bad scenario.
-  Prepared world = prepare(registry, Kind::world, scenario_.world);
-  worldPlugin_ = world.make<WorldPlugin>();
-
-  // The agents' devices: the scenario's, then the world's equipment it did
-  // not declare a device of the same label for.
+// One group's devices (its own, then the world's equipment it did not
+// declare a device of the same label for), checked plugin sets (the group's,
+// and one per distinct set of <vary> that covers some of its agents) and the
+// segments of agent indices that use them.
+void Simulation::planGroup(const open::AgentSettings& group, int first, const std::vector<open::PluginUse>& equipment,
+                           const Registry& registry) {
+  Devices devices;
   auto declared = [](const std::vector<open::PluginUse>& uses, std::vector<const open::PluginUse*>& out) {
     std::set<std::string> seen;
     for (const open::PluginUse& u : uses) {
@@ -181,56 +182,53 @@ Simulation::Simulation(const open::Scenario& scenario, const Registry& registry)
       out.push_back(&u);
     }
   };
-  declared(scenario_.agents.sensors, sensorUses_);
-  declared(scenario_.agents.actuators, actuatorUses_);
-  for (open::PluginUse& e : worldPlugin_->equipment()) {
-    auto& uses = e.element == "actuator" ? actuatorUses_ : sensorUses_;
+  declared(group.sensors, devices.sensors);
+  declared(group.actuators, devices.actuators);
+  for (open::PluginUse e : equipment) {
+    auto& uses = e.element == "actuator" ? devices.actuators : devices.sensors;
     if (std::any_of(uses.begin(), uses.end(), [&e](const open::PluginUse* u) { return u->label == e.label; })) continue;
-    e.origin = scenario_.agents.origin;  // the world's device, for the <agents> element's agents
+    e.origin = group.origin;  // the world's device, for this <agents> element's agents
     equipmentUses_.push_back(std::move(e));
     uses.push_back(&equipmentUses_.back());
   }
 
-  auto speedsChecked = [this](Prepared p) {
-    checkSpeeds(p.info->params, p.params, *p.use, describe(*p.use), scenario_);
-    return p;
-  };
-  // One agent's plugin set, each use passed through `use` (a variation's copy).
-  auto makeSet = [&](auto&& use) {
+  const double timestep = scenario_.run.timestep;
+  auto makeSet = [&](auto&& use) {  // each use passed through `use` (a variation's copy)
     auto set = std::make_unique<PluginSet>();
-    for (const open::PluginUse* s : sensorUses_) set->sensors.push_back(checked<Sensor>(registry, Kind::sensor, use(*s)));
-    for (const open::PluginUse* a : actuatorUses_) set->actuators.push_back(checked<Actuator>(registry, Kind::actuator, use(*a)));
-    set->controller = speedsChecked(checked<Controller>(registry, Kind::controller, use(scenario_.agents.controller)));
-    if (scenario_.agents.avoidance) set->avoidance = checked<Avoidance>(registry, Kind::avoidance, use(*scenario_.agents.avoidance));
+    for (const open::PluginUse* s : devices.sensors) set->sensors.push_back(checked<Sensor>(registry, Kind::sensor, use(*s)));
+    for (const open::PluginUse* a : devices.actuators) set->actuators.push_back(checked<Actuator>(registry, Kind::actuator, use(*a)));
+    set->controller = checked<Controller>(registry, Kind::controller, use(group.controller));
+    checkSpeeds(set->controller.info->params, set->controller.params, *set->controller.use, describe(*set->controller.use), group, timestep);
+    if (group.avoidance) set->avoidance = checked<Avoidance>(registry, Kind::avoidance, use(*group.avoidance));
     return set;
   };
+  const std::size_t base = sets_.size();
+  segments_.emplace_back(first, base);
   sets_.push_back(makeSet([](const open::PluginUse& u) -> const open::PluginUse& { return u; }));
 
-  // Agents that <vary> get their own checked copies, one per distinct set of
-  // variations that covers them.
-  const auto& vars = scenario_.agents.variations;
+  const auto& vars = group.variations;
   for (const open::AgentVariation& v : vars) {
     auto fail = [&v](const std::string& m) { throw open::DocumentError(v.origin.source, v.origin.line, v.origin.column, "<vary>: " + m); };
-    if (v.last >= scenario_.agents.count)
-      fail("agent " + std::to_string(v.last) + " does not exist (there are " + std::to_string(scenario_.agents.count) +
+    if (v.last >= group.count)
+      fail("agent " + std::to_string(v.last) + " does not exist (" + group.title() + " has " + std::to_string(group.count) +
            " agents, numbered from 0)");
-    bool found = targets(v, scenario_.agents.controller) || (scenario_.agents.avoidance && targets(v, *scenario_.agents.avoidance));
-    for (const auto* uses : {&sensorUses_, &actuatorUses_})
+    bool found = targets(v, group.controller) || (group.avoidance && targets(v, *group.avoidance));
+    for (const auto* uses : {&devices.sensors, &devices.actuators})
       for (const open::PluginUse* u : *uses) found = found || targets(v, *u);
     if (!found)
-      fail(labelled(v.element) ? "the agents have no " + v.element + " labelled '" + v.label + "'" : "the agents have no <" + v.element + ">");
+      fail(labelled(v.element) ? group.title() + " have no " + v.element + " labelled '" + v.label + "'" : group.title() + " have no <" + v.element + ">");
   }
   // Between consecutive first/last+1 bounds every agent has the same
   // variations: one segment each, so a billion agents cost nothing here.
   std::map<std::vector<std::size_t>, std::size_t> setOf;
-  std::set<int> bounds{0};
+  std::set<int> bounds;
   for (const open::AgentVariation& v : vars) bounds.insert(v.first), bounds.insert(v.last + 1);
   for (int i : bounds) {
-    if (i >= scenario_.agents.count || vars.empty()) break;
+    if (i >= group.count) break;
     std::vector<std::size_t> key;
     for (std::size_t k = 0; k < vars.size(); ++k)
       if (vars[k].first <= i && i <= vars[k].last) key.push_back(k);
-    std::size_t set = 0;
+    std::size_t set = base;
     if (!key.empty()) {
       auto [it, fresh] = setOf.emplace(key, sets_.size());
       if (fresh)
@@ -245,7 +243,22 @@ Simulation::Simulation(const open::Scenario& scenario, const Registry& registry)
         }));
       set = it->second;
     }
-    segments_.emplace_back(i, set);
+    if (segments_.back().first == first + i) segments_.back().second = set;
+    else segments_.emplace_back(first + i, set);
+  }
+  devices_.push_back(std::move(devices));
+}
+
+Simulation::Simulation(const open::Scenario& scenario, const Registry& registry) : scenario_(scenario) {
+  // Check every label and parameter first: nothing is built for a bad scenario.
+  Prepared world = prepare(registry, Kind::world, scenario_.world);
+  worldPlugin_ = world.make<WorldPlugin>();
+
+  const std::vector<open::PluginUse> equipment = worldPlugin_->equipment();
+  int first = 0;  // the group's first agent
+  for (const open::AgentSettings& group : scenario_.groups) {
+    planGroup(group, first, equipment, registry);
+    first += group.count;
   }
 
   const std::vector<std::string> takes = worldPlugin_->partNames();
@@ -257,6 +270,18 @@ Simulation::Simulation(const open::Scenario& scenario, const Registry& registry)
                                 "<" + part.name + "> is not part of world '" + scenario_.world.plugin + "' (it takes " +
                                     (list.empty() ? "no elements besides <world> and <agents>" : list) + ")");
     }
+  if (scenario_.faults) {
+    const std::vector<std::string> known = worldPlugin_->faultNames();
+    for (const auto& [name, value] : scenario_.faults->world)
+      if (std::find(known.begin(), known.end(), name) == known.end()) {
+        std::string list;
+        for (const std::string& k : known) list += ", " + k;
+        const open::Origin& o = scenario_.faults->origin;
+        throw open::DocumentError(o.source, o.line, o.column,
+                                  "<faults " + name + "> is not a fault of world '" + scenario_.world.plugin + "' (it has agent-failure, pause-rate, pause-seconds" +
+                                      list + ")");
+      }
+  }
   core::WorldConfig config = worldPlugin_->configure(scenario_, registry);
   config.seed = scenario_.run.seed;
   config.timestep = scenario_.run.timestep;
@@ -271,9 +296,13 @@ Simulation::Simulation(const open::Scenario& scenario, const Registry& registry)
 
   BuildContext ctx{*world_, scenario_, registry};
   std::vector<core::EntityId> bodies = worldPlugin_->build(ctx);
+  if (static_cast<int>(bodies.size()) != scenario_.agentCount())
+    throw std::logic_error("world plugin '" + scenario_.world.plugin + "' built " + std::to_string(bodies.size()) + " agents for " +
+                           std::to_string(scenario_.agentCount()));
   agents_.reserve(bodies.size());
-  for (std::size_t i = 0; i < bodies.size(); ++i) {
-    Agent a(static_cast<int>(i), bodies[i]);
+  for (std::size_t i = 0, group = 0, next = static_cast<std::size_t>(scenario_.groups[0].count); i < bodies.size(); ++i) {
+    while (i >= next) next += static_cast<std::size_t>(scenario_.groups[++group].count);
+    Agent a(static_cast<int>(i), bodies[i], static_cast<int>(group));
     const PluginSet& set = pluginsOf(static_cast<int>(i));
     for (const Prepared& s : set.sensors) a.addSensor(s.use->label, s.make<Sensor>());
     for (const Prepared& x : set.actuators) a.addActuator(x.use->label, x.make<Actuator>());
@@ -373,17 +402,17 @@ open::State Simulation::state(bool running) const {
   s.frame = world_->frame();
   s.running = running;
   s.completed = worldPlugin_->completed();
-  s.blocksPlaced = worldPlugin_->progress();
-  s.blocksTotal = worldPlugin_->total();
+  s.progress = worldPlugin_->progressText();
+  s.groups = groupsOf(scenario_);
+  s.metrics = measure(*this);
   for (const Agent& a : agents_) {
     open::AgentState as;
     as.index = a.index();
+    as.group = a.group();
     auto p = a.position(*world_);
     as.x = p.x;
     as.y = p.y;
     as.mode = a.mode;
-    as.holding = worldPlugin_->agentHolding(a.index());
-    as.blocksPlaced = worldPlugin_->agentScore(a.index());
     s.agents.push_back(as);
   }
   return s;

@@ -10,12 +10,13 @@
 
 namespace ves::plugin {
 
-// Agents must fit the region the world's grid covers (a quarter of its narrower side).
+// Every group's agents must fit the region the world's grid covers (a quarter
+// of its narrower side), and a group's <place> region lie inside it.
 void checkAgentsFit(const open::Scenario& scenario, const core::WorldConfig& config);
 
 // Every speed parameter (isSpeedUnit) of `use` moves an agent at most half
 // its size per step.
 void checkSpeeds(const std::vector<ParamSpec>& specs, const Params& params, const open::PluginUse& use,
-                 const std::string& what, const open::Scenario& scenario);
+                 const std::string& what, const open::AgentSettings& group, double timestep);
 
 }  // namespace ves::plugin

@@ -54,4 +54,13 @@ core::Colour modeColour(std::string_view mode) {
   return kOther[core::hashString(mode) % kOther.size()];
 }
 
+core::Colour groupTint(core::Colour c, int group) {
+  if (group <= 0) return c;
+  static const core::Colour hues[] = {{0.0f, 0.75f, 0.85f, 1}, {0.85f, 0.2f, 0.85f, 1}, {0.95f, 0.75f, 0.0f, 1},
+                                      {0.2f, 0.35f, 0.95f, 1}, {0.5f, 0.85f, 0.2f, 1}, {0.95f, 0.45f, 0.3f, 1}};
+  const core::Colour& h = hues[static_cast<std::size_t>(group - 1) % std::size(hues)];
+  const float t = 0.55f;
+  return {c.r * (1 - t) + h.r * t, c.g * (1 - t) + h.g * t, c.b * (1 - t) + h.b * t, c.a};
+}
+
 }  // namespace ves::render

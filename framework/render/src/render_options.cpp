@@ -1,8 +1,11 @@
 #include "ves/render/render_options.h"
 
+#include <algorithm>
 #include <charconv>
 #include <sstream>
 #include <stdexcept>
+
+#include "ves/plugin/world_plugin.h"
 
 namespace ves::render {
 namespace {
@@ -89,8 +92,7 @@ void RenderOptions::parseOverlays(const std::string& list) {
     const std::string name = item.substr(0, colon);
     const std::string_view rest = colon == std::string::npos ? std::string_view() : std::string_view(item).substr(colon + 1);
     const bool bare = colon == std::string::npos;
-    if (name == "dataline" && bare) dataline = true;
-    else if (name == "ids" && bare) ids = true;
+    if (name == "ids" && bare) ids = true;
     else if (name == "legend" && bare) legend = true;
     else if (name == "rays") rays = choice(item, rest);
     else if (name == "forces") forces = choice(item, rest);
@@ -98,9 +100,22 @@ void RenderOptions::parseOverlays(const std::string& list) {
       trail = 120;
       if (!bare && (!whole(rest, trail) || trail < 2 || trail > 100000))
         throw std::invalid_argument("overlay '" + item + "': trails:K keeps K positions, 2 to 100000");
+    } else if (bare && !name.empty() && std::all_of(name.begin(), name.end(), [](char c) { return (c >= 'a' && c <= 'z') || c == '-'; })) {
+      if (std::find(worldOverlays.begin(), worldOverlays.end(), name) == worldOverlays.end()) worldOverlays.push_back(name);
     } else if (!item.empty()) {
-      throw std::invalid_argument("overlay '" + item + "' is not dataline, ids, legend, rays[:N], forces[:N] or trails[:K]");
+      throw std::invalid_argument("overlay '" + item + "' is not ids, legend, rays[:N], forces[:N], trails[:K] or one the world draws");
     }
+  }
+}
+
+void RenderOptions::checkWorldOverlays(const plugin::WorldPlugin& world, const std::string& worldName) const {
+  const std::vector<plugin::VisualOverlay> offered = world.overlays();
+  for (const std::string& asked : worldOverlays) {
+    if (std::any_of(offered.begin(), offered.end(), [&](const plugin::VisualOverlay& o) { return o.name == asked; })) continue;
+    std::string names;
+    for (const plugin::VisualOverlay& o : offered) names += ", " + o.name;
+    throw std::invalid_argument("overlay '" + asked + "' is not ids, legend, rays[:N], forces[:N], trails[:K] or one world '" +
+                                worldName + "' draws" + (names.empty() ? " (it draws none)" : " (" + names.substr(2) + ")"));
   }
 }
 

@@ -181,9 +181,16 @@ void Scene::updateBoxes(const plugin::Simulation& sim) {
     core::Colour colour = e.colour;
     const int agent = agentOf_[i];
     if (agent >= 0) {
-      const std::string& mode = sim.agents()[static_cast<std::size_t>(agent)].mode;
-      modesSeen_.insert(mode);
-      colour = palette_.colour(mode);
+      const plugin::Agent& a = sim.agents()[static_cast<std::size_t>(agent)];
+      colour = palette_.colour(a.mode);
+      const auto& groups = sim.scenario().groups;
+      if (groups.size() < 2) {
+        modesSeen_.emplace(a.mode, colour);
+      } else {
+        // Each group a colour family: its modes' colours tinted by the group's hue.
+        colour = groupTint(colour, a.group());
+        modesSeen_.emplace(groups[static_cast<std::size_t>(a.group())].name + ": " + a.mode, colour);
+      }
     } else if (isWall(e)) {
       z1 = std::min(z1, z0 + rimHeight_);
       colour = {e.colour.r * 0.8f, e.colour.g * 0.8f, e.colour.b * 0.8f, 1};
@@ -340,7 +347,8 @@ bool Scene::update(const plugin::Simulation& sim, const CameraPose& pose, DirtyR
   const bool bounded = boxesChanged(viewProjection, changed) && !moved;
   shadowsChanged();
   plugin::VisualRequest request;
-  request.dataline = options_.dataline;
+  if (!options_.worldOverlays.empty()) options_.checkWorldOverlays(sim.worldPlugin(), sim.scenario().world.plugin);
+  request.overlays = options_.worldOverlays;
   plugin::Visuals visuals;
   sim.worldPlugin().visuals(request, visuals);
   const bool newFloor = !floorBuilt_;
@@ -349,7 +357,7 @@ bool Scene::update(const plugin::Simulation& sim, const CameraPose& pose, DirtyR
     for (LineBand& b : lineBands_) b.cull->rect = screenRect(b.world, viewProjection);
   lines_.update(sim, visuals);
   labels_.update(sim);
-  panels_.update(sim, visuals, pose.unitsPerPixel, modesSeen_, palette_);
+  panels_.update(sim, visuals, pose.unitsPerPixel, modesSeen_);
   panelChanges_.clear();
   panels_.changes(panelChanges_);
   for (const PixelRect& r : panelChanges_) changed.add({r.x0 * scale_, r.y0 * scale_, r.x1 * scale_, r.y1 * scale_});

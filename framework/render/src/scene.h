@@ -113,7 +113,9 @@ class Scene {
   bool floorBuilt_ = false;
   bool hooksFound_ = false;
   std::vector<VisualHook*> hooks_;
-  std::set<std::string> modesSeen_;  // for the legend: every mode shown so far
+  // For the legend: every mode shown so far ("GROUP: mode" with several
+  // groups), with its colour.
+  std::map<std::string, core::Colour> modesSeen_;
 };
 
 }  // namespace ves::render

@@ -159,7 +159,7 @@ void ScreenPanels::panelBehind(float x0, float y0, float x1, float y1) {
 }
 
 void ScreenPanels::update(const plugin::Simulation& sim, const plugin::Visuals& visuals, double unitsPerPixel,
-                          const std::set<std::string>& modes, ModePalette& palette) {
+                          const std::map<std::string, core::Colour>& modes) {
   used_ = 0;
   lastPieces_ = std::move(pieces_);
   pieces_.clear();
@@ -170,17 +170,16 @@ void ScreenPanels::update(const plugin::Simulation& sim, const plugin::Visuals& 
     char t[64];
     std::snprintf(t, sizeof t, "%.1f s", sim.world().time());
     const std::string first = "frame " + std::to_string(sim.frame()) + "   " + t;
+    // How far the run has got, in its world's words, then the agents.
     std::string second = "agents " + std::to_string(sim.agents().size());
-    if (sim.worldPlugin().total() > 0)
-      second = "blocks " + std::to_string(sim.worldPlugin().progress()) + "/" + std::to_string(sim.worldPlugin().total()) +
-               "   " + second;
+    if (const std::string progress = sim.worldPlugin().progressBrief(); !progress.empty()) second = progress + "   " + second;
     const float right = std::max(lineOfWords(first, 8 + pad, h - 8 - pad - 14),
                                  lineOfWords(second, 8 + pad, h - 8 - pad - 14 - line)) + pad;
     panelBehind(8, h - 8 - 2 * pad - 14 - line - 4, right, h - 8);
   }
   if (options_.legend) {
     std::vector<std::pair<std::string, osg::Vec4>> rows;
-    for (const std::string& m : modes) rows.emplace_back(m.empty() ? "(no mode)" : m, vec(palette.colour(m)));
+    for (const auto& [m, colour] : modes) rows.emplace_back(m.empty() ? "(no mode)" : m, vec(colour));
     for (const plugin::VisualLegendEntry& e : visuals.legend) rows.emplace_back(e.name, vec(e.colour));
     float widest = 0;
     const float top = h - 8 - pad;

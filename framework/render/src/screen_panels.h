@@ -25,7 +25,7 @@ class ScreenPanels {
   ScreenPanels(const RenderOptions& options, int width, int height);
   osg::Camera* node() const { return camera_.get(); }
   void update(const plugin::Simulation& sim, const plugin::Visuals& visuals, double unitsPerPixel,
-              const std::set<std::string>& modes, ModePalette& palette);
+              const std::map<std::string, core::Colour>& modes);
   // Where the last update changed what the panels show (pixels of the
   // image): each quad or text that is new, gone or not as before, where it
   // was and where it is.

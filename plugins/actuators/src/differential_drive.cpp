@@ -17,10 +17,11 @@ class DifferentialDrive final : public plugin::DifferentialDriveActuator {
       : wheelBase_(p.real("wheel-base")), maxSpeed_(p.real("max-speed")), noise_(p.real("noise")) {}
 
   void bind(const plugin::BindContext& ctx) override { noise_.bind(ctx); }
-  void setWheelSpeeds(double left, double right) override { left_ = left, right_ = right; }
-  void halt() override { left_ = right_ = 0; }
+  void setWheelSpeeds(double left, double right) override { left_ = left, right_ = right, engaged_ = true; }
+  void halt() override { left_ = right_ = 0, engaged_ = true; }
 
   void act(plugin::ActContext& ctx) override {
+    if (!engaged_) return;  // never commanded: the body is another drive's
     double left = left_, right = right_;
     if (maxSpeed_ > 0) left = std::clamp(left, -maxSpeed_, maxSpeed_), right = std::clamp(right, -maxSpeed_, maxSpeed_);
     if (left != 0) left += noise_.draw(ctx.world);
@@ -34,12 +35,14 @@ class DifferentialDrive final : public plugin::DifferentialDriveActuator {
     s.put("left", left_);
     s.put("right", right_);
     motion_.saveState(s);
+    s.put("engaged", engaged_);
     noise_.saveState(s);
   }
   void loadState(const plugin::PluginState& s) override {
     left_ = checkedCommand(s, "left");
     right_ = checkedCommand(s, "right");
     motion_.loadState(s);
+    engaged_ = s.boolean("engaged");
     noise_.loadState(s);
   }
 
@@ -47,6 +50,7 @@ class DifferentialDrive final : public plugin::DifferentialDriveActuator {
   double wheelBase_, maxSpeed_;
   plugin::ReadingNoise noise_;
   BodyMotion motion_;
+  bool engaged_ = false;
   double left_ = 0, right_ = 0;
 };
 

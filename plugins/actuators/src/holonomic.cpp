@@ -26,10 +26,14 @@ class Holonomic final : public plugin::HolonomicActuator {
   void setVelocity(core::Vec2 bodyFrame, double spin) override {
     velocity_ = bodyFrame;
     spin_ = spin;
+    engaged_ = true;
   }
-  void halt() override { velocity_ = {}, spin_ = 0; }
+  void halt() override { velocity_ = {}, spin_ = 0, engaged_ = true; }
 
   void act(plugin::ActContext& ctx) override {
+    // A drive never commanded leaves the body alone: an agent with another
+    // drive (a wheeled robot in the construction world) is moved by that one.
+    if (!engaged_) return;
     core::Vec2 v = velocity_;
     double spin = spin_;
     if (maxSpeed_ > 0 && v.length() > maxSpeed_) v = v * (maxSpeed_ / v.length());
@@ -48,6 +52,7 @@ class Holonomic final : public plugin::HolonomicActuator {
     s.put("vy", velocity_.y);
     s.put("spin", spin_);
     motion_.saveState(s);
+    s.put("engaged", engaged_);
     noise_.saveState(s);
     plugin::PluginState n;
     spinNoise_.saveState(n);
@@ -57,6 +62,7 @@ class Holonomic final : public plugin::HolonomicActuator {
     velocity_ = {checkedCommand(s, "vx"), checkedCommand(s, "vy")};
     spin_ = checkedCommand(s, "spin");
     motion_.loadState(s);
+    engaged_ = s.boolean("engaged");
     noise_.loadState(s);
     plugin::PluginState n;
     for (const auto& [k, v] : s.entries())
@@ -68,6 +74,7 @@ class Holonomic final : public plugin::HolonomicActuator {
   double maxSpeed_, maxSpin_;
   plugin::ReadingNoise noise_, spinNoise_;
   BodyMotion motion_;
+  bool engaged_ = false;
   core::Vec2 velocity_;
   double spin_ = 0;
 };

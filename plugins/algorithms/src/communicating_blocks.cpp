@@ -192,7 +192,7 @@ class CommunicatingBlocks final : public vc::Structure {
   std::deque<Message> messages_;
 };
 
-VES_PLUGIN(structure, CommunicatingBlocks, "communicating-blocks",
+VES_WORLD_PART("structure", CommunicatingBlocks, "communicating-blocks",
            "Blocks that share the shape and news of attachments with attached neighbours; separation rule.",
            ves::param::integer("hop-latency", 0, "frames a message takes from one block to its neighbour", 0))
 

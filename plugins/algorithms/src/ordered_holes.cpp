@@ -155,7 +155,7 @@ class OrderedHoles final : public vc::Structure {
   std::vector<char> filled_;
 };
 
-VES_PLUGIN(structure, OrderedHoles, "ordered-holes",
+VES_WORLD_PART("structure", OrderedHoles, "ordered-holes",
            "Shapes with holes (after Fitzsimmons & Flatland): blocks that share news at once and answer from an order "
            "worked out from the blueprint, so that no block goes between two placed blocks and no hole is shut while a "
            "cell beside it is empty (share/doc/block-kinds.md).",

@@ -8,6 +8,7 @@
 #include <sstream>
 #include <unordered_map>
 #include <filesystem>
+#include <numbers>
 #include <stdexcept>
 
 #include "construction_spec.h"
@@ -16,6 +17,7 @@
 #include "ves/construction/structure.h"
 #include "ves/open/document_error.h"
 #include "ves/open/install_layout.h"
+#include "ves/open/value_text.h"
 #include "ves/open/xml_writer.h"
 #include "ves/plugin/plugin_state.h"
 #include "ves/plugin/arena.h"
@@ -36,6 +38,24 @@ const core::Colour kWall{0.55f, 0.55f, 0.6f, 0.35f};
 
 enum class Role : std::uint8_t { none, wall, freeBlock, carried, attached, agent };
 
+// A fault of the construction world's own (<faults message-loss misread>): a chance.
+double chance(const open::Scenario& s, std::string_view name) {
+  const std::string* text = s.faults ? s.faults->worldFault(name) : nullptr;
+  if (!text) return 0;
+  const std::optional<double> v = open::toDouble(*text);
+  if (!v || !(*v >= 0 && *v <= 1)) {
+    const open::Origin& o = s.faults->origin;
+    throw open::DocumentError(o.source, o.line, o.column, "<faults " + std::string(name) + "> must be a chance from 0 to 1, got '" + *text + "'");
+  }
+  return *v;
+}
+
+double largestAgent(const open::Scenario& s) {
+  double most = 0;
+  for (const open::AgentSettings& g : s.groups) most = std::max(most, g.size);
+  return most;
+}
+
 }  // namespace
 
 class ConstructionWorld final : public plugin::WorldPlugin, public vc::Site {
@@ -54,6 +74,7 @@ class ConstructionWorld final : public plugin::WorldPlugin, public vc::Site {
         placement2008_(p.text("placement") == "2008") {}
 
   std::vector<std::string> partNames() const override { return constructionParts(); }
+  std::vector<std::string> faultNames() const override { return {"message-loss", "misread"}; }
 
   // The thesis's agents: they know where they are, move in any direction
   // without turning, pick blocks up and ask the blocks they touch.
@@ -63,12 +84,13 @@ class ConstructionWorld final : public plugin::WorldPlugin, public vc::Site {
   }
 
   core::WorldConfig configure(const open::Scenario& s, const plugin::Registry& registry) override {
+    chance(s, "message-loss"), chance(s, "misread");  // refused here, with its place, before anything is built
     spec_ = ConstructionSpec::fromScenario(s);
     shape_ = loadShape(spec_.shape, s.directory);
     const open::Origin& at = spec_.shape.origin;
     auto fail = [&](const std::string& why) { return open::DocumentError(at.source, at.line, at.column, why); };
     const open::PluginUse& su = spec_.structure;
-    const plugin::PluginInfo& info = registry.require(plugin::Kind::structure, su.plugin, su.origin);
+    const plugin::PluginInfo& info = registry.requirePart("structure", su.plugin, su.origin);
     auto params = plugin::Params::resolve(info.params, su, "structure (" + su.plugin + ")");
     std::unique_ptr<plugin::Plugin> made = info.create(params);
     auto* st = dynamic_cast<vc::Structure*>(made.get());
@@ -100,13 +122,13 @@ class ConstructionWorld final : public plugin::WorldPlugin, public vc::Site {
       double reach = 0;
       for (vc::Cell cell : shape_.cells()) reach = std::max({reach, std::fabs(cellCentre(cell).x), std::fabs(cellCentre(cell).y)});
       const std::string why = Placement::why2008CannotHold(std::min(width_, depth_) / 2, reach + blockSize_ / 2,
-                                                           std::max(blockSize_, s.agents.size) / 2);
+                                                           std::max(blockSize_, largestAgent(s)) / 2);
       const open::Origin& w = s.world.origin;
       if (!why.empty()) throw open::DocumentError(w.source, w.line, w.column, "world (construction): placement=\"2008\" " + why);
     }
     core::WorldConfig c = plugin::arenaConfig(arena(), cellSize_, s.world.origin);
     // ground, four walls, the seed and the free blocks, the agents
-    c.bodies = 5 + 1 + static_cast<std::size_t>(blocks.count) + static_cast<std::size_t>(s.agents.count);
+    c.bodies = 5 + 1 + static_cast<std::size_t>(blocks.count) + static_cast<std::size_t>(s.agentCount());
     return c;
   }
 
@@ -133,9 +155,8 @@ class ConstructionWorld final : public plugin::WorldPlugin, public vc::Site {
     filled_.assign(static_cast<std::size_t>(shape_.boxCells()), kNoEntity);
     filled_[static_cast<std::size_t>(shape_.index({0, 0}))] = seedId;
     filledCount_ = 1;
-    const open::FaultSettings faults = s.faults.value_or(open::FaultSettings{});
     try {
-      structure_->start({shape_, w.seeds(), s.agents.count, faults.messageLoss, faults.misread});
+      structure_->start({shape_, w.seeds(), s.agentCount(), chance(s, "message-loss"), chance(s, "misread")});
     } catch (const std::runtime_error& e) {
       const open::Origin& at = spec_.structure.origin;
       throw open::DocumentError(at.source, at.line, at.column, "structure (" + spec_.structure.plugin + "): " + e.what());
@@ -158,24 +179,45 @@ class ConstructionWorld final : public plugin::WorldPlugin, public vc::Site {
         remember(w.addBox(b), Role::freeBlock);
       }
       freeCount_ = blocks.count;
+      // Agents given poses first, so those drawn at random keep clear of them.
+      const int n = s.agentCount();
+      std::vector<Vec2> spots(static_cast<std::size_t>(n));
+      for (int pass = 0; pass < 2; ++pass)
+        for (int first = 0; const open::AgentSettings& g : s.groups) {
+          for (int j = 0; j < g.count; ++j) {
+            const int i = first + j;
+            Vec2& at = spots[static_cast<std::size_t>(i)];
+            if (!g.poses.empty() && pass == 0) place.reserve(at = {g.poses[static_cast<std::size_t>(j)].x, g.poses[static_cast<std::size_t>(j)].y});
+            else if (g.poses.empty() && pass == 1)
+              at = g.region ? place.nextIn(agentRng, g.region->minX, g.region->minY, g.region->maxX, g.region->maxY, "agent", i)
+                            : next(agentRng, "agent", i);
+          }
+          first += g.count;
+        }
       std::vector<EntityId> agents;
-      const double ha = s.agents.size / 2;
-      for (int i = 0; i < s.agents.count; ++i) {
-        Vec2 p = next(agentRng, "agent", i);
-        core::BoxEntity a;
-        // Agents never rotate: their sensors are fixed to world axes.
-        a.body = {p.x, p.y, ha, 0, ha, ha, ha, s.agents.mass, blocks.friction, 0, 0, 0, false};
-        a.colour = kAgent;
-        EntityId id = w.addBox(a);
-        remember(id, Role::agent);
-        agents.push_back(id);
+      for (int first = 0; const open::AgentSettings& g : s.groups) {
+        const double ha = g.size / 2;
+        const bool round = g.shape == "cylinder";
+        for (int j = 0; j < g.count; ++j) {
+          const Vec2 p = spots[static_cast<std::size_t>(first + j)];
+          const double yaw = g.poses.empty() ? 0 : g.poses[static_cast<std::size_t>(j)].heading * std::numbers::pi / 180;
+          core::BoxEntity a;
+          // Box agents never rotate: their sensors are fixed to world axes.
+          // Round ones are wheeled robots that turn (a differential drive's).
+          a.body = {p.x, p.y, ha, yaw, ha, ha, ha, g.mass, blocks.friction, 0, 0, 0, round, round};
+          a.colour = kAgent;
+          EntityId id = w.addBox(a);
+          remember(id, Role::agent);
+          agents.push_back(id);
+        }
+        first += g.count;
       }
       agentBodies_ = agents;
       carrying_.assign(agents.size(), kNoEntity);
       score_.assign(agents.size(), 0);
       pickUpRequests_.assign(agents.size(), {});
       attachRequests_.assign(agents.size(), {});
-      agentTop_ = 2 * ha;
+      for (const open::AgentSettings& g : s.groups) agentTop_.insert(agentTop_.end(), static_cast<std::size_t>(g.count), g.size);
       w.addSystem(core::WritePhase::act, "construction.pick-up", [this](core::World&) { pickUps(); });
       w.addSystem(core::WritePhase::post, "construction.attach", [this](core::World&) { post(); });
       return agents;
@@ -196,10 +238,32 @@ class ConstructionWorld final : public plugin::WorldPlugin, public vc::Site {
              std::to_string(lost) + " on failed agents)";
     return std::nullopt;
   }
-  int progress() const override { return filledCount_ - 1; }
-  int total() const override { return shape_.size() - 1; }
-  int agentScore(int a) const override { return score_[static_cast<std::size_t>(a)]; }
-  bool agentHolding(int a) const override { return carrying_[static_cast<std::size_t>(a)] != kNoEntity; }
+  std::string progressText() const override {
+    return std::to_string(filledCount_ - 1) + " of " + std::to_string(shape_.size() - 1) + " blocks placed";
+  }
+  std::string progressBrief() const override {
+    return "blocks " + std::to_string(filledCount_ - 1) + "/" + std::to_string(shape_.size() - 1);
+  }
+  // The thesis's measure first: it is what `ves report` tabulates by default.
+  std::vector<plugin::MetricSpec> metrics() const override {
+    using Scope = plugin::MetricSpec::Scope;
+    return {{"time_to_completion", "frames", "frames until the last block attached (completed runs only)"},
+            {"blocks_placed", "blocks", "blocks attached to the structure (each agent's: those it attached)", Scope::agent},
+            {"blocks_total", "blocks", "blocks the shape needs besides the seed"},
+            {"holding", "", "carrying a block (share of agents carrying one)", Scope::agent, true, true}};
+  }
+  void measure(std::uint64_t frame, plugin::MetricValues& out) const override {
+    if (completed()) out.set(0, static_cast<double>(frame));
+    out.set(2, shape_.size() - 1);
+    for (std::size_t a = 0; a < score_.size(); ++a) {
+      out.setAgent(1, a, score_[a]);
+      out.setAgent(3, a, carrying_[a] != kNoEntity ? 1 : 0);
+    }
+  }
+
+  std::vector<plugin::VisualOverlay> overlays() const override {
+    return {{"dataline", "each attached block's faces coloured by side state (thesis Figure 10)"}};
+  }
 
   // Shape cells shaded on the floor (thesis Figure 15), a mark on the seed,
   // and on request the data line: each attached block's faces coloured by
@@ -207,13 +271,14 @@ class ConstructionWorld final : public plugin::WorldPlugin, public vc::Site {
   void visuals(const plugin::VisualRequest& request, plugin::Visuals& out) const override {
     out.unit = "ft";
     out.legend = {{"free block", kFree}, {"structure", kAttached}};
-    if (request.dataline)
+    const bool dataline = request.wants("dataline");
+    if (dataline)
       out.legend.insert(out.legend.end(), {{"side: attachable", {0.1f, 0.85f, 0.1f, 1}}, {"side: forbidden", {0.9f, 0.1f, 0.1f, 1}}});
     const float h = static_cast<float>(blockSize_ / 2);
     for (vc::Cell c : shape_.cells())
       out.quads.push_back({cellCentre(c), {h * 0.96, h * 0.96}, 0.002, {0.82f, 0.82f, 0.86f, 1}});
     out.quads.push_back({cellCentre({0, 0}), {h * 0.4, h * 0.4}, blockSize_ + 0.004, {0, 0, 0, 1}});
-    if (!request.dataline) return;
+    if (!dataline) return;
     const double z = blockSize_ + 0.01, e = blockSize_ / 2 * 0.9;
     for (const auto& [entity, cell] : cellOfEntity_) {
       const Vec2 p = cellCentre(cell);
@@ -352,7 +417,8 @@ class ConstructionWorld final : public plugin::WorldPlugin, public vc::Site {
   void ride(int agent) {
     EntityId b = carrying_[static_cast<std::size_t>(agent)];
     Vec2 p = centre(agentBodies_[static_cast<std::size_t>(agent)]);
-    world_->place(b, p.x, p.y, 0, agentTop_, agentTop_ + blockSize_);
+    const double top = agentTop_[static_cast<std::size_t>(agent)];
+    world_->place(b, p.x, p.y, 0, top, top + blockSize_);
   }
 
   bool cellClear(vc::Cell c, int agent) const {
@@ -411,7 +477,7 @@ class ConstructionWorld final : public plugin::WorldPlugin, public vc::Site {
         ++score_[a];
         // The agent was standing in the cell; it steps back out of it.
         Vec2 back = cellCentre(cell + vc::offset(r.face));
-        world_->place(agentBodies_[a], back.x, back.y, 0, 0, agentTop_);
+        world_->place(agentBodies_[a], back.x, back.y, world_->entities()[agentBodies_[a]].box.yaw, 0, agentTop_[a]);
         structure_->attached(cell, world_->frame(), r.agent);
         if (broken_.empty()) broken_ = gapBeside(cell);
         // News due now (all of it, with no hop latency) reaches the structure
@@ -430,7 +496,8 @@ class ConstructionWorld final : public plugin::WorldPlugin, public vc::Site {
 
   double width_, depth_, wallHeight_, wallFriction_, clearance_, spacing_, wallMargin_, floorDamping_, reach_, cellSize_;
   bool placement2008_;
-  double blockSize_ = 1, agentTop_ = 1;
+  double blockSize_ = 1;
+  std::vector<double> agentTop_;  // by agent: its height, where a carried block rides
   ConstructionSpec spec_;
   vc::Shape shape_;
   std::unique_ptr<vc::Structure> structure_;

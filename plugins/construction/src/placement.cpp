@@ -1,5 +1,6 @@
 #include "placement.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -39,6 +40,20 @@ namespace {
                            ": the arena is too crowded for the requested blocks and agents");
 }
 }  // namespace
+
+core::Vec2 Placement::nextIn(core::Rng& rng, double x0, double y0, double x1, double y1, const char* what, int index) {
+  x0 = std::max(x0, minX_), y0 = std::max(y0, minY_), x1 = std::min(x1, maxX_), y1 = std::min(y1, maxY_);
+  if (x0 < x1 && y0 < y1)
+    for (int attempt = 0; attempt < 20000; ++attempt) {
+      core::Vec2 p{rng.uniform(x0, x1), rng.uniform(y0, y1)};
+      if (!clearOf(p)) continue;
+      reserve(p);
+      return p;
+    }
+  throw std::runtime_error(std::string("cannot place ") + what + " " + std::to_string(index) +
+                           " in its <place region>: too small or too crowded (agents keep off the walls, the structure's "
+                           "footprint and each other)");
+}
 
 core::Vec2 Placement::next(core::Rng& rng, const char* what, int index) {
   for (int attempt = 0; attempt < 20000; ++attempt) {

@@ -23,6 +23,9 @@ class Placement {
   // Another position at least `spacing` (on both axes' larger gap) from every
   // earlier one. Throws std::runtime_error when the arena is too crowded.
   core::Vec2 next(core::Rng& rng, const char* what, int index);
+  // The same, drawn inside [x0, x1] x [y0, y1] (a group's <place region>)
+  // intersected with the placement area.
+  core::Vec2 nextIn(core::Rng& rng, double x0, double y0, double x1, double y1, const char* what, int index);
   // The 2008 plugin's draw instead of a uniform one: each coordinate
   // sign * (0.5 k - 5) with k uniform in 0..51 and a fair sign (a 0.5 ft grid
   // within +-20.5 ft, the band |c| < 5 drawn twice as often), redrawn while in

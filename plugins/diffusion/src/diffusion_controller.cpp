@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "ves/plugin/agent.h"
+#include "ves/plugin/plugin_state.h"
 #include "ves/plugin/register.h"
 
 namespace ves::plugins::diffusion {
@@ -34,14 +35,25 @@ class Diffusion final : public plugin::Controller {
       else left = 0;
     }
     wheels_->setWheelSpeeds(left, right);
-    ctx.agent.mode = left == right ? "straight" : "turn";
+    turning_ = left != right;
+    ctx.agent.mode = turning_ ? "turn" : "straight";
   }
+
+  std::vector<plugin::MetricSpec> metrics() const override {
+    return {{"turning", "", "turning away from an obstacle this frame (share of robots)", plugin::MetricSpec::Scope::agent, true, true}};
+  }
+  double metric(std::size_t) const override { return turning_ ? 1 : 0; }
+
+  bool savesState() const override { return true; }
+  void saveState(plugin::PluginState& s) const override { s.put("turning", turning_); }
+  void loadState(const plugin::PluginState& s) override { turning_ = s.boolean("turning"); }
 
  private:
   double alpha_, delta_, speed_;
   std::string label_, wheelsLabel_;
   const plugin::ProximitySensor* proximity_ = nullptr;
   plugin::DifferentialDriveActuator* wheels_ = nullptr;
+  bool turning_ = false;
 };
 
 VES_PLUGIN(controller, Diffusion, "diffusion",

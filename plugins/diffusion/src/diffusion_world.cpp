@@ -9,6 +9,7 @@
 #include "scatter.h"
 #include "ves/open/document_error.h"
 #include "ves/plugin/arena.h"
+#include "ves/plugin/plugin_state.h"
 #include "ves/plugin/register.h"
 
 namespace ves::plugins::diffusion {
@@ -41,7 +42,7 @@ class DiffusionWorld final : public plugin::WorldPlugin {
     core::WorldConfig c = plugin::arenaConfig(arena(), cellSize_, s.world.origin);
     // ground, four walls, the obstacles, the robots
     c.bodies = 5 + static_cast<std::size_t>(boxes_) + static_cast<std::size_t>(cylinders_) +
-               static_cast<std::size_t>(s.agents.count);
+               static_cast<std::size_t>(s.agentCount());
     return c;
   }
 
@@ -51,7 +52,8 @@ class DiffusionWorld final : public plugin::WorldPlugin {
     plugin::addArenaWalls(w, arena());
     const double hw = width_ / 2, hd = depth_ / 2;
 
-    const double robotRadius = s.agents.size / 2;
+    double robotRadius = 0;
+    for (const open::AgentSettings& g : s.groups) robotRadius = std::max(robotRadius, g.size / 2);
     const double boxRadius = boxSize_ * std::numbers::sqrt2 / 2;  // placement keeps bounding circles apart
     Scatter scatter(-hw, -hd, hw, hd, std::max({robotRadius, boxRadius, cylinderRadius_}));
     auto spot = [&](core::Rng& rng, double radius, const char* what, int i) {
@@ -79,18 +81,62 @@ class DiffusionWorld final : public plugin::WorldPlugin {
       b.colour = kCylinder;
       w.addBox(b);
     }
+    // Robots given poses first, so those drawn at random keep clear of them.
+    for (const open::AgentSettings& g : s.groups)
+      for (const open::AgentPose& pose : g.poses) scatter.reserve({pose.x, pose.y}, g.size / 2);
     core::Rng robotRng = w.seeds().stream("diffusion.robots");
     std::vector<EntityId> robots;
-    robots.reserve(static_cast<std::size_t>(s.agents.count));
-    for (int i = 0; i < s.agents.count; ++i) {
-      const Vec2 p = spot(robotRng, robotRadius, "robot", i);
-      const double yaw = robotRng.uniform(0, 2 * std::numbers::pi);
-      core::BoxEntity b;
-      b.body = {p.x, p.y, robotHeight_ / 2, yaw, robotRadius, robotRadius, robotHeight_ / 2, s.agents.mass, friction_, 0, 0, 0, true, true};
-      b.colour = kRobot;
-      robots.push_back(w.addBox(b));
+    robots.reserve(static_cast<std::size_t>(s.agentCount()));
+    for (int first = 0; const open::AgentSettings& g : s.groups) {
+      const double radius = g.size / 2;
+      for (int j = 0; j < g.count; ++j) {
+        Vec2 p;
+        double yaw;
+        if (!g.poses.empty()) {
+          const open::AgentPose& pose = g.poses[static_cast<std::size_t>(j)];
+          p = {pose.x, pose.y}, yaw = pose.heading * std::numbers::pi / 180;
+        } else {
+          if (!g.region) p = spot(robotRng, radius, "robot", first + j);
+          else if (!scatter.placeIn(robotRng, radius, trials_, g.region->minX, g.region->minY, g.region->maxX, g.region->maxY, p))
+            throw open::DocumentError(g.region->origin.source, g.region->origin.line, g.region->origin.column,
+                                      "cannot place robot " + std::to_string(first + j) + " in its <place region> in " +
+                                          std::to_string(trials_) + " trials: too small or too crowded");
+          yaw = robotRng.uniform(0, 2 * std::numbers::pi);
+        }
+        core::BoxEntity b;
+        // Round robots by default (the foot-bot); shape="box" for a square one.
+        const bool round = g.shape != "box";
+        b.body = {p.x, p.y, robotHeight_ / 2, yaw, radius, radius, robotHeight_ / 2, g.mass, friction_, 0, 0, 0, true, round};
+        b.colour = kRobot;
+        robots.push_back(w.addBox(b));
+        starts_.push_back(p);
+      }
+      first += g.count;
     }
+    world_ = &w;
+    robots_ = robots;
     return robots;
+  }
+
+  // How far the robots have spread: the diffusion experiment's measure.
+  std::vector<plugin::MetricSpec> metrics() const override {
+    return {{"mean_displacement", "m", "straight-line distance from where each robot started (mean over robots)",
+             plugin::MetricSpec::Scope::agent, true}};
+  }
+  void measure(std::uint64_t, plugin::MetricValues& out) const override {
+    for (std::size_t i = 0; i < robots_.size(); ++i) {
+      const auto& b = world_->entities()[robots_[i]].box;
+      out.setAgent(0, i, (Vec2{b.x, b.y} - starts_[i]).length());
+    }
+  }
+
+  // The world's bodies are the kernel's; it keeps where each robot started.
+  bool savesState() const override { return true; }
+  void saveState(plugin::PluginState& s) const override {
+    for (std::size_t i = 0; i < starts_.size(); ++i) s.put("start" + std::to_string(i), starts_[i]);
+  }
+  void loadState(const plugin::PluginState& s) override {
+    for (std::size_t i = 0; i < starts_.size(); ++i) starts_[i] = s.vec2("start" + std::to_string(i));
   }
 
   // A light floor, so dark obstacles and blue robots stand out in pictures.
@@ -102,8 +148,6 @@ class DiffusionWorld final : public plugin::WorldPlugin {
 
   bool hasGoal() const override { return false; }
   bool completed() const override { return false; }
-  int progress() const override { return 0; }
-  int total() const override { return 0; }
 
  private:
   plugin::Arena arena() const { return {width_, depth_, wallHeight_, 0.1, friction_, kWall, "m"}; }
@@ -114,6 +158,9 @@ class DiffusionWorld final : public plugin::WorldPlugin {
   double cylinderRadius_, obstacleHeight_, robotHeight_, friction_;
   int trials_;
   double cellSize_;
+  const core::World* world_ = nullptr;
+  std::vector<EntityId> robots_;
+  std::vector<Vec2> starts_;  // by robot, where it was placed
 };
 
 VES_PLUGIN(world, DiffusionWorld, "diffusion",

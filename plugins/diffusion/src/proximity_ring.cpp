@@ -54,6 +54,12 @@ class ProximityRing final : public plugin::ProximitySensor {
   std::span<const double> angles() const override { return angles_; }
   std::span<const core::Vec2> directions() const override { return directions_; }
 
+  // Readings are sensed afresh at the start of every frame: only the noise
+  // stream is kept between frames.
+  bool savesState() const override { return true; }
+  void saveState(plugin::PluginState& s) const override { noise_.saveState(s); }
+  void loadState(const plugin::PluginState& s) override { noise_.loadState(s); }
+
  private:
   double reach_, height_, phase_;
   core::RayRing ring_;

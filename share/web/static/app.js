@@ -57,7 +57,8 @@ function showStatus(s) {
   status = s;
   $("scenario").textContent = s.scenario || "";
   $("frame").textContent = s.frame;
-  $("blocks").textContent = `${s.blocks_placed} / ${s.blocks_total}`;
+  $("progress").textContent = s.progress || "–";
+  $("plot-title").textContent = s.metric ? s.metric.replaceAll("_", " ") : "";
   $("run-state").textContent = s.error ? "conductor not answering" : s.completed ? "completed" : s.running ? "running" : "paused";
   $("follow").max = Math.max(0, (s.agents || 1) - 1);
   if (s.error) say(s.error);
@@ -69,15 +70,15 @@ function showStatus(s) {
 function drawPlot() {
   const c = $("plot"), g = c.getContext("2d"), pad = 28;
   g.clearRect(0, 0, c.width, c.height);
-  const xMax = Math.max(status.frame || 1, 1), yMax = Math.max(status.blocks_total || 1, 1);
+  const xMax = Math.max(status.frame || 1, 1), yMax = Math.max(status.metric_max || 1, 1);
   const x = (f) => pad + (c.width - pad - 6) * f / xMax, y = (b) => c.height - pad - (c.height - pad - 6) * b / yMax;
   g.strokeStyle = "#889"; g.fillStyle = "#556"; g.font = "11px system-ui";
   g.beginPath(); g.moveTo(pad, 6); g.lineTo(pad, c.height - pad); g.lineTo(c.width - 6, c.height - pad); g.stroke();
-  g.fillText(`${yMax}`, 4, 14); g.fillText("0", 14, c.height - pad);
+  g.fillText(`${+yMax.toPrecision(3)}`, 4, 14); g.fillText("0", 14, c.height - pad);
   g.fillText(`frame ${xMax}`, c.width - 80, c.height - 10);
   g.strokeStyle = "#2060c0"; g.lineWidth = 2; g.beginPath();
-  let last = 0;
-  g.moveTo(x(0), y(0));
+  let last = history.length ? history[0][1] : 0;
+  g.moveTo(x(history.length ? history[0][0] : 0), y(last));
   for (const [f, b] of history) { g.lineTo(x(f), y(last)); g.lineTo(x(f), y(b)); last = b; }
   g.lineTo(x(status.frame || 0), y(last));
   g.stroke();

@@ -4,6 +4,7 @@
 // brackets where siblings share a name, the attribute last.
 //   agents.count                    -> <agents count=...>
 //   agents.sensor[block].range      -> <agents><sensor label="block" range=...>
+//   agents[wanderers].count         -> <agents name="wanderers" count=...>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -24,6 +25,9 @@ struct ParameterPath {
 
   static ParameterPath parse(std::string_view text);  // throws DocumentError
 };
+
+// What a [bracket] matches: an element's label, else its name (groups).
+std::string identity(const Element& e);
 
 // The element the path names below root, or nullptr.
 Element* findElement(Element& root, const ParameterPath& path);

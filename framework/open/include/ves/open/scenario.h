@@ -60,17 +60,41 @@ struct AgentVariation {
   bool operator==(const AgentVariation&) const = default;
 };
 
+// Where a group's agents start: uniformly inside a region (the world's rules
+// for overlap still hold) or at given poses, one an agent. Neither: wherever
+// the world places agents.
+struct AgentRegion {
+  double minX = 0, minY = 0, maxX = 0, maxY = 0;
+  Origin origin;
+  bool operator==(const AgentRegion&) const = default;
+};
+
+struct AgentPose {
+  double x = 0, y = 0;
+  double heading = 0;  // degrees, counter-clockwise from +x
+  Origin origin;
+  bool operator==(const AgentPose&) const = default;
+};
+
+// One group of agents (an <agents> element): its bodies, plugins and start.
+// Agents are numbered across groups in document order.
 struct AgentSettings {
+  std::string name;   // required once there are two groups; unique
   int count = 1;
   double size = 1.0;
   double mass = 1.0;
+  std::string shape;  // "box" or "cylinder"; empty: the world's own agents' shape
   PluginUse controller;
   std::optional<PluginUse> avoidance;
   std::vector<PluginUse> sensors;
   std::vector<PluginUse> actuators;  // besides those the world equips its agents with
   std::vector<AgentVariation> variations;  // in document order; later ones win
+  std::optional<AgentRegion> region;
+  std::vector<AgentPose> poses;  // empty, or one for each agent
   Origin origin;  // the <agents> element
   bool operator==(const AgentSettings&) const = default;
+  // "group 'NAME'" or "the agents", for messages.
+  std::string title() const { return name.empty() ? "the agents" : "group '" + name + "'"; }
 };
 
 // <faults>: failure injection. Each kind of fault draws from random streams
@@ -79,13 +103,17 @@ struct FaultSettings {
   double agentFailure = 0;   // failures per agent per simulated minute; a failed agent stops for good
   double pauseRate = 0;      // pauses per agent per simulated minute
   double pauseSeconds = 10;  // how long a pause lasts
-  double messageLoss = 0;    // chance a block-to-block message is lost (communicating-blocks)
-  double misread = 0;        // chance a robot misreads a block's label (labelled, relabelable)
+  // The world's own faults (attributes its schema fragment declares), as
+  // written: the world reads and checks them.
+  std::vector<std::pair<std::string, std::string>> world;
   Origin origin;
-  bool any() const { return agentFailure > 0 || pauseRate > 0 || messageLoss > 0 || misread > 0; }
+  const std::string* worldFault(std::string_view name) const {
+    for (const auto& [k, v] : world)
+      if (k == name) return &v;
+    return nullptr;
+  }
   bool operator==(const FaultSettings& o) const {
-    return agentFailure == o.agentFailure && pauseRate == o.pauseRate && pauseSeconds == o.pauseSeconds &&
-           messageLoss == o.messageLoss && misread == o.misread;
+    return agentFailure == o.agentFailure && pauseRate == o.pauseRate && pauseSeconds == o.pauseSeconds && world == o.world;
   }
 };
 
@@ -98,7 +126,11 @@ struct Scenario {
   // <shape>, <structure>), as read: each world declares them in its schema
   // fragment and reads them into its own settings.
   std::vector<Element> worldParts;
-  AgentSettings agents;
+  std::vector<AgentSettings> groups;  // at least one
+  int agentCount() const;             // over every group
+  // The group agent `index` (numbered across groups) belongs to, and its
+  // index within that group.
+  std::pair<const AgentSettings*, int> groupOf(int index) const;
   std::optional<FaultSettings> faults;
   std::optional<Element> render;  // read by framework/render; carried through as is
   std::filesystem::path directory;  // where relative files are looked up; not serialised

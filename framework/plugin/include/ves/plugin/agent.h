@@ -22,12 +22,13 @@ class Simulation;
 
 class Agent {
  public:
-  Agent(int index, core::EntityId body);
+  Agent(int index, core::EntityId body, int group = 0);
   ~Agent();
   Agent(Agent&&) noexcept;
   Agent& operator=(Agent&&) noexcept;
 
-  int index() const { return index_; }
+  int index() const { return index_; }  // across groups, in document order
+  int group() const { return group_; }  // which <agents> element, from 0
   core::EntityId body() const { return body_; }
   // The host's views of the body (controllers have no World: they use a
   // positioning sensor).
@@ -90,6 +91,7 @@ class Agent {
   friend class Simulation;  // the act phase writes commanded_
   int index_;
   core::EntityId body_;
+  int group_;
   core::Vec2 commanded_;
   std::vector<std::pair<std::string, std::unique_ptr<Sensor>>> sensors_;
   std::vector<std::pair<std::string, std::unique_ptr<Actuator>>> actuators_;

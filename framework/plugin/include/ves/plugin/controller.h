@@ -8,6 +8,7 @@
 
 #include "ves/core/rng.h"
 #include "ves/plugin/agent.h"
+#include "ves/plugin/metric.h"
 #include "ves/plugin/plugin.h"
 
 namespace ves::plugin {
@@ -26,6 +27,10 @@ class Controller : public Plugin {
   // Once, before the first frame: look up sensors and actuators here.
   virtual void bind(ControlContext& ctx) { (void)ctx; }
   virtual void control(ControlContext& ctx) = 0;
+  // Per-agent measures of this controller (Scope::agent, whatever they say),
+  // and each one's value for its agent now, by position.
+  virtual std::vector<MetricSpec> metrics() const { return {}; }
+  virtual double metric(std::size_t k) const { (void)k; return 0; }
 };
 
 }  // namespace ves::plugin

@@ -35,9 +35,10 @@ template <> struct KindBase<Kind::actuator> { using type = Actuator; };
 template <Kind K, class T>
 struct Registration {
   static_assert(std::is_base_of_v<typename KindBase<K>::type, T>, "plugin class does not implement its kind's interface");
-  Registration(const char* label, const char* doc, std::vector<ParamSpec> params) {
+  Registration(const char* label, const char* doc, std::vector<ParamSpec> params, const char* element = "") {
     PluginInfo info;
     info.kind = K;
+    info.element = element;
     info.label = label;
     info.doc = doc;
     info.params = std::move(params);
@@ -55,4 +56,12 @@ struct Registration {
   namespace {                                                                                              \
   const ::ves::plugin::detail::Registration<::ves::plugin::Kind::kind, Class> VES_PLUGIN_CAT(              \
       ves_registration_, __LINE__)(label, doc, std::vector<::ves::plugin::ParamSpec>{__VA_ARGS__});       \
+  }
+
+// A plugin of a world's own scenario element (the construction world's
+// <structure plugin="...">): VES_WORLD_PART("structure", Class, "label", "doc", params...).
+#define VES_WORLD_PART(element, Class, label, doc, ...)                                                    \
+  namespace {                                                                                              \
+  const ::ves::plugin::detail::Registration<::ves::plugin::Kind::part, Class> VES_PLUGIN_CAT(              \
+      ves_registration_, __LINE__)(label, doc, std::vector<::ves::plugin::ParamSpec>{__VA_ARGS__}, element); \
   }

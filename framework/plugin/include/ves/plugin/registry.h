@@ -15,6 +15,13 @@ class Registry {
   const PluginInfo* find(Kind kind, std::string_view label) const;
   // Throws open::DocumentError at `where`, listing the known labels.
   const PluginInfo& require(Kind kind, std::string_view label, const open::Origin& where) const;
+  // A world's part plugin for scenario element `element` ("structure"):
+  // the same, naming the element and its known labels.
+  const PluginInfo* findPart(std::string_view element, std::string_view label) const;
+  const PluginInfo& requirePart(std::string_view element, std::string_view label, const open::Origin& where) const;
+  // The plugin a scenario element names: its kind from the element's name
+  // (sensor, controller, ...), else a world part of that element.
+  const PluginInfo* forElement(std::string_view element, std::string_view label) const;
   std::vector<const PluginInfo*> all() const;  // sorted by kind, then label
   std::vector<std::string> labels(Kind kind) const;
   // The plugin folders the loader searched, named when a label is unknown.

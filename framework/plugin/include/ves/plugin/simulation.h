@@ -57,7 +57,10 @@ class Simulation {
   const PluginSet& pluginsOf(int agent) const;
   std::deque<open::PluginUse> variedUses_;        // the copies' plugin uses (stable addresses)
   std::deque<open::PluginUse> equipmentUses_;     // the world's devices the scenario did not declare
-  std::vector<const open::PluginUse*> sensorUses_, actuatorUses_;  // declared, then the world's
+  struct Devices { std::vector<const open::PluginUse*> sensors, actuators; };  // declared, then the world's
+  std::vector<Devices> devices_;  // by group
+  void planGroup(const open::AgentSettings& group, int first, const std::vector<open::PluginUse>& equipment,
+                 const Registry& registry);
   std::unique_ptr<FaultSchedule> faults_;  // null without <faults> agent faults
   std::vector<std::uint8_t> failed_;      // by agent, as of the last act phase
   int failedCount_ = 0;

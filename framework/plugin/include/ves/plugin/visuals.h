@@ -2,6 +2,7 @@
 // What a world wants drawn besides its entities, as plain data: floor tiles,
 // markers, line overlays. framework/render draws it; nothing here knows OSG.
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "ves/core/entity.h"
@@ -21,8 +22,18 @@ struct VisualSegment {  // a line from a to b at height z
   core::Colour colour;
 };
 
+// An overlay a world draws on request (--overlay NAME): its name and what it shows.
+struct VisualOverlay {
+  std::string name, doc;
+};
+
 struct VisualRequest {
-  bool dataline = false;  // block-side states (thesis Figure 10)
+  std::vector<std::string> overlays;  // of the world's overlays(), those asked for
+  bool wants(std::string_view name) const {
+    for (const std::string& o : overlays)
+      if (o == name) return true;
+    return false;
+  }
 };
 
 struct VisualLegendEntry {  // a colour the world gives its things, and its name

@@ -10,6 +10,7 @@
 
 #include "ves/core/world.h"
 #include "ves/open/scenario.h"
+#include "ves/plugin/metric.h"
 #include "ves/plugin/plugin.h"
 #include "ves/plugin/visuals.h"
 
@@ -41,6 +42,9 @@ class WorldPlugin : public Plugin {
   // <agents> (declared in its schema fragment, worlds/NAME.xsd); any other
   // world part in a scenario is refused before anything is built.
   virtual std::vector<std::string> partNames() const { return {}; }
+  // Faults of its own a scenario's <faults> may set (attributes its schema
+  // fragment declares; the world reads them from Scenario::faults->world).
+  virtual std::vector<std::string> faultNames() const { return {}; }
   // Extents and timing, known before the World exists. Throws
   // open::DocumentError for a scenario this world cannot build.
   virtual core::WorldConfig configure(const open::Scenario& scenario, const Registry& registry) = 0;
@@ -65,10 +69,18 @@ class WorldPlugin : public Plugin {
     (void)failed;
     return std::nullopt;
   }
-  virtual int progress() const = 0;  // units of work done (blocks placed)
-  virtual int total() const = 0;     // units of work in all
-  virtual int agentScore(int agentIndex) const { (void)agentIndex; return 0; }
-  virtual bool agentHolding(int agentIndex) const { (void)agentIndex; return false; }
+  // How far a run got, in the world's words ("12 of 24 blocks placed"), for
+  // the reason a run did not complete; empty: nothing to say.
+  virtual std::string progressText() const { return {}; }
+  // The same in a few characters, for a picture's HUD ("blocks 12/24").
+  virtual std::string progressBrief() const { return progressText(); }
+  // The world's measures, its first the one `ves report` tabulates unless
+  // told otherwise; measure() gives their values now (agent metrics by agent
+  // index; `frame` is the frame just run).
+  virtual std::vector<MetricSpec> metrics() const { return {}; }
+  virtual void measure(std::uint64_t frame, MetricValues& out) const { (void)frame, (void)out; }
+  // Overlays this world draws when asked (--overlay NAME).
+  virtual std::vector<VisualOverlay> overlays() const { return {}; }
   // Extra things to draw (floor shading, markers, overlays); entities are drawn anyway.
   virtual void visuals(const VisualRequest& request, Visuals& out) const { (void)request; (void)out; }
 };

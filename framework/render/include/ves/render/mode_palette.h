@@ -19,6 +19,11 @@ core::Colour modeColour(std::string_view mode);
 // the others the next unused colour of a distinct set, in the order the modes
 // first appear, so every mode a scenario uses gets its own (up to the set's
 // size; beyond it, modeColour's).
+// A mode's colour for an agent of group `group` (from 0): group 0 as it is,
+// each later group mixed with a hue of its own, so a picture of several groups
+// shows each as a family of colours.
+core::Colour groupTint(core::Colour colour, int group);
+
 class ModePalette {
  public:
   core::Colour colour(const std::string& mode);

@@ -4,6 +4,10 @@
 // every parser throws std::invalid_argument with a one-line reason.
 #include <string>
 
+namespace ves::plugin {
+class WorldPlugin;
+}
+
 namespace ves::render {
 
 struct CameraSpec {
@@ -29,7 +33,7 @@ struct AgentChoice {
 struct RenderOptions {
   int width = 640, height = 480;
   CameraSpec camera;
-  bool dataline = false;  // the construction world's block-side states
+  std::vector<std::string> worldOverlays;  // drawn by the world (WorldPlugin::overlays(): the construction world's dataline)
   bool ids = false;       // agent numbers
   AgentChoice rays, forces;
   int trail = 0;          // positions kept per agent for trails (0: none)
@@ -40,8 +44,11 @@ struct RenderOptions {
   // Redraw only the rectangles that changed since the last picture (the
   // same pixels as redrawing it all); false redraws every picture whole.
   bool incremental = true;
-  // "dataline,ids,legend,rays[:N],forces[:N],trails[:K]" (any subset).
+  // "ids,legend,rays[:N],forces[:N],trails[:K]" and the world's own overlays
+  // by name (any subset; checkWorldOverlays says whether the world has them).
   void parseOverlays(const std::string& list);
+  // Throws std::invalid_argument for a world overlay `world` does not draw, naming those it does.
+  void checkWorldOverlays(const plugin::WorldPlugin& world, const std::string& worldName) const;
   void setMsaa(int samples);  // refuses anything but 0, 2, 4, 8
   void setSize(int w, int h);  // 16x16 .. 8192x8192
 };
