@@ -395,7 +395,7 @@ void addRunCommand(CLI::App& app, CliContext& ctx, int& result) {
   cmd->add_option("--fps", a->fps, "frame rate of the video")->check(wholeBetween(1, 240));
   cmd->add_option("--camera", a->camera, "top | perspective[:az=DEG,el=DEG,dist=LEN] | follow[:AGENT] (default: the scenario's <render>, else top)");
   cmd->add_option("--size", a->size, "image size WxH (default 640x480)");
-  cmd->add_option("--overlay", a->overlay, "comma list: ids, legend, rays[:AGENT], forces[:AGENT], trails[:K], and the world's own (construction: dataline)");
+  cmd->add_option("--overlay", a->overlay, "comma list: ids, legend, rays[:AGENT], forces[:AGENT], trails[:K], and the world's own (ves plugins WORLD lists them)");
   cmd->add_option("--msaa", a->msaa, "anti-aliasing samples per pixel: 0, 2, 4 (default) or 8");
   cmd->add_option("--shadows", a->shadows, "on (default) | off: shadows in the 3-D views");
   cmd->add_flag("--legend", a->legend, "draw the legend of behaviour modes and block states");

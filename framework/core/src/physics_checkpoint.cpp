@@ -71,6 +71,11 @@ btManifoldPoint getPoint(ByteReader& r) {
 std::string Physics::checkpointProblem() const {
   if (split_) return "checkpoints are for worlds in one physics region (run physics-regions=\"1\")";
   if (!impl_->sweep) return "checkpoints need the sweep-and-prune broadphase (worlds of up to 8,192 bodies, broadphase=\"sized\")";
+  // Measured: a restored world of round bodies steps on bit for bit for a
+  // while, then a cylinder-cylinder contact comes out differently (some
+  // convex-convex collision state is not in the checkpoint yet).
+  for (const BoxBody& s : impl_->specs)
+    if (s.round) return "checkpoints are for worlds of boxes; this one has round bodies";
   return "";
 }
 

@@ -43,7 +43,7 @@ struct Result {
   bool operator==(const Result&) const = default;
 };
 
-// "blocks_placed 12, blocks_total 24": the measures that have a value, for
+// "food_collected 12, robots_resting 3": the measures that have a value, for
 // one-line messages.
 std::string metricsText(const std::vector<MetricResult>& metrics);
 

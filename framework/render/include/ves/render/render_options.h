@@ -33,7 +33,7 @@ struct AgentChoice {
 struct RenderOptions {
   int width = 640, height = 480;
   CameraSpec camera;
-  std::vector<std::string> worldOverlays;  // drawn by the world (WorldPlugin::overlays(): the construction world's dataline)
+  std::vector<std::string> worldOverlays;  // drawn by the world, by name (WorldPlugin::overlays())
   bool ids = false;       // agent numbers
   AgentChoice rays, forces;
   int trail = 0;          // positions kept per agent for trails (0: none)
