@@ -4,9 +4,37 @@
 #include "commands.h"
 #include "ves/open/xml_writer.h"
 #include "ves/plugin/abi.h"
+#include "ves/plugin/world_plugin.h"
 
 namespace ves::cli {
 namespace {
+
+// What a world gives a scenario besides its parameters: its agents'
+// devices, its measures, its overlays and its own faults (from an instance
+// with the default parameters).
+void printWorldOffer(const plugin::PluginInfo& p) {
+  std::unique_ptr<plugin::Plugin> made;
+  try {
+    open::PluginUse use;
+    use.element = "world";
+    use.plugin = p.label;
+    made = p.create(plugin::Params::resolve(p.params, use, "world (" + p.label + ")"));
+  } catch (const std::exception&) {
+    return;  // a world that needs more than its defaults to exist says nothing more
+  }
+  const auto* world = dynamic_cast<const plugin::WorldPlugin*>(made.get());
+  if (!world) return;
+  std::string line;
+  for (const open::PluginUse& d : world->equipment()) line += (line.empty() ? "" : ", ") + d.element + " " + d.label + " (" + d.plugin + ")";
+  if (!line.empty()) std::cout << "  every agent has: " << line << "\n";
+  for (const plugin::MetricSpec& m : world->metrics())
+    std::cout << "  measure " << m.name << (m.unit.empty() ? "" : " (" + m.unit + ")")
+              << (m.scope == plugin::MetricSpec::Scope::agent ? ", each agent's" : "") << " — " << m.doc << "\n";
+  for (const plugin::VisualOverlay& o : world->overlays()) std::cout << "  overlay " << o.name << " — " << o.doc << "\n";
+  line.clear();
+  for (const std::string& f : world->faultNames()) line += (line.empty() ? "" : ", ") + f;
+  if (!line.empty()) std::cout << "  faults of its own: " << line << "\n";
+}
 
 void printText(const plugin::PluginInfo& p) {
   std::cout << p.kindWord() << " " << p.label << " — " << p.doc << "\n";
@@ -18,6 +46,7 @@ void printText(const plugin::PluginInfo& p) {
     else if (s.max) std::cout << ", at most " << open::formatDouble(*s.max);
     std::cout << ") " << s.doc << "\n";
   }
+  if (p.kind == plugin::Kind::world) printWorldOffer(p);
 }
 
 open::Element asElement(const plugin::PluginInfo& p) {

@@ -116,6 +116,34 @@ refused("poses.xml", text.replace('<place region="-24 -24 -2 -2"/>', '<pose x="-
 refused("region.xml", text.replace('region="-24 -24 -2 -2"', 'region="-24 -24 -30 -2"'), r"region\.xml:\d+:\d+: <place region> must have x1 > x0")
 refused("outside.xml", text.replace('region="-24 -24 -2 -2"', 'region="-24 -24 -2 90"'), r"outside\.xml:\d+:\d+: <place region> reaches outside the world")
 
+# Checkpoints cover groups, actuators with their noise, and round bodies: a
+# run restored half-way goes on exactly as the uninterrupted one.
+def restored_equals_whole(name, scenario, *sets):
+    argv = [scenario, "--frames-max", "1200", *[x for s in sets for x in ("--set", s)]]
+    whole, rest, ck = out(f"{name}-whole.csv"), out(f"{name}-rest.csv"), out(f"{name}-ck")
+    r1 = run(a.ves, "run", *argv, "--trace", whole, "--trace-every", "50")
+    r2 = run(a.ves, "run", *argv, "--checkpoint-every", "400", "--checkpoint", ck)
+    r3 = run(a.ves, "run", "--restore", os.path.join(ck, "checkpoint-000000400.xml"), "--trace", rest, "--trace-every", "50")
+    ok = all(r.returncode == 0 for r in (r1, r2, r3))
+    tail = lambda p: [l for l in open(p).read().splitlines()[1:] if int(l.split(",")[0]) > 400] if os.path.exists(p) else []
+    checks.check(ok and tail(whole) and tail(whole) == tail(rest),
+                 f"{name}: restored at frame 400, the same courses to frame 1200: {(r1.stderr + r2.stderr + r3.stderr).strip()[-300:]}")
+
+
+restored_equals_whole("wanderers", wanderers)
+restored_equals_whole("diffusion", os.path.join(scenarios, "diffusion-100.xml"), "agents.actuator[wheels].noise=0.005")
+
+# Faults of a world's own come from its schema fragment and are checked by it.
+with open(os.path.join(scenarios, "diffusion-100.xml")) as f:
+    diffusion_text = f.read()
+refused("diffusion-faults.xml", diffusion_text.replace("</agents>", '</agents><faults message-loss="0.1"/>'),
+        r"diffusion-faults\.xml:\d+:\d+: <faults message-loss> is not a fault of world 'diffusion'")
+with open(os.path.join(scenarios, "kinds-faults.xml")) as f:
+    kinds_text = f.read()
+refused("loss.xml", kinds_text.replace('message-loss="0"', 'message-loss="2"'), r"loss\.xml:\d+:\d+: .*message-loss")
+r = run(a.ves, "run", os.path.join(scenarios, "kinds-faults.xml"), "--set", "faults.message-loss=0.2", "--json")
+checks.check(r.returncode == 0 and json.loads(r.stdout).get("completed") is not None, f"the construction world's message-loss still runs: {r.stderr[-200:]}")
+
 # A sweep over one group's count, into a database with the world's measures, reported by any of them.
 sweep = out("wanderers-sweep.xml")
 with open(os.path.join(a.source, "xml/sweeps/wanderers.xml")) as f:

@@ -79,8 +79,8 @@ bad = {
                        "damaged"),
     "a missing state value": ([scen("thesis-testcase.xml"), "--seed", "3", "--restore",
                                write("nostate.xml", text.replace('key="angle"', 'key="angel"', 1))], "'angle' is missing"),
-    "a world that cannot be saved": ([scen("diffusion-100.xml"), "--checkpoint-every", "10", "--checkpoint",
-                                      os.path.join(tmp, "never")], "round bodies"),
+    "a world that cannot be saved": ([scen("diffusion-100.xml"), "--set", "run.physics-regions=2", "--checkpoint-every", "10",
+                                      "--checkpoint", os.path.join(tmp, "never")], "one physics region"),
 }
 import re
 crafted = {"an entity that does not exist": (re.sub(r'key="fetching">[0-9]+<', 'key="fetching">999999<', text, count=1), "entity of this world"),

@@ -12,6 +12,7 @@
 #include "ves/open/xml_writer.h"
 #include "scenario_worlds.h"
 #include "ves/plugin/checkpoint.h"
+#include "ves/plugin/controller.h"
 #include "ves/plugin/loader.h"
 #include "ves/plugin/parameter_catalogue.h"
 #include "ves/plugin/registry.h"
@@ -151,6 +152,26 @@ TEST(Params, DefaultsTypesAndLimits) {
   EXPECT_EQ(error({{"range", "-1"}}), "s.xml:9:3: sensor 'obstacle' (sonar-ring): parameter 'range' must be >= 0, got -1");
   EXPECT_NE(error({{"rays", "2.5"}}).find("parameter 'rays' must be an integer"), std::string::npos);
   EXPECT_NE(error({{"rayz", "3"}}).find("has no parameter 'rayz'; its parameters are: rays, range"), std::string::npos);
+}
+
+// A controller reaches its agent's devices only: the context it is given has
+// no World and no world plugin to reach around them.
+template <class C> concept SeesTheWorld = requires(C c) { c.world; };
+template <class C> concept SeesTheWorldPlugin = requires(C c) { c.worldPlugin; };
+static_assert(!SeesTheWorld<plugin::ControlContext> && !SeesTheWorldPlugin<plugin::ControlContext>);
+static_assert(SeesTheWorld<plugin::SenseContext>, "the concepts do detect a member");
+
+TEST(Simulation, EveryAgentHasItsWorldsDevicesAndAScenarioDeviceReplacesOne) {
+  plugin::Simulation sim(thesis({"agents.count=2"}), registry());
+  const plugin::Agent& a = sim.agents()[0];
+  EXPECT_NE(a.sensor<plugin::PositioningSensor>("position"), nullptr);
+  EXPECT_NE(a.actuator<plugin::HolonomicActuator>("drive"), nullptr);
+  EXPECT_NE(a.actuator<plugin::Actuator>("gripper"), nullptr);
+  EXPECT_EQ(a.actuator<plugin::DifferentialDriveActuator>("drive"), nullptr) << "the drive is holonomic";
+  // Bound at bind(): the positioning sensor reads the body's start pose.
+  const core::Vec2 at = a.position(sim.world());
+  EXPECT_EQ(a.sensor<plugin::PositioningSensor>("position")->position().x, at.x);
+  EXPECT_EQ(a.sensor<plugin::PositioningSensor>("position")->position().y, at.y);
 }
 
 TEST(Simulation, BuildsTheThesisCase) {

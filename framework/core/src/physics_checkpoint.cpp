@@ -71,11 +71,6 @@ btManifoldPoint getPoint(ByteReader& r) {
 std::string Physics::checkpointProblem() const {
   if (split_) return "checkpoints are for worlds in one physics region (run physics-regions=\"1\")";
   if (!impl_->sweep) return "checkpoints need the sweep-and-prune broadphase (worlds of up to 8,192 bodies, broadphase=\"sized\")";
-  // Measured: a restored world of round bodies steps on bit for bit for a
-  // while, then a cylinder-cylinder contact comes out differently (some
-  // convex-convex collision state is not in the checkpoint yet).
-  for (const BoxBody& s : impl_->specs)
-    if (s.round) return "checkpoints are for worlds of boxes; this one has round bodies";
   return "";
 }
 
@@ -359,7 +354,15 @@ void Physics::loadState(const std::string& bytes) {
     o1->forceActivationState(wantManifold ? ACTIVE_TAG : ISLAND_SLEEPING);
     btCollisionObjectWrapper w0(nullptr, o0->getCollisionShape(), o0, o0->getWorldTransform(), -1, -1);
     btCollisionObjectWrapper w1(nullptr, o1->getCollisionShape(), o1, o1->getWorldTransform(), -1, -1);
+    const int before = m.dispatcher.getNumManifolds();
     p.m_algorithm = m.dispatcher.findAlgorithm(&w0, &w1, nullptr, BT_CONTACT_POINT_ALGORITHMS);
+    // A convex-convex algorithm (round bodies) makes its manifold at its
+    // first collision, not as it is constructed: one collision makes it, in
+    // its place in the dispatcher's order (its points are overwritten below).
+    if (wantManifold && p.m_algorithm && m.dispatcher.getNumManifolds() == before) {
+      btManifoldResult result(&w0, &w1);
+      p.m_algorithm->processCollision(&w0, &w1, m.world.getDispatchInfo(), &result);
+    }
     o0->forceActivationState(a0);
     o1->forceActivationState(a1);
   };

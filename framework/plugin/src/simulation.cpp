@@ -326,6 +326,10 @@ Simulation::Simulation(const open::Scenario& scenario, const Registry& registry)
       ControlContext cc{a, 0, world_->timestep(), world_->seeds()};
       a.controller()->bind(cc);
     });
+    for (const auto& [label, s] : a.sensors())
+      if (s->senses()) a.sensing_.push_back(s.get());
+    for (const auto& [label, x] : a.actuators())
+      if (x->acts()) a.acting_.push_back(x.get());
   }
 
   parallel_ = std::make_unique<Parallel>(scenario_.run.threads);
@@ -339,7 +343,7 @@ Simulation::Simulation(const open::Scenario& scenario, const Registry& registry)
     parallel_->overAgents(agents_, [this, &w](Agent& a) {
       if (faults_ && down(a.index(), w.frame())) return;
       SenseContext sc{w, a};
-      for (const auto& [label, s] : a.sensors()) s->sense(sc);
+      for (Sensor* s : a.sensing_) s->sense(sc);
     });
   }, kAgentsPriority);
   world_->addSystem(core::ReadPhase::control, "controllers", [this](const core::World& w) {
@@ -366,7 +370,7 @@ Simulation::Simulation(const open::Scenario& scenario, const Registry& registry)
     parallel_->overAgents(agents_, [&w](Agent& a) {
       a.commanded_ = {};
       ActContext ac{w, a, a.commanded_};
-      for (const auto& [label, x] : a.actuators()) x->act(ac);
+      for (Actuator* x : a.acting_) x->act(ac);
     });
   }, kAgentsPriority);
 }

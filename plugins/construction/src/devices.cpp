@@ -33,6 +33,7 @@ class SiteGripper final : public Gripper {
   void attach(core::EntityId neighbour, Face face) override { site_->requestAttach(agent_, neighbour, face); }
   core::EntityId carried() const override { return site_->carriedBy(agent_); }
   void act(plugin::ActContext&) override {}  // the world carries requests out itself
+  bool acts() const override { return false; }
   bool savesState() const override { return true; }  // requests live in the world's slots
 
  private:
@@ -49,6 +50,7 @@ class SiteLink final : public BlockLink {
     agent_ = ctx.agent.index();
   }
   void sense(const plugin::SenseContext&) override {}  // answers when asked
+  bool senses() const override { return false; }
   bool isFreeBlock(core::EntityId e) const override { return site_->isFreeBlock(e); }
   bool isStructure(core::EntityId e) const override { return site_->isStructure(e); }
   SideState side(core::EntityId block, Face face) const override { return site_->side(agent_, block, face); }

@@ -43,9 +43,21 @@ class Positioning final : public plugin::PositioningSensor {
     }
   }
 
-  core::Vec2 position() const override { return position_; }
-  double heading() const override { return heading_; }
-  core::Vec2 facing() const override { return facing_; }
+  // Without noise nothing is kept per frame: the pose is read when asked
+  // (physics does not run between the sense and control phases), so 10,000
+  // agents' positioning costs nothing in the sense phase.
+  bool senses() const override { return noise_.on() || headingNoise_.on(); }
+  core::Vec2 position() const override {
+    if (senses()) return position_;
+    const core::Footprint& b = world_->entities()[body_].box;
+    return {b.x, b.y};
+  }
+  double heading() const override { return senses() ? heading_ : world_->entities()[body_].box.yaw; }
+  core::Vec2 facing() const override {
+    if (senses()) return facing_;
+    const core::Footprint& b = world_->entities()[body_].box;
+    return {b.cosYaw, b.sinYaw};
+  }
   // Read when asked: physics does not run between the sense and control phases.
   core::Vec2 velocity() const override { return world_->velocity(body_); }
   Area area() const override { return area_; }

@@ -24,6 +24,9 @@ class Actuator : public Plugin {
  public:
   virtual void bind(const BindContext& ctx) { (void)ctx; }
   virtual void act(ActContext& ctx) = 0;
+  // False for one whose commands go to the world as they are given (a
+  // gripper's requests): the act phase then skips it.
+  virtual bool acts() const { return true; }
   // The agent has failed or paused this frame: drop the command, stand still.
   virtual void halt() {}
 };

@@ -95,6 +95,9 @@ class Agent {
   core::Vec2 commanded_;
   std::vector<std::pair<std::string, std::unique_ptr<Sensor>>> sensors_;
   std::vector<std::pair<std::string, std::unique_ptr<Actuator>>> actuators_;
+  // Those the sense and act phases run, in order (set once all are bound).
+  std::vector<Sensor*> sensing_;
+  std::vector<Actuator*> acting_;
   std::unique_ptr<Controller> controller_;
   std::unique_ptr<Avoidance> avoidance_;
 };

@@ -25,6 +25,9 @@ class Sensor : public Plugin {
   // order) and the world's services for this agent.
   virtual void bind(const BindContext& ctx) { (void)ctx; }
   virtual void sense(const SenseContext& ctx) = 0;
+  // False for a sensor that answers when asked and keeps nothing per frame
+  // (after bind): the sense phase then skips it, which 10,000 agents notice.
+  virtual bool senses() const { return true; }
 };
 
 // One ray of a ray-set sensor, as last sensed.
