@@ -198,7 +198,10 @@ int run(CliContext& ctx, const RunArgs& a) {
   if (look) try {
       look->checkWorldOverlays(sim.worldPlugin(), scenario.world.plugin);
     } catch (const std::invalid_argument& e) {
-      throw open::DocumentError("--overlay " + a.overlay.value_or("(the scenario's)"), e.what());
+      // Named where it was asked for: the command line, or the scenario's <render>.
+      if (a.overlay || !scenario.render) throw open::DocumentError("--overlay " + a.overlay.value_or(""), e.what());
+      const open::Element& r = *scenario.render;
+      throw open::DocumentError(r.source, r.line, r.column, std::string("<render overlays>: ") + e.what());
     }
   if (look && look->camera.kind == render::CameraSpec::Kind::follow &&
       look->camera.agent >= static_cast<int>(sim.agents().size()))

@@ -40,13 +40,19 @@ for sensor, sigma in (("obstacle", "0.5"), ("block", "0.3"), ("site", "0.3")):
 checks.check(len({noisy["obstacle"], noisy["block"], noisy["site"]}) == 3, "each sensor's noise is its own")
 
 # The diffusion robots' proximity ring, traced.
-traces = {}
-for sigma, threads in (("0", "1"), ("0.05", "1"), ("0.05", "2")):
-    name = f"diffusion-{sigma}-{threads}.csv"
-    r = run(a.ves, "run", diffusion, "--frames-max", "200", "--threads", threads, "--set", f"agents.sensor[proximity].noise={sigma}",
-            "--trace", out(name), "--trace-every", "20")
-    checks.check(r.returncode == 0, f"diffusion, noise {sigma}, {threads} threads: {r.stderr[-300:]}")
-    traces[(sigma, threads)] = open(out(name)).read() if os.path.exists(out(name)) else ""
+def diffusion_traces(device, noisy):
+    """Traces of the diffusion robots with `device`'s noise 0 and `noisy` on 1 and 2 threads."""
+    got = {}
+    for sigma, threads in (("0", "1"), (noisy, "1"), (noisy, "2")):
+        name = f"{device.replace('[', '-').replace(']', '')}-{sigma}-{threads}.csv"
+        r = run(a.ves, "run", diffusion, "--frames-max", "200", "--threads", threads, "--set", f"agents.{device}.noise={sigma}",
+                "--trace", out(name), "--trace-every", "20")
+        checks.check(r.returncode == 0, f"diffusion, {device} noise {sigma}, {threads} threads: {r.stderr[-300:]}")
+        got[(sigma, threads)] = open(out(name)).read() if os.path.exists(out(name)) else ""
+    return got
+
+
+traces = diffusion_traces("sensor[proximity]", "0.05")
 base = os.path.join(tmp, "diffusion-base.csv")
 r = run(a.ves, "run", diffusion, "--frames-max", "200", "--threads", "1", "--trace", base, "--trace-every", "20")
 checks.check(os.path.exists(base) and open(base).read() == traces[("0", "1")], "proximity noise 0 is the plain run")
@@ -81,13 +87,7 @@ for name, position, drive in (("devices-0", "0", "0"), ("position", "0.05", "0")
         checks.check(runs["1"] == runs["2"], f"noise on the {name}: the same bytes on 1 and 2 threads")
 
 # The diffusion robots' wheels.
-wheels = {}
-for sigma, threads in (("0", "1"), ("0.005", "1"), ("0.005", "2")):
-    name = f"wheels-{sigma}-{threads}.csv"
-    r = run(a.ves, "run", diffusion, "--frames-max", "200", "--threads", threads, "--set", f"agents.actuator[wheels].noise={sigma}",
-            "--trace", out(name), "--trace-every", "20")
-    checks.check(r.returncode == 0, f"wheels, noise {sigma}, {threads} threads: {r.stderr[-300:]}")
-    wheels[(sigma, threads)] = open(out(name)).read() if os.path.exists(out(name)) else ""
+wheels = diffusion_traces("actuator[wheels]", "0.005")
 checks.check(wheels[("0", "1")] == traces[("0", "1")], "wheel noise 0 is the plain run")
 checks.check(wheels[("0.005", "1")] != wheels[("0", "1")], "wheel noise changes the robots' courses")
 checks.check(wheels[("0.005", "1")] == wheels[("0.005", "2")] and wheels[("0.005", "1")], "and is the same on 1 and 2 threads")

@@ -218,6 +218,23 @@ TEST(Simulation, BadColourNamesTheSensor) {
   }
 }
 
+// With several groups each group's parameters have paths of their own (the
+// web view's form lists them), and each sets only its group's attribute.
+TEST(ParameterCatalogue, EachGroupHasItsOwnPaths) {
+  static open::DocumentReader reader(open::defaultSchemaFile());
+  const open::Element tree = reader.readFile(std::string(VES_SOURCE_DIR) + "/xml/scenarios/thesis-mixed.xml", "scenario");
+  std::map<std::string, std::string> byPath;
+  for (const auto& p : plugin::settableParameters(tree, registry())) byPath[p.path] = p.value;
+  EXPECT_EQ(byPath.at("agents[far].sensor[block].range"), "70");
+  EXPECT_EQ(byPath.at("agents[near].sensor[block].range"), "20");
+  EXPECT_EQ(byPath.count("agents.sensor[block].range"), 0u);
+  open::Element changed = tree;
+  open::applyAssignment(reader, changed, "agents[near].sensor[block].range=30");
+  const open::Scenario s = open::Scenario::fromElement(changed);
+  EXPECT_EQ(*s.groups[0].sensors[1].parameter("range"), "70");
+  EXPECT_EQ(*s.groups[1].sensors[1].parameter("range"), "30");
+}
+
 // Every listed path addresses the attribute it names: setting each to a value
 // of its type changes exactly that attribute, and the scenario still builds.
 TEST(ParameterCatalogue, EveryPathSetsItsOwnAttribute) {

@@ -188,7 +188,18 @@ TEST_F(RenderTest, OtherCamerasAndSizes) {
   }
   EXPECT_THROW(render::CameraSpec::parse("side"), std::invalid_argument);
   render::RenderOptions bad;
-  EXPECT_THROW(bad.parseOverlays("rays,smoke"), std::invalid_argument);
+  EXPECT_THROW(bad.parseOverlays("rays,smoke:3"), std::invalid_argument);
+  // A bare name may be the world's own overlay; the world says whether it is.
+  bad.parseOverlays("rays,smoke");
+  try {
+    bad.checkWorldOverlays(sim->worldPlugin(), "construction");
+    ADD_FAILURE() << "the construction world does not draw smoke";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("one world 'construction' draws (dataline)"), std::string::npos) << e.what();
+  }
+  render::RenderOptions good;
+  good.parseOverlays("dataline,ids");
+  EXPECT_NO_THROW(good.checkWorldOverlays(sim->worldPlugin(), "construction"));
 }
 
 // From above, a carried block sits on its agent and both show: the block in

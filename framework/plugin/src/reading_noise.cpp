@@ -7,7 +7,7 @@ namespace ves::plugin {
 void ReadingNoise::bind(const BindContext& ctx, std::string_view aspect) {
   // Sensors' streams keep the names they had before actuators had noise.
   purpose_ = (ctx.kind == Kind::actuator ? "noise.actuator." : "noise.") + std::string(ctx.label);
-  if (!aspect.empty()) purpose_ += "." + std::string(aspect);
+  if (!aspect.empty()) purpose_ += "." + std::string(aspect), key_ = std::string(aspect) + ".";
   agent_ = static_cast<std::uint64_t>(ctx.agent.index());
 }
 
@@ -23,16 +23,16 @@ void ReadingNoise::perturbNow(const core::World& world, RayReading& ray) {
 
 void ReadingNoise::saveState(PluginState& s) const {
   if (!on()) return;
-  s.put("noise-started", rng_.has_value());
-  if (rng_) s.put("noise-rng", *rng_);
+  s.put(key_ + "noise-started", rng_.has_value());
+  if (rng_) s.put(key_ + "noise-rng", *rng_);
 }
 
 void ReadingNoise::loadState(const PluginState& s) {
   if (!on()) return;
   rng_.reset();
-  if (s.has("noise-started") && s.boolean("noise-started")) {
+  if (s.has(key_ + "noise-started") && s.boolean(key_ + "noise-started")) {
     rng_.emplace(0);
-    s.rng("noise-rng", *rng_);
+    s.rng(key_ + "noise-rng", *rng_);
   }
 }
 

@@ -24,7 +24,6 @@ constexpr float kCarriedScale = 0.62f;  // a carried block drawn smaller, so its
 
 osg::Vec4 vec(const core::Colour& c) { return {c.r, c.g, c.b, c.a}; }
 
-bool isWall(const core::Entity& e) { return e.colour.a < 1 && e.motion == core::Motion::Static; }
 
 }  // namespace
 
@@ -158,6 +157,7 @@ void Scene::findHooks(const plugin::Simulation& sim) {
 
 void Scene::updateBoxes(const plugin::Simulation& sim) {
   const core::EntityStore& store = sim.world().entities();
+  const plugin::WorldPlugin& world = sim.worldPlugin();
   while (items_.size() < store.size()) addBox(store[static_cast<core::EntityId>(items_.size())].box.round);
   agentOf_.assign(store.size(), -1);
   double agentHeight = 0;
@@ -191,10 +191,10 @@ void Scene::updateBoxes(const plugin::Simulation& sim) {
         colour = groupTint(colour, a.group());
         modesSeen_.emplace(groups[static_cast<std::size_t>(a.group())].name + ": " + a.mode, colour);
       }
-    } else if (isWall(e)) {
+    } else if (const plugin::EntityRole role = world.roleOf(static_cast<core::EntityId>(i)); role == plugin::EntityRole::wall) {
       z1 = std::min(z1, z0 + rimHeight_);
       colour = {e.colour.r * 0.8f, e.colour.g * 0.8f, e.colour.b * 0.8f, 1};
-    } else if (e.motion == core::Motion::Detached) {
+    } else if (role == plugin::EntityRole::carried) {
       sx *= kCarriedScale;
       sy *= kCarriedScale;
       z1 = z0 + (z1 - z0) * kCarriedScale;

@@ -54,9 +54,7 @@ class Holonomic final : public plugin::HolonomicActuator {
     motion_.saveState(s);
     s.put("engaged", engaged_);
     noise_.saveState(s);
-    plugin::PluginState n;
-    spinNoise_.saveState(n);
-    for (const auto& [k, v] : n.entries()) s.put("spin." + k, v);
+    spinNoise_.saveState(s);
   }
   void loadState(const plugin::PluginState& s) override {
     velocity_ = {checkedCommand(s, "vx"), checkedCommand(s, "vy")};
@@ -64,10 +62,7 @@ class Holonomic final : public plugin::HolonomicActuator {
     motion_.loadState(s);
     engaged_ = s.boolean("engaged");
     noise_.loadState(s);
-    plugin::PluginState n;
-    for (const auto& [k, v] : s.entries())
-      if (k.rfind("spin.", 0) == 0) n.setEntry(k.substr(5), v);
-    spinNoise_.loadState(n);
+    spinNoise_.loadState(s);
   }
 
  private:

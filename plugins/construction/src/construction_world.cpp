@@ -261,6 +261,11 @@ class ConstructionWorld final : public plugin::WorldPlugin, public vc::Site {
     }
   }
 
+  plugin::EntityRole roleOf(EntityId id) const override {
+    const Role r = role(id);
+    return r == Role::wall ? plugin::EntityRole::wall : r == Role::carried ? plugin::EntityRole::carried : plugin::EntityRole::plain;
+  }
+
   std::vector<plugin::VisualOverlay> overlays() const override {
     return {{"dataline", "each attached block's faces coloured by side state (thesis Figure 10)"}};
   }

@@ -2,6 +2,8 @@
 // a walled square arena with static boxes and cylinders, and foot-bot-like
 // robots, all placed uniformly at random with random headings and never
 // overlapping. Units are metres. It has no goal: a run lasts its frame limit.
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <string>
@@ -49,7 +51,7 @@ class DiffusionWorld final : public plugin::WorldPlugin {
   std::vector<EntityId> build(plugin::BuildContext& ctx) override {
     core::World& w = ctx.world;
     const open::Scenario& s = ctx.scenario;
-    plugin::addArenaWalls(w, arena());
+    walls_ = plugin::addArenaWalls(w, arena());
     const double hw = width_ / 2, hd = depth_ / 2;
 
     double robotRadius = 0;
@@ -139,6 +141,10 @@ class DiffusionWorld final : public plugin::WorldPlugin {
     for (std::size_t i = 0; i < starts_.size(); ++i) starts_[i] = s.vec2("start" + std::to_string(i));
   }
 
+  plugin::EntityRole roleOf(EntityId id) const override {
+    return std::find(walls_.begin(), walls_.end(), id) != walls_.end() ? plugin::EntityRole::wall : plugin::EntityRole::plain;
+  }
+
   // A light floor, so dark obstacles and blue robots stand out in pictures.
   void visuals(const plugin::VisualRequest&, plugin::Visuals& out) const override {
     out.quads.push_back({{0, 0}, {width_ / 2, depth_ / 2}, 0.001, {0.9f, 0.89f, 0.85f, 1}});
@@ -160,6 +166,7 @@ class DiffusionWorld final : public plugin::WorldPlugin {
   double cellSize_;
   const core::World* world_ = nullptr;
   std::vector<EntityId> robots_;
+  std::array<EntityId, 4> walls_{};
   std::vector<Vec2> starts_;  // by robot, where it was placed
 };
 

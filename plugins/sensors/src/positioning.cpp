@@ -68,19 +68,14 @@ class Positioning final : public plugin::PositioningSensor {
     s.put("heading", heading_);
     s.put("facing", facing_);
     noise_.saveState(s);
-    plugin::PluginState h;
-    headingNoise_.saveState(h);
-    for (const auto& [k, v] : h.entries()) s.put("heading." + k, v);
+    headingNoise_.saveState(s);
   }
   void loadState(const plugin::PluginState& s) override {
     position_ = s.vec2("position");
     heading_ = s.real("heading");
     facing_ = s.vec2("facing");
     noise_.loadState(s);
-    plugin::PluginState h;
-    for (const auto& [k, v] : s.entries())
-      if (k.rfind("heading.", 0) == 0) h.setEntry(k.substr(8), v);
-    headingNoise_.loadState(h);
+    headingNoise_.loadState(s);
   }
 
  private:

@@ -36,7 +36,8 @@ class ReadingNoise {
     if (on() && ray.hit) perturbNow(world, ray);
   }
 
-  // For the sensor's checkpoint (only when on()).
+  // For the device's checkpoint (only when on()); a second reading's keys
+  // are prefixed by its aspect ("heading.noise-rng").
   void saveState(PluginState& s) const;
   void loadState(const PluginState& s);
 
@@ -44,7 +45,7 @@ class ReadingNoise {
   double drawNow(const core::World& world);
   void perturbNow(const core::World& world, RayReading& ray);
   double sigma_;
-  std::string purpose_;
+  std::string purpose_, key_;  // key_: "" or "ASPECT."
   std::uint64_t agent_ = 0;
   std::optional<core::Rng> rng_;  // made at the first draw, from the world's seeds
 };

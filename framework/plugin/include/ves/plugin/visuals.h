@@ -22,6 +22,11 @@ struct VisualSegment {  // a line from a to b at height z
   core::Colour colour;
 };
 
+// What an entity is to pictures, as its world says: walls are drawn as a
+// low rim (so the arena's inside shows from any camera), a carried thing a
+// little smaller than it is (so its carrier shows under it).
+enum class EntityRole : unsigned char { plain, wall, carried };
+
 // An overlay a world draws on request (--overlay NAME): its name and what it shows.
 struct VisualOverlay {
   std::string name, doc;

@@ -79,6 +79,8 @@ class WorldPlugin : public Plugin {
   // index; `frame` is the frame just run).
   virtual std::vector<MetricSpec> metrics() const { return {}; }
   virtual void measure(std::uint64_t frame, MetricValues& out) const { (void)frame, (void)out; }
+  // What entity `id` is to pictures (agents are drawn by mode whatever this says).
+  virtual EntityRole roleOf(core::EntityId id) const { (void)id; return EntityRole::plain; }
   // Overlays this world draws when asked (--overlay NAME).
   virtual std::vector<VisualOverlay> overlays() const { return {}; }
   // Extra things to draw (floor shading, markers, overlays); entities are drawn anyway.
