@@ -64,8 +64,17 @@ SweepCells loadSweepCells(const std::string& dbPath, const std::string& sweep, c
     throw open::DocumentError("--metric " + choice.name, "sweep " + name + " has no measure '" + choice.name + "'; it has: " + listOf(metrics));
   if (!choice.group.empty() && std::find(groups.begin(), groups.end(), choice.group) == groups.end())
     throw open::DocumentError("--group " + choice.group, "sweep " + name + " has no group '" + choice.group + "' with values of its own; it has: " + listOf(groups));
+  // A sweep begun by a VES before measures and resumed by this one has them
+  // for its later runs only: by default it is tabulated as before, from frames.
+  bool everyRunMeasured = !metrics.empty();
+  if (everyRunMeasured && choice.name.empty()) {
+    const auto counts = db.query("SELECT (SELECT COUNT(*) FROM runs WHERE sweep_id = ? AND failure IS NULL),"
+                                 " (SELECT COUNT(DISTINCT run) FROM metrics WHERE sweep_id = ?)",
+                                 {id, id});
+    everyRunMeasured = std::get<std::int64_t>(counts[0][0]) <= std::get<std::int64_t>(counts[0][1]);
+  }
   std::vector<std::vector<results::Value>> rows;
-  if (!metrics.empty()) {
+  if (!choice.name.empty() || everyRunMeasured) {
     out.metric = choice.name.empty() ? metrics.front() : choice.name;
     out.group = choice.group;
     const auto unit = db.query("SELECT unit FROM metrics WHERE sweep_id = ? AND name = ? LIMIT 1", {id, out.metric});

@@ -79,6 +79,24 @@ checks.check("| 4 |" in md and f"{round(expected[(4, 50)][0])} ({round(expected[
              f"the Markdown table has the cell and its incomplete count: {md}")
 checks.check(open(os.path.join(out, "table.csv")).readline().startswith("agents.count,agents.sensor[block].range,runs,"),
              "table.csv's columns are named after the axis paths")
+# This database is of the schema before measures (no metrics table, the
+# construction world's columns in runs): it reports as it did, and a measure
+# asked of it is refused in one line.
+r = run(a.ves, "report", db, "--out", os.path.join(tmp, "metric"), "--metric", "blocks_placed")
+checks.check(r.returncode == 2 and len(r.stderr.strip().splitlines()) == 1 and "has no measures recorded" in r.stderr
+             and not os.path.exists(os.path.join(tmp, "metric")), f"--metric on a database from before measures: {r.stderr.strip()}")
+# Resumed by this VES, such a sweep has measures for its later runs only: by
+# default it is tabulated as before.
+before = open(os.path.join(out, "table.csv")).read()
+c = sqlite3.connect(db)
+c.execute("CREATE TABLE metrics(sweep_id TEXT NOT NULL, run INTEGER NOT NULL, grp TEXT NOT NULL, position INTEGER NOT NULL,"
+          " name TEXT NOT NULL, unit TEXT, value REAL, PRIMARY KEY(sweep_id, run, grp, name))")
+c.execute("INSERT INTO metrics VALUES('abc', 0, '', 0, 'time_to_completion', 'frames', 1.0)")
+c.commit()
+c.close()
+r = run(a.ves, "report", db, "--out", os.path.join(tmp, "resumed"), "--no-plots")
+after = open(os.path.join(tmp, "resumed", "table.csv")).read() if os.path.exists(os.path.join(tmp, "resumed", "table.csv")) else ""
+checks.check(r.returncode == 0 and after == before, f"a sweep measured in part reports its frames as before: {r.stderr.strip()}")
 fits = {float(f["agents.sensor[block].range"]): f for f in csv.DictReader(open(os.path.join(out, "fits.csv")))}
 f50 = fits.get(50.0)
 checks.check(f50 is not None and abs(float(f50["A"]) - A) / A < 0.01 and abs(float(f50["T1"]) - T1) / T1 < 0.01
