@@ -189,14 +189,6 @@ int Scenario::agentCount() const {
   return n;
 }
 
-std::pair<const AgentSettings*, int> Scenario::groupOf(int index) const {
-  for (const AgentSettings& g : groups) {
-    if (index < g.count) return {&g, index};
-    index -= g.count;
-  }
-  return {nullptr, -1};
-}
-
 PluginUse PluginUse::fromElement(const Element& e) { return pluginUse(e); }
 
 const std::string* PluginUse::assignment(std::string_view key) const {

@@ -1,5 +1,9 @@
 #include "construction_spec.h"
 
+#include <algorithm>
+#include <optional>
+#include <string_view>
+
 #include "ves/open/document_error.h"
 #include "ves/open/value_text.h"
 
@@ -30,7 +34,23 @@ double real(const open::Element& e, const char* key, double fallback) {
   return *d;
 }
 
+// A fault of the construction world's own: a chance, refused at <faults> otherwise.
+double chance(const open::Scenario& s, std::string_view name) {
+  const std::string* text = s.faults ? s.faults->worldFault(name) : nullptr;
+  if (!text) return 0;
+  const std::optional<double> v = open::toDouble(*text);
+  if (!v || !(*v >= 0 && *v <= 1))
+    throw at(s.faults->origin, "<faults " + std::string(name) + "> must be a chance from 0 to 1, got '" + *text + "'");
+  return *v;
+}
+
 }  // namespace
+
+double largestAgent(const open::Scenario& s) {
+  double most = 0;
+  for (const open::AgentSettings& g : s.groups) most = std::max(most, g.size);
+  return most;
+}
 
 ConstructionSpec ConstructionSpec::fromScenario(const open::Scenario& s) {
   ConstructionSpec c;
@@ -52,6 +72,8 @@ ConstructionSpec ConstructionSpec::fromScenario(const open::Scenario& s) {
   for (const open::Element* r : sh.childrenNamed("row")) c.shape.rows.push_back(r->text);
 
   c.structure = open::PluginUse::fromElement(one(s, "structure", "<structure plugin=\"communicating-blocks\"/>"));
+  c.messageLoss = chance(s, "message-loss");
+  c.misread = chance(s, "misread");
   return c;
 }
 

@@ -32,6 +32,8 @@ struct ConstructionSpec {
   BlockSettings blocks;
   ShapeSpec shape;
   open::PluginUse structure;
+  // Its own faults (<faults message-loss misread>): chances.
+  double messageLoss = 0, misread = 0;
 
   static ConstructionSpec fromScenario(const open::Scenario& s);  // throws open::DocumentError
 };
@@ -39,6 +41,9 @@ struct ConstructionSpec {
 // The shape a <shape> asks for: its rows, or its file beside the scenario or in
 // share/ves/shapes, and its seed. Throws open::DocumentError at the <shape>.
 vc::Shape loadShape(const ShapeSpec& spec, const std::filesystem::path& scenarioDirectory);
+
+// The largest agent of any group (world units).
+double largestAgent(const open::Scenario& s);
 
 // The element names the construction world takes.
 inline const std::vector<std::string>& constructionParts() {

@@ -17,7 +17,6 @@
 #include "ves/construction/structure.h"
 #include "ves/open/document_error.h"
 #include "ves/open/install_layout.h"
-#include "ves/open/value_text.h"
 #include "ves/open/xml_writer.h"
 #include "ves/plugin/plugin_state.h"
 #include "ves/plugin/arena.h"
@@ -37,25 +36,6 @@ const core::Colour kAgent{1, 0, 0, 1};
 const core::Colour kWall{0.55f, 0.55f, 0.6f, 0.35f};
 
 enum class Role : std::uint8_t { none, wall, freeBlock, carried, attached, agent };
-
-// A fault of the construction world's own (<faults message-loss misread>): a chance.
-double chance(const open::Scenario& s, std::string_view name) {
-  const std::string* text = s.faults ? s.faults->worldFault(name) : nullptr;
-  if (!text) return 0;
-  const std::optional<double> v = open::toDouble(*text);
-  if (!v || !(*v >= 0 && *v <= 1)) {
-    const open::Origin& o = s.faults->origin;
-    throw open::DocumentError(o.source, o.line, o.column, "<faults " + std::string(name) + "> must be a chance from 0 to 1, got '" + *text + "'");
-  }
-  return *v;
-}
-
-double largestAgent(const open::Scenario& s) {
-  double most = 0;
-  for (const open::AgentSettings& g : s.groups) most = std::max(most, g.size);
-  return most;
-}
-
 }  // namespace
 
 class ConstructionWorld final : public plugin::WorldPlugin, public vc::Site {
@@ -84,7 +64,6 @@ class ConstructionWorld final : public plugin::WorldPlugin, public vc::Site {
   }
 
   core::WorldConfig configure(const open::Scenario& s, const plugin::Registry& registry) override {
-    chance(s, "message-loss"), chance(s, "misread");  // refused here, with its place, before anything is built
     spec_ = ConstructionSpec::fromScenario(s);
     shape_ = loadShape(spec_.shape, s.directory);
     const open::Origin& at = spec_.shape.origin;
@@ -156,7 +135,7 @@ class ConstructionWorld final : public plugin::WorldPlugin, public vc::Site {
     filled_[static_cast<std::size_t>(shape_.index({0, 0}))] = seedId;
     filledCount_ = 1;
     try {
-      structure_->start({shape_, w.seeds(), s.agentCount(), chance(s, "message-loss"), chance(s, "misread")});
+      structure_->start({shape_, w.seeds(), s.agentCount(), spec_.messageLoss, spec_.misread});
     } catch (const std::runtime_error& e) {
       const open::Origin& at = spec_.structure.origin;
       throw open::DocumentError(at.source, at.line, at.column, "structure (" + spec_.structure.plugin + "): " + e.what());
@@ -179,21 +158,7 @@ class ConstructionWorld final : public plugin::WorldPlugin, public vc::Site {
         remember(w.addBox(b), Role::freeBlock);
       }
       freeCount_ = blocks.count;
-      // Agents given poses first, so those drawn at random keep clear of them.
-      const int n = s.agentCount();
-      std::vector<Vec2> spots(static_cast<std::size_t>(n));
-      for (int pass = 0; pass < 2; ++pass)
-        for (int first = 0; const open::AgentSettings& g : s.groups) {
-          for (int j = 0; j < g.count; ++j) {
-            const int i = first + j;
-            Vec2& at = spots[static_cast<std::size_t>(i)];
-            if (!g.poses.empty() && pass == 0) place.reserve(at = {g.poses[static_cast<std::size_t>(j)].x, g.poses[static_cast<std::size_t>(j)].y});
-            else if (g.poses.empty() && pass == 1)
-              at = g.region ? place.nextIn(agentRng, g.region->minX, g.region->minY, g.region->maxX, g.region->maxY, "agent", i)
-                            : next(agentRng, "agent", i);
-          }
-          first += g.count;
-        }
+      const std::vector<Vec2> spots = agentSpots(s, place, agentRng, placement2008_);
       std::vector<EntityId> agents;
       for (int first = 0; const open::AgentSettings& g : s.groups) {
         const double ha = g.size / 2;

@@ -89,4 +89,25 @@ core::Vec2 Placement::next2008(core::Rng& rng, const char* what, int index) {
   crowded(what, index);
 }
 
+std::vector<core::Vec2> agentSpots(const open::Scenario& s, Placement& place, core::Rng& rng, bool use2008) {
+  std::vector<core::Vec2> spots(static_cast<std::size_t>(s.agentCount()));
+  for (int pass = 0; pass < 2; ++pass)
+    for (int first = 0; const open::AgentSettings& g : s.groups) {
+      for (int j = 0; j < g.count; ++j) {
+        const int i = first + j;
+        core::Vec2& at = spots[static_cast<std::size_t>(i)];
+        if (!g.poses.empty() && pass == 0) {
+          const open::AgentPose& pose = g.poses[static_cast<std::size_t>(j)];
+          place.reserve(at = {pose.x, pose.y});
+        } else if (g.poses.empty() && pass == 1) {
+          at = g.region ? place.nextIn(rng, g.region->minX, g.region->minY, g.region->maxX, g.region->maxY, "agent", i)
+               : use2008 ? place.next2008(rng, "agent", i)
+                         : place.next(rng, "agent", i);
+        }
+      }
+      first += g.count;
+    }
+  return spots;
+}
+
 }  // namespace ves::plugins::construction

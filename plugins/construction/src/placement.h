@@ -8,6 +8,7 @@
 
 #include "ves/core/rng.h"
 #include "ves/core/vec2.h"
+#include "ves/open/scenario.h"
 
 namespace ves::plugins::construction {
 
@@ -51,5 +52,11 @@ class Placement {
   std::vector<core::Vec2> taken_;
   std::unordered_map<long long, std::vector<std::size_t>> buckets_;
 };
+
+// Every agent's start, by agent index across the scenario's groups: a group's
+// <pose>s first (reserved, so agents drawn at random keep clear of them), then
+// in group order a <place region>'s draws or the world's own (next2008 when
+// `use2008`), all from `rng`.
+std::vector<core::Vec2> agentSpots(const open::Scenario& s, Placement& place, core::Rng& rng, bool use2008);
 
 }  // namespace ves::plugins::construction

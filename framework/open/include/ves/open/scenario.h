@@ -128,9 +128,6 @@ struct Scenario {
   std::vector<Element> worldParts;
   std::vector<AgentSettings> groups;  // at least one
   int agentCount() const;             // over every group
-  // The group agent `index` (numbered across groups) belongs to, and its
-  // index within that group.
-  std::pair<const AgentSettings*, int> groupOf(int index) const;
   std::optional<FaultSettings> faults;
   std::optional<Element> render;  // read by framework/render; carried through as is
   std::filesystem::path directory;  // where relative files are looked up; not serialised
