@@ -46,6 +46,11 @@ find_package(Bullet REQUIRED)
 find_package(CLI11 CONFIG QUIET)
 find_package(nlohmann_json REQUIRED)
 find_package(Threads REQUIRED)
+# Debian's Python, which python3-numpy and the other python3-* packages are
+# for (another python3 earlier on PATH, a pyenv's, has none of them).
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3)
+endif()
 find_package(TBB REQUIRED)  # oneTBB: the parallel sense and control phases
 
 include(cmake/VesPlugin.cmake)

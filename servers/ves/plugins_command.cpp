@@ -39,6 +39,10 @@ void printWorldOffer(const plugin::PluginInfo& p) {
 void printText(const plugin::PluginInfo& p) {
   std::cout << p.kindWord() << " " << p.label << " — " << p.doc << "\n";
   for (const plugin::ParamSpec& s : p.params) {
+    if (s.name == plugin::kOtherParameters) {
+      std::cout << "    any other attribute (text) " << s.doc << "\n";
+      continue;
+    }
     std::cout << "    " << s.name << " (" << plugin::typeName(s.type) << ", default " << s.defaultValue;
     if (!s.unit.empty()) std::cout << " " << s.unit;
     if (s.min && s.max) std::cout << ", " << open::formatDouble(*s.min) << " to " << open::formatDouble(*s.max);

@@ -63,6 +63,7 @@ struct Part {
   const Plugin* plugin;
   std::string of, part, label, name;
   int agent = -1;
+  const GroupController* group = nullptr;  // says why it cannot be saved
 };
 
 std::vector<Part> partsOf(const Simulation& sim) {
@@ -75,6 +76,13 @@ std::vector<Part> partsOf(const Simulation& sim) {
     for (const auto& [label, s] : a.sensors()) parts.push_back({s.get(), "agent", "sensor", label, who + "sensor '" + label + "'", a.index()});
     for (const auto& [label, x] : a.actuators())
       parts.push_back({x.get(), "agent", "actuator", label, who + "actuator '" + label + "'", a.index()});
+  }
+  // A group controller's state is its group's, once (labelled by its place).
+  const auto& groups = sim.groupControls();
+  for (std::size_t k = 0; k < groups.size(); ++k) {
+    const open::AgentSettings& g = sim.scenario().groups[static_cast<std::size_t>(groups[k].group)];
+    parts.push_back({groups[k].controller.get(), "group", "controller", std::to_string(k), g.title() + "'s controller", -1,
+                     groups[k].controller.get()});
   }
   return parts;
 }
@@ -105,7 +113,10 @@ const char* vesVersion() { return VES_VERSION; }
 std::string checkpointProblem(const Simulation& sim) {
   if (std::string why = sim.world().physics().checkpointProblem(); !why.empty()) return why;
   for (const Part& p : partsOf(sim))
-    if (!p.plugin->savesState()) return p.name + " cannot be checkpointed: its plugin does not save its state";
+    if (!p.plugin->savesState()) {
+      const std::string why = p.group ? p.group->checkpointProblem() : "";
+      return p.name + " cannot be checkpointed: " + (why.empty() ? "its plugin does not save its state" : why);
+    }
   return "";
 }
 

@@ -33,8 +33,19 @@ void walk(const open::Element& e, const std::string& prefix, const Registry& reg
   const std::string* plugin = e.attribute("plugin");
   if (plugin) {
     if (const PluginInfo* info = registry.forElement(e.name, *plugin)) {
-      for (const ParamSpec& spec : info->params)
-        out.push_back({prefix + "." + spec.name, info->label, spec, e.attributeOr(spec.name, spec.defaultValue)});
+      for (const ParamSpec& spec : info->params) {
+        if (spec.name != kOtherParameters) {
+          out.push_back({prefix + "." + spec.name, info->label, spec, e.attributeOr(spec.name, spec.defaultValue)});
+          continue;
+        }
+        // Undeclared attributes the element has: text, as written.
+        for (const auto& [name, value] : e.attributes) {
+          if (name == "plugin" || name == "label") continue;
+          bool declared = false;
+          for (const ParamSpec& s : info->params) declared = declared || s.name == name;
+          if (!declared) out.push_back({prefix + "." + name, info->label, param::text(name, value, spec.doc), value});
+        }
+      }
     }
   }
   for (const open::Element& c : e.children) {

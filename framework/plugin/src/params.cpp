@@ -24,7 +24,8 @@ namespace {
 
 std::string known(const std::vector<ParamSpec>& specs) {
   std::string s;
-  for (const ParamSpec& p : specs) s += (s.empty() ? "" : ", ") + p.name;
+  for (const ParamSpec& p : specs)
+    if (p.name != kOtherParameters) s += (s.empty() ? "" : ", ") + p.name;
   return s.empty() ? "none" : s;
 }
 
@@ -77,15 +78,20 @@ Params::Value convert(const ParamSpec& spec, const std::string& text, const std:
 }  // namespace
 
 Params Params::resolve(const std::vector<ParamSpec>& specs, const open::PluginUse& use, const std::string& what) {
+  bool open = false;
+  for (const ParamSpec& s : specs) open = open || s.name == kOtherParameters;
+  Params p;
   for (const auto& [k, v] : use.parameters) {
     bool declared = false;
     for (const ParamSpec& s : specs) declared = declared || s.name == k;
-    if (!declared)
+    if (declared) continue;
+    if (!open)
       throw open::DocumentError(use.origin.source, use.origin.line, use.origin.column,
                                 what + " has no parameter '" + k + "'; its parameters are: " + known(specs));
+    p.others_.emplace_back(k, v);
   }
-  Params p;
   for (const ParamSpec& s : specs) {
+    if (s.name == kOtherParameters) continue;
     const std::string* given = use.parameter(s.name);
     p.values_.emplace_back(s.name, convert(s, given ? *given : s.defaultValue, what, use.origin, given ? use.assignment(s.name) : nullptr));
   }
@@ -141,5 +147,8 @@ ParamSpec boolean(std::string name, bool def, std::string doc) {
 }
 ParamSpec text(std::string name, std::string def, std::string doc, std::vector<std::string> choices) {
   return {std::move(name), ParamType::text, std::move(def), "", std::move(doc), {}, {}, std::move(choices)};
+}
+ParamSpec others(std::string doc) {
+  return {std::string(plugin::kOtherParameters), ParamType::text, "", "", std::move(doc), {}, {}, {}};
 }
 }  // namespace ves::param

@@ -32,16 +32,19 @@ struct Prepared {
   Params params;
   const open::PluginUse* use = nullptr;
 
-  template <class T>
-  std::unique_ptr<T> make() const {
-    std::unique_ptr<Plugin> p;
+  std::unique_ptr<Plugin> makePlugin() const {
     try {
-      p = info->create(params);
+      return info->create(params);
     } catch (const open::DocumentError&) {
       throw;
     } catch (const std::exception& e) {
       throw open::DocumentError(use->origin.source, use->origin.line, use->origin.column, describe(*use) + ": " + e.what());
     }
+  }
+
+  template <class T>
+  std::unique_ptr<T> make() const {
+    std::unique_ptr<Plugin> p = makePlugin();
     T* t = dynamic_cast<T*>(p.get());
     if (!t)
       throw open::DocumentError(use->origin.source, use->origin.line, use->origin.column,
@@ -67,6 +70,33 @@ Prepared checked(const Registry& r, Kind kind, const open::PluginUse& use) {
   p.make<T>();
   return p;
 }
+
+// A controller plugin is one per agent (Controller) or one per group
+// (GroupController); true for the latter.
+bool checkedController(const Registry& r, const open::PluginUse& use, Prepared& out) {
+  out = prepare(r, Kind::controller, use);
+  std::unique_ptr<Plugin> p = out.makePlugin();
+  if (dynamic_cast<Controller*>(p.get())) return false;
+  if (dynamic_cast<GroupController*>(p.get())) return true;
+  throw open::DocumentError(use.origin.source, use.origin.line, use.origin.column,
+                            describe(use) + ": plugin does not implement the controller interface");
+}
+
+// What stands in for a group controller in each of its agents: the agent's
+// measures are the group controller's values for it; its state is the group
+// controller's (checkpointed once, as the group's).
+class GroupMember final : public Controller {
+ public:
+  GroupMember(const GroupController& group, std::size_t position) : group_(group), position_(position) {}
+  void control(ControlContext&) override {}
+  std::vector<MetricSpec> metrics() const override { return group_.metrics(); }
+  double metric(std::size_t k) const override { return group_.metric(position_, k); }
+  bool savesState() const override { return true; }
+
+ private:
+  const GroupController& group_;
+  std::size_t position_;
+};
 
 [[noreturn]] void rethrowAt(const open::PluginUse& use, const std::exception& e) {
   throw open::DocumentError(use.origin.source, use.origin.line, use.origin.column, describe(use) + ": " + e.what());
@@ -126,6 +156,7 @@ struct Simulation::Parallel {
 struct Simulation::PluginSet {
   std::vector<Prepared> sensors, actuators;
   Prepared controller;
+  bool groupControl = false;  // the controller is a GroupController
   std::optional<Prepared> avoidance;
 };
 
@@ -197,7 +228,7 @@ void Simulation::planGroup(const open::AgentSettings& group, int first, const st
     auto set = std::make_unique<PluginSet>();
     for (const open::PluginUse* s : devices.sensors) set->sensors.push_back(checked<Sensor>(registry, Kind::sensor, use(*s)));
     for (const open::PluginUse* a : devices.actuators) set->actuators.push_back(checked<Actuator>(registry, Kind::actuator, use(*a)));
-    set->controller = checked<Controller>(registry, Kind::controller, use(group.controller));
+    set->groupControl = checkedController(registry, use(group.controller), set->controller);
     checkSpeeds(set->controller.info->params, set->controller.params, *set->controller.use, describe(*set->controller.use), group, timestep);
     if (group.avoidance) set->avoidance = checked<Avoidance>(registry, Kind::avoidance, use(*group.avoidance));
     return set;
@@ -300,16 +331,32 @@ Simulation::Simulation(const open::Scenario& scenario, const Registry& registry)
     throw std::logic_error("world plugin '" + scenario_.world.plugin + "' built " + std::to_string(bodies.size()) + " agents for " +
                            std::to_string(scenario_.agentCount()));
   agents_.reserve(bodies.size());
+  std::map<std::size_t, std::size_t> groupOfSet;     // plugin set -> its group controller
+  std::vector<std::vector<std::size_t>> members;     // by group controller: its agents
+  members.resize(sets_.size());
   for (std::size_t i = 0, group = 0, next = static_cast<std::size_t>(scenario_.groups[0].count); i < bodies.size(); ++i) {
     while (i >= next) next += static_cast<std::size_t>(scenario_.groups[++group].count);
     Agent a(static_cast<int>(i), bodies[i], static_cast<int>(group));
     const PluginSet& set = pluginsOf(static_cast<int>(i));
     for (const Prepared& s : set.sensors) a.addSensor(s.use->label, s.make<Sensor>());
     for (const Prepared& x : set.actuators) a.addActuator(x.use->label, x.make<Actuator>());
-    a.setController(set.controller.make<Controller>());
+    if (set.groupControl) {
+      auto [it, fresh] = groupOfSet.emplace(setOf(static_cast<int>(i)), groupControls_.size());
+      if (fresh) {
+        std::unique_ptr<Plugin> p = set.controller.makePlugin();
+        groupControls_.push_back({std::unique_ptr<GroupController>(static_cast<GroupController*>(p.release())), {}, static_cast<int>(group), {}});
+      }
+      GroupControl& g = groupControls_[it->second];
+      a.setController(std::make_unique<GroupMember>(*g.controller, members[it->second].size()));
+      members[it->second].push_back(i);
+    } else {
+      a.setController(set.controller.make<Controller>());
+    }
     if (set.avoidance) a.setAvoidance(set.avoidance->make<Avoidance>());
     agents_.push_back(std::move(a));
   }
+  for (std::size_t g = 0; g < groupControls_.size(); ++g)
+    for (std::size_t i : members[g]) groupControls_[g].agents.push_back(&agents_[i]);
   worldPlugin_->bindAgents(agents_);
   for (Agent& a : agents_) {
     const PluginSet& set = pluginsOf(a.index());
@@ -326,6 +373,15 @@ Simulation::Simulation(const open::Scenario& scenario, const Registry& registry)
       ControlContext cc{a, 0, world_->timestep(), world_->seeds()};
       a.controller()->bind(cc);
     });
+  }
+  for (GroupControl& g : groupControls_) {
+    const open::AgentSettings& settings = scenario_.groups[static_cast<std::size_t>(g.group)];
+    bindAt(*pluginsOf(g.agents.front()->index()).controller.use, [&] {
+      GroupContext gc{g.agents, 0, world_->timestep(), world_->seeds(), settings.name, scenario_.directory, {}};
+      g.controller->bind(gc);
+    });
+  }
+  for (Agent& a : agents_) {
     for (const auto& [label, s] : a.sensors())
       if (s->senses()) a.sensing_.push_back(s.get());
     for (const auto& [label, x] : a.actuators())
@@ -348,15 +404,14 @@ Simulation::Simulation(const open::Scenario& scenario, const Registry& registry)
   }, kAgentsPriority);
   world_->addSystem(core::ReadPhase::control, "controllers", [this](const core::World& w) {
     parallel_->overAgents(agents_, [this, &w](Agent& a) {
-      if (faults_ && down(a.index(), w.frame())) {
-        a.mode = failed_[static_cast<std::size_t>(a.index())] || faults_->failed(a.index(), w.frame()) ? "failed" : "paused";
-        for (const auto& [label, x] : a.actuators()) x->halt();
-        return;
-      }
+      if (faults_ && down(a.index(), w.frame())) return standDown(a, w.frame());
       ControlContext cc{a, w.frame(), w.timestep(), w.seeds()};
       a.controller()->control(cc);
     });
   }, kAgentsPriority);
+  if (!groupControls_.empty())
+    world_->addSystem(core::ReadPhase::control, "group controllers", [this](const core::World& w) { controlGroups(w.frame()); },
+                      kAgentsPriority + 1);
   world_->addSystem(core::WritePhase::act, "actuators", [this](core::World& w) {
     if (faults_)
       for (Agent& a : agents_) {
@@ -375,11 +430,35 @@ Simulation::Simulation(const open::Scenario& scenario, const Registry& registry)
   }, kAgentsPriority);
 }
 
-const Simulation::PluginSet& Simulation::pluginsOf(int agent) const {
+std::size_t Simulation::setOf(int agent) const {
   // The last segment starting at or before the agent.
   auto it = std::upper_bound(segments_.begin(), segments_.end(), agent,
                              [](int a, const std::pair<int, std::size_t>& seg) { return a < seg.first; });
-  return *sets_[it == segments_.begin() ? 0 : std::prev(it)->second];
+  return it == segments_.begin() ? 0 : std::prev(it)->second;
+}
+
+const Simulation::PluginSet& Simulation::pluginsOf(int agent) const { return *sets_[setOf(agent)]; }
+
+void Simulation::standDown(Agent& a, std::uint64_t frame) {
+  a.mode = failed_[static_cast<std::size_t>(a.index())] || faults_->failed(a.index(), frame) ? "failed" : "paused";
+  for (const auto& [label, x] : a.actuators()) x->halt();
+}
+
+// One group at a time, in order: a group controller may call into an
+// interpreter that runs one call at a time anyway, and the order is fixed.
+void Simulation::controlGroups(std::uint64_t frame) {
+  for (GroupControl& g : groupControls_) {
+    if (faults_) {
+      g.down.resize(g.agents.size());
+      for (std::size_t p = 0; p < g.agents.size(); ++p) g.down[p] = down(g.agents[p]->index(), frame) ? 1 : 0;
+    }
+    GroupContext gc{g.agents, frame, world_->timestep(), world_->seeds(), scenario_.groups[static_cast<std::size_t>(g.group)].name,
+                    scenario_.directory, g.down};
+    g.controller->control(gc);
+    if (faults_)
+      for (std::size_t p = 0; p < g.agents.size(); ++p)
+        if (g.down[p]) standDown(*g.agents[p], frame);
+  }
 }
 
 int Simulation::threads() const { return parallel_->count; }
@@ -395,6 +474,7 @@ std::optional<std::string> Simulation::cannotComplete() const {
 }
 
 Simulation::~Simulation() {
+  groupControls_.clear();  // before the agents they control
   agents_.clear();  // plugins before the world they point into
 }
 

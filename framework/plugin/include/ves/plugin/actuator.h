@@ -6,7 +6,7 @@
 #include "ves/core/vec2.h"
 #include "ves/core/world.h"
 #include "ves/plugin/bind_context.h"
-#include "ves/plugin/plugin.h"
+#include "ves/plugin/device.h"
 
 namespace ves::plugin {
 
@@ -20,7 +20,7 @@ struct ActContext {
   core::Vec2& commandedVelocity;
 };
 
-class Actuator : public Plugin {
+class Actuator : public Device {
  public:
   virtual void bind(const BindContext& ctx) { (void)ctx; }
   virtual void act(ActContext& ctx) = 0;
@@ -36,6 +36,9 @@ class Actuator : public Plugin {
 class DifferentialDriveActuator : public Actuator {
  public:
   virtual void setWheelSpeeds(double left, double right) = 0;
+  // Field: wheels (left, right), written.
+  std::vector<DeviceField> fields() const override;
+  void writeField(std::size_t k, std::span<const double> in) override;
 };
 
 // A body that moves in any direction and turns on the spot (the thesis's
@@ -43,6 +46,9 @@ class DifferentialDriveActuator : public Actuator {
 class HolonomicActuator : public Actuator {
  public:
   virtual void setVelocity(core::Vec2 bodyFrame, double spin = 0) = 0;
+  // Field: velocity (ahead, left, spin), written.
+  std::vector<DeviceField> fields() const override;
+  void writeField(std::size_t k, std::span<const double> in) override;
 };
 
 }  // namespace ves::plugin

@@ -45,11 +45,18 @@ class Params {
   bool boolean(std::string_view name) const;
   const std::string& text(std::string_view name) const;
   bool has(std::string_view name) const;
+  // The attributes a plugin that declares param::others() was given beyond
+  // its declared parameters, as written (name, text), in document order.
+  const std::vector<std::pair<std::string, std::string>>& others() const { return others_; }
 
  private:
   const Value& get(std::string_view name) const;
   std::vector<std::pair<std::string, Value>> values_;
+  std::vector<std::pair<std::string, std::string>> others_;
 };
+
+// The name of the spec param::others() makes.
+inline constexpr std::string_view kOtherParameters = "*";
 
 }  // namespace ves::plugin
 
@@ -62,4 +69,8 @@ plugin::ParamSpec integer(std::string name, std::int64_t def, std::string doc,
                           std::optional<double> min = std::nullopt, std::optional<double> max = std::nullopt);
 plugin::ParamSpec boolean(std::string name, bool def, std::string doc);
 plugin::ParamSpec text(std::string name, std::string def, std::string doc, std::vector<std::string> choices = {});
+// Any attribute besides the declared ones is accepted and handed over as text
+// (Params::others()): for a plugin whose parameters are its user's (a
+// script's class). A plugin with it checks those values itself.
+plugin::ParamSpec others(std::string doc);
 }  // namespace ves::param

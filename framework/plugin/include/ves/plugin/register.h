@@ -15,6 +15,7 @@
 #include "ves/plugin/actuator.h"
 #include "ves/plugin/avoidance.h"
 #include "ves/plugin/controller.h"
+#include "ves/plugin/group_controller.h"
 #include "ves/plugin/plugin_info.h"
 #include "ves/plugin/sensor.h"
 #include "ves/plugin/world_plugin.h"
@@ -34,7 +35,9 @@ template <> struct KindBase<Kind::actuator> { using type = Actuator; };
 
 template <Kind K, class T>
 struct Registration {
-  static_assert(std::is_base_of_v<typename KindBase<K>::type, T>, "plugin class does not implement its kind's interface");
+  static_assert(std::is_base_of_v<typename KindBase<K>::type, T> ||
+                    (K == Kind::controller && std::is_base_of_v<GroupController, T>),
+                "plugin class does not implement its kind's interface");
   Registration(const char* label, const char* doc, std::vector<ParamSpec> params, const char* element = "") {
     PluginInfo info;
     info.kind = K;

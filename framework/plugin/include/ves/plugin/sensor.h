@@ -7,7 +7,7 @@
 
 #include "ves/core/world.h"
 #include "ves/plugin/bind_context.h"
-#include "ves/plugin/plugin.h"
+#include "ves/plugin/device.h"
 
 namespace ves::plugin {
 
@@ -18,7 +18,7 @@ struct SenseContext {
   const Agent& agent;
 };
 
-class Sensor : public Plugin {
+class Sensor : public Device {
  public:
   // Once, after all of the agent's sensors and actuators exist and before
   // the first frame: look up sibling sensors here (they sense in declaration
@@ -43,6 +43,10 @@ struct RayReading {
 class RaySetSensor : public Sensor {
  public:
   virtual std::span<const RayReading> rays() const = 0;
+  // Fields: distance (to the first hit, +inf when none) and entity (hit, -1
+  // when none), one a ray.
+  std::vector<DeviceField> fields() const override;
+  void readField(std::size_t k, std::span<double> out) const override;
 };
 
 // Proximity rings (ARGoS's foot-bot proximity sensor): one reading a ray, 0
@@ -52,6 +56,10 @@ class ProximitySensor : public RaySetSensor {
   virtual std::span<const double> readings() const = 0;
   virtual std::span<const double> angles() const = 0;  // rad, body frame, counter-clockwise from ahead
   virtual std::span<const core::Vec2> directions() const = 0;  // the same angles as unit vectors
+  // Fields: readings, one a ray; constants: angles, directions.
+  std::vector<DeviceField> fields() const override;
+  void readField(std::size_t k, std::span<double> out) const override;
+  std::vector<DeviceConstant> constants() const override;
 };
 
 // Something found by a detector (e.g. a colour detector's current target).
@@ -66,6 +74,10 @@ class DetectorSensor : public Sensor {
   virtual std::optional<Detection> detection() const = 0;
   // Drop the current target and pass over that entity for `ignoreFrames`.
   virtual void forget(std::uint64_t ignoreFrames = 0) = 0;
+  // Fields: detected (1 or 0), entity (-1 when none), position (world
+  // frame), distance.
+  std::vector<DeviceField> fields() const override;
+  void readField(std::size_t k, std::span<double> out) const override;
 };
 
 // The agent's own pose (ARGoS's positioning sensor): where it is, which way
@@ -80,6 +92,10 @@ class PositioningSensor : public Sensor {
   virtual core::Vec2 facing() const = 0;    // unit vector of heading()
   virtual core::Vec2 velocity() const = 0;  // world units a second, as the last physics step left it
   virtual Area area() const = 0;
+  // Fields: position, heading, velocity; constants: area (x0, y0, x1, y1).
+  std::vector<DeviceField> fields() const override;
+  void readField(std::size_t k, std::span<double> out) const override;
+  std::vector<DeviceConstant> constants() const override;
 
   // A world-frame vector in the agent's body frame (x ahead, y to the left),
   // and back; unchanged, bit for bit, for an agent facing +x.
@@ -99,6 +115,9 @@ class PositioningSensor : public Sensor {
 class BinarySensor : public Sensor {
  public:
   virtual bool active() const = 0;
+  // Fields: active (1 or 0).
+  std::vector<DeviceField> fields() const override;
+  void readField(std::size_t k, std::span<double> out) const override;
 };
 
 }  // namespace ves::plugin

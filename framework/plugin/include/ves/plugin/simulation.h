@@ -13,6 +13,7 @@
 #include "ves/open/scenario.h"
 #include "ves/open/state.h"
 #include "ves/plugin/agent.h"
+#include "ves/plugin/group_controller.h"
 #include "ves/plugin/registry.h"
 #include "ves/plugin/world_plugin.h"
 
@@ -45,6 +46,15 @@ class Simulation {
   open::State state(bool running = false) const;
   int threads() const;  // threads the sense and control phases run on
 
+  // The controllers of whole groups (group_controller.h): one for each
+  // plugin set whose controller is one, with its agents in ascending index.
+  struct GroupControl {
+    std::unique_ptr<GroupController> controller;
+    std::vector<Agent*> agents;
+    int group = 0;                    // which <agents> element
+    std::vector<std::uint8_t> down;   // by position, this frame (with faults)
+  };
+  const std::vector<GroupControl>& groupControls() const { return groupControls_; }
 
  private:
   open::Scenario scenario_;
@@ -55,6 +65,10 @@ class Simulation {
   std::vector<std::unique_ptr<PluginSet>> sets_;  // [0]: the scenario's; others: <vary> copies
   std::vector<std::pair<int, std::size_t>> segments_;  // (first agent, index into sets_), ascending
   const PluginSet& pluginsOf(int agent) const;
+  std::size_t setOf(int agent) const;  // index into sets_
+  std::vector<GroupControl> groupControls_;
+  void controlGroups(std::uint64_t frame);
+  void standDown(Agent& a, std::uint64_t frame);  // a failed or paused agent: mode said, actuators halted
   std::deque<open::PluginUse> variedUses_;        // the copies' plugin uses (stable addresses)
   std::deque<open::PluginUse> equipmentUses_;     // the world's devices the scenario did not declare
   struct Devices { std::vector<const open::PluginUse*> sensors, actuators; };  // declared, then the world's

@@ -1,0 +1,194 @@
+# The Python half of the `python` controller: loading a script's class,
+# building the `group` it is given, checking what it writes, turning its
+# errors into one line that names the script's file and line, and its saved
+# state into text for checkpoints. The C++ half (python_controller.cpp) keeps
+# the arrays and copies devices to and from them.
+import base64
+import inspect
+import json
+import os
+import sys
+import types
+
+import numpy as np
+
+
+class HostError(Exception):
+    """A problem already worded for the user (file:line: what)."""
+
+
+def _where(path, line):
+    return f"{path}:{line}" if line else path
+
+
+def describe(exc, path, trace=None):
+    """One line: the deepest traceback entry in the script, the type, the message."""
+    line = 0
+    if isinstance(exc, SyntaxError) and exc.filename == path:
+        line = exc.lineno or 0
+    tb = trace if trace is not None else exc.__traceback__
+    while tb is not None:
+        if tb.tb_frame.f_code.co_filename == path:
+            line = tb.tb_lineno
+        tb = tb.tb_next
+    text = " ".join(str(exc).split()) or "(no message)"
+    if isinstance(exc, HostError):
+        return text
+    return f"{_where(path, line)}: {type(exc).__name__}: {text}"
+
+
+def load(path, class_name):
+    """The script's class named class_name (or its only class)."""
+    with open(path, "rb") as f:
+        source = f.read()
+    folder = os.path.dirname(os.path.abspath(path))
+    if folder not in sys.path:
+        sys.path.insert(0, folder)  # so a script can import its neighbours
+    name = "ves_controller_" + os.path.splitext(os.path.basename(path))[0]
+    module = types.ModuleType(name)
+    module.__file__ = path
+    exec(compile(source, path, "exec"), module.__dict__)
+    classes = {k: v for k, v in vars(module).items() if inspect.isclass(v) and v.__module__ == name}
+    if not class_name:
+        if len(classes) != 1:
+            found = ", ".join(sorted(classes)) or "none"
+            raise HostError(f"{path}: name the class with class=\"...\" (the script defines {len(classes)}: {found})")
+        class_name = next(iter(classes))
+    cls = vars(module).get(class_name)
+    if not inspect.isclass(cls):
+        found = ", ".join(sorted(classes)) or "none"
+        raise HostError(f"{path}: no class '{class_name}' (it defines: {found})")
+    line = _line_of(cls)
+    control = getattr(cls, "control", None)
+    if not callable(control):
+        raise HostError(f"{_where(path, line)}: class '{class_name}' has no control(self, frame, sensors, actuators, modes)")
+    try:
+        inspect.signature(control).bind(None, 0, {}, {}, None)
+    except (TypeError, ValueError):
+        raise HostError(f"{_where(path, _line_of(control))}: {class_name}.control must take (self, frame, sensors, actuators, modes)")
+    for optional in ("save", "load", "measure"):
+        method = getattr(cls, optional, None)
+        if method is not None and not callable(method):
+            raise HostError(f"{_where(path, line)}: {class_name}.{optional} is not a method")
+    if (getattr(cls, "save", None) is None) != (getattr(cls, "load", None) is None):
+        raise HostError(f"{_where(path, line)}: class '{class_name}' has one of save() and load(); checkpoints need both")
+    modes = getattr(cls, "modes", ())
+    if isinstance(modes, str) or not all(isinstance(m, str) and m for m in modes):
+        raise HostError(f"{_where(path, line)}: {class_name}.modes must be a tuple of names, e.g. (\"straight\", \"turn\")")
+    metrics = getattr(cls, "metrics", {})
+    if not isinstance(metrics, dict) or not all(isinstance(k, str) and isinstance(v, str) for k, v in metrics.items()):
+        raise HostError(f"{_where(path, line)}: {class_name}.metrics must be a dict of name: one-line description")
+    if metrics and getattr(cls, "measure", None) is None:
+        raise HostError(f"{_where(path, line)}: class '{class_name}' declares metrics but has no measure(self)")
+    return cls, class_name, list(modes), list(metrics.items()), line
+
+
+def _line_of(obj):
+    try:
+        return inspect.getsourcelines(obj)[1]
+    except (OSError, TypeError):
+        code = getattr(obj, "__code__", None)
+        return code.co_firstlineno if code else 0
+
+
+def device(fields, constants):
+    """What group.sensors[label] / group.actuators[label] say about a device."""
+    info = types.SimpleNamespace(fields={name: tuple(shape) for name, shape in fields})
+    if len(fields) == 1:
+        info.shape = tuple(fields[0][1])
+    for name, values, shape in constants:
+        a = np.array(values, dtype=np.float64).reshape(shape if shape else (len(values),))
+        a.setflags(write=False)
+        setattr(info, name, a)
+    return info
+
+
+def arrays(fields):
+    """The per-frame view of a device: its one field's array, or a namespace of them."""
+    if len(fields) == 1:
+        return fields[0][1]
+    return types.SimpleNamespace(**{name: a for name, a in fields})
+
+
+def make_group(name, size, params, seed, timestep, indices, sensors, actuators):
+    return types.SimpleNamespace(name=name, size=size, params=dict(params), rng=np.random.default_rng(seed),
+                                 timestep=timestep, indices=np.array(indices, dtype=np.int64),
+                                 sensors=sensors, actuators=actuators)
+
+
+def written(actuators, label, field, single, expected, where):
+    """What control() left for one write field, as float64 of the expected shape."""
+    holder = actuators.get(label)
+    value = holder if single else getattr(holder, field, None)
+    name = f"actuators['{label}']" + ("" if single else f".{field}")
+    try:
+        a = np.asarray(value, dtype=np.float64)
+    except (TypeError, ValueError):
+        raise HostError(f"{where}: {name} is {type(value).__name__}, not numbers")
+    if a.shape != expected:
+        raise HostError(f"{where}: {name} has shape {a.shape}; expected {expected} (write into it: [:] = ...)")
+    return np.ascontiguousarray(a)
+
+
+def encode(saved):
+    """save()'s dict as (key, text) pairs: numbers, strings, arrays, nested lists of numbers."""
+    if not isinstance(saved, dict):
+        raise HostError(f"save() must return a dict, not {type(saved).__name__}")
+    out = []
+    for key, value in saved.items():
+        if not isinstance(key, str):
+            raise HostError(f"save(): keys must be strings, got {key!r}")
+        out.append((key, _encode_value(key, value)))
+    return out
+
+
+def _encode_value(key, value):
+    if isinstance(value, np.ndarray):
+        if value.dtype.hasobject:
+            raise HostError(f"save(): '{key}' is an array of Python objects; save numbers")
+        a = np.ascontiguousarray(value)
+        shape = ",".join(str(d) for d in a.shape)
+        return f"array:{a.dtype.str}:{shape}:" + base64.b64encode(a.tobytes()).decode()
+    if isinstance(value, (bool, np.bool_)):
+        return "bool:" + ("1" if value else "0")
+    if isinstance(value, (int, np.integer)):
+        return f"int:{int(value)}"
+    if isinstance(value, (float, np.floating)):
+        return "float:" + float(value).hex()
+    if isinstance(value, str):
+        return "str:" + value
+    try:
+        return "json:" + json.dumps(value)
+    except (TypeError, ValueError):
+        raise HostError(f"save(): '{key}' is {type(value).__name__}; save numbers, strings, arrays or lists of them")
+
+
+def decode(pairs):
+    out = {}
+    for key, text in pairs:
+        kind, _, rest = text.partition(":")
+        if kind == "array":
+            dtype, shape, data = rest.split(":", 2)
+            dims = tuple(int(d) for d in shape.split(",") if d)
+            out[key] = np.frombuffer(base64.b64decode(data), dtype=np.dtype(dtype)).reshape(dims).copy()
+        elif kind == "bool":
+            out[key] = rest == "1"
+        elif kind == "int":
+            out[key] = int(rest)
+        elif kind == "float":
+            out[key] = float.fromhex(rest)
+        elif kind == "str":
+            out[key] = rest
+        elif kind == "json":
+            out[key] = json.loads(rest)
+        else:
+            raise HostError(f"the checkpoint's value '{key}' is not one a python controller saved")
+    return out
+
+
+def rng_state(rng):
+    return json.dumps(rng.bit_generator.state)
+
+
+def set_rng_state(rng, text):
+    rng.bit_generator.state = json.loads(text)

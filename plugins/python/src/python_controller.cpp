@@ -1,0 +1,227 @@
+// Controller `python`: a class in a script decides for a whole group once a
+// frame, on NumPy arrays of its sensors' readings and actuators' commands
+// (share/doc/python-controllers.md). One call into the interpreter a frame,
+// whatever the group's size; the GIL is held only for it.
+#include <pybind11/embed.h>
+#include <pybind11/numpy.h>
+#include <pybind11/stl.h>
+
+#include <cmath>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <stdexcept>
+
+#include "field_arrays.h"
+#include "interpreter.h"
+#include "ves/plugin/group_controller.h"
+#include "ves/plugin/plugin_state.h"
+#include "ves/plugin/register.h"
+
+namespace py = pybind11;
+
+namespace ves::plugins::python {
+namespace {
+
+// Everything that is a Python object (taken and let go with the GIL held).
+struct Live {
+  py::module_ host;
+  py::object instance, control, measure, save, load;
+  py::object group;  // what __init__ was given (its rng is checkpointed)
+  GroupArrays arrays;
+  py::array_t<std::int64_t> modes;
+  std::vector<std::optional<py::array_t<double>>> measured;  // by metric, this frame
+  std::uint64_t measuredFrame = ~std::uint64_t(0);
+};
+
+// What the script raised, as one line naming its file and line; at bind a
+// load error (Simulation adds the scenario's place), later a run error.
+std::string describe(py::error_already_set& e, const std::string& path) {
+  try {
+    return host().attr("describe")(e.value(), path, e.trace()).cast<std::string>();
+  } catch (const std::exception&) {
+    return path + ": " + e.what();
+  }
+}
+
+template <class F>
+auto pythonCall(const std::string& path, std::optional<std::uint64_t> frame, F&& f) {
+  try {
+    return f();
+  } catch (py::error_already_set& e) {
+    std::string text = describe(e, path);
+    if (frame) text += " (frame " + std::to_string(*frame) + ")";
+    throw std::runtime_error(text);
+  } catch (const py::cast_error& e) {
+    throw std::runtime_error(path + ": " + e.what());
+  }
+}
+
+class PythonController final : public plugin::GroupController {
+ public:
+  explicit PythonController(const plugin::Params& p) : script_(p.text("script")), className_(p.text("class")), params_(p.others()) {
+    if (script_.empty()) throw std::runtime_error("parameter 'script' names the Python file (script=\"controller.py\")");
+  }
+  ~PythonController() override {
+    if (live_) {
+      py::gil_scoped_acquire gil;
+      live_.reset();
+    }
+  }
+
+  void bind(plugin::GroupContext& ctx) override {
+    std::filesystem::path file(script_);
+    if (file.is_relative() && !ctx.directory.empty()) file = ctx.directory / file;
+    path_ = file.lexically_normal().string();
+    if (!std::filesystem::is_regular_file(file))
+      throw std::runtime_error("script '" + script_ + "' not found (looked for " + path_ + ")");
+    ensureInterpreter();
+    py::gil_scoped_acquire gil;
+    auto live = std::make_unique<Live>();
+    live->host = host();
+    pythonCall(path_, {}, [&] {
+      py::tuple loaded = live->host.attr("load")(path_, className_);
+      py::object cls = loaded[0];
+      className_ = loaded[1].cast<std::string>();
+      modeNames_ = loaded[2].cast<std::vector<std::string>>();
+      for (const auto& [name, doc] : loaded[3].cast<std::vector<std::pair<std::string, std::string>>>())
+        metrics_.push_back({name, "", doc, plugin::MetricSpec::Scope::agent, true, true});
+      classLine_ = loaded[4].cast<int>();
+      live->arrays = GroupArrays::make(ctx.agents, live->host);
+      std::vector<std::int64_t> indices;
+      for (const plugin::Agent* a : ctx.agents) indices.push_back(a->index());
+      py::dict params;
+      for (const auto& [k, v] : params_) params[py::str(k)] = v;
+      const std::uint64_t seed = ctx.seeds.stream("python." + ctx.group).next();
+      live->group = live->host.attr("make_group")(ctx.group, ctx.agents.size(), params, seed, ctx.timestep, indices,
+                                                  live->arrays.sensorInfo, live->arrays.actuatorInfo);
+      live->modes = py::array_t<std::int64_t>(static_cast<py::ssize_t>(ctx.agents.size()));
+      std::fill(live->modes.mutable_data(), live->modes.mutable_data() + ctx.agents.size(), 0);
+      live->instance = cls(live->group);
+      live->control = live->instance.attr("control");
+      for (const char* name : {"measure", "save", "load"})
+        if (py::hasattr(live->instance, name)) (name[0] == 'm' ? live->measure : name[0] == 's' ? live->save : live->load) = live->instance.attr(name);
+      live->measured.resize(metrics_.size());
+    });
+    controlLine_ = pythonCall(path_, {}, [&] { return live->host.attr("_line_of")(live->control).cast<int>(); });
+    live_ = std::move(live);
+  }
+
+  void control(plugin::GroupContext& ctx) override {
+    py::gil_scoped_acquire gil;
+    Live& l = *live_;
+    for (FieldArray& f : l.arrays.fields)
+      if (f.spec.access == plugin::DeviceField::Access::read) f.gather();
+    frame_ = ctx.frame;
+    pythonCall(path_, ctx.frame, [&] { l.control(ctx.frame, l.arrays.sensors, l.arrays.actuators, l.modes); });
+    const std::string where = path_ + ":" + std::to_string(controlLine_) + ": frame " + std::to_string(ctx.frame);
+    for (FieldArray& f : l.arrays.fields) {
+      if (f.spec.access != plugin::DeviceField::Access::write) continue;
+      py::array_t<double> values = pythonCall(path_, ctx.frame, [&] {
+        return py::array_t<double>(l.host.attr("written")(l.arrays.actuators, f.label, f.spec.name, f.single,
+                                                           py::tuple(py::cast(f.shape())), where));
+      });
+      const double* v = values.data();
+      for (std::size_t i = 0; i < f.devices.size() * f.width; ++i)
+        if (!std::isfinite(v[i]))
+          throw std::runtime_error(where + ": actuators['" + f.label + "']" + (f.single ? "" : "." + f.spec.name) + " holds " +
+                                   (std::isnan(v[i]) ? "NaN" : "an infinite value") + " for agent " +
+                                   std::to_string(ctx.agents[i / f.width]->index()));
+      f.scatter(v);
+      if (values.ptr() != f.array.ptr() && !f.spec.idle) std::copy(v, v + f.devices.size() * f.width, f.data);
+    }
+    applyModes(ctx);
+  }
+
+  std::vector<plugin::MetricSpec> metrics() const override { return metrics_; }
+  double metric(std::size_t position, std::size_t k) const override {
+    py::gil_scoped_acquire gil;
+    Live& l = *live_;
+    if (l.measuredFrame != frame_) {
+      py::dict values = pythonCall(path_, frame_, [&] { return py::dict(l.measure()); });
+      for (std::size_t m = 0; m < metrics_.size(); ++m) {
+        l.measured[m].reset();
+        if (!values.contains(metrics_[m].name)) continue;
+        auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(values[py::str(metrics_[m].name)]);
+        if (a) l.measured[m] = a;
+      }
+      l.measuredFrame = frame_;
+    }
+    const auto& a = l.measured[k];
+    if (!a || position >= static_cast<std::size_t>(a->size())) return std::nan("");
+    return a->data()[position];
+  }
+
+  bool savesState() const override { return live_ && live_->save && !live_->save.is_none(); }
+  std::string checkpointProblem() const override {
+    return "class '" + className_ + "' in " + path_ + " has no save() and load() (share/doc/python-controllers.md)";
+  }
+  void saveState(plugin::PluginState& s) const override {
+    py::gil_scoped_acquire gil;
+    Live& l = *live_;
+    pythonCall(path_, {}, [&] {
+      for (const auto& [k, v] : l.host.attr("encode")(l.save()).cast<std::vector<std::pair<std::string, std::string>>>())
+        s.put("saved." + k, v);
+      s.put("rng", l.host.attr("rng_state")(l.group.attr("rng")).cast<std::string>());
+    });
+    for (const FieldArray& f : l.arrays.fields)
+      if (f.spec.access == plugin::DeviceField::Access::write)
+        for (std::size_t i = 0; i < f.devices.size() * f.width; ++i) s.put(arrayKey(f, i), f.data[i]);
+    for (py::ssize_t i = 0; i < l.modes.size(); ++i) s.put("mode" + std::to_string(i), static_cast<std::int64_t>(l.modes.data()[i]));
+  }
+  void loadState(const plugin::PluginState& s) override {
+    py::gil_scoped_acquire gil;
+    Live& l = *live_;
+    std::vector<std::pair<std::string, std::string>> saved;
+    for (const auto& [k, v] : s.entries())
+      if (k.rfind("saved.", 0) == 0) saved.emplace_back(k.substr(6), v);
+    pythonCall(path_, {}, [&] {
+      l.load(l.host.attr("decode")(saved));
+      l.host.attr("set_rng_state")(l.group.attr("rng"), s.text("rng"));
+    });
+    for (FieldArray& f : l.arrays.fields)
+      if (f.spec.access == plugin::DeviceField::Access::write)
+        for (std::size_t i = 0; i < f.devices.size() * f.width; ++i) f.data[i] = s.real(arrayKey(f, i));
+    for (py::ssize_t i = 0; i < l.modes.size(); ++i) l.modes.mutable_data()[i] = s.integer("mode" + std::to_string(i));
+    l.measuredFrame = ~std::uint64_t(0);
+  }
+
+ private:
+  static std::string arrayKey(const FieldArray& f, std::size_t i) { return "array." + f.label + "." + f.spec.name + "." + std::to_string(i); }
+
+  void applyModes(const plugin::GroupContext& ctx) {
+    const std::int64_t* m = live_->modes.data();
+    for (std::size_t p = 0; p < ctx.agents.size(); ++p) {
+      const std::int64_t k = m[p];
+      if (modeNames_.empty()) {
+        ctx.agents[p]->mode = std::to_string(k);
+        continue;
+      }
+      if (k < 0 || k >= static_cast<std::int64_t>(modeNames_.size()))
+        throw std::runtime_error(path_ + ":" + std::to_string(controlLine_) + ": frame " + std::to_string(ctx.frame) + ": modes[" +
+                                 std::to_string(p) + "] is " + std::to_string(k) + "; " + className_ + ".modes has " +
+                                 std::to_string(modeNames_.size()) + " names (0 to " + std::to_string(modeNames_.size() - 1) + ")");
+      ctx.agents[p]->mode = modeNames_[static_cast<std::size_t>(k)];
+    }
+  }
+
+  std::string script_, className_;
+  std::vector<std::pair<std::string, std::string>> params_;
+  std::string path_;
+  int classLine_ = 0, controlLine_ = 0;
+  std::vector<std::string> modeNames_;
+  std::vector<plugin::MetricSpec> metrics_;
+  std::uint64_t frame_ = 0;
+  std::unique_ptr<Live> live_;
+};
+
+}  // namespace
+
+VES_PLUGIN(controller, PythonController, "python",
+           "A Python class decides for its whole group once a frame on NumPy arrays of the sensors' readings and the "
+           "actuators' commands (share/doc/python-controllers.md).",
+           ves::param::text("script", "", "the Python file, relative to the scenario's folder"),
+           ves::param::text("class", "", "the class in it that controls the group (empty: its only class)"),
+           ves::param::others("handed to the class as group.params (text)"))
+
+}  // namespace ves::plugins::python
