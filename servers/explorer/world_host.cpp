@@ -82,7 +82,12 @@ void WorldHost::loop() {
         advance();
         --steps_->remaining;
       }
-      if (!sim_ || sim_->completed() || steps_->remaining == 0) endSteps();
+      if (!stopped_.empty()) {
+        steps_->done.set_exception(std::make_exception_ptr(std::invalid_argument(stopped_)));
+        steps_.reset();
+      } else if (!sim_ || sim_->completed() || steps_->remaining == 0) {
+        endSteps();
+      }
     } else {
       advance();
     }
@@ -96,8 +101,20 @@ void WorldHost::endSteps() {
   steps_.reset();
 }
 
+void WorldHost::runnable() const {
+  if (!stopped_.empty()) throw std::invalid_argument(stopped_ + " (load or reset the world to go on)");
+}
+
 void WorldHost::advance() {
-  sim_->step();
+  try {
+    sim_->step();
+  } catch (const std::exception& e) {
+    // A frame that fails stops the world, not the server.
+    stopped_ = "the world stopped in frame " + std::to_string(sim_->frame()) + ": " + e.what();
+    running_ = false;
+    publish_(open::eventXml("failed", sim_->frame(), {{"reason", e.what()}}));
+    return;
+  }
   const std::uint64_t f = sim_->frame();
   if (f % 600 == 0)
     publish_(open::eventXml("progress", f, {{"progress", sim_->worldPlugin().progressText()}}));
@@ -127,6 +144,7 @@ void WorldHost::build(const open::Element& tree, const std::function<void(plugin
   renderers_.clear();
   endSteps();  // a step of the old world ends where it got to
   sim_ = std::move(sim);
+  stopped_.clear();
   tree_ = tree;
   // The old world and its renderers are freed: give the memory back, or a
   // session whose world is rebuilt over and over holds every peak.
@@ -150,6 +168,7 @@ void WorldHost::load(const std::string& xml, const std::string& source) {
 void WorldHost::start() {
   onWorld([&] {
     loaded();
+    runnable();
     running_ = true;
     repace();
   });
@@ -183,6 +202,7 @@ std::uint64_t WorldHost::step(std::uint64_t frames) {
   std::future<std::uint64_t> done = steps->done.get_future();
   onWorld([&] {
     loaded();
+    runnable();
     running_ = false;
     endSteps();  // another client's step gives way to this one
     steps->remaining = frames;

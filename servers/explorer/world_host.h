@@ -79,6 +79,10 @@ class WorldHost {
   std::list<std::pair<std::string, std::unique_ptr<render::Renderer>>> renderers_;  // most recently used first
   bool running_ = false;
   bool completedSent_ = false;
+  // Why the world's last frame failed (a controller's script raised): it is
+  // kept to be looked at, and steps no further until loaded or reset.
+  std::string stopped_;
+  void runnable() const;
   // Pacing (world thread): frame paceFrame_ was due at paceStart_.
   double rate_ = 0;
   std::chrono::steady_clock::time_point paceStart_;

@@ -7,6 +7,7 @@ import base64
 import inspect
 import json
 import os
+import re
 import sys
 import types
 
@@ -31,7 +32,8 @@ def describe(exc, path, trace=None):
         if tb.tb_frame.f_code.co_filename == path:
             line = tb.tb_lineno
         tb = tb.tb_next
-    text = " ".join(str(exc).split()) or "(no message)"
+    message = exc.msg if isinstance(exc, SyntaxError) else str(exc)
+    text = " ".join(str(message).split()) or "(no message)"
     if isinstance(exc, HostError):
         return text
     return f"{_where(path, line)}: {type(exc).__name__}: {text}"
@@ -58,7 +60,7 @@ def load(path, class_name):
     if not inspect.isclass(cls):
         found = ", ".join(sorted(classes)) or "none"
         raise HostError(f"{path}: no class '{class_name}' (it defines: {found})")
-    line = _line_of(cls)
+    line = _class_line(source, class_name) or _line_of(cls)
     control = getattr(cls, "control", None)
     if not callable(control):
         raise HostError(f"{_where(path, line)}: class '{class_name}' has no control(self, frame, sensors, actuators, modes)")
@@ -81,6 +83,14 @@ def load(path, class_name):
     if metrics and getattr(cls, "measure", None) is None:
         raise HostError(f"{_where(path, line)}: class '{class_name}' declares metrics but has no measure(self)")
     return cls, class_name, list(modes), list(metrics.items()), line
+
+
+def _class_line(source, name):
+    pattern = re.compile(rb"^\s*class\s+" + re.escape(name.encode()) + rb"\b")
+    for number, text in enumerate(source.splitlines(), 1):
+        if pattern.match(text):
+            return number
+    return 0
 
 
 def _line_of(obj):

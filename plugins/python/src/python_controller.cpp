@@ -74,7 +74,7 @@ class PythonController final : public plugin::GroupController {
     if (file.is_relative() && !ctx.directory.empty()) file = ctx.directory / file;
     path_ = file.lexically_normal().string();
     if (!std::filesystem::is_regular_file(file))
-      throw std::runtime_error("script '" + script_ + "' not found (looked for " + path_ + ")");
+      throw std::runtime_error("script '" + script_ + "' not found (looked for " + std::filesystem::absolute(file).lexically_normal().string() + ")");
     ensureInterpreter();
     py::gil_scoped_acquire gil;
     auto live = std::make_unique<Live>();
@@ -114,7 +114,8 @@ class PythonController final : public plugin::GroupController {
       if (f.spec.access == plugin::DeviceField::Access::read) f.gather();
     frame_ = ctx.frame;
     pythonCall(path_, ctx.frame, [&] { l.control(ctx.frame, l.arrays.sensors, l.arrays.actuators, l.modes); });
-    const std::string where = path_ + ":" + std::to_string(controlLine_) + ": frame " + std::to_string(ctx.frame);
+    const std::string where = path_ + ":" + std::to_string(controlLine_);
+    const std::string when = " (frame " + std::to_string(ctx.frame) + ")";
     for (FieldArray& f : l.arrays.fields) {
       if (f.spec.access != plugin::DeviceField::Access::write) continue;
       py::array_t<double> values = pythonCall(path_, ctx.frame, [&] {
@@ -126,7 +127,7 @@ class PythonController final : public plugin::GroupController {
         if (!std::isfinite(v[i]))
           throw std::runtime_error(where + ": actuators['" + f.label + "']" + (f.single ? "" : "." + f.spec.name) + " holds " +
                                    (std::isnan(v[i]) ? "NaN" : "an infinite value") + " for agent " +
-                                   std::to_string(ctx.agents[i / f.width]->index()));
+                                   std::to_string(ctx.agents[i / f.width]->index()) + when);
       f.scatter(v);
       if (values.ptr() != f.array.ptr() && !f.spec.idle) std::copy(v, v + f.devices.size() * f.width, f.data);
     }
@@ -198,9 +199,9 @@ class PythonController final : public plugin::GroupController {
         continue;
       }
       if (k < 0 || k >= static_cast<std::int64_t>(modeNames_.size()))
-        throw std::runtime_error(path_ + ":" + std::to_string(controlLine_) + ": frame " + std::to_string(ctx.frame) + ": modes[" +
-                                 std::to_string(p) + "] is " + std::to_string(k) + "; " + className_ + ".modes has " +
-                                 std::to_string(modeNames_.size()) + " names (0 to " + std::to_string(modeNames_.size() - 1) + ")");
+        throw std::runtime_error(path_ + ":" + std::to_string(controlLine_) + ": modes[" + std::to_string(p) + "] is " + std::to_string(k) +
+                                 "; " + className_ + ".modes has " + std::to_string(modeNames_.size()) + " names (0 to " +
+                                 std::to_string(modeNames_.size() - 1) + ") (frame " + std::to_string(ctx.frame) + ")");
       ctx.agents[p]->mode = modeNames_[static_cast<std::size_t>(k)];
     }
   }
