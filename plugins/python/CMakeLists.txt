@@ -8,3 +8,4 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS src/host.py)
 ves_add_plugin(python SOURCES src/interpreter.cpp src/field_arrays.cpp src/python_controller.cpp
                ${CMAKE_CURRENT_BINARY_DIR}/host_source.cpp
                LIBRARIES pybind11::embed ${CMAKE_DL_LIBS})
+target_compile_definitions(python PRIVATE VES_PYTHON_EXECUTABLE="${Python3_EXECUTABLE}")

@@ -120,6 +120,13 @@ def arrays(fields):
     return types.SimpleNamespace(**{name: a for name, a in fields})
 
 
+def make_instance(cls, group):
+    """cls(group), or cls() for a class that takes nothing."""
+    if cls.__init__ is object.__init__:
+        return cls()
+    return cls(group)
+
+
 def make_group(name, size, params, seed, timestep, indices, sensors, actuators):
     return types.SimpleNamespace(name=name, size=size, params=dict(params), rng=np.random.default_rng(seed),
                                  timestep=timestep, indices=np.array(indices, dtype=np.int64),

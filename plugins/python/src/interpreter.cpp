@@ -29,8 +29,20 @@ void ensureInterpreter() {
     // VES's loader opens plugins locally; NumPy's extension modules look for
     // the interpreter's symbols in the global scope.
     openGlobally(reinterpret_cast<const void*>(&Py_Initialize));
-    py::initialize_interpreter(false);  // Python does not take SIGINT from VES
-    PyEval_SaveThread();                // each call takes the GIL; nothing holds it between
+    // The interpreter VES was built for finds its own library folders from
+    // its program's path: without it, the first `python3` on PATH (a
+    // pyenv's, a venv's) would decide, and NumPy would be missing. Neither
+    // the working folder nor Python's own signal handlers come in.
+    PyConfig config;
+    PyConfig_InitPythonConfig(&config);
+    config.install_signal_handlers = 0;
+    config.parse_argv = 0;
+    PyStatus status = PyConfig_SetBytesString(&config, &config.program_name, VES_PYTHON_EXECUTABLE);
+    if (!PyStatus_Exception(status)) status = Py_InitializeFromConfig(&config);
+    PyConfig_Clear(&config);
+    if (PyStatus_Exception(status))
+      throw std::runtime_error(std::string("Python (") + VES_PYTHON_EXECUTABLE + ") did not start: " + (status.err_msg ? status.err_msg : "?"));
+    PyEval_SaveThread();  // each call takes the GIL; nothing holds it between
   });
 }
 

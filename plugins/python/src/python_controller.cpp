@@ -86,7 +86,6 @@ class PythonController final : public plugin::GroupController {
       modeNames_ = loaded[2].cast<std::vector<std::string>>();
       for (const auto& [name, doc] : loaded[3].cast<std::vector<std::pair<std::string, std::string>>>())
         metrics_.push_back({name, "", doc, plugin::MetricSpec::Scope::agent, true, true});
-      classLine_ = loaded[4].cast<int>();
       live->arrays = GroupArrays::make(ctx.agents, live->host);
       std::vector<std::int64_t> indices;
       for (const plugin::Agent* a : ctx.agents) indices.push_back(a->index());
@@ -97,7 +96,7 @@ class PythonController final : public plugin::GroupController {
                                                   live->arrays.sensorInfo, live->arrays.actuatorInfo);
       live->modes = py::array_t<std::int64_t>(static_cast<py::ssize_t>(ctx.agents.size()));
       std::fill(live->modes.mutable_data(), live->modes.mutable_data() + ctx.agents.size(), 0);
-      live->instance = cls(live->group);
+      live->instance = live->host.attr("make_instance")(cls, live->group);
       live->control = live->instance.attr("control");
       for (const char* name : {"measure", "save", "load"})
         if (py::hasattr(live->instance, name)) (name[0] == 'm' ? live->measure : name[0] == 's' ? live->save : live->load) = live->instance.attr(name);
@@ -209,7 +208,7 @@ class PythonController final : public plugin::GroupController {
   std::string script_, className_;
   std::vector<std::pair<std::string, std::string>> params_;
   std::string path_;
-  int classLine_ = 0, controlLine_ = 0;
+  int controlLine_ = 0;
   std::vector<std::string> modeNames_;
   std::vector<plugin::MetricSpec> metrics_;
   std::uint64_t frame_ = 0;
