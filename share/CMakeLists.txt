@@ -27,3 +27,10 @@ file(GLOB VES_WEB CONFIGURE_DEPENDS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/web
 set(web)
 ves_copy_into_share(web ${CMAKE_CURRENT_SOURCE_DIR}/web web ${VES_WEB})
 add_custom_target(ves_web ALL DEPENDS ${web})
+# The Python controllers' examples, where an install has them (ves bench
+# scale's diffusion-python runs one).
+file(GLOB VES_PYTHON_CONTROLLERS CONFIGURE_DEPENDS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/examples/python-controllers
+  ${CMAKE_CURRENT_SOURCE_DIR}/examples/python-controllers/*.py ${CMAKE_CURRENT_SOURCE_DIR}/examples/python-controllers/*.xml)
+set(python_controllers)
+ves_copy_into_share(python_controllers ${CMAKE_CURRENT_SOURCE_DIR}/examples/python-controllers examples/python-controllers ${VES_PYTHON_CONTROLLERS})
+add_custom_target(ves_python_controllers ALL DEPENDS ${python_controllers})

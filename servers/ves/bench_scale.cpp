@@ -27,7 +27,7 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 struct Case {
-  std::string world;  // diffusion | construction
+  std::string world;  // diffusion | diffusion-python | construction
   int agents;
   int threads;
 };
@@ -42,7 +42,7 @@ struct Figure {
 // thesis diamond for 100 agents (too few blocks for diamond-20).
 std::vector<std::string> scenarioOf(const Case& c, std::string& file) {
   const auto dir = open::shareDir() / "scenarios";
-  if (c.world == "diffusion") {
+  if (c.world == "diffusion" || c.world == "diffusion-python") {
     file = (dir / (c.agents == 100 ? "diffusion-100.xml" : c.agents == 1000 ? "diffusion-1k.xml" : "diffusion-10k.xml")).string();
     if (c.agents == 100 || c.agents == 1000 || c.agents == 10000) return {};
     const double side = 101.193 * std::sqrt(c.agents / 10000.0);
@@ -66,6 +66,14 @@ Figure measureHere(CliContext& ctx, const Case& c, std::uint64_t frames) {
   std::vector<std::string> sets = scenarioOf(c, file);
   sets.push_back("run.threads=" + std::to_string(c.threads));
   open::Scenario s = open::loadScenario(ctx.reader(), file, sets);
+  if (c.world == "diffusion-python") {
+    // The same robots, controlled by the shipped Python class with the C++
+    // controller's parameters (alpha, delta, velocity): one call a frame.
+    open::PluginUse& u = s.groups.at(0).controller;
+    u.plugin = "python";
+    u.parameters.emplace_back("script", (open::shareDir() / "examples/python-controllers/diffusion.py").string());
+    u.parameters.emplace_back("class", "Diffusion");
+  }
   plugin::Simulation sim(s, ctx.registry());
   for (int i = 0; i < 5; ++i) sim.step();  // the first frames make Bullet's pairs; not counted
   const auto t0 = Clock::now();
@@ -131,6 +139,8 @@ int benchScale(CliContext& ctx, const std::vector<std::string>& worlds, const st
               << "  runs are in the same phase); each measurement its own process (peak RSS is its own); " << cores
               << " cores\n"
               << "  diffusion: diffusion-100/1k/10k (ARGoS foot-bot diffusion, 10 frames/s)\n"
+              << "  diffusion-python: the same, controlled by share/examples/python-controllers/diffusion.py (NumPy,\n"
+              << "    one interpreter call a frame for the whole swarm; same courses as the C++ controller)\n"
               << "  construction: swarm-10k, arena scaled to keep its density (diamond-3 below 900 agents)\n"
               << "  physics regions: Bullet worlds side by side, as the scenario sets them (<run physics-regions>)\n"
               << "  each repetition measures 1 and " << cores << " threads one after the other (order alternating); the\n"
@@ -169,7 +179,7 @@ int benchScale(CliContext& ctx, const std::vector<std::string>& worlds, const st
         if (t > 1) entry["times_one_thread"] = median(ratios[{world, n}]);
         all.push_back(entry);
         if (!json)
-          std::cout << "  " << std::left << std::setw(13) << world << std::right << std::setw(6) << n << " agents, "
+          std::cout << "  " << std::left << std::setw(17) << world << std::right << std::setw(6) << n << " agents, "
                     << t << " thread" << (t > 1 ? "s" : " ") << ": " << std::fixed << std::setprecision(0) << std::setw(9)
                     << m.stepsPerSecond << " agent-steps/s  " << std::setprecision(2) << std::setw(6) << m.microsPerStep
                     << " us/agent-step  peak RSS " << std::setprecision(0) << m.peakMiB << " MiB  (" << m.frames
@@ -188,6 +198,14 @@ int benchScale(CliContext& ctx, const std::vector<std::string>& worlds, const st
     if (a != got.end() && b != got.end() && most != least)
       std::cout << "  " << world << ": us/agent-step at " << most << " agents = " << std::setprecision(2)
                 << a->second.microsPerStep / b->second.microsPerStep << "x that at " << least << "\n";
+    if (world == "diffusion-python")
+      for (int t : threadCounts) {
+        auto py = got.find({world, most, t}), cc = got.find({"diffusion", most, t});
+        if (py != got.end() && cc != got.end())
+          std::cout << "  diffusion-python: " << std::setprecision(2) << 100 * py->second.stepsPerSecond / cc->second.stepsPerSecond
+                    << " % of the C++ controller's agent-steps/s at " << most << " agents, " << t << " thread" << (t > 1 ? "s" : "")
+                    << " (medians, measured in this sitting)\n";
+      }
     if (!r.empty())
       std::cout << "  " << world << ": " << threadCounts.back() << " threads = " << std::setprecision(2) << median(r)
                 << "x 1 thread at " << most << " agents (median of " << r.size() << " side-by-side pairs; "
@@ -200,13 +218,15 @@ int benchScale(CliContext& ctx, const std::vector<std::string>& worlds, const st
 
 void addBenchScale(CLI::App& bench, CliContext& ctx, int& result) {
   auto* sc = bench.add_subcommand("scale", "agent-steps/s, us per agent-step and peak RSS at 100, 1,000 and 10,000 agents");
-  auto worlds = std::make_shared<std::vector<std::string>>(std::vector<std::string>{"diffusion", "construction"});
+  auto worlds = std::make_shared<std::vector<std::string>>(std::vector<std::string>{"diffusion", "diffusion-python", "construction"});
   auto counts = std::make_shared<std::vector<int>>(std::vector<int>{100, 1000, 10000});
   auto reps = std::make_shared<int>(3);
   auto json = std::make_shared<bool>(false);
   auto frames = std::make_shared<std::uint64_t>(300);
   sc->add_option("--frames", *frames, "frames timed per measurement, after 5 untimed")->check(wholeBetween(1, 1000000));
-  sc->add_option("--worlds", *worlds, "diffusion,construction")->delimiter(',')->check(CLI::IsMember({"diffusion", "construction"}));
+  sc->add_option("--worlds", *worlds, "diffusion,diffusion-python,construction")
+      ->delimiter(',')
+      ->check(CLI::IsMember({"diffusion", "diffusion-python", "construction"}));
   sc->add_option("--agents", *counts, "agent counts")->delimiter(',')->check(wholeBetween(1, 100000));
   sc->add_option("--repetitions", *reps, "measurements per case; the median is reported")->check(wholeBetween(1, 100));
   sc->add_flag("--json", *json, "print one JSON array");

@@ -151,6 +151,28 @@ for what, name, klass, code, words in cases:
     checks.check(r.returncode == code and len(lines) == 1 and all(w in lines[0] for w in words),
                  f"{what}: exit {code}, one line with {words}: {r.returncode} {lines}")
 
+# The construction world's example: a random-search builder through the gripper's arrays.
+builder = os.path.join(examples, "random-builder.xml")
+placed = []
+for t in ("1", "2"):
+    r = run(a.ves, "run", builder, "--frames-max", "20000", "--threads", t, "--placements", out(f"rb{t}.csv"), "--json")
+    try:
+        placed.append((json.loads(r.stdout)["metrics"]["blocks_placed"], open(out(f"rb{t}.csv")).read()))
+    except (ValueError, KeyError, OSError):
+        checks.check(False, f"random builder on {t} thread(s): {r.stderr.strip()[-300:]}")
+if len(placed) == 2:
+    checks.check(placed[0][0] >= 3 and placed[0][1].count("\n") == placed[0][0] + 1,
+                 f"the Python random builder picks blocks up and attaches them with the gripper: {placed[0][0]} placed in 20,000 frames")
+    checks.check(placed[0] == placed[1], "the random builder's placements: the same bytes on 1 and 2 threads")
+bad_pick = script("badpick.py", "class C:\n    def control(self, frame, sensors, actuators, modes):\n"
+                                "        actuators['gripper'].pick[:] = 1e9\n")
+text = open(builder).read().replace('script="random_builder.py"', f'script="{bad_pick}"')
+with open(out("badpick.xml"), "w") as f:
+    f.write(text)
+r = run(a.ves, "run", out("badpick.xml"))
+checks.check(r.returncode == 1 and "badpick.py:2:" in r.stderr and "pick names entity" in r.stderr and "(frame 1)" in r.stderr,
+             f"a pick-up of an entity that does not exist: exit 1 naming the script: {r.returncode} {r.stderr.strip()}")
+
 # 6. A session whose script raises: the step is refused, the explorer lives, a reset runs again.
 env = dict(os.environ)
 env.pop("DISPLAY", None)

@@ -17,12 +17,18 @@ double entityNumber(core::EntityId e) { return e == core::kNoEntity ? kNone : st
 std::vector<DeviceField> RaySetSensor::fields() const {
   const std::size_t n = rays().size();
   return {F::reading("distance", {n}, "world units", "distance to each ray's first hit (+inf when nothing within range)"),
-          F::reading("entity", {n}, "", "entity each ray hit first (-1 when none)")};
+          F::reading("entity", {n}, "", "entity each ray hit first (-1 when none)"),
+          F::reading("direction", {n, 2}, "", "each ray's direction, world frame (unit vectors)")};
 }
 void RaySetSensor::readField(std::size_t k, std::span<double> out) const {
   const auto r = rays();
-  for (std::size_t i = 0; i < r.size() && i < out.size(); ++i)
+  for (std::size_t i = 0; i < r.size(); ++i) {
+    if (k == 2) {
+      out[2 * i] = r[i].direction.x, out[2 * i + 1] = r[i].direction.y;
+      continue;
+    }
     out[i] = k == 0 ? (r[i].hit ? r[i].hit.distance : std::numeric_limits<double>::infinity()) : entityNumber(r[i].hit.entity);
+  }
 }
 
 std::vector<DeviceField> ProximitySensor::fields() const {

@@ -27,9 +27,32 @@ class SiteGripper final : public Gripper {
   explicit SiteGripper(const plugin::Params&) {}
   void bind(const plugin::BindContext& ctx) override {
     site_ = &siteOf(ctx);
+    world_ = &ctx.world;
     agent_ = ctx.agent.index();
   }
   void pickUp(core::EntityId block) override { site_->requestPickUp(agent_, block); }
+
+  // For group controllers' arrays: what it carries; requests that are
+  // entity numbers, -1 for none (the world judges them as a controller's).
+  std::vector<plugin::DeviceField> fields() const override {
+    using F = plugin::DeviceField;
+    return {F::reading("carried", {}, "", "the block carried (-1 when empty-handed)"),
+            F::command("pick", {}, "", "pick this free block up (-1: nothing)", -1.0),
+            F::command("attach", {2}, "", "attach the carried block beside this structure block's face (0 east, 1 north, "
+                                          "2 west, 3 south); -1: nothing", -1.0)};
+  }
+  void readField(std::size_t, std::span<double> out) const override {
+    const core::EntityId c = carried();
+    out[0] = c == core::kNoEntity ? -1 : static_cast<double>(c);
+  }
+  void writeField(std::size_t k, std::span<const double> in) override {
+    if (in[0] < 0) return;
+    const core::EntityId e = entity(in[0], k == 1 ? "pick" : "attach");
+    if (k == 1) return pickUp(e);
+    if (in[1] != 0 && in[1] != 1 && in[1] != 2 && in[1] != 3)
+      throw std::runtime_error("gripper: attach's face must be 0 (east), 1 (north), 2 (west) or 3 (south), got " + std::to_string(in[1]));
+    attach(e, static_cast<Face>(static_cast<int>(in[1])));
+  }
   void attach(core::EntityId neighbour, Face face) override { site_->requestAttach(agent_, neighbour, face); }
   core::EntityId carried() const override { return site_->carriedBy(agent_); }
   void act(plugin::ActContext&) override {}  // the world carries requests out itself
@@ -37,7 +60,13 @@ class SiteGripper final : public Gripper {
   bool savesState() const override { return true; }  // requests live in the world's slots
 
  private:
+  core::EntityId entity(double v, const char* what) const {
+    if (v != static_cast<double>(static_cast<std::int64_t>(v)) || v >= static_cast<double>(world_->entities().size()))
+      throw std::runtime_error(std::string("gripper: ") + what + " names entity " + std::to_string(v) + ", which does not exist");
+    return static_cast<core::EntityId>(v);
+  }
   Site* site_ = nullptr;
+  const core::World* world_ = nullptr;
   int agent_ = 0;
 };
 

@@ -127,7 +127,11 @@ class PythonController final : public plugin::GroupController {
           throw std::runtime_error(where + ": actuators['" + f.label + "']" + (f.single ? "" : "." + f.spec.name) + " holds " +
                                    (std::isnan(v[i]) ? "NaN" : "an infinite value") + " for agent " +
                                    std::to_string(ctx.agents[i / f.width]->index()) + when);
-      f.scatter(v);
+      try {
+        f.scatter(v);
+      } catch (const std::runtime_error& e) {
+        throw std::runtime_error(where + ": actuators['" + f.label + "']" + (f.single ? "" : "." + f.spec.name) + ": " + e.what() + when);
+      }
       if (values.ptr() != f.array.ptr() && !f.spec.idle) std::copy(v, v + f.devices.size() * f.width, f.data);
     }
     applyModes(ctx);

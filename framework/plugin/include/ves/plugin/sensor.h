@@ -43,8 +43,8 @@ struct RayReading {
 class RaySetSensor : public Sensor {
  public:
   virtual std::span<const RayReading> rays() const = 0;
-  // Fields: distance (to the first hit, +inf when none) and entity (hit, -1
-  // when none), one a ray.
+  // Fields: distance (to the first hit, +inf when none), entity (hit, -1
+  // when none) and direction (world frame), one a ray.
   std::vector<DeviceField> fields() const override;
   void readField(std::size_t k, std::span<double> out) const override;
 };
