@@ -51,6 +51,27 @@ checks.check(py.get("frames") == 1000 and "turning" in py.get("metrics_per_agent
 modes = {line.split(",")[4] for line in py_trace.splitlines()[1:]}
 checks.check(modes == {"straight", "turn"}, f"the class's modes name the agents' modes in the trace: {modes}")
 
+# The README's twenty lines (NumPy's arctan2 and mean, not the C++ order of
+# sums): the same behaviour within a few per cent over the same 5 seeds.
+readme = open(os.path.join(a.source, "README.md")).read()
+section = readme[readme.index("## Controllers in Python"):]
+code = section[section.index("```python") + len("```python"):section.index("```", section.index("```python") + 9)]
+script_path = out("readme_diffusion.py")
+with open(script_path, "w") as f:
+    f.write(code)
+text = open(python_diffusion).read().replace('script="diffusion.py"', f'script="{script_path}"')
+with open(out("readme.xml"), "w") as f:
+    f.write(text)
+moved, turning = 0.0, 0.0
+for seed in range(1, 6):
+    trace, j = traced(out("readme.xml"), f"readme{seed}.csv", "--seed", str(seed))
+    moved += j.get("metrics", {}).get("mean_displacement", float("nan")) / 5
+    last = [l.split(",") for l in trace.splitlines()[1:] if l.startswith("1000,")]
+    turning += sum(r[4] == "turn" for r in last) / max(1, len(last)) / 5
+c_moved, c_turning = sums["cc"]["mean_displacement"] / 5, sums["cc"]["turning"] / 5
+checks.check(abs(moved - c_moved) <= 0.05 * c_moved and abs(turning - c_turning) <= 0.05,
+             f"the README's controller: mean displacement {moved} (C++ {c_moved}), turning {turning} (C++ {c_turning}) at 100 s over 5 seeds")
+
 # 2. Same bytes for 1 and 2 threads, and twice.
 one, _ = traced(python_diffusion, "t1.csv", "--threads", "1")
 two, _ = traced(python_diffusion, "t2.csv", "--threads", "2")

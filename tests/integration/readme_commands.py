@@ -63,6 +63,7 @@ os.makedirs(os.path.join(work, "build", "bin"))
 for tool in os.listdir(os.path.dirname(a.ves)):
     os.symlink(os.path.join(os.path.dirname(a.ves), tool), os.path.join(work, "build", "bin", tool))
 os.symlink(os.path.join(a.source, "xml"), os.path.join(work, "xml"))
+os.symlink(os.path.join(a.source, "share"), os.path.join(work, "share"))  # the examples the README runs
 shutil.copy(os.path.join(a.source, "xml/scenarios/thesis-testcase.xml"), os.path.join(work, "my-scenario.xml"))
 env = dict(os.environ, PATH=os.path.join(work, "build", "bin") + os.pathsep + os.environ["PATH"])
 env.pop("DISPLAY", None)
