@@ -8,7 +8,7 @@ install(TARGETS ves_open ves_core ves_plugin ves_construction ves_render ves_plu
         LIBRARY DESTINATION lib ARCHIVE DESTINATION lib RUNTIME DESTINATION bin INCLUDES DESTINATION include)
 install(TARGETS ves ves-explorer ves-conductor ves-ce ves-unit RUNTIME DESTINATION bin)
 install(TARGETS ves_corba LIBRARY DESTINATION lib)  # used by the servers, not part of the plugin SDK
-install(TARGETS construction sensors actuators algorithms diffusion camera python LIBRARY DESTINATION ${VES_PLUGIN_SUBDIR})
+install(TARGETS construction sensors actuators algorithms diffusion camera python foraging LIBRARY DESTINATION ${VES_PLUGIN_SUBDIR})
 foreach(dir framework/open framework/core framework/plugin framework/render plugins/construction)
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/${dir}/include/ DESTINATION include)
 endforeach()

@@ -63,7 +63,12 @@ open::Element asElement(const plugin::PluginInfo& p) {
   doc.name = "doc";
   doc.text = p.doc;
   e.children.push_back(doc);
+  const plugin::ParamSpec* others = nullptr;
   for (const plugin::ParamSpec& s : p.params) {
+    if (s.name == plugin::kOtherParameters) {
+      others = &s;
+      continue;
+    }
     open::Element q;
     q.name = "param";
     q.text = s.doc;
@@ -77,6 +82,12 @@ open::Element asElement(const plugin::PluginInfo& p) {
     for (const std::string& c : s.choices) choices += (choices.empty() ? "" : " ") + c;
     if (!choices.empty()) q.setAttribute("choices", choices);
     e.children.push_back(q);
+  }
+  if (others) {
+    open::Element o;
+    o.name = "other-parameters";
+    o.text = others->doc;
+    e.children.push_back(o);
   }
   return e;
 }

@@ -66,7 +66,7 @@ for kind, label in [("world", "construction"), ("sensor", "sonar-ring"), ("senso
                     ("structure", "inert"), ("structure", "labelled"), ("structure", "relabelable"),
                     ("structure", "ordered-holes"), ("sensor", "camera"), ("avoidance", "vff"), ("controller", "builder"),
                     ("sensor", "positioning"), ("sensor", "block-link"), ("actuator", "holonomic"),
-                    ("actuator", "differential-drive"), ("actuator", "gripper")]:
+                    ("actuator", "differential-drive"), ("actuator", "gripper"), ("controller", "python")]:
     checks.check(re.search(rf"^{kind} {label} — \S", p.stdout, re.M) is not None, f"ves plugins lists {kind} {label}")
 checks.check(re.search(r"^    range \(real, default 72.12 ft, 0 to 1e\+06\) ", p.stdout, re.M) is not None, "parameters with type, default, unit and limits")
 one = run(a.ves, "plugins", "vff")
@@ -76,7 +76,11 @@ xml_file = os.path.join(tmp, "plugins.xml")
 open(xml_file, "w").write(x.stdout)
 v = run(a.ves, "validate", xml_file)
 checks.check(x.returncode == 0 and v.returncode == 0 and "ok (plugins)" in v.stdout, f"ves plugins --xml is a valid document: {v.stderr}")
-checks.check(x.stdout.count("<plugin ") == 22 and 'name="range" type="real" default="72.12" unit="ft"' in x.stdout, "--xml lists every plugin and parameter")
+listed = len(re.findall(r"^\S+ \S+ — \S", p.stdout, re.M))
+checks.check(listed >= 23 and x.stdout.count("<plugin ") == listed and 'name="range" type="real" default="72.12" unit="ft"' in x.stdout,
+             f"--xml lists every plugin and parameter ({x.stdout.count('<plugin ')} of {listed})")
+checks.check('<plugin kind="controller" label="python"' in x.stdout and "<other-parameters>" in x.stdout,
+             "--xml says the python controller takes any other attribute")
 os.remove(xml_file)
 none = run(a.ves, "plugins", "warp-drive")
 checks.check(none.returncode == 2, "ves plugins with an unknown label fails")

@@ -19,6 +19,7 @@ class DifferentialDrive final : public plugin::DifferentialDriveActuator {
   void bind(const plugin::BindContext& ctx) override { noise_.bind(ctx); }
   void setWheelSpeeds(double left, double right) override { left_ = left, right_ = right, engaged_ = true; }
   void halt() override { left_ = right_ = 0, engaged_ = true; }
+  std::pair<double, double> wheelSpeeds() const override { return {left_, right_}; }
 
   void act(plugin::ActContext& ctx) override {
     if (!engaged_) return;  // never commanded: the body is another drive's

@@ -8,7 +8,7 @@
 #include <numbers>
 #include <string>
 
-#include "scatter.h"
+#include "ves/plugin/scatter.h"
 #include "ves/open/document_error.h"
 #include "ves/plugin/arena.h"
 #include "ves/plugin/plugin_state.h"
@@ -57,7 +57,7 @@ class DiffusionWorld final : public plugin::WorldPlugin {
     double robotRadius = 0;
     for (const open::AgentSettings& g : s.groups) robotRadius = std::max(robotRadius, g.size / 2);
     const double boxRadius = boxSize_ * std::numbers::sqrt2 / 2;  // placement keeps bounding circles apart
-    Scatter scatter(-hw, -hd, hw, hd, std::max({robotRadius, boxRadius, cylinderRadius_}));
+    plugin::Scatter scatter(-hw, -hd, hw, hd, std::max({robotRadius, boxRadius, cylinderRadius_}));
     auto spot = [&](core::Rng& rng, double radius, const char* what, int i) {
       Vec2 p;
       if (!scatter.place(rng, radius, trials_, p))

@@ -1,6 +1,8 @@
 // ARGoS's foot-bot proximity sensor: rays in a ring fixed to the body (they
 // turn with it), each reaching `reach` beyond the body's edge. A reading is 0
-// when nothing is within reach and grows linearly to 1 at the body's edge.
+// when nothing is within reach; with response="linear" it grows linearly to 1
+// at the body's edge, with response="argos" it follows ARGoS's curve for the
+// distance d from the edge: 1 below 0.0099 m, else 0.0100527 / (d + 0.000163).
 #include <algorithm>
 #include <numbers>
 
@@ -17,7 +19,7 @@ class ProximityRing final : public plugin::ProximitySensor {
         height_(p.real("height")),
         phase_(p.real("phase") * std::numbers::pi / 180),
         ring_(static_cast<int>(p.integer("rays")), phase_),
-        noise_(p.real("noise")) {
+        noise_(p.real("noise")), argos_(p.text("response") == "argos") {
     const int n = ring_.size();
     for (int k = 0; k < n; ++k) {
       angles_.push_back(phase_ + 2 * std::numbers::pi * k / n);
@@ -37,8 +39,14 @@ class ProximityRing final : public plugin::ProximitySensor {
     radius_ = me.hx;
     ring_.setPhase(me.yaw + phase_);  // the ring turns with the body
     ctx.world.castRing(origin_, ring_, radius_ + reach_, height_, ctx.agent.body(), hits_.data());
-    for (std::size_t k = 0; k < hits_.size(); ++k)
-      readings_[k] = hits_[k] ? std::clamp(1 - (hits_[k].distance - radius_) / reach_, 0.0, 1.0) : 0.0;
+    for (std::size_t k = 0; k < hits_.size(); ++k) {
+      if (!hits_[k]) {
+        readings_[k] = 0;
+        continue;
+      }
+      const double d = std::max(0.0, hits_[k].distance - radius_);
+      readings_[k] = argos_ ? (d < 0.0099 ? 1.0 : std::min(1.0, 0.0100527 / (d + 0.000163))) : std::clamp(1 - d / reach_, 0.0, 1.0);
+    }
     // As ARGoS's noise_level: on every reading, then kept within 0..1.
     if (noise_.on())
       for (double& r : readings_) r = std::clamp(r + noise_.draw(ctx.world), 0.0, 1.0);
@@ -64,6 +72,7 @@ class ProximityRing final : public plugin::ProximitySensor {
   double reach_, height_, phase_;
   core::RayRing ring_;
   plugin::ReadingNoise noise_;
+  bool argos_;
   core::Vec2 origin_;
   double radius_ = 0;
   std::vector<core::RayHit> hits_;
@@ -78,6 +87,8 @@ VES_PLUGIN(sensor, ProximityRing, "proximity-ring",
            ves::param::real("reach", 0.1, "world units", "how far beyond the body's edge a ray reaches", 1e-6),
            ves::param::real("phase", 7.5, "deg", "angle of the first ray from straight ahead, counter-clockwise"),
            ves::param::real("height", 0.05, "world units", "height of the rays above the floor", 0.0),
-           ves::param::real("noise", 0, "", "standard deviation of Gaussian noise on each reading, kept within 0..1 (0: none)", 0.0, 1.0))
+           ves::param::real("noise", 0, "", "standard deviation of Gaussian noise on each reading, kept within 0..1 (0: none)", 0.0, 1.0),
+           ves::param::text("response", "linear", "reading against distance: linear (1 touching to 0 at reach) or argos "
+                            "(ARGoS's foot-bot curve)", {"linear", "argos"}))
 
 }  // namespace ves::plugins::diffusion

@@ -3,6 +3,8 @@
 // act phase, as ARGoS's actuators do. A controller finds them by label at
 // bind() and sets their commands in the control phase; only the actuator
 // touches the world, and only for the agent it was bound to.
+#include <utility>
+
 #include "ves/core/vec2.h"
 #include "ves/core/world.h"
 #include "ves/plugin/bind_context.h"
@@ -36,6 +38,9 @@ class Actuator : public Device {
 class DifferentialDriveActuator : public Actuator {
  public:
   virtual void setWheelSpeeds(double left, double right) = 0;
+  // What it was last told (0, 0 before any command): for worlds that count
+  // robots on the move, as ARGoS's loop functions do.
+  virtual std::pair<double, double> wheelSpeeds() const = 0;
   // Field: wheels (left, right), written.
   std::vector<DeviceField> fields() const override;
   void writeField(std::size_t k, std::span<const double> in) override;

@@ -1,5 +1,5 @@
 #pragma once
-// Seeded placement of non-overlapping discs in a rectangle, as ARGoS's
+// For world plugins: seeded placement of non-overlapping discs in a rectangle, as ARGoS's
 // <distribute> with max_trials: each disc is drawn uniformly until it clears
 // every disc placed before it, or placement fails.
 #include <cstddef>
@@ -9,7 +9,7 @@
 #include "ves/core/rng.h"
 #include "ves/core/vec2.h"
 
-namespace ves::plugins::diffusion {
+namespace ves::plugin {
 
 class Scatter {
  public:
@@ -36,4 +36,4 @@ class Scatter {
   std::unordered_map<long long, std::vector<std::size_t>> buckets_;
 };
 
-}  // namespace ves::plugins::diffusion
+}  // namespace ves::plugin

@@ -1,8 +1,8 @@
-#include "scatter.h"
+#include "ves/plugin/scatter.h"
 
 #include <algorithm>
 
-namespace ves::plugins::diffusion {
+namespace ves::plugin {
 
 Scatter::Scatter(double minX, double minY, double maxX, double maxY, double maxRadius)
     : minX_(minX), minY_(minY), maxX_(maxX), maxY_(maxY), cell_(std::max(2 * maxRadius, 1e-3)) {}
@@ -45,4 +45,4 @@ bool Scatter::placeIn(core::Rng& rng, double radius, int trials, double x0, doub
   return false;
 }
 
-}  // namespace ves::plugins::diffusion
+}  // namespace ves::plugin
