@@ -27,7 +27,7 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 struct Case {
-  std::string world;  // diffusion | diffusion-python | construction
+  std::string world;  // diffusion | diffusion-python | construction | foraging
   int agents;
   int threads;
 };
@@ -50,6 +50,10 @@ std::vector<std::string> scenarioOf(const Case& c, std::string& file) {
     return {"agents.count=" + std::to_string(c.agents), "world.arena-width=" + std::to_string(side),
             "world.arena-depth=" + std::to_string(side), "world.boxes=" + std::to_string(obstacles),
             "world.cylinders=" + std::to_string(obstacles)};
+  }
+  if (c.world == "foraging") {  // foraging-1k as shipped (measured at 1,000 robots only)
+    file = (dir / "foraging-1k.xml").string();
+    return {};
   }
   file = (dir / "swarm-10k.xml").string();
   const double side = 600 * std::sqrt(c.agents / 10000.0);
@@ -142,6 +146,7 @@ int benchScale(CliContext& ctx, const std::vector<std::string>& worlds, const st
               << "  diffusion-python: the same, controlled by share/examples/python-controllers/diffusion.py (NumPy,\n"
               << "    one interpreter call a frame for the whole swarm; same courses as the C++ controller)\n"
               << "  construction: swarm-10k, arena scaled to keep its density (diamond-3 below 900 agents)\n"
+              << "  foraging: foraging-1k (ARGoS's foraging example at 50 times the size; 1,000 robots only)\n"
               << "  physics regions: Bullet worlds side by side, as the scenario sets them (<run physics-regions>)\n"
               << "  each repetition measures 1 and " << cores << " threads one after the other (order alternating); the\n"
               << "  thread ratio is the median of those pairs' ratios\n";
@@ -155,6 +160,7 @@ int benchScale(CliContext& ctx, const std::vector<std::string>& worlds, const st
   std::map<std::pair<std::string, int>, std::vector<double>> ratios;
   for (const std::string& world : worlds)
     for (int n : counts) {
+      if (world == "foraging" && n != 1000) continue;
       std::map<int, std::vector<Figure>> runs;
       for (int r = 0; r < repetitions; ++r) {
         std::vector<int> order = threadCounts;
@@ -218,15 +224,15 @@ int benchScale(CliContext& ctx, const std::vector<std::string>& worlds, const st
 
 void addBenchScale(CLI::App& bench, CliContext& ctx, int& result) {
   auto* sc = bench.add_subcommand("scale", "agent-steps/s, us per agent-step and peak RSS at 100, 1,000 and 10,000 agents");
-  auto worlds = std::make_shared<std::vector<std::string>>(std::vector<std::string>{"diffusion", "diffusion-python", "construction"});
+  auto worlds = std::make_shared<std::vector<std::string>>(std::vector<std::string>{"diffusion", "diffusion-python", "construction", "foraging"});
   auto counts = std::make_shared<std::vector<int>>(std::vector<int>{100, 1000, 10000});
   auto reps = std::make_shared<int>(3);
   auto json = std::make_shared<bool>(false);
   auto frames = std::make_shared<std::uint64_t>(300);
   sc->add_option("--frames", *frames, "frames timed per measurement, after 5 untimed")->check(wholeBetween(1, 1000000));
-  sc->add_option("--worlds", *worlds, "diffusion,diffusion-python,construction")
+  sc->add_option("--worlds", *worlds, "diffusion,diffusion-python,construction,foraging")
       ->delimiter(',')
-      ->check(CLI::IsMember({"diffusion", "diffusion-python", "construction"}));
+      ->check(CLI::IsMember({"diffusion", "diffusion-python", "construction", "foraging"}));
   sc->add_option("--agents", *counts, "agent counts")->delimiter(',')->check(wholeBetween(1, 100000));
   sc->add_option("--repetitions", *reps, "measurements per case; the median is reported")->check(wholeBetween(1, 100));
   sc->add_flag("--json", *json, "print one JSON array");

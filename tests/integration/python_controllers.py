@@ -194,6 +194,19 @@ r = run(a.ves, "run", out("badpick.xml"))
 checks.check(r.returncode == 1 and "badpick.py:2:" in r.stderr and "pick names entity" in r.stderr and "(frame 1)" in r.stderr,
              f"a pick-up of an entity that does not exist: exit 1 naming the script: {r.returncode} {r.stderr.strip()}")
 
+# The foraging world's example: every foraging device through arrays.
+forager = os.path.join(examples, "foraging.xml")
+got = []
+for t in ("1", "2"):
+    r = run(a.ves, "run", forager, "--frames-max", "2000", "--threads", t, "--json", "--trace", out(f"fo{t}.csv"))
+    try:
+        got.append((json.loads(r.stdout)["metrics"], open(out(f"fo{t}.csv")).read()))
+    except (ValueError, KeyError, OSError):
+        checks.check(False, f"Python forager on {t} thread(s): {r.stderr.strip()[-300:]}")
+if len(got) == 2:
+    checks.check(got[0][0].get("food_collected", 0) > 0, f"the Python forager brings food to the nest: {got[0][0]}")
+    checks.check(got[0] == got[1], "the Python forager: the same bytes on 1 and 2 threads")
+
 # 6. A session whose script raises: the step is refused, the explorer lives, a reset runs again.
 env = dict(os.environ)
 env.pop("DISPLAY", None)

@@ -28,7 +28,7 @@ Region region(const open::Element& e, const Region& arena) {
   Region r;
   std::string extra;
   if (!(in >> r.x0 >> r.y0 >> r.x1 >> r.y1) || (in >> extra)) fail(e, "region must be four numbers x0 y0 x1 y1, got '" + *v + "'");
-  if (r.x0 >= r.x1 || r.y0 >= r.y1) fail(e, "region '" + *v + "' is empty (x0 < x1 and y0 < y1)");
+  if (r.x0 > r.x1 || r.y0 > r.y1) fail(e, "region '" + *v + "' is inverted (x0 <= x1 and y0 <= y1)");
   if (r.x0 < arena.x0 || r.y0 < arena.y0 || r.x1 > arena.x1 || r.y1 > arena.y1)
     fail(e, "region '" + *v + "' is not inside the arena (" + open::formatDouble(arena.x0) + " " + open::formatDouble(arena.y0) + " " +
                 open::formatDouble(arena.x1) + " " + open::formatDouble(arena.y1) + ")");
