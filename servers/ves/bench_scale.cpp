@@ -12,6 +12,7 @@
 #include <cstdio>
 #include <iomanip>
 #include <iostream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <thread>
 
@@ -27,9 +28,10 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 struct Case {
-  std::string world;  // diffusion | diffusion-python | construction | foraging
+  std::string world;  // diffusion | diffusion-python | construction, or a --scenario's name
   int agents;
   int threads;
+  std::string file;   // a --scenario: measured as it is, at its own agent count
 };
 
 struct Figure {
@@ -51,8 +53,8 @@ std::vector<std::string> scenarioOf(const Case& c, std::string& file) {
             "world.arena-depth=" + std::to_string(side), "world.boxes=" + std::to_string(obstacles),
             "world.cylinders=" + std::to_string(obstacles)};
   }
-  if (c.world == "foraging") {  // foraging-1k as shipped (measured at 1,000 robots only)
-    file = (dir / "foraging-1k.xml").string();
+  if (!c.file.empty()) {
+    file = c.file;
     return {};
   }
   file = (dir / "swarm-10k.xml").string();
@@ -132,7 +134,10 @@ Figure measure(CliContext& ctx, const Case& c, std::uint64_t frames) {
   return f;
 }
 
-int benchScale(CliContext& ctx, const std::vector<std::string>& worlds, const std::vector<int>& counts, int repetitions,
+// By name: a --scenario's file and agent count.
+using ScenarioFiles = std::map<std::string, std::pair<std::string, int>>;
+
+int benchScale(CliContext& ctx, std::vector<std::string> worlds, std::vector<int> counts, const ScenarioFiles& scenarioFiles, int repetitions,
                std::uint64_t frames, bool json) {
   const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   std::vector<int> threadCounts{1};
@@ -146,7 +151,7 @@ int benchScale(CliContext& ctx, const std::vector<std::string>& worlds, const st
               << "  diffusion-python: the same, controlled by share/examples/python-controllers/diffusion.py (NumPy,\n"
               << "    one interpreter call a frame for the whole swarm; same courses as the C++ controller)\n"
               << "  construction: swarm-10k, arena scaled to keep its density (diamond-3 below 900 agents)\n"
-              << "  foraging: foraging-1k (ARGoS's foraging example at 50 times the size; 1,000 robots only)\n"
+              << "  --scenario FILE: that scenario as it is, at its own agent count\n"
               << "  physics regions: Bullet worlds side by side, as the scenario sets them (<run physics-regions>)\n"
               << "  each repetition measures 1 and " << cores << " threads one after the other (order alternating); the\n"
               << "  thread ratio is the median of those pairs' ratios\n";
@@ -160,20 +165,22 @@ int benchScale(CliContext& ctx, const std::vector<std::string>& worlds, const st
   std::map<std::pair<std::string, int>, std::vector<double>> ratios;
   for (const std::string& world : worlds)
     for (int n : counts) {
-      if (world == "foraging" && n != 1000) continue;
+      const auto own = scenarioFiles.find(world);
+      if (own != scenarioFiles.end() && n != own->second.second) continue;
+      const std::string file = own == scenarioFiles.end() ? "" : own->second.first;
       std::map<int, std::vector<Figure>> runs;
       for (int r = 0; r < repetitions; ++r) {
         std::vector<int> order = threadCounts;
         if (r % 2 == 1) std::reverse(order.begin(), order.end());
-        for (int t : order) runs[t].push_back(measure(ctx, {world, n, t}, frames));
+        for (int t : order) runs[t].push_back(measure(ctx, {world, n, t, file}, frames));
         if (threadCounts.size() > 1)
           ratios[{world, n}].push_back(runs[threadCounts.back()].back().stepsPerSecond / runs[1].back().stepsPerSecond);
       }
       for (int t : threadCounts) {
         std::vector<Figure>& rs = runs[t];
-        std::string file;
-        const std::vector<std::string> sets = scenarioOf({world, n, t}, file);
-        const int regions = open::loadScenario(ctx.reader(), file, sets).run.physicsRegions;
+        std::string scenarioFile;
+        const std::vector<std::string> sets = scenarioOf({world, n, t, file}, scenarioFile);
+        const int regions = open::loadScenario(ctx.reader(), scenarioFile, sets).run.physicsRegions;
         std::sort(rs.begin(), rs.end(), [](const Figure& a, const Figure& b) { return a.stepsPerSecond < b.stepsPerSecond; });
         Figure m = rs[rs.size() / 2];
         for (const Figure& f : rs) m.peakMiB = std::max(m.peakMiB, f.peakMiB);
@@ -224,20 +231,37 @@ int benchScale(CliContext& ctx, const std::vector<std::string>& worlds, const st
 
 void addBenchScale(CLI::App& bench, CliContext& ctx, int& result) {
   auto* sc = bench.add_subcommand("scale", "agent-steps/s, us per agent-step and peak RSS at 100, 1,000 and 10,000 agents");
-  auto worlds = std::make_shared<std::vector<std::string>>(std::vector<std::string>{"diffusion", "diffusion-python", "construction", "foraging"});
+  auto worlds = std::make_shared<std::vector<std::string>>(std::vector<std::string>{"diffusion", "diffusion-python", "construction"});
   auto counts = std::make_shared<std::vector<int>>(std::vector<int>{100, 1000, 10000});
   auto reps = std::make_shared<int>(3);
   auto json = std::make_shared<bool>(false);
   auto frames = std::make_shared<std::uint64_t>(300);
   sc->add_option("--frames", *frames, "frames timed per measurement, after 5 untimed")->check(wholeBetween(1, 1000000));
-  sc->add_option("--worlds", *worlds, "diffusion,diffusion-python,construction,foraging")
+  sc->add_option("--worlds", *worlds, "diffusion,diffusion-python,construction")
       ->delimiter(',')
-      ->check(CLI::IsMember({"diffusion", "diffusion-python", "construction", "foraging"}));
+      ->check(CLI::IsMember({"diffusion", "diffusion-python", "construction"}));
   sc->add_option("--agents", *counts, "agent counts")->delimiter(',')->check(wholeBetween(1, 100000));
   sc->add_option("--repetitions", *reps, "measurements per case; the median is reported")->check(wholeBetween(1, 100));
+  auto scenarios = std::make_shared<std::vector<std::string>>();
+  auto* worldsOption = sc->get_option("--worlds");
+  sc->add_option("--scenario", *scenarios, "also measure this scenario as it is, at its own agent count (repeatable; "
+                 "alone, only these)")->check(CLI::ExistingFile);
   sc->add_flag("--json", *json, "print one JSON array");
-  sc->callback([&ctx, &result, worlds, counts, reps, frames, json] {
-    result = guarded([&] { return benchScale(ctx, *worlds, *counts, *reps, *frames, *json); });
+  sc->callback([&ctx, &result, worlds, counts, reps, frames, json, scenarios, worldsOption] {
+    result = guarded([&] {
+      ScenarioFiles files;
+      std::vector<std::string> w = scenarios->empty() || worldsOption->count() > 0 ? *worlds : std::vector<std::string>{};
+      std::vector<int> n = *counts;
+      for (const std::string& f : *scenarios) {
+        const open::Scenario s = open::loadScenario(ctx.reader(), f, {});
+        if (files.count(s.name) || std::find(w.begin(), w.end(), s.name) != w.end())
+          throw std::invalid_argument("--scenario " + f + ": another case is named '" + s.name + "'");
+        files[s.name] = {f, s.agentCount()};
+        w.push_back(s.name);
+        if (std::find(n.begin(), n.end(), s.agentCount()) == n.end()) n.push_back(s.agentCount());
+      }
+      return benchScale(ctx, w, n, files, *reps, *frames, *json);
+    });
   });
 }
 

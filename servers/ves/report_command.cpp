@@ -109,7 +109,7 @@ int report(const ReportArgs& a, CliContext& ctx) {
       std::string text = num(std::round(c.mean), 10) + " (" + num(std::round(c.sd), 10) + ")";
       if (c.completed < c.runs) text += " [" + std::to_string(c.completed) + '/' + std::to_string(c.runs) + ']';
       return text;
-    });
+    }, column);
   }
   moveOut();
   std::string written = "table.csv table.md";

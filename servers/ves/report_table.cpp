@@ -11,9 +11,10 @@ std::string reportNumber(double v, int digits) {
 }
 
 void writeMarkdownGrid(std::ostream& md, const std::string& xName, const std::string& yName, const std::set<double>& xs,
-                       const std::set<double>& ys, const std::function<std::optional<std::string>(double, double)>& cell) {
+                       const std::set<double>& ys, const std::function<std::optional<std::string>(double, double)>& cell,
+                       const std::string& column) {
   md << "| " << xName << " |";
-  for (double v : ys) md << ' ' << (yName.empty() ? "frames" : reportNumber(v)) << " |";
+  for (double v : ys) md << ' ' << (yName.empty() ? column : reportNumber(v)) << " |";
   md << "\n|---|";
   for (std::size_t i = 0; i < ys.size(); ++i) md << "---|";
   md << '\n';

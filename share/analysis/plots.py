@@ -120,15 +120,22 @@ def main():
         fig.colorbar(sc, ax=ax, label=tlabel)
     ax.set_xlabel(xlabel)
     ax.set_ylabel(ylabel)
-    ax.set_title("Mean time to completion")
+    ax.set_title("Mean time to completion" if "frames" in tlabel.split(" (")[-1] or not tlabel else f"Mean {tlabel}")
     fig.tight_layout()
     fig.savefig(os.path.join(out, f"contour.{fmt}"), dpi=100)
     plt.close(fig)
 
-    # Figure 18: the two side views.
-    fig, (left, right) = plt.subplots(1, 2, figsize=(13, 5.5))
+    # Figure 18: the two side views (one, for a sweep of one axis).
+    if len(ys) > 1:
+        fig, (left, right) = plt.subplots(1, 2, figsize=(13, 5.5))
+        side_view(right, ys, xs, lambda along, line: cells.get((line, along)), ylabel, xlabel, tlabel)
+    else:
+        fig, left = plt.subplots(figsize=(7.5, 5.5))
     side_view(left, xs, ys, lambda along, line: cells.get((along, line)), xlabel, ylabel, tlabel)
-    side_view(right, ys, xs, lambda along, line: cells.get((line, along)), ylabel, xlabel, tlabel)
+    if len(ys) == 1:
+        left.set_title(f"{tlabel} against {xlabel}")
+        if left.get_legend():
+            left.get_legend().remove()
     fig.tight_layout()
     fig.savefig(os.path.join(out, f"side-views.{fmt}"), dpi=100)
     plt.close(fig)

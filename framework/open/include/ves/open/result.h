@@ -43,7 +43,7 @@ struct Result {
   bool operator==(const Result&) const = default;
 };
 
-// "food_collected 12, robots_resting 3": the measures that have a value, for
+// "items_gathered 12, robots_idle 3": the measures that have a value, for
 // one-line messages.
 std::string metricsText(const std::vector<MetricResult>& metrics);
 

@@ -58,7 +58,7 @@ struct Sweep {
   static Element resolve(const DocumentReader& reader, const std::filesystem::path& file);
 
   std::size_t runCount() const;
-  std::vector<SweepRun> expand() const;  // axes nest in document order, repetition innermost
+  std::vector<SweepRun> expand() const;  // axes in document order, the first outermost, repetition innermost
   // Same sweep on any host => same id (the database keys runs by it). The
   // database name is not part of it.
   std::string id() const;

@@ -2,7 +2,7 @@
 // Measures a world or a controller declares (name, unit, one-line doc) and
 // keeps up to date: `ves run --json`, the results database, `ves report
 // --metric`, traces and the HUD take them from here, so a new world's measure
-// (food collected, coverage) needs no change outside its plugin.
+// (coverage, items gathered) needs no change outside its plugin.
 #include <cstddef>
 #include <optional>
 #include <string>
