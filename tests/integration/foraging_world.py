@@ -219,4 +219,42 @@ ok = r1.returncode == r2.returncode == r3.returncode == 0
 same_end = ok and json.loads(r1.stdout)["metrics"] == json.loads(r3.stdout)["metrics"]
 checks.check(ok and after(out("whole.csv")) == after(out("rest.csv")) and same_end,
              f"foraging restored at frame 600: the same courses and figures at 1500: {(r1.stderr + r2.stderr + r3.stderr).strip()[-300:]}")
+# A sweep on units, reported by a measure of the world's; the ves module; a session.
+sweep = out("sweep.xml")
+with open(sweep, "w") as f:
+    f.write(f"""<?xml version="1.0" encoding="UTF-8"?>
+<sweep name="foraging-small" scenario="{foraging}" repetitions="2" base-seed="1" database="{out('sweep.sqlite')}">
+  <axis path="agents.count"><value>5</value><value>10</value></axis>
+</sweep>
+""")
+r = run(a.ves, "sweep", sweep, "--units", "2", "--set", "run.frames-max=1000")
+rep = run(a.ves, "report", out("sweep.sqlite"), "--metric", "energy", "--out", out("report"))
+table = open(out("report/table.md")).read() if os.path.exists(out("report/table.md")) else ""
+checks.check(r.returncode == 0 and rep.returncode == 0 and "| agents.count | energy |" in table and "| 10 |" in table,
+             f"a foraging sweep on 2 units, reported by energy: {rep.stderr.strip()[-300:]} {table[:200]}")
+code = f"""
+import ves
+s = ves.Simulation({foraging!r}, seed=3)
+s.step(1000)
+m = s.state()["metrics"]
+print(s.frame, m["walking"] + m["resting"], m["food_collected"] >= 0)
+"""
+env = dict(os.environ, PYTHONPATH=os.path.join(os.path.dirname(a.ves), "..", "python"))
+env.pop("DISPLAY", None)
+r = subprocess.run(["/usr/bin/python3", "-c", code], capture_output=True, text=True, timeout=300, env=env)
+checks.check(r.returncode == 0 and r.stdout.split() == ["1000", "20", "True"], f"ves.Simulation of foraging.xml: {r.stdout} {r.stderr[-300:]}")
+from common import free_port_base, start_session, wait_gone
+base = free_port_base(3)
+env = dict(os.environ, VES_CONDUCTOR=f"corbaloc::127.0.0.1:{base}/Conductor")
+env.pop("DISPLAY", None)
+proc, info = start_session(a.ves, foraging, env, base)
+pids = [int(info[k]) for k in ("conductor-pid", "explorer-pid", "engine-pid", "unit-pid")]
+ctl = lambda *argv: subprocess.run([a.ves, "ctl", *argv], capture_output=True, text=True, timeout=60, env=env)
+s = ctl("step", "100")
+state = ctl("state")
+checks.check(s.returncode == 0 and 'name="food_collected"' in state.stdout and 'frame="100"' in state.stdout,
+             f"a session runs the foraging world and reports its measures: {s.stderr.strip()} {state.stdout[:200]}")
+ctl("shutdown")
+checks.check(wait_gone(pids) == [], "session shut down")
+proc.wait(timeout=30)
 checks.done()
