@@ -33,6 +33,8 @@ class Probe:
         self.at = [int(x) for x in group.params.get("at", "1").split()]
         self.wheels = [float(x) for x in group.params.get("wheels", "0 0").split()]
         self.drive_until = int(group.params.get("drive-until", "1000000"))
+        self.then = [float(x) for x in group.params.get("then", "0 0").split()]
+        self.stop_at = int(group.params.get("stop-at", "1000000"))
         self.seen = {}
 
     def control(self, frame, sensors, actuators, modes):
@@ -46,7 +48,7 @@ class Probe:
             self.seen[frame] = snap
             with open(self.out, "w") as f:
                 json.dump(self.seen, f)
-        actuators["wheels"][:] = self.wheels if frame <= self.drive_until else [0.0, 0.0]
+        actuators["wheels"][:] = self.wheels if frame <= self.drive_until else self.then if frame <= self.stop_at else [0.0, 0.0]
         actuators["rab"][:] = 0
         actuators["rab"][:, 0] = np.arange(1, len(actuators["rab"]) + 1)  # each robot says its number
 ''')
@@ -181,17 +183,24 @@ p = first(got, "1", "proximity")
 checks.check(len(p) == 24 and p[0] == 1.0, f"proximity: 5 mm from the wall reads 1 (below 0.0099 m): {p[:2]}")
 
 # Food: picked up on an item outside the nest, dropped in it, a new item, energy to the unit.
-# The only item sits at (0.4, 0) (its region a point); the robot starts on it and backs west
-# at 0.1 m/s into the nest (x < 0.3) for 30 frames, then stands.
+# The only item sits at (0.4, 0) (its region a point); the robot starts on it, backs west
+# at 0.1 m/s into the nest (x < 0.3) for 30 frames, then drives east for 30:
+# back at the item's place, it finds the new item placed there when it dropped the first.
 food = '<food items="1" radius="0.1" region="0.4 0 0.4 0" energy-per-item="1000" energy-per-walking-robot="3"/>'
 nest = '<nest region="-9.95 -9.95 0.3 9.95"/>'
-got, j = probe("food", poses=[(0.4, 0, 0)], food=food, nest=nest, frames=60,
+got, j = probe("food", poses=[(0.4, 0, 0)], food=food, nest=nest, frames=40,
                probe_params='at="1 2 20 40" wheels="-0.1 -0.1" drive-until="30"')
 item = lambda f: (got.get(str(f), {}).get("item") or [None])[0]
 checks.check(item(1) == 0 and item(2) == 1 and item(40) == 0, f"picked up after frame 1, dropped in the nest by frame 40: {item(1)} {item(2)} {item(40)}")
 m = j.get("metrics", {})
 checks.check(m.get("food_collected") == 1 and m.get("energy") == 1000 - 3 * 30 and m.get("walking") == 0 and m.get("resting") == 1,
              f"one item collected; energy 1000 - 3 x 30 walking frames = 910: {m}")
+again, j2 = probe("food-again", poses=[(0.4, 0, 0)], food=food, nest=nest, frames=90,
+                  probe_params='at="40 90" wheels="-0.1 -0.1" drive-until="30" then="0.1 0.1" stop-at="60"')
+back = lambda f: (again.get(str(f), {}).get("item") or [None])[0]
+m2 = j2.get("metrics", {})
+checks.check(back(40) == 0 and back(90) == 1 and m2.get("food_collected") == 1 and m2.get("energy") == 1000 - 3 * 60,
+             f"a new item was placed (where the only spot is): picked up again on the way back; energy 1000 - 3 x 60: {back(40)} {back(90)} {m2}")
 g40 = first(got, "40", "ground")
 checks.check(len(g40) == 4 and all(near(x, 128 / 255) for x in g40), f"the robot stands in the nest (grey under all four): {g40}")
 r = run(a.ves, "run", out("food.xml"), "--set", "run.frames-max=60", "--snapshot", out("food.png"))
