@@ -15,7 +15,7 @@ expect = {
     "slot.xml": r"one-cell-wide gap at cell \(1, 1\)",
     "seed-outside.xml": r"seed cell .* is outside the shape",
     "few-blocks.xml": r"needs 24 free blocks besides the seed; <blocks count> is 10",
-    "unknown-label.xml": r"unknown sensor plugin 'laser-scanner'; known: block-link, camera, colour-detector, hold, perimeter, positioning, proximity-ring, ray-proximity, sonar-ring",
+    "unknown-label.xml": r"unknown sensor plugin 'laser-scanner'; known: block-link, camera, colour-detector, food-item, hold, light, motor-ground, perimeter, positioning, proximity-ring, range-and-bearing, ray-proximity, sonar-ring",
     "negative-range.xml": r"sensor 'block' \(colour-detector\): parameter 'range' must be >= 0, got -5",
 }
 for name, pattern in expect.items():
