@@ -161,6 +161,12 @@ cases = [
      ["nan.py:2:", "NaN", "agent 4", "frame 7"]),
     ("bad mode", script("mode.py", "class C:\n    modes = ('a', 'b')\n    def control(self, frame, sensors, actuators, modes):\n"
                                    "        modes[:] = 2\n"), "C", 1, ["mode.py:3:", "modes[0] is 2"]),
+    ("resized", script("resize.py", "class C:\n    def control(self, frame, sensors, actuators, modes):\n"
+                                    "        actuators['wheels'].resize((5, 2), refcheck=False)\n"), "C", 1,
+     ["resize.py:2:", "was resized", "frame 1"]),
+    ("modes resized", script("resizemodes.py", "class C:\n    def control(self, frame, sensors, actuators, modes):\n"
+                                               "        modes.resize((3,), refcheck=False)\n"), "C", 1,
+     ["resizemodes.py:2:", "modes was resized"]),
     ("sensors written", script("readonly.py", "class C:\n    def control(self, frame, sensors, actuators, modes):\n"
                                               "        sensors['proximity'][0, 0] = 1\n"), "C", 1,
      ["readonly.py:3:", "ValueError", "read-only"]),

@@ -115,6 +115,14 @@ class PythonController final : public plugin::GroupController {
     pythonCall(path_, ctx.frame, [&] { l.control(ctx.frame, l.arrays.sensors, l.arrays.actuators, l.modes); });
     const std::string where = path_ + ":" + std::to_string(controlLine_);
     const std::string when = " (frame " + std::to_string(ctx.frame) + ")";
+    // The arrays are VES's buffers: one resized in place (ndarray.resize)
+    // would leave the devices writing where it no longer is.
+    for (const FieldArray& f : l.arrays.fields)
+      if (f.array.data() != f.data || static_cast<std::size_t>(f.array.size()) != f.devices.size() * f.width)
+        throw std::runtime_error(where + ": " + (f.actuator ? "actuators['" : "sensors['") + f.label + "']" +
+                                 (f.single ? "" : "." + f.spec.name) + " was resized; write into it, do not reshape it" + when);
+    if (static_cast<std::size_t>(l.modes.size()) != ctx.agents.size() || l.modes.ndim() != 1)
+      throw std::runtime_error(where + ": modes was resized; write into it, do not reshape it" + when);
     for (FieldArray& f : l.arrays.fields) {
       if (f.spec.access != plugin::DeviceField::Access::write) continue;
       py::array_t<double> values = pythonCall(path_, ctx.frame, [&] {
