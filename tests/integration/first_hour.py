@@ -210,7 +210,19 @@ checks.check(len(turned) == 100 and sum(len(h) > 1 for h in turned.values()) > 5
 r = ves("run", os.path.join(src, "xml/scenarios/diffusion-100.xml"), "--frames-max", "1200", "--json")
 checks.check(r.returncode == 0 and json.loads(r.stdout)["stuck_agents"] <= 5, f"diffusion robots wandering are not stuck: {r.stdout[:200]}")
 r = ves("run", scenario, "--frames-max", "700", "--set", "agents.controller.speed=0", "--json")
-checks.check(r.returncode == 0 and json.loads(r.stdout)["stuck_agents"] == 24, f"builders that never move are: {r.stdout[:200]}")
+checks.check(r.returncode == 0 and json.loads(r.stdout)["stuck_agents"] == 0, f"builders told to stand still are not stuck: {r.stdout[:200]}")
+# Robots driving into a wall for ever are (a Python controller: both wheels ahead, all facing east at the east wall).
+with open(os.path.join(tmp, "push.py"), "w") as f:
+    f.write("class Push:\n    def control(self, frame, sensors, actuators, modes):\n        actuators['wheels'][:] = 0.05\n")
+pushing = open(os.path.join(src, "xml/scenarios/diffusion-100.xml")).read()
+pushing = pushing.replace('<controller plugin="diffusion" alpha="7.5" delta="0.1" velocity="0.05"/>',
+                          f'<controller plugin="python" script="{os.path.join(tmp, "push.py")}"/>')
+pushing = pushing.replace('<agents count="100"', '<agents count="3"').replace('boxes="10"', 'boxes="0"').replace('cylinders="10"', 'cylinders="0"')
+pushing = pushing.replace('</agents>', '<pose x="4.9" y="-2" heading="0"/><pose x="4.9" y="0" heading="0"/><pose x="4.9" y="2" heading="0"/></agents>')
+with open(os.path.join(tmp, "push.xml"), "w") as f:
+    f.write(pushing)
+r = ves("run", os.path.join(tmp, "push.xml"), "--frames-max", "700", "--json")
+checks.check(r.returncode == 0 and json.loads(r.stdout)["stuck_agents"] == 3, f"robots driving into a wall are stuck: {r.stdout[:200]} {r.stderr[-200:]}")
 
 shutil.rmtree(tmp, ignore_errors=True)
 checks.done()

@@ -41,7 +41,9 @@ open::Result runToEnd(Simulation& sim, const RunOptions& o) {
     r.reason = "frame limit " + std::to_string(o.framesMax) + " reached" + (progress.empty() ? "" : " with " + progress);
   for (std::size_t i = 0; i < n; ++i) {
     const double stuck = o.stuckBodyLengths * sim.scenario().groups[static_cast<std::size_t>(sim.agents()[i].group())].size;
-    if ((sim.agents()[i].position(sim.world()) - previous[i]).length() < stuck && sim.frame() >= o.stuckWindow)
+    const Agent& a = sim.agents()[i];
+    if ((a.position(sim.world()) - previous[i]).length() < stuck && sim.frame() >= o.stuckWindow &&
+        a.commandedVelocity().lengthSquared() > 0)
       ++r.stuckAgents;
   }
   r.groups = groupsOf(sim.scenario());
