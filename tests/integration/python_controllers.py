@@ -126,6 +126,11 @@ class Speed:
     def __init__(self, group):
         self.v = float(group.params["velocity"])
         self.size = group.size
+        wheels = group.actuators["wheels"]
+        assert wheels.shape == (2,) and wheels.unit == "world units/s" and "wheel" in wheels.docs["wheels"], vars(wheels)
+        ring = group.sensors["proximity"]
+        assert ring.fields == {"readings": (24,)} and ring.angles.shape == (24,) and ring.directions.shape == (24, 2)
+        assert group.sensors["position"].fields == {"position": (2,), "heading": (), "velocity": (2,)}
     def control(self, frame, sensors, actuators, modes):
         actuators["wheels"][:] = self.v
         modes[:] = 1 if self.v > 0.04 else 0

@@ -74,7 +74,7 @@ void addDevices(std::span<plugin::Agent* const> agents, bool actuator, const py:
       f.data = f.array.mutable_data();
       std::fill(f.data, f.data + f.devices.size() * f.width, f.spec.idle.value_or(0.0));
       if (f.spec.access == plugin::DeviceField::Access::read) f.array.attr("setflags")(py::arg("write") = false);
-      fieldList.append(py::make_tuple(f.spec.name, py::cast(f.spec.shape)));
+      fieldList.append(py::make_tuple(f.spec.name, py::cast(f.spec.shape), f.spec.unit, f.spec.doc));
       arrays.append(py::make_tuple(f.spec.name, f.array));
     }
     for (const plugin::DeviceConstant& c : device->constants()) constantList.append(py::make_tuple(c.name, py::cast(c.values), py::cast(c.shape)));

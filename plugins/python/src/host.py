@@ -102,10 +102,14 @@ def _line_of(obj):
 
 
 def device(fields, constants):
-    """What group.sensors[label] / group.actuators[label] say about a device."""
-    info = types.SimpleNamespace(fields={name: tuple(shape) for name, shape in fields})
+    """What group.sensors[label] / group.actuators[label] say about a device:
+    its fields' shapes (per agent), units and docs, and its constants."""
+    info = types.SimpleNamespace(fields={name: tuple(shape) for name, shape, _, _ in fields},
+                                 units={name: unit for name, _, unit, _ in fields},
+                                 docs={name: doc for name, _, _, doc in fields})
     if len(fields) == 1:
         info.shape = tuple(fields[0][1])
+        info.unit = fields[0][2]
     for name, values, shape in constants:
         a = np.array(values, dtype=np.float64).reshape(shape if shape else (len(values),))
         a.setflags(write=False)
