@@ -33,7 +33,8 @@ struct RunArgs {
   std::vector<std::string> sets;
   std::optional<std::uint64_t> seed, framesMax, threads;
   bool json = false;
-  std::string placements, trace;
+  std::string placements, trace, series;
+  std::uint64_t seriesEvery = 1;
   std::string restore, checkpointDir;
   std::uint64_t checkpointEvery = 0;
   std::uint64_t traceEvery = 1;
@@ -209,10 +210,11 @@ int run(CliContext& ctx, const RunArgs& a) {
 
   // Every output is checked before the run, so a mistake costs no simulation.
   const open::OutputRules rules{a.overwrite, false};
-  std::optional<open::OutputStream> placements, trace;
+  std::optional<open::OutputStream> placements, trace, series;
   std::optional<open::OutputTarget> snapshot, record;
   if (!a.placements.empty()) placements.emplace("--placements", a.placements, open::firstLineIs(kPlacementsHeader), rules);
   if (!a.trace.empty()) trace.emplace("--trace", a.trace, ownTrace(), rules);
+  if (!a.series.empty()) series.emplace("--series", a.series, ownSeries(), rules);
   if (!a.snapshot.empty()) snapshot.emplace("--snapshot", a.snapshot, ownPicture(), rules);
   if (!a.record.empty()) record.emplace("--record", a.record, ownVideo(), open::OutputRules{a.overwrite, true});
   // The extension decides the encoding; one VES does not write is refused now.
@@ -256,6 +258,25 @@ int run(CliContext& ctx, const RunArgs& a) {
         }
         trace->stream() << ',' << ag.heading(s.world()) << '\n';
       }
+    };
+  }
+  if (series) {
+    // Every measure's run value a frame, as ARGoS's loop functions write
+    // their figures (an agent measure: its run value, combined over agents).
+    const std::vector<plugin::MetricSpec> specs = plugin::metricSpecs(sim);
+    series->stream() << "frame";
+    for (const plugin::MetricSpec& m : specs) series->stream() << ',' << m.name;
+    series->stream() << '\n' << std::setprecision(12);
+    auto before = opt.afterFrame;
+    opt.afterFrame = [&series, before, every = a.seriesEvery](const plugin::Simulation& s) {
+      if (before) before(s);
+      if (s.frame() % every) return;
+      series->stream() << s.frame();
+      for (const open::MetricResult& m : plugin::measure(s)) {
+        series->stream() << ',';
+        if (m.value) series->stream() << *m.value;
+      }
+      series->stream() << '\n';
     };
   }
   if (checkpoints) {
@@ -308,6 +329,7 @@ int run(CliContext& ctx, const RunArgs& a) {
     placements->commit();
   }
   if (trace) trace->commit();
+  if (series) series->commit();
 
   const double fps = r.wallSeconds > 0 ? static_cast<double>(r.frames) / r.wallSeconds : 0;
   const std::string progress = sim.worldPlugin().progressText();
@@ -385,6 +407,8 @@ void addRunCommand(CLI::App& app, CliContext& ctx, int& result) {
   cmd->add_option("--placements", a->placements, "write frame,agent,block,cell_x,cell_y CSV");
   cmd->add_option("--trace", a->trace, "write per-frame agent positions, modes, measures and headings (CSV: frame,agent,x,y,mode,MEASURES...,heading; heading in rad from +x)");
   cmd->add_option("--trace-every", a->traceEvery, "trace every K frames")->check(wholeAtLeast(1));
+  cmd->add_option("--series", a->series, "write every measure's run value each frame (CSV: frame,MEASURES...; e.g. food_collected, energy)");
+  cmd->add_option("--series-every", a->seriesEvery, "write the series every K frames")->check(wholeAtLeast(1));
   cmd->add_option("--trace-columns", a->traceColumns,
                   "agent measures to trace, comma-separated (default: the world's, e.g. holding; '' for none)");
   cmd->add_option("--checkpoint-every", a->checkpointEvery, "write a checkpoint every N frames (with --checkpoint)")->check(wholeAtLeast(1));

@@ -216,6 +216,21 @@ m = j.get("metrics", {})
 checks.check(r.returncode == 0 and m.get("walking", -1) + m.get("resting", -1) == 20 and m.get("food_collected", 0) > 0
              and m.get("food_collected") == sum(j.get("metrics_per_agent", {}).get("items_delivered", [])),
              f"foraging.xml for 300 s: food collected, every robot walking or resting: {m}")
+# The loop functions' figures a frame (--series): energy changes by exactly
+# 1000 an item collected less one a walking robot, every frame of the example.
+r = run(a.ves, "run", foraging, "--frames-max", "2000", "--series", out("series.csv"))
+rows = [l.strip().split(",") for l in open(out("series.csv"))] if r.returncode == 0 else [[]]
+head = rows[0]
+checks.check(head[:5] == ["frame", "food_collected", "energy", "walking", "resting"] and len(rows) == 2001,
+             f"--series: frame and each measure's run value, every frame: {head} {len(rows)} {r.stderr.strip()[-200:]}")
+if len(rows) == 2001:
+    col = {name: k for k, name in enumerate(head)}
+    value = lambda row, name: float(row[col[name]])
+    wrong = [int(value(b, "frame")) for a_, b in zip(rows[1:], rows[2:])
+             if value(b, "energy") - value(a_, "energy") != 1000 * (value(b, "food_collected") - value(a_, "food_collected")) - value(b, "walking")
+             or value(b, "walking") + value(b, "resting") != 20]
+    checks.check(not wrong and value(rows[-1], "food_collected") > 0,
+                 f"every frame: energy += 1000 x items collected - walking robots, walking + resting = 20 (wrong at {wrong[:5]})")
 for t in ("1", "2"):
     run(a.ves, "run", foraging, "--frames-max", "1500", "--threads", t, "--trace", out(f"t{t}.csv"))
 checks.check(open(out("t1.csv")).read() == open(out("t2.csv")).read(), "foraging: the same trace on 1 and 2 threads")
