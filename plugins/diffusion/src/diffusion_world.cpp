@@ -9,6 +9,7 @@
 #include <string>
 
 #include "ves/plugin/scatter.h"
+#include "ves/plugin/start_spots.h"
 #include "ves/open/document_error.h"
 #include "ves/plugin/arena.h"
 #include "ves/plugin/plugin_state.h"
@@ -83,38 +84,22 @@ class DiffusionWorld final : public plugin::WorldPlugin {
       b.colour = kCylinder;
       w.addBox(b);
     }
-    // Robots given poses first, so those drawn at random keep clear of them.
-    for (const open::AgentSettings& g : s.groups)
-      for (const open::AgentPose& pose : g.poses) scatter.reserve({pose.x, pose.y}, g.size / 2);
     core::Rng robotRng = w.seeds().stream("diffusion.robots");
+    const std::vector<plugin::StartSpot> spots = plugin::startSpots(s, scatter, robotRng, trials_);
     std::vector<EntityId> robots;
-    robots.reserve(static_cast<std::size_t>(s.agentCount()));
-    for (int first = 0; const open::AgentSettings& g : s.groups) {
-      const double radius = g.size / 2;
+    robots.reserve(spots.size());
+    for (const open::AgentSettings& g : s.groups)
       for (int j = 0; j < g.count; ++j) {
-        Vec2 p;
-        double yaw;
-        if (!g.poses.empty()) {
-          const open::AgentPose& pose = g.poses[static_cast<std::size_t>(j)];
-          p = {pose.x, pose.y}, yaw = pose.heading * std::numbers::pi / 180;
-        } else {
-          if (!g.region) p = spot(robotRng, radius, "robot", first + j);
-          else if (!scatter.placeIn(robotRng, radius, trials_, g.region->minX, g.region->minY, g.region->maxX, g.region->maxY, p))
-            throw open::DocumentError(g.region->origin.source, g.region->origin.line, g.region->origin.column,
-                                      "cannot place robot " + std::to_string(first + j) + " in its <place region> in " +
-                                          std::to_string(trials_) + " trials: too small or too crowded");
-          yaw = robotRng.uniform(0, 2 * std::numbers::pi);
-        }
+        const plugin::StartSpot& at = spots[robots.size()];
+        const double radius = g.size / 2;
         core::BoxEntity b;
         // Round robots by default (the foot-bot); shape="box" for a square one.
         const bool round = g.shape != "box";
-        b.body = {p.x, p.y, robotHeight_ / 2, yaw, radius, radius, robotHeight_ / 2, g.mass, friction_, 0, 0, 0, true, round};
+        b.body = {at.at.x, at.at.y, robotHeight_ / 2, at.yaw, radius, radius, robotHeight_ / 2, g.mass, friction_, 0, 0, 0, true, round};
         b.colour = kRobot;
         robots.push_back(w.addBox(b));
-        starts_.push_back(p);
+        starts_.push_back(at.at);
       }
-      first += g.count;
-    }
     world_ = &w;
     robots_ = robots;
     return robots;

@@ -6,7 +6,7 @@
 
 namespace ves::plugins::foraging {
 
-FoodField::FoodField(const Region&, double radius, double arenaWidth, double arenaDepth)
+FoodField::FoodField(double radius, double arenaWidth, double arenaDepth)
     : radius_(radius), x0_(-arenaWidth / 2), y0_(-arenaDepth / 2), cell_(std::max(2 * radius, 0.05)) {
   columns_ = static_cast<int>(std::ceil(arenaWidth / cell_)) + 1;
   rows_ = static_cast<int>(std::ceil(arenaDepth / cell_)) + 1;

@@ -12,7 +12,7 @@ namespace ves::plugins::foraging {
 
 class FoodField {
  public:
-  FoodField(const Region& region, double radius, double arenaWidth, double arenaDepth);
+  FoodField(double radius, double arenaWidth, double arenaDepth);
   int add(core::Vec2 at);              // a new item; its index
   void move(int item, core::Vec2 to);  // shown again at `to`
   void hide(int item);                 // carried: not on the floor

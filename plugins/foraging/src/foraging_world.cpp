@@ -21,6 +21,7 @@
 #include "ves/plugin/plugin_state.h"
 #include "ves/plugin/register.h"
 #include "ves/plugin/scatter.h"
+#include "ves/plugin/start_spots.h"
 
 namespace ves::plugins::foraging {
 using core::EntityId;
@@ -69,46 +70,28 @@ class ForagingWorld final : public plugin::WorldPlugin, public Site {
     double robotRadius = 0;
     for (const open::AgentSettings& g : s.groups) robotRadius = std::max(robotRadius, g.size / 2);
     plugin::Scatter scatter(-width_ / 2, -depth_ / 2, width_ / 2, depth_ / 2, robotRadius);
-    for (const open::AgentSettings& g : s.groups)
-      for (const open::AgentPose& pose : g.poses) scatter.reserve({pose.x, pose.y}, g.size / 2);
     core::Rng robotRng = w.seeds().stream("foraging.robots");
-    for (int first = 0; const open::AgentSettings& g : s.groups) {
-      const double radius = g.size / 2;
-      // As <distribute>: uniform in the group's region (default: the nest), uniform heading.
-      const Region where = g.region ? Region{g.region->minX, g.region->minY, g.region->maxX, g.region->maxY} : parts_.nest;
+    // As <distribute>: uniform in the group's region (default: the nest), uniform heading.
+    const Region& nest = parts_.nest;
+    const std::vector<plugin::StartSpot> spots =
+        plugin::startSpots(s, scatter, robotRng, trials_, plugin::StartRegion{nest.x0, nest.y0, nest.x1, nest.y1, "the nest"});
+    for (const open::AgentSettings& g : s.groups)
       for (int j = 0; j < g.count; ++j) {
-        Vec2 p;
-        double yaw;
-        if (!g.poses.empty()) {
-          const open::AgentPose& pose = g.poses[static_cast<std::size_t>(j)];
-          p = {pose.x, pose.y}, yaw = pose.heading * std::numbers::pi / 180;
-        } else {
-          if (!scatter.placeIn(robotRng, radius, trials_, where.x0, where.y0, where.x1, where.y1, p)) {
-            const open::Origin& o = g.region ? g.region->origin : g.origin;
-            throw open::DocumentError(o.source, o.line, o.column,
-                                      "cannot place robot " + std::to_string(first + j) + " in " +
-                                          (g.region ? "its <place region>" : "the nest") + " in " + std::to_string(trials_) +
-                                          " trials: too small or too crowded");
-          }
-          yaw = robotRng.uniform(0, 2 * std::numbers::pi);
-        }
+        const plugin::StartSpot& at = spots[robots_.size()];
+        const double radius = g.size / 2;
         core::BoxEntity b;
-        b.body = {p.x, p.y, robotHeight_ / 2, yaw, radius, radius, robotHeight_ / 2, g.mass, friction_, 0, 0, 0, true, true};
+        b.body = {at.at.x, at.at.y, robotHeight_ / 2, at.yaw, radius, radius, robotHeight_ / 2, g.mass, friction_, 0, 0, 0, true, true};
         b.colour = kRobot;
         robots_.push_back(w.addBox(b));
       }
-      first += g.count;
-    }
     const std::size_t n = robots_.size();
     carrying_.assign(n, -1);
     delivered_.assign(n, 0);
     leds_.assign(n, core::Colour{1, 0, 0, 1});  // ARGoS's controller starts them red
     outgoing_.assign(n, {});
     heard_.assign(n, {});
-    robotOfBody_.assign(w.entities().size() + 1, -1);
-    for (std::size_t i = 0; i < n; ++i) robotOfBody_[robots_[i]] = static_cast<int>(i);
     rng_.emplace(w.seeds().stream("foraging.food"));
-    food_.emplace(parts_.food.region, parts_.food.radius, width_, depth_);
+    food_.emplace(parts_.food.radius, width_, depth_);
     for (int i = 0; i < parts_.food.items; ++i) food_->add(drawFoodSpot());
     world_ = &w;
     w.addSystem(core::WritePhase::post, "foraging.loop", [this](core::World&) { loopStep(); });
@@ -132,7 +115,6 @@ class ForagingWorld final : public plugin::WorldPlugin, public Site {
   }
   std::span<const std::uint8_t> delivered(int robot) const override { return heard_[static_cast<std::size_t>(robot)]; }
   std::span<const EntityId> robotBodies() const override { return robots_; }
-  int robotOf(EntityId body) const override { return body < robotOfBody_.size() ? robotOfBody_[body] : -1; }
 
   // The loop functions' step, in robot order, after physics: drop food in
   // the nest (a new item appears), pick an item up outside it, count
@@ -235,7 +217,6 @@ class ForagingWorld final : public plugin::WorldPlugin, public Site {
   const core::World* world_ = nullptr;
   std::array<EntityId, 4> walls_{};
   std::vector<EntityId> robots_;
-  std::vector<int> robotOfBody_;
   std::vector<plugin::DifferentialDriveActuator*> wheels_;
   std::optional<core::Rng> rng_;
   std::optional<FoodField> food_;

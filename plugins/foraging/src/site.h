@@ -32,7 +32,6 @@ class Site {
   // What each robot sent last frame; the robots' bodies, by robot.
   virtual std::span<const std::uint8_t> delivered(int robot) const = 0;
   virtual std::span<const core::EntityId> robotBodies() const = 0;
-  virtual int robotOf(core::EntityId body) const = 0;  // -1 for no robot
 };
 
 }  // namespace ves::plugins::foraging

@@ -30,7 +30,7 @@ struct Live {
   py::object group;  // what __init__ was given (its rng is checkpointed)
   GroupArrays arrays;
   py::array_t<std::int64_t> modes;
-  std::vector<std::optional<py::array_t<double>>> measured;  // by metric, this frame
+  std::vector<std::vector<double>> measured;  // by metric, by position: this frame's values
   std::uint64_t measuredFrame = ~std::uint64_t(0);
 };
 
@@ -146,22 +146,23 @@ class PythonController final : public plugin::GroupController {
   }
 
   std::vector<plugin::MetricSpec> metrics() const override { return metrics_; }
+  // measure() is called once a frame, when the first value is asked for;
+  // the values are copied out, so the other agents' are read without the GIL.
   double metric(std::size_t position, std::size_t k) const override {
-    py::gil_scoped_acquire gil;
     Live& l = *live_;
     if (l.measuredFrame != frame_) {
+      py::gil_scoped_acquire gil;
       py::dict values = pythonCall(path_, frame_, [&] { return py::dict(l.measure()); });
       for (std::size_t m = 0; m < metrics_.size(); ++m) {
-        l.measured[m].reset();
+        l.measured[m].clear();
         if (!values.contains(metrics_[m].name)) continue;
         auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(values[py::str(metrics_[m].name)]);
-        if (a) l.measured[m] = a;
+        if (a) l.measured[m].assign(a.data(), a.data() + a.size());
       }
       l.measuredFrame = frame_;
     }
-    const auto& a = l.measured[k];
-    if (!a || position >= static_cast<std::size_t>(a->size())) return std::nan("");
-    return a->data()[position];
+    const std::vector<double>& v = l.measured[k];
+    return position < v.size() ? v[position] : std::nan("");
   }
 
   bool savesState() const override { return live_ && live_->save && !live_->save.is_none(); }
