@@ -85,9 +85,16 @@ class PySimulation {
   // Up to `frames` frames; stops early at completion or at the frame limit,
   // as `ves run` does. Returns the frames run.
   std::uint64_t step(std::uint64_t frames) {
-    py::gil_scoped_release free;  // a long step does not hold up other Python threads
+    if (!stopped_.empty()) raiseError(1, stopped_ + " (make a new Simulation to go on)");
     std::uint64_t n = 0;
-    while (n < frames && !done()) sim_->step(), ++n;
+    try {
+      py::gil_scoped_release free;  // a long step does not hold up other Python threads
+      while (n < frames && !done()) sim_->step(), ++n;
+    } catch (const std::exception& e) {
+      // A frame that failed (a controller's script raised) stops this world.
+      stopped_ = e.what();
+      raiseError(1, stopped_);
+    }
     return n;
   }
 
@@ -174,6 +181,7 @@ class PySimulation {
   // The registry holds the plugins' code: it must outlive the simulation.
   std::unique_ptr<open::DocumentReader> reader_;
   std::unique_ptr<plugin::Registry> registry_;
+  std::string stopped_;  // why a frame failed; the world steps no further
   std::unique_ptr<plugin::Simulation> sim_;
   std::unique_ptr<render::Renderer> renderer_;  // kept while the look stays the same
   std::string rendererKey_;

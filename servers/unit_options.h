@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "script_folders.h"
+
 namespace ves::servers {
 
 // Tries a run gets before the engine records it as failed (a unit that dies
@@ -16,11 +18,13 @@ struct UnitOptions {
   std::string listen = "127.0.0.1";
   std::string name;  // default unit-PID
   double timeLimitSeconds = 0;  // leave before this many seconds from the start (a batch job's limit); 0: none
+  std::vector<std::string> scripts;  // folders whose scripts the unit may run (script_folders.h)
 
   std::vector<std::string> toArgs() const {
     std::vector<std::string> a = {"--ce", engine, "--listen", listen};
     if (!name.empty()) a.insert(a.end(), {"--name", name});
     if (timeLimitSeconds > 0) a.insert(a.end(), {"--time-limit", std::to_string(timeLimitSeconds)});
+    for (const std::string& s : scriptsArgs(scripts)) a.push_back(s);
     return a;
   }
 };
@@ -32,6 +36,7 @@ inline void addUnitOptions(CLI::App& app, UnitOptions& o) {
   app.add_option("--time-limit", o.timeLimitSeconds,
                  "seconds from now by which the unit must be gone: it takes no run it could not finish in time")
       ->check(CLI::NonNegativeNumber);
+  addScriptsOption(app, o.scripts);
 }
 
 }  // namespace ves::servers

@@ -48,7 +48,7 @@ target_compile_definitions(plugin_test PRIVATE VES_TEST_PLUGINS="${CMAKE_BINARY_
 
 # Whole-command tests: the ves binary on real scenarios.
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
-foreach(t python_controllers foraging_world readme_commands readme_paths first_hour sensor_noise agent_groups output_nodes session_hardening sweep_hardening checkpoint_forgery block_kinds cli_bad_input fidelity report_compare python_module web_view checkpoint thesis_matrix same_frame_attach builder_traps determinism second_scenario bad_scenarios render_outputs session_control session_naming sweeps report_numbers hostile_inputs frames_folder large_world session_rebuild thread_determinism world_scenarios)
+foreach(t hostile_python python_controllers foraging_world readme_commands readme_paths first_hour sensor_noise agent_groups output_nodes session_hardening sweep_hardening checkpoint_forgery block_kinds cli_bad_input fidelity report_compare python_module web_view checkpoint thesis_matrix same_frame_attach builder_traps determinism second_scenario bad_scenarios render_outputs session_control session_naming sweeps report_numbers hostile_inputs frames_folder large_world session_rebuild thread_determinism world_scenarios)
   add_test(NAME ${t} COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/integration/${t}.py
            --ves $<TARGET_FILE:ves> --source ${PROJECT_SOURCE_DIR} --data ${CMAKE_CURRENT_SOURCE_DIR}/data)
 endforeach()
@@ -69,7 +69,7 @@ add_test(NAME sdk COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/integ
 set_tests_properties(sdk PROPERTIES TIMEOUT 900)
 
 # The servers' tests: ThreadSanitizer runs these (scripts/sanitize thread).
-set_tests_properties(session_control session_naming session_rebuild session_hardening sweep_hardening hostile_inputs sweeps sweep_netns
+set_tests_properties(session_control session_naming session_rebuild session_hardening sweep_hardening hostile_inputs hostile_python sweeps sweep_netns
                      PROPERTIES LABELS servers)
 set_tests_properties(hostile_inputs PROPERTIES TIMEOUT 900)
 

@@ -6,6 +6,7 @@
 #include "sweep_scheduler.h"
 #include "ves/corba/orb.h"
 #include "ves/corba/servant_support.h"
+#include "../script_folders.h"
 #include "../server_options.h"
 #include "ves/corba/serve.h"
 #include "ves/plugin/loader.h"
@@ -49,13 +50,15 @@ int main(int argc, char** argv) {
   std::string database = "ves-results.sqlite";
   servers::addServerOptions(app, o, "Engine", 17402);
   app.add_option("--db", database, "database for sweeps that name none");
+  std::vector<std::string> scripts;
+  servers::addScriptsOption(app, scripts);
   CLI11_PARSE(app, argc, argv);
-  return corba::serve("ce", o, [&database](corba::Orb& orb, const corba::Announce& announce) {
+  return corba::serve("ce", o, [&database, &scripts](corba::Orb& orb, const corba::Announce& announce) {
     open::DocumentReader reader(open::defaultSchemaFile());
     plugin::Registry registry;
     plugin::Loader(plugin::Loader::defaultDirectories()).loadAll(registry);
     corba::Notifier events;
-    servers::SweepScheduler engine(reader, registry, events, database);
+    servers::SweepScheduler engine(reader, registry, events, database, servers::scriptPolicy(scripts));
     servers::EngineServant servant(engine, events, orb);
     orb.activate(&servant, "Engine");
     announce("Engine");

@@ -15,8 +15,8 @@
 
 namespace ves::servers {
 SweepScheduler::SweepScheduler(const open::DocumentReader& reader, const plugin::Registry& registry, corba::Notifier& events,
-               std::string defaultDatabase)
-    : reader_(reader), registry_(registry), events_(events), defaultDatabase_(std::move(defaultDatabase)) {}
+               std::string defaultDatabase, plugin::ScriptPolicy scripts)
+    : reader_(reader), registry_(registry), scripts_(std::move(scripts)), events_(events), defaultDatabase_(std::move(defaultDatabase)) {}
 
 SweepScheduler::~SweepScheduler() {
   stop();
@@ -53,7 +53,7 @@ std::string SweepScheduler::submit(const std::string& xml) {
     throw open::DocumentError(root.where(), "the engine takes sweeps with the scenario inline (ves sweep does that)");
   auto job = std::make_unique<SweepJob>();
   job->spec = open::Sweep::fromElement(root);
-  plugin::checkSweep(job->spec, reader_, registry_);
+  plugin::checkSweep(job->spec, reader_, registry_, scripts_);
   // Checking built a world per axis value on this request's thread; glibc keeps
   // what they freed in that thread's arena, and each ORB thread has its own, so
   // a server submitted to from many connections would hold every arena's peak.
@@ -163,9 +163,12 @@ void SweepScheduler::dispatch(UnitSlot& unit) {
     job.setAttribute("sweep", j.id);
     job.setAttribute("run", std::to_string(run.index));
     if (!j.spec.scenarioDirectory.empty()) job.setAttribute("scenario-directory", j.spec.scenarioDirectory);
+    job.setAttribute("run-timeout", open::formatDouble(j.spec.runTimeoutSeconds));
     job.children.push_back(j.spec.runScenario(run));
     const std::string jobXml = open::toXml(job);
-    omniORB::setClientCallTimeout(unit.ref.in(), static_cast<CORBA::ULong>(j.spec.runTimeoutSeconds * 1000));
+    // The unit ends a run at its timeout itself (and itself, if it cannot):
+    // the call waits that long and a margin for the answer.
+    omniORB::setClientCallTimeout(unit.ref.in(), static_cast<CORBA::ULong>((j.spec.runTimeoutSeconds + kTimeoutMargin) * 1000));
     const auto t0 = std::chrono::steady_clock::now();
     try {
       CORBA::String_var answer = unit.ref->run(jobXml.c_str());
@@ -178,6 +181,11 @@ void SweepScheduler::dispatch(UnitSlot& unit) {
       rec.host = unit.host;
       finish(task, std::move(rec));
     } catch (const ::ves::Error& e) {
+      if (static_cast<corba::ErrorCode>(e.code) == corba::ErrorCode::timedOut) {
+        // The same run would pass it again: failed now, with the reason.
+        failNow(task, unit.name + ": " + e.message.in());
+        continue;
+      }
       if (static_cast<corba::ErrorCode>(e.code) == corba::ErrorCode::leaving) {
         // Not the run's fault: it goes to another unit as it was, and this unit gets no more.
         release(task);
@@ -192,9 +200,10 @@ void SweepScheduler::dispatch(UnitSlot& unit) {
     } catch (const CORBA::SystemException& e) {
       // Dead or hung: its run goes to another unit, and it gets no more.
       const bool timeout = dynamic_cast<const CORBA::TIMEOUT*>(&e) != nullptr;
-      retryOrFail(task, "unit " + unit.name + " on " + unit.host +
-                            (timeout ? " did not answer within the run timeout" : " stopped answering") + " (" +
-                            corba::describe(e) + ")");
+      const std::string why = "unit " + unit.name + " on " + unit.host +
+                              (timeout ? " did not answer within the run timeout" : " stopped answering") + " (" + corba::describe(e) + ")";
+      if (timeout) failNow(task, why);
+      else retryOrFail(task, why);
       std::lock_guard<std::mutex> l(m_);
       unit.alive = false;
       std::cerr << "ves-ce: dropped unit " << unit.name << ": " << corba::describe(e) << "\n";
@@ -245,6 +254,14 @@ void SweepScheduler::release(Task task) {
   if (task.sweep->cancelled) return;
   queue_.push_front(task);
   cv_.notify_one();
+}
+
+void SweepScheduler::failNow(Task task, const std::string& failure) {
+  results::RunRecord rec;
+  rec.run = &task.sweep->runs[task.run];
+  rec.failure = failure;
+  rec.attempts = task.attempts + 1;
+  finish(task, std::move(rec));
 }
 
 void SweepScheduler::retryOrFail(Task task, const std::string& failure) {

@@ -22,6 +22,7 @@
 #include "ves/open/document_reader.h"
 #include "ves/open/sweep.h"
 #include "ves/plugin/registry.h"
+#include "ves/plugin/script_policy.h"
 
 namespace ves::servers {
 
@@ -29,8 +30,9 @@ class SweepScheduler {
  public:
   static constexpr int kMaxAttempts = kMaxRunAttempts;
 
+  // scripts: where a submitted sweep's scripts may be (the units run them).
   SweepScheduler(const open::DocumentReader& reader, const plugin::Registry& registry, corba::Notifier& events,
-         std::string defaultDatabase);
+         std::string defaultDatabase, plugin::ScriptPolicy scripts);
   ~SweepScheduler();
 
   std::uint32_t addUnit(::ves::Unit_ptr unit, const std::string& name, const std::string& host);
@@ -71,11 +73,14 @@ class SweepScheduler {
   bool next(Task& task);  // blocks; false when stopping
   void finish(Task& task, results::RunRecord record);
   void retryOrFail(Task task, const std::string& failure);
+  void failNow(Task task, const std::string& failure);  // recorded as failed, not tried again
+  static constexpr double kTimeoutMargin = 30;  // seconds past a run's timeout the engine waits for its unit
   void release(Task task);  // back to the front of the queue, attempts unchanged
   std::shared_ptr<results::ResultStore> storeFor(const std::string& file);
 
   const open::DocumentReader& reader_;
   const plugin::Registry& registry_;
+  const plugin::ScriptPolicy scripts_;
   corba::Notifier& events_;
   std::string defaultDatabase_;
 

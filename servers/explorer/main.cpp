@@ -10,6 +10,7 @@
 #include "ves/corba/notifier.h"
 #include "ves/corba/orb.h"
 #include "ves/corba/servant_support.h"
+#include "../script_folders.h"
 #include "../server_options.h"
 #include "ves/corba/serve.h"
 #include "ves/corba/world_commands.h"
@@ -90,13 +91,15 @@ int main(int argc, char** argv) {
   CLI::App app{"ves-explorer: one live, rendered World, driven over CORBA"};
   corba::OrbOptions o;
   servers::addServerOptions(app, o, "Explorer", 17401);
+  std::vector<std::string> scripts;
+  servers::addScriptsOption(app, scripts);
   CLI11_PARSE(app, argc, argv);
-  return corba::serve("explorer", o, [](corba::Orb& orb, const corba::Announce& announce) {
+  return corba::serve("explorer", o, [&scripts](corba::Orb& orb, const corba::Announce& announce) {
     open::DocumentReader reader(open::defaultSchemaFile());
     plugin::Registry registry;
     plugin::Loader(plugin::Loader::defaultDirectories()).loadAll(registry);
     corba::Notifier notifier;
-    servers::WorldHost host(reader, registry, [&notifier](std::string e) { notifier.publish(std::move(e)); });
+    servers::WorldHost host(reader, registry, servers::scriptPolicy(scripts), [&notifier](std::string e) { notifier.publish(std::move(e)); });
     servers::ExplorerServant servant(host, notifier, reader, orb);
     orb.activate(&servant, "Explorer");
     announce("Explorer");

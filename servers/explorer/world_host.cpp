@@ -17,8 +17,8 @@
 #include "ves/open/xml_writer.h"
 
 namespace ves::servers {
-WorldHost::WorldHost(const open::DocumentReader& reader, const plugin::Registry& registry, Publish publish)
-    : reader_(reader), registry_(registry), publish_(std::move(publish)), thread_([this] { loop(); }) {}
+WorldHost::WorldHost(const open::DocumentReader& reader, const plugin::Registry& registry, plugin::ScriptPolicy scripts, Publish publish)
+    : reader_(reader), registry_(registry), scripts_(std::move(scripts)), publish_(std::move(publish)), thread_([this] { loop(); }) {}
 
 WorldHost::~WorldHost() {
   {
@@ -26,12 +26,20 @@ WorldHost::~WorldHost() {
     stop_ = true;
   }
   cv_.notify_all();
+  // A frame that runs on (a script's endless loop) would hold the shutdown.
+  while (true) {
+    {
+      std::unique_lock<std::mutex> l(m_);
+      if (cv_.wait_for(l, std::chrono::seconds(1), [&] { return finished_; })) break;
+    }
+    interruptFrame("the server was shutting down");
+  }
   thread_.join();
 }
 
 // Runs f on the world thread between frames and hands back its result or exception.
 template <class F>
-auto WorldHost::onWorld(F f) -> decltype(f()) {
+auto WorldHost::onWorld(F f, bool interrupting) -> decltype(f()) {
   using R = decltype(f());
   auto task = std::make_shared<std::packaged_task<R()>>(std::move(f));
   std::future<R> done = task->get_future();
@@ -41,7 +49,14 @@ auto WorldHost::onWorld(F f) -> decltype(f()) {
     tasks_.push_back([task] { (*task)(); });
   }
   cv_.notify_all();
+  if (interrupting)
+    while (done.wait_for(std::chrono::seconds(1)) == std::future_status::timeout) interruptFrame("the server was asked to stop the world");
   return done.get();
+}
+
+void WorldHost::interruptFrame(const std::string& why) {
+  std::lock_guard<std::mutex> l(steppingM_);
+  if (stepping_) stepping_->interrupt(why);
 }
 
 void WorldHost::loop() {
@@ -53,6 +68,8 @@ void WorldHost::loop() {
       // Requests that came too late are answered, not left waiting for ever.
       for (auto& task : tasks_) task();
       tasks_.clear();
+      finished_ = true;
+      cv_.notify_all();
       return;
     }
     if (!tasks_.empty()) {
@@ -107,6 +124,17 @@ void WorldHost::runnable() const {
 
 void WorldHost::advance() {
   try {
+    {
+      std::lock_guard<std::mutex> l(steppingM_);
+      stepping_ = sim_.get();
+    }
+    struct Stepped {
+      WorldHost& h;
+      ~Stepped() {
+        std::lock_guard<std::mutex> l(h.steppingM_);
+        h.stepping_ = nullptr;
+      }
+    } stepped{*this};
     sim_->step();
   } catch (const std::exception& e) {
     // A frame that fails stops the world, not the server.
@@ -131,8 +159,11 @@ void WorldHost::advance() {
   }
 }
 
-void WorldHost::build(const open::Element& tree, const std::function<void(plugin::Simulation&)>& prepare) {
-  auto sim = std::make_unique<plugin::Simulation>(open::Scenario::fromElement(tree), registry_);
+void WorldHost::build(const open::Element& tree, const std::function<void(plugin::Simulation&)>& prepare,
+                      const std::optional<Restored>& restored) {
+  open::Scenario scenario = open::Scenario::fromElement(tree);
+  if (restored) scenario.directory = restored->directory;
+  auto sim = std::make_unique<plugin::Simulation>(scenario, registry_, restored ? restored->scripts : scripts_);
   if (prepare) prepare(*sim);
   sim->world().log().listen([this](const core::Event& e) {
     if (e.kind == "attach")
@@ -146,6 +177,7 @@ void WorldHost::build(const open::Element& tree, const std::function<void(plugin
   sim_ = std::move(sim);
   stopped_.clear();
   tree_ = tree;
+  restored_ = restored;
   // The old world and its renderers are freed: give the memory back, or a
   // session whose world is rebuilt over and over holds every peak.
   malloc_trim(0);
@@ -161,7 +193,7 @@ plugin::Simulation& WorldHost::loaded() {
 void WorldHost::load(const std::string& xml, const std::string& source) {
   // Validated on the caller's thread: a bad document never reaches the world.
   open::Element tree = reader_.readString(xml, source.empty() ? "load request" : source, "scenario");
-  onWorld([&] { build(tree); });
+  onWorld([&] { build(tree); }, true);
   publish_(open::eventXml("loaded", 0));
 }
 
@@ -181,8 +213,10 @@ void WorldHost::repace() {
 }
 
 void WorldHost::setRate(double rate) {
-  if (!std::isfinite(rate) || rate < 0 || rate > kFastestRate)
-    throw std::invalid_argument("rate must be a number from 0 (as fast as it can) to 1000000, got " + std::to_string(rate));
+  // Slower than kSlowestRate a frame's due time would pass the clock's range
+  // (and wrap to "now": unlimited).
+  if (!std::isfinite(rate) || rate < 0 || rate > kFastestRate || (rate > 0 && rate < kSlowestRate))
+    throw std::invalid_argument("rate must be 0 (as fast as it can) or a number from 0.001 to 1000000, got " + open::formatDouble(rate));
   onWorld([&] {
     rate_ = rate;
     repace();
@@ -194,7 +228,7 @@ void WorldHost::pause() {
   onWorld([&] {
     running_ = false;
     endSteps();
-  });
+  }, true);
 }
 
 std::uint64_t WorldHost::step(std::uint64_t frames) {
@@ -207,7 +241,7 @@ std::uint64_t WorldHost::step(std::uint64_t frames) {
     endSteps();  // another client's step gives way to this one
     steps->remaining = frames;
     steps_ = steps;
-  });
+  }, true);
   cv_.notify_all();
   try {
     return done.get();
@@ -219,8 +253,8 @@ std::uint64_t WorldHost::step(std::uint64_t frames) {
 void WorldHost::reset() {
   onWorld([&] {
     loaded();
-    build(open::Element(tree_));
-  });
+    build(open::Element(tree_), {}, std::optional<Restored>(restored_));
+  }, true);
   publish_(open::eventXml("reset", 0));
 }
 
@@ -229,8 +263,12 @@ void WorldHost::set(const std::string& path, const std::string& value) {
     loaded();
     open::Element tree = tree_;
     open::applyAssignment(reader_, tree, path + "=" + value);
-    build(tree);  // checks plugins and parameters; on failure the old world stays
-  });
+    // A script is a program: only the scenario's file names one.
+    if (plugin::codeParameterValues(open::Scenario::fromElement(tree), registry_) !=
+        plugin::codeParameterValues(open::Scenario::fromElement(tree_), registry_))
+      throw std::invalid_argument(path + " names a script to run; a client may not set it (the scenario's file does)");
+    build(tree, {}, std::optional<Restored>(restored_));  // checks plugins and parameters; on failure the old world stays
+  }, true);
   publish_(open::eventXml("set", 0, {{"path", path}, {"value", value}}));
 }
 
@@ -253,8 +291,15 @@ void WorldHost::restore(const std::string& xml) {
   // Checked on the caller's thread, as load is.
   const open::Element doc = reader_.readString(xml, "restore request", "checkpoint");
   open::Element tree;
+  Restored restored{{}, scripts_};
   try {
+    // A damaged checkpoint is refused before any script of it is read; an
+    // intact one reads only the scripts it was saved with, found where its
+    // scenario's were, and only inside this server's folders.
+    plugin::checkCheckpoint(doc);
     tree = plugin::checkpointScenario(doc);
+    restored.directory = plugin::checkpointDirectory(doc, open::Scenario::fromElement(tree).directory);
+    restored.scripts.only(plugin::checkpointScripts(doc));
   } catch (const std::runtime_error& e) {
     throw std::invalid_argument(e.what());
   }
@@ -265,9 +310,9 @@ void WorldHost::restore(const std::string& xml) {
       } catch (const std::runtime_error& e) {
         throw std::invalid_argument(std::string("checkpoint: ") + e.what());
       }
-    });
+    }, restored);
     completedSent_ = sim_->completed();
-  });
+  }, true);
   publish_(open::eventXml("loaded", 0));
 }
 

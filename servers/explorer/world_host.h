@@ -6,6 +6,8 @@
 #include <chrono>
 #include <condition_variable>
 #include <deque>
+#include <filesystem>
+#include <optional>
 #include <functional>
 #include <list>
 #include <future>
@@ -20,6 +22,7 @@
 #include "ves/open/element.h"
 #include "ves/open/state.h"
 #include "ves/plugin/registry.h"
+#include "ves/plugin/script_policy.h"
 #include "ves/plugin/simulation.h"
 #include "ves/render/renderer.h"
 
@@ -28,7 +31,8 @@ namespace ves::servers {
 class WorldHost {
  public:
   using Publish = std::function<void(std::string eventXml)>;
-  WorldHost(const open::DocumentReader& reader, const plugin::Registry& registry, Publish publish);
+  // scripts: which scripts a loaded scenario may run (script_folders.h).
+  WorldHost(const open::DocumentReader& reader, const plugin::Registry& registry, plugin::ScriptPolicy scripts, Publish publish);
   ~WorldHost();
   WorldHost(const WorldHost&) = delete;
   WorldHost& operator=(const WorldHost&) = delete;
@@ -41,6 +45,7 @@ class WorldHost {
   // for a rate that is negative, not finite or over kFastestRate.
   void setRate(double rate);
   static constexpr double kFastestRate = 1e6;
+  static constexpr double kSlowestRate = 1e-3;  // a frame of 1/60 s every 17 s
   void pause();
   std::uint64_t step(std::uint64_t frames);
   void reset();
@@ -52,12 +57,27 @@ class WorldHost {
   std::vector<std::uint8_t> framePng(const std::string& camera, int width, int height);
 
  private:
+  // Runs f on the world thread between frames. A request that stops the
+  // world (interrupting: pause, reset, load, set, restore, a new step) and
+  // finds a frame running on for a second interrupts it: a script's endless
+  // loop then fails its frame instead of holding the server.
   template <class F>
-  auto onWorld(F f) -> decltype(f());
+  auto onWorld(F f, bool interrupting = false) -> decltype(f());
+  void interruptFrame(const std::string& why);
+  std::mutex steppingM_;
+  plugin::Simulation* stepping_ = nullptr;  // the world in step(), under steppingM_
   void loop();
   // World thread. prepare (e.g. a checkpoint's restore) runs on the new world
-  // before it replaces the old one; if it throws, the old world stays.
-  void build(const open::Element& tree, const std::function<void(plugin::Simulation&)>& prepare = {});
+  // before it replaces the old one; if it throws, the old world stays. A
+  // restored world's relative files are in the checkpoint's folder
+  // (directory) and it reads only the scripts it was saved with (scripts).
+  struct Restored {
+    std::filesystem::path directory;
+    plugin::ScriptPolicy scripts;
+  };
+  void build(const open::Element& tree, const std::function<void(plugin::Simulation&)>& prepare = {},
+             const std::optional<Restored>& restored = {});
+  std::optional<Restored> restored_;  // how the world was built, for reset
   plugin::Simulation& loaded();           // world thread; throws when nothing is loaded
   void advance();                         // one frame, with events
   void endSteps();                        // world thread: a step under way returns at the frame reached
@@ -72,6 +92,7 @@ class WorldHost {
 
   const open::DocumentReader& reader_;
   const plugin::Registry& registry_;
+  const plugin::ScriptPolicy scripts_;
   Publish publish_;
   open::Element tree_;
   std::unique_ptr<plugin::Simulation> sim_;
@@ -94,6 +115,7 @@ class WorldHost {
   std::condition_variable cv_;
   std::deque<std::function<void()>> tasks_;
   bool stop_ = false;
+  bool finished_ = false;  // the world thread has served its last request
   std::thread thread_;
 };
 

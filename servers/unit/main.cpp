@@ -95,7 +95,7 @@ int main(int argc, char** argv) {
     if (unit.timeLimitSeconds > 0)
       limit = servers::UnitServant::Clock::now() + std::chrono::duration_cast<servers::UnitServant::Clock::duration>(
                                                        std::chrono::duration<double>(unit.timeLimitSeconds));
-    auto held = std::make_shared<servers::UnitServant>(reader, registry, orb, limit);
+    auto held = std::make_shared<servers::UnitServant>(reader, registry, orb, limit, servers::scriptPolicy(unit.scripts));
     servers::UnitServant& servant = *held;
     active.store(held);
     orb.activate(&servant, "Unit");

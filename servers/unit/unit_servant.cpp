@@ -1,9 +1,12 @@
 #include "unit_servant.h"
 
+#include <atomic>
+#include <cstdlib>
 #include <iostream>
 
 #include "ves/corba/servant_support.h"
 #include "ves/open/scenario.h"
+#include "ves/open/value_text.h"
 #include "ves/open/xml_writer.h"
 #include "ves/plugin/run.h"
 #include "ves/plugin/simulation.h"
@@ -11,13 +14,54 @@
 namespace ves::servers {
 namespace {
 struct Abandoned {};
+struct TimedOut {};
+// After a run's timeout, the time a controller's call has to end once
+// interrupted; past it the unit ends itself (the engine's call fails, the
+// local sweep or session starts another unit).
+constexpr std::chrono::seconds kInterruptGrace{10};
 // Time kept in hand before a limit: a scheduler kills soon after it.
 constexpr std::chrono::seconds kMargin{20};
 }  // namespace
 
+// Watches one run's deadline from its own thread: at it, the run's group
+// controllers are interrupted; kInterruptGrace later the unit ends itself.
+class RunWatch {
+ public:
+  RunWatch(plugin::Simulation& sim, std::optional<UnitServant::Clock::time_point> deadline) : sim_(sim), deadline_(deadline) {
+    if (deadline_) thread_ = std::thread([this] { watch(); });
+  }
+  ~RunWatch() {
+    {
+      std::lock_guard<std::mutex> l(m_);
+      done_ = true;
+    }
+    cv_.notify_all();
+    if (thread_.joinable()) thread_.join();
+  }
+  bool passed() const { return passed_; }
+
+ private:
+  void watch() {
+    std::unique_lock<std::mutex> l(m_);
+    if (cv_.wait_until(l, *deadline_, [&] { return done_; })) return;
+    passed_ = true;
+    sim_.interrupt("the run passed its run-timeout");
+    if (cv_.wait_until(l, *deadline_ + kInterruptGrace, [&] { return done_; })) return;
+    std::cerr << "ves-unit: a run passed its run-timeout and could not be interrupted; this unit ends\n";
+    std::_Exit(3);
+  }
+  plugin::Simulation& sim_;
+  std::optional<UnitServant::Clock::time_point> deadline_;
+  std::mutex m_;
+  std::condition_variable cv_;
+  bool done_ = false;
+  std::atomic<bool> passed_{false};
+  std::thread thread_;
+};
+
 UnitServant::UnitServant(const open::DocumentReader& reader, const plugin::Registry& registry, corba::Orb& orb,
-                         std::optional<Clock::time_point> timeLimit)
-    : reader_(reader), registry_(registry), orb_(orb), timeLimit_(timeLimit) {
+                         std::optional<Clock::time_point> timeLimit, plugin::ScriptPolicy scripts)
+    : reader_(reader), registry_(registry), scripts_(std::move(scripts)), orb_(orb), timeLimit_(timeLimit) {
   if (timeLimit_) limitWatch_ = std::thread([this] { watchTimeLimit(); });
 }
 
@@ -53,13 +97,28 @@ char* UnitServant::run(const char* jobXml) {
       // A sweep's parallelism is its units, one a core: a run takes one
       // thread unless its scenario asks for more.
       if (scenario.run.threads == 0) scenario.run.threads = 1;
-      plugin::Simulation sim(scenario, registry_);
+      plugin::Simulation sim(scenario, registry_, scripts_);
       plugin::RunOptions options;
       options.framesMax = sim.scenario().run.framesMax;
-      options.afterFrame = [this](const plugin::Simulation&) {
+      // The sweep's run-timeout, kept here: a frame that runs on past it (a
+      // script's endless loop) is interrupted, and a unit that cannot end it
+      // ends itself, so no run holds a unit for ever.
+      const double limit = open::toDouble(job.attributeOr("run-timeout", "0")).value_or(0);
+      const auto deadline = t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(limit));
+      RunWatch watch(sim, limit > 0 ? std::optional<Clock::time_point>(deadline) : std::nullopt);
+      options.afterFrame = [this, &watch](const plugin::Simulation&) {
         if (abandon_) throw Abandoned{};
+        if (watch.passed()) throw TimedOut{};
       };
-      return open::toXml(plugin::runToEnd(sim, options).toElement());
+      try {
+        return open::toXml(plugin::runToEnd(sim, options).toElement());
+      } catch (const TimedOut&) {
+        corba::raise(corba::ErrorCode::timedOut, "the run passed its run-timeout of " + open::formatDouble(limit) + " s (frame " +
+                                                     std::to_string(sim.frame()) + ")");
+      } catch (const std::exception& e) {
+        if (!watch.passed()) throw;
+        corba::raise(corba::ErrorCode::timedOut, "the run passed its run-timeout of " + open::formatDouble(limit) + " s: " + e.what());
+      }
     });
   } catch (const Abandoned&) {
     abandoned = true;

@@ -13,6 +13,7 @@
 #include <optional>
 #include <thread>
 
+#include "ves/plugin/script_policy.h"
 #include "ves/corba/orb.h"
 #include "ves/corba/ves.hh"
 #include "ves/open/document_reader.h"
@@ -24,8 +25,9 @@ class UnitServant final : public POA_ves::Unit {
  public:
   using Clock = std::chrono::steady_clock;
   // timeLimit: when this unit must be gone (none: no limit).
+  // scripts: where a job's scripts may be (a job naming another is refused unread).
   UnitServant(const open::DocumentReader& reader, const plugin::Registry& registry, corba::Orb& orb,
-              std::optional<Clock::time_point> timeLimit);
+              std::optional<Clock::time_point> timeLimit, plugin::ScriptPolicy scripts);
   ~UnitServant() override;
 
   char* run(const char* jobXml) override;
@@ -41,6 +43,7 @@ class UnitServant final : public POA_ves::Unit {
 
   const open::DocumentReader& reader_;
   const plugin::Registry& registry_;
+  const plugin::ScriptPolicy scripts_;
   corba::Orb& orb_;
   std::optional<Clock::time_point> timeLimit_;
 

@@ -39,8 +39,8 @@ struct CtlArgs {
 double parseRate(const std::string& text) {
   if (text == "unlimited") return 0;
   const auto v = open::toDouble(text);
-  if (!v || *v < 0 || *v > 1e6)
-    throw open::DocumentError("rate " + text, "expected a number from 0 to 1000000 (1: real time) or 'unlimited'");
+  if (!v || *v < 0 || *v > 1e6 || (*v > 0 && *v < 1e-3))
+    throw open::DocumentError("rate " + text, "expected 0 or 'unlimited' (as fast as it can), or a number from 0.001 to 1000000 (1: real time)");
   return *v;
 }
 

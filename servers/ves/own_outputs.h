@@ -28,18 +28,8 @@ inline open::OwnFileTest ownTrace() {
   };
 }
 
-// A series' header: frame, then each measure's run value (lower_snake names).
-inline constexpr const char* kSeriesStart = "frame,";
-inline open::OwnFileTest ownSeries() {
-  return [](const std::filesystem::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::string line;
-    if (!std::getline(in, line) || line.rfind(kSeriesStart, 0) != 0 || line.rfind(kTraceStart, 0) == 0) return false;
-    for (char c : line.substr(std::string_view(kSeriesStart).size()))
-      if (!(c == ',' || c == '_' || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9'))) return false;
-    return true;
-  };
-}
+// A series' header is "frame" and each measure's name: the run that writes
+// one knows it exactly (run_command.cpp), so only that header is its own.
 
 inline open::OwnFileTest ownPng() {
   // The text chunk encodePng puts right after IHDR.

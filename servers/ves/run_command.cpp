@@ -137,8 +137,7 @@ open::Scenario restoredScenario(CliContext& ctx, const RunArgs& a, const open::E
   if (a.scenario.empty()) {
     for (const std::string& set : sets) open::applyAssignment(ctx.reader(), saved, set);
     open::Scenario s = open::Scenario::fromElement(saved);
-    const std::string dir = checkpoint.attributeOr("scenario-directory", "");
-    s.directory = dir.empty() ? std::filesystem::path(a.restore).parent_path() : std::filesystem::path(dir);
+    s.directory = plugin::checkpointDirectory(checkpoint, std::filesystem::path(a.restore).parent_path());
     if (!(comparable(s) == comparable(open::Scenario::fromElement(plugin::checkpointScenario(checkpoint)))))
       throw open::DocumentError(a.restore, "--set may change only run.threads and run.frames-max of a run restored from a checkpoint");
     return s;
@@ -161,6 +160,20 @@ open::Scenario restoredScenario(CliContext& ctx, const RunArgs& a, const open::E
   return given;
 }
 
+// Two outputs (or an output and an input) given one path would lose one.
+void refuseSharedOutputs(const std::vector<std::pair<std::string, std::string>>& named) {
+  std::vector<std::pair<std::string, std::filesystem::path>> seen;
+  for (const auto& [option, file] : named) {
+    if (file.empty()) continue;
+    std::error_code ec;
+    std::filesystem::path real = std::filesystem::weakly_canonical(std::filesystem::absolute(file), ec);
+    if (ec) real = std::filesystem::absolute(file).lexically_normal();
+    for (const auto& [other, path] : seen)
+      if (path == real) throw open::DocumentError(option + " " + file, "is also " + other + "'s file; give each its own");
+    seen.emplace_back(option, real);
+  }
+}
+
 int run(CliContext& ctx, const RunArgs& a) {
   std::vector<std::string> sets = a.sets;
   if (a.seed) sets.push_back("run.seed=" + std::to_string(*a.seed));
@@ -170,7 +183,15 @@ int run(CliContext& ctx, const RunArgs& a) {
     throw open::DocumentError("ves run", "give a scenario document, or --restore CHECKPOINT to continue a saved run");
   // A checkpoint to start from: schema-checked, of this VES, of this very scenario.
   std::optional<open::Element> restoreFrom;
-  if (!a.restore.empty()) restoreFrom = ctx.reader().readFile(a.restore, "checkpoint");
+  if (!a.restore.empty()) {
+    restoreFrom = ctx.reader().readFile(a.restore, "checkpoint");
+    // A damaged checkpoint is refused before any script of it is read.
+    try {
+      plugin::checkCheckpoint(*restoreFrom);
+    } catch (const std::runtime_error& e) {
+      throw open::DocumentError(a.restore, e.what());
+    }
+  }
   open::Scenario scenario = restoreFrom ? restoredScenario(ctx, a, *restoreFrom, sets) : open::loadScenario(ctx.reader(), a.scenario, sets);
   std::optional<render::RenderOptions> look;
   std::uint64_t every = 1;
@@ -184,7 +205,11 @@ int run(CliContext& ctx, const RunArgs& a) {
     if (a.checkpointEvery == 0 || a.checkpointDir.empty())
       throw open::DocumentError("--checkpoint-every/--checkpoint", "give both: how often (frames) and the folder");
   }
-  plugin::Simulation sim(scenario, ctx.registry());
+  // The user's own run reads scripts wherever its scenario names them; a
+  // restored one only those it was saved with, unchanged.
+  plugin::ScriptPolicy scripts = plugin::ScriptPolicy::anywhere();
+  if (restoreFrom) scripts.only(plugin::checkpointScripts(*restoreFrom));
+  plugin::Simulation sim(scenario, ctx.registry(), scripts);
   if (restoreFrom) {
     try {
       plugin::restoreCheckpoint(sim, *restoreFrom);
@@ -209,12 +234,19 @@ int run(CliContext& ctx, const RunArgs& a) {
     throw open::DocumentError("--camera " + a.camera.value_or("(the scenario's)"), "there are only " + std::to_string(sim.agents().size()) + " agents");
 
   // Every output is checked before the run, so a mistake costs no simulation.
+  refuseSharedOutputs({{"--placements", a.placements}, {"--trace", a.trace}, {"--series", a.series}, {"--snapshot", a.snapshot},
+                       {"--record", a.record}, {"--frames", a.framesDir}, {"--checkpoint", a.checkpointDir}, {"--restore", a.restore},
+                       {"scenario", a.scenario}});
   const open::OutputRules rules{a.overwrite, false};
+  // A series VES wrote has exactly the header this run writes.
+  const std::vector<plugin::MetricSpec> seriesSpecs = a.series.empty() ? std::vector<plugin::MetricSpec>{} : plugin::metricSpecs(sim);
+  std::string seriesHeader = "frame";
+  for (const plugin::MetricSpec& m : seriesSpecs) seriesHeader += "," + m.name;
   std::optional<open::OutputStream> placements, trace, series;
   std::optional<open::OutputTarget> snapshot, record;
   if (!a.placements.empty()) placements.emplace("--placements", a.placements, open::firstLineIs(kPlacementsHeader), rules);
   if (!a.trace.empty()) trace.emplace("--trace", a.trace, ownTrace(), rules);
-  if (!a.series.empty()) series.emplace("--series", a.series, ownSeries(), rules);
+  if (!a.series.empty()) series.emplace("--series", a.series, open::firstLineIs(seriesHeader), rules);
   if (!a.snapshot.empty()) snapshot.emplace("--snapshot", a.snapshot, ownPicture(), rules);
   if (!a.record.empty()) record.emplace("--record", a.record, ownVideo(), open::OutputRules{a.overwrite, true});
   // The extension decides the encoding; one VES does not write is refused now.
@@ -263,10 +295,8 @@ int run(CliContext& ctx, const RunArgs& a) {
   if (series) {
     // Every measure's run value a frame, as ARGoS's loop functions write
     // their figures (an agent measure: its run value, combined over agents).
-    const std::vector<plugin::MetricSpec> specs = plugin::metricSpecs(sim);
-    series->stream() << "frame";
-    for (const plugin::MetricSpec& m : specs) series->stream() << ',' << m.name;
-    series->stream() << '\n' << std::setprecision(12);
+    const std::vector<plugin::MetricSpec>& specs = seriesSpecs;
+    series->stream() << seriesHeader << '\n' << std::setprecision(12);
     auto before = opt.afterFrame;
     opt.afterFrame = [&series, before, every = a.seriesEvery](const plugin::Simulation& s) {
       if (before) before(s);

@@ -14,6 +14,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "../script_folders.h"
 #include "child_process.h"
 #include "name_server.h"
 #include "cli_checks.h"
@@ -32,16 +33,19 @@ std::string exitText(int status) {
   return "exit " + std::to_string(WEXITSTATUS(status));
 }
 
-// A dead explorer is restarted, but not for ever: one that dies again and
-// again (a world that crashes it at once) ends the session with the reason.
+// A dead explorer is always restarted (one client's world never ends the
+// session; the conductor brings it back without a world that ended it
+// twice), but one that dies again and again waits longer each time, up to
+// half a minute, so a world that crashes it at once cannot spin the machine.
 class ExplorerRestarts {
  public:
-  static constexpr int kMostPerMinute = 5;
-  std::string allow(std::chrono::steady_clock::time_point now, const std::string& how) {
+  static constexpr int kFreePerMinute = 5;
+  std::chrono::seconds delay(std::chrono::steady_clock::time_point now) {
     while (!times_.empty() && now - times_.front() > std::chrono::minutes(1)) times_.pop_front();
     times_.push_back(now);
-    if (static_cast<int>(times_.size()) <= kMostPerMinute) return "";
-    return "the explorer died " + std::to_string(times_.size()) + " times within a minute (last: " + how + ")";
+    const int over = static_cast<int>(times_.size()) - kFreePerMinute;
+    if (over <= 0) return std::chrono::seconds(0);
+    return std::chrono::seconds(std::min(30, 1 << std::min(over - 1, 5)));
   }
 
  private:
@@ -66,11 +70,20 @@ void addSessionCommand(CLI::App& app, CliContext& ctx, int& result) {
   cmd->add_flag("--naming-start", *namingStart,
                 "start an omniNames for the session (on --naming's port, or port-base + 3; temporary log folder)");
   cmd->add_option("--listen", *listen, "address to listen on");
-  cmd->callback([&ctx, &result, scenario, base, listen, db, naming, namingStart] {
+  auto scripts = std::make_shared<std::vector<std::string>>();
+  servers::addScriptsOption(*cmd, *scripts);
+  cmd->callback([&ctx, &result, scenario, base, listen, db, naming, namingStart, scripts] {
     result = guarded([&] {
+      // The servers run scripts only from the scenario's folder, the folders
+      // named with --scripts and the installed examples: a client's scenario
+      // or sweep naming another is refused.
+      std::vector<std::string> folders = *scripts;
+      folders.push_back(std::filesystem::absolute(*scenario).parent_path().lexically_normal().string());
+      const std::vector<std::string> scriptsArgs = servers::scriptsArgs(folders);
       // A bad scenario fails before anything starts: the schema, the plugins and
-      // the world's rules, as ves run checks them.
-      plugin::Simulation check(open::loadScenario(ctx.reader(), *scenario, {}), ctx.registry());
+      // the world's rules, as ves run checks them (its scripts compiled, not run).
+      plugin::Simulation check(open::loadScenario(ctx.reader(), *scenario, {}), ctx.registry(),
+                               servers::scriptPolicy(folders).compileOnly());
       std::ifstream in(*scenario, std::ios::binary);
       std::stringstream text;
       text << in.rdbuf();
@@ -92,7 +105,7 @@ void addSessionCommand(CLI::App& app, CliContext& ctx, int& result) {
         names.reset();
       };
       std::vector<std::string> registry;  // servers also register here, when asked
-      std::vector<std::string> explorerArgs;
+      std::vector<std::string> explorerArgs, unitArgs;
       try {
         if (*namingStart) {
           if (naming->empty()) *naming = "corbaname::" + *listen + ":" + std::to_string(*base + 3);
@@ -103,10 +116,15 @@ void addSessionCommand(CLI::App& app, CliContext& ctx, int& result) {
           args.insert(args.end(), registry.begin(), registry.end());
           return args;
         };
-        explorerArgs = with({"--port", std::to_string(*base + 1), "--listen", *listen});
+        auto withScripts = [&](std::vector<std::string> args) {
+          args.insert(args.end(), scriptsArgs.begin(), scriptsArgs.end());
+          return args;
+        };
+        explorerArgs = withScripts(with({"--port", std::to_string(*base + 1), "--listen", *listen}));
         explorer = spawn(bin + "/ves-explorer", explorerArgs, 20000);
-        engine = spawn(bin + "/ves-ce", with({"--port", std::to_string(*base + 2), "--listen", *listen, "--db", *db}), 20000);
-        unit = spawn(bin + "/ves-unit", {"--ce", engine.address, "--listen", *listen}, 20000);
+        engine = spawn(bin + "/ves-ce", withScripts(with({"--port", std::to_string(*base + 2), "--listen", *listen, "--db", *db})), 20000);
+        unitArgs = withScripts({"--ce", engine.address, "--listen", *listen});
+        unit = spawn(bin + "/ves-unit", unitArgs, 20000);
         conductor = spawn(bin + "/ves-conductor", with({"--port", std::to_string(*base), "--listen", *listen, "--explorer",
                                                         explorer.address, "--engine", engine.address}),
                           20000);
@@ -136,14 +154,32 @@ void addSessionCommand(CLI::App& app, CliContext& ctx, int& result) {
           conductor.pid = -1;
           break;
         }
-        for (Child* c : {&engine, &unit})
-          if (c->pid > 0 && waitpid(c->pid, &status, WNOHANG) == c->pid) c->pid = -1;
+        if (engine.pid > 0 && waitpid(engine.pid, &status, WNOHANG) == engine.pid) engine.pid = -1;
+        if (unit.pid > 0 && waitpid(unit.pid, &status, WNOHANG) == unit.pid) {
+          // A unit that ended itself (a run it could not stop) is replaced
+          // while the engine is there to take it.
+          unit.pid = -1;
+          if (engine.pid > 0 && restarts.delay(std::chrono::steady_clock::now()).count() == 0) try {
+              unit = spawn(bin + "/ves-unit", unitArgs, 20000);
+              std::cout << "unit-restarted-pid " << unit.pid << std::endl;
+            } catch (const std::exception& e) {
+              std::cerr << "ves: session: a unit ended and another could not be started: " << e.what() << "\n";
+            }
+        }
         if (explorer.pid > 0 && waitpid(explorer.pid, &status, WNOHANG) == explorer.pid) {
           // The world's server comes back on its port; the conductor gives it
           // the scenario and the values set since, and tells its clients.
           explorer.pid = -1;
-          ended = restarts.allow(std::chrono::steady_clock::now(), exitText(status));
-          if (!ended.empty()) break;
+          std::cerr << "ves: session: the explorer ended (" << exitText(status) << "); restarting it\n";
+          if (const std::chrono::seconds wait = restarts.delay(std::chrono::steady_clock::now()); wait.count() > 0) {
+            // Waiting, a stop still stops the session at once.
+            sigset_t stops;
+            sigemptyset(&stops);
+            sigaddset(&stops, SIGINT);
+            sigaddset(&stops, SIGTERM);
+            const timespec t{static_cast<time_t>(wait.count()), 0};
+            if (sigtimedwait(&stops, nullptr, &t) > 0) break;
+          }
           try {
             explorer = spawn(bin + "/ves-explorer", explorerArgs, 20000);
             std::cout << "explorer-restarted-pid " << explorer.pid << std::endl;

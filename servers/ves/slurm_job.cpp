@@ -115,6 +115,7 @@ std::string batchScript(const SlurmRequest& r, const std::string& unitExecutable
     << "exec " << quoted(unitExecutable) << " --ce " << quoted(r.engineAddress) << " --listen \"$listen\""
     << " --name \"slurm-${SLURM_ARRAY_JOB_ID}_${SLURM_ARRAY_TASK_ID}\"";
   if (!r.time.empty()) o << " --time-limit " << slurmSeconds(r.time);
+  for (const std::string& f : r.scripts) o << " --scripts " << quoted(f);
   o << "\n";
   return o.str();
 }

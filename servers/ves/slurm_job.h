@@ -14,6 +14,7 @@ struct SlurmRequest {
   int units = 2;
   std::string partition, time;  // Slurm's own forms; empty: the cluster's defaults
   std::vector<std::string> sbatchArgs;
+  std::vector<std::string> scripts;  // folders whose scripts the units may run
   std::filesystem::path outputDir;  // where Slurm writes each task's output
 };
 

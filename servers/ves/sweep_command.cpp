@@ -17,6 +17,7 @@
 #include "database.h"
 #include "database_check.h"
 #include "cli_checks.h"
+#include "../script_folders.h"
 #include "../unit_options.h"
 #include "commands.h"
 #include "ves/open/output_target.h"
@@ -47,8 +48,10 @@ struct SweepArgs {
 };
 
 // The batch script goes next to the database; one VES did not write is never replaced.
-fs::path writeBatchScript(const SweepArgs& a, const open::Sweep& spec, const std::string& db, const std::string& engine) {
+fs::path writeBatchScript(const SweepArgs& a, const open::Sweep& spec, const std::string& db, const std::string& engine,
+                          const std::vector<std::string>& scriptFolders) {
   SlurmRequest r;
+  r.scripts = scriptFolders;
   r.sweepName = spec.name;
   r.engineAddress = engine;
   r.unitListen = !a.unitListen.empty() ? a.unitListen : a.listen.rfind("127.", 0) == 0 ? a.listen : "";
@@ -107,7 +110,16 @@ int sweep(CliContext& ctx, const SweepArgs& a) {
   if (a.ce.empty()) db = std::filesystem::absolute(db).string();  // the engine may run elsewhere
   doc.setAttribute("database", db);
   const open::Sweep spec = open::Sweep::fromElement(doc);
-  plugin::checkSweep(spec, ctx.reader(), ctx.registry());
+  // The engine and units started here run the scripts of the user's own
+  // sweep, from where they are (compiled for the check, never run by it).
+  std::vector<std::string> scriptFolders;
+  for (const plugin::ScriptUse& u : plugin::checkSweep(spec, ctx.reader(), ctx.registry()))
+    scriptFolders.push_back(std::filesystem::path(u.path).parent_path().string());
+  const std::vector<std::string> scriptsArgs = servers::scriptsArgs(scriptFolders);
+  auto withScripts = [&](std::vector<std::string> args) {
+    args.insert(args.end(), scriptsArgs.begin(), scriptsArgs.end());
+    return args;
+  };
   if (a.resume && a.ce.empty() && !std::filesystem::exists(db))
     throw open::DocumentError("--resume", "there is nothing to resume: " + db + " does not exist");
   // A database VES may not write (a missing folder, a foreign or damaged file,
@@ -119,7 +131,7 @@ int sweep(CliContext& ctx, const SweepArgs& a) {
   if (a.dryRun && !a.slurm) throw open::DocumentError("--dry-run", "goes with --slurm");
   if (!a.time.empty()) slurmSeconds(a.time);  // a bad --time fails before anything starts
   if (a.dryRun) {
-    const fs::path script = writeBatchScript(a, spec, db, "corbaloc::" + a.listen + ":PORT/Engine");
+    const fs::path script = writeBatchScript(a, spec, db, "corbaloc::" + a.listen + ":PORT/Engine", scriptFolders);
     std::cout << "wrote " << script.string() << " (not submitted; a real run puts the engine's address in it)\n";
     return kOk;
   }
@@ -140,18 +152,18 @@ int sweep(CliContext& ctx, const SweepArgs& a) {
   std::optional<SlurmJob> slurm;
   try {
     if (address.empty()) {
-      engine = spawn(binDir() + "/ves-ce", {"--port", "0", "--listen", a.listen}, 20000);
+      engine = spawn(binDir() + "/ves-ce", withScripts({"--port", "0", "--listen", a.listen}), 20000);
       address = engine.address;
       std::cout << "engine-pid " << engine.pid << std::endl;
     }
     if (a.slurm) {
-      const fs::path script = writeBatchScript(a, spec, db, address);
+      const fs::path script = writeBatchScript(a, spec, db, address, scriptFolders);
       slurm = SlurmJob::submit(script);
       std::cout << "slurm job " << slurm->id() << ": " << a.slurmUnits() << " units (" << script.string()
                 << ")" << std::endl;
     }
     for (int k = 0; k < unitCount; ++k) {
-      units.push_back(spawn(binDir() + "/ves-unit", {"--ce", address, "--listen", a.listen}, 20000));
+      units.push_back(spawn(binDir() + "/ves-unit", withScripts({"--ce", address, "--listen", a.listen}), 20000));
       std::cout << "unit-pid " << units.back().pid << std::endl;
     }
   } catch (...) {
@@ -209,7 +221,7 @@ int sweep(CliContext& ctx, const SweepArgs& a) {
         if (unitRestarts >= maxUnitRestarts) continue;
         ++unitRestarts;
         try {
-          u = spawn(binDir() + "/ves-unit", {"--ce", address, "--listen", a.listen}, 20000);
+          u = spawn(binDir() + "/ves-unit", withScripts({"--ce", address, "--listen", a.listen}), 20000);
           std::cout << "unit-pid " << u.pid << std::endl;
         } catch (const std::exception& e) {
           std::cerr << "ves: a unit died and another could not be started: " << e.what() << "\n";

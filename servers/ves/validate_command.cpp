@@ -42,7 +42,8 @@ void addValidateCommand(CLI::App& app, CliContext& ctx, int& result) {
         if (root.name == "scenario") {
           const open::Scenario scenario = open::Scenario::fromElement(root);
           if (auto errors = plugin::pluginErrors(scenario, ctx.registry(), kMostErrors); !errors.empty()) return report(f, errors);
-          plugin::Simulation check(scenario, ctx.registry());
+          // A script is compiled, never run: validating a file runs nothing of it.
+          plugin::Simulation check(scenario, ctx.registry(), plugin::ScriptPolicy::anywhere().compileOnly());
         }
         // A sweep is checked as ves sweep checks it: its scenario, and every axis value against the plugins.
         if (root.name == "sweep")

@@ -1,5 +1,6 @@
 #include "ves/open/scenario.h"
 
+#include <limits>
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -100,7 +101,14 @@ AgentSettings group(const Element& c) {
   AgentSettings g;
   g.origin = originOf(c);
   g.name = c.attributeOr("name", "");
-  g.count = static_cast<int>(intAttr(c, "count", 1));
+  // Past the int range a count would wrap (4294967297 would be 1 agent);
+  // no world holds more than a million bodies anyway.
+  constexpr std::int64_t kMostAgents = 1'000'000;
+  const std::int64_t count = intAttr(c, "count", 1);
+  if (count < 1 || count > kMostAgents)
+    throw DocumentError(c.source, c.line, c.column,
+                        "attribute 'count' of <agents> is " + std::to_string(count) + "; it takes 1 to " + std::to_string(kMostAgents));
+  g.count = static_cast<int>(count);
   g.size = realAttr(c, "size", 1.0);
   g.mass = realAttr(c, "mass", 1.0);
   g.shape = c.attributeOr("shape", "");
@@ -131,7 +139,7 @@ AgentSettings group(const Element& c) {
   }
   if (!g.poses.empty() && static_cast<int>(g.poses.size()) != g.count)
     throw DocumentError(g.poses.front().origin.source, g.poses.front().origin.line, g.poses.front().origin.column,
-                        g.title() + " has " + std::to_string(g.poses.size()) + " <pose> elements for " + std::to_string(g.count) +
+                        g.title() + (g.name.empty() ? " have " : " has ") + std::to_string(g.poses.size()) + " <pose> elements for " + std::to_string(g.count) +
                             " agents: give one for each agent, or none");
   return g;
 }
@@ -184,9 +192,11 @@ void checkGroups(const std::vector<AgentSettings>& groups) {
 }  // namespace
 
 int Scenario::agentCount() const {
-  int n = 0;
+  std::int64_t n = 0;
   for (const AgentSettings& g : groups) n += g.count;
-  return n;
+  // Groups of at most a million each: a sum past the int range is refused
+  // by the world's body limit long before; never wrap.
+  return static_cast<int>(std::min<std::int64_t>(n, std::numeric_limits<int>::max()));
 }
 
 PluginUse PluginUse::fromElement(const Element& e) { return pluginUse(e); }

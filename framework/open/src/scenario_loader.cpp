@@ -27,7 +27,8 @@ std::string siblingsHint(const Element& root, const ParameterPath& path) {
         if (const std::string id = identity(c); !id.empty()) n += "[" + id + "]";
         if (have.find(n) == std::string::npos) have += (have.empty() ? "" : ", ") + n;
       }
-      return "no <" + step.element + (step.label.empty() ? "" : " label=\"" + step.label + "\"") + "> under " +
+      const std::string key = step.element == "agents" ? " name=\"" : " label=\"";  // groups have names
+      return "no <" + step.element + (step.label.empty() ? "" : key + step.label + "\"") + "> under " +
              (prefix.empty() ? "<" + root.name + ">" : prefix) + "; there: " + (have.empty() ? "nothing" : have);
     }
     prefix += (prefix.empty() ? "" : ".") + step.element + (step.label.empty() ? "" : "[" + step.label + "]");

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "ves/open/document_error.h"
+#include "ves/open/xml_writer.h"
 
 namespace ves::plugin {
 
@@ -18,10 +19,10 @@ core::WorldConfig arenaConfig(const Arena& a, double cellSize, const open::Origi
   const double cells = std::ceil((c.maxX - c.minX) / cellSize) * std::ceil((c.maxY - c.minY) / cellSize);
   if (cells > kMaxGridCells)
     throw open::DocumentError(at.source, at.line, at.column,
-                              "an arena of " + std::to_string(a.width) + " x " + std::to_string(a.depth) + " " + a.unit +
-                                  " with grid-cell " + std::to_string(cellSize) + " needs " +
+                              "an arena of " + open::formatDouble(a.width) + " x " + open::formatDouble(a.depth) + " " + a.unit +
+                                  " with grid-cell " + open::formatDouble(cellSize) + " needs " +
                                   std::to_string(static_cast<long long>(cells)) + " ray-grid cells; at most " +
-                                  std::to_string(kMaxGridCells) + " (raise grid-cell)");
+                                  std::to_string(static_cast<long long>(kMaxGridCells)) + " (raise grid-cell)");
   return c;
 }
 

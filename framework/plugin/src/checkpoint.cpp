@@ -81,7 +81,7 @@ std::vector<Part> partsOf(const Simulation& sim) {
   const auto& groups = sim.groupControls();
   for (std::size_t k = 0; k < groups.size(); ++k) {
     const open::AgentSettings& g = sim.scenario().groups[static_cast<std::size_t>(groups[k].group)];
-    parts.push_back({groups[k].controller.get(), "group", "controller", std::to_string(k), g.title() + "'s controller", -1,
+    parts.push_back({groups[k].controller.get(), "group", "controller", std::to_string(k), (g.name.empty() ? std::string("the agents' controller") : g.title() + "'s controller"), -1,
                      groups[k].controller.get()});
   }
   return parts;
@@ -137,6 +137,13 @@ open::Element saveCheckpoint(const Simulation& sim, const open::Element& scenari
   core.setAttribute("digest", std::to_string(core::hashString(bytes)));  // a damaged copy is refused before it is loaded
   core.text = base64(bytes);
   doc.children.push_back(std::move(core));
+  for (const ScriptUse& u : sim.scriptsUsed()) {
+    open::Element e;
+    e.name = "script";
+    e.setAttribute("path", u.path);
+    e.setAttribute("digest", u.digest);
+    doc.children.push_back(std::move(e));
+  }
   const core::World& w = sim.world();
   for (const Agent& a : sim.agents()) {
     open::Element e;
@@ -172,6 +179,25 @@ open::Element checkpointScenario(const open::Element& checkpoint) {
   const open::Element* s = checkpoint.child("scenario");
   if (!s) throw std::runtime_error("the checkpoint holds no scenario");
   return *s;
+}
+
+std::vector<ScriptUse> checkpointScripts(const open::Element& checkpoint) {
+  std::vector<ScriptUse> uses;
+  for (const open::Element* e : checkpoint.childrenNamed("script")) uses.push_back({e->attributeOr("path", ""), e->attributeOr("digest", "")});
+  return uses;
+}
+
+std::filesystem::path checkpointDirectory(const open::Element& checkpoint, const std::filesystem::path& otherwise) {
+  const std::string dir = checkpoint.attributeOr("scenario-directory", "");
+  return dir.empty() ? otherwise : std::filesystem::path(dir);
+}
+
+void checkCheckpoint(const open::Element& doc) {
+  checkpointScenario(doc);
+  const open::Element* core = doc.child("core");
+  if (!core) throw std::runtime_error("the checkpoint holds no kernel state");
+  if (std::to_string(core::hashString(unbase64(core->text))) != core->attributeOr("digest", ""))
+    throw std::runtime_error("the kernel state is damaged (its digest does not match)");
 }
 
 void restoreCheckpoint(Simulation& sim, const open::Element& doc) {

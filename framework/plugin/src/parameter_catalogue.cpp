@@ -34,6 +34,7 @@ void walk(const open::Element& e, const std::string& prefix, const Registry& reg
   if (plugin) {
     if (const PluginInfo* info = registry.forElement(e.name, *plugin)) {
       for (const ParamSpec& spec : info->params) {
+        if (spec.code) continue;  // a script: the scenario's file names it, no client
         if (spec.name != kOtherParameters) {
           out.push_back({prefix + "." + spec.name, info->label, spec, e.attributeOr(spec.name, spec.defaultValue)});
           continue;

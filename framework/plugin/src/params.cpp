@@ -148,6 +148,11 @@ ParamSpec boolean(std::string name, bool def, std::string doc) {
 ParamSpec text(std::string name, std::string def, std::string doc, std::vector<std::string> choices) {
   return {std::move(name), ParamType::text, std::move(def), "", std::move(doc), {}, {}, std::move(choices)};
 }
+ParamSpec script(std::string name, std::string doc) {
+  ParamSpec s{std::move(name), ParamType::text, "", "", std::move(doc), {}, {}, {}};
+  s.code = true;
+  return s;
+}
 ParamSpec others(std::string doc) {
   return {std::string(plugin::kOtherParameters), ParamType::text, "", "", std::move(doc), {}, {}, {}};
 }

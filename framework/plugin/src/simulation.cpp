@@ -229,7 +229,8 @@ void Simulation::planGroup(const open::AgentSettings& group, int first, const st
   devices_.push_back(std::move(devices));
 }
 
-Simulation::Simulation(const open::Scenario& scenario, const Registry& registry) : scenario_(scenario) {
+Simulation::Simulation(const open::Scenario& scenario, const Registry& registry, ScriptPolicy scripts)
+    : scenario_(scenario), scripts_(std::move(scripts)) {
   // Check every label and parameter first: nothing is built for a bad scenario.
   Prepared world = prepare(registry, Kind::world, scenario_.world);
   worldPlugin_ = world.make<WorldPlugin>();
@@ -326,7 +327,7 @@ Simulation::Simulation(const open::Scenario& scenario, const Registry& registry)
   for (GroupControl& g : groupControls_) {
     const open::AgentSettings& settings = scenario_.groups[static_cast<std::size_t>(g.group)];
     bindAt(*pluginsOf(g.agents.front()->index()).controller.use, [&] {
-      GroupContext gc{g.agents, 0, world_->timestep(), world_->seeds(), settings.name, scenario_.directory, {}};
+      GroupContext gc{g.agents, 0, world_->timestep(), world_->seeds(), settings.name, scenario_.directory, {}, &scripts_};
       g.controller->bind(gc);
     });
   }
@@ -391,6 +392,10 @@ const Simulation::PluginSet& Simulation::pluginsOf(int agent) const { return *se
 void Simulation::standDown(Agent& a, std::uint64_t frame) {
   a.mode = failed_[static_cast<std::size_t>(a.index())] || faults_->failed(a.index(), frame) ? "failed" : "paused";
   for (const auto& [label, x] : a.actuators()) x->halt();
+}
+
+void Simulation::interrupt(const std::string& why) {
+  for (GroupControl& g : groupControls_) g.controller->interrupt(why);
 }
 
 // One group at a time, in order: a group controller may call into an

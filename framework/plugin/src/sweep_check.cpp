@@ -16,30 +16,39 @@ open::Scenario scenarioOf(const open::Sweep& sweep, const open::Element& tree) {
 }
 }  // namespace
 
-void checkSweep(const open::Sweep& sweep, const open::DocumentReader& reader, const Registry& registry) {
+std::vector<ScriptUse> checkSweep(const open::Sweep& sweep, const open::DocumentReader& reader, const Registry& registry,
+                                  const ScriptPolicy& scripts) {
+  ScriptPolicy compiled = scripts;
+  compiled.compileOnly();
   // The scenario alone first, so its own faults are not blamed on an axis.
-  { Simulation base(scenarioOf(sweep, sweep.scenario), registry); }
-  for (const open::SweepAxis& axis : sweep.axes) {
-    for (const std::string& value : axis.values) {
-      try {
-        open::Element changed = sweep.scenario;
-        open::applyAssignment(reader, changed, axis.path + "=" + value);
-        Simulation check(scenarioOf(sweep, changed), registry);
-      } catch (const open::DocumentError& e) {
-        throw open::DocumentError(axis.where, "axis " + axis.path + " value " + value + ": " + e.message());
-      }
-    }
+  const open::Scenario base = scenarioOf(sweep, sweep.scenario);
+  std::vector<ScriptUse> used;
+  {
+    Simulation check(base, registry, compiled);
+    used = check.scriptsUsed();
   }
-  if (!sweep.legacyKept.empty()) {
-    const open::SweepAxis& axis = sweep.axes[sweep.rangeAxis];
+  const std::vector<std::string> code = codeParameterValues(base, registry);
+  auto checkAt = [&](const open::SweepAxis& axis, const std::string& value, const std::string& what) {
+    bool choosesCode = false;
     try {
       open::Element changed = sweep.scenario;
-      open::applyAssignment(reader, changed, axis.path + "=" + sweep.legacyKept);
-      Simulation check(scenarioOf(sweep, changed), registry);
+      open::applyAssignment(reader, changed, axis.path + "=" + value);
+      const open::Scenario s = scenarioOf(sweep, changed);
+      choosesCode = codeParameterValues(s, registry) != code;
+      if (!choosesCode) Simulation check(s, registry, compiled);
     } catch (const open::DocumentError& e) {
-      throw open::DocumentError(axis.where, "legacy-kept " + sweep.legacyKept + " for " + axis.path + ": " + e.message());
+      throw open::DocumentError(axis.where, what + ": " + e.message());
     }
+    if (choosesCode)
+      throw open::DocumentError(axis.where, "axis " + axis.path + " names a script to run; a sweep's scripts are its scenario's, never an axis's");
+  };
+  for (const open::SweepAxis& axis : sweep.axes)
+    for (const std::string& value : axis.values) checkAt(axis, value, "axis " + axis.path + " value " + value);
+  if (!sweep.legacyKept.empty()) {
+    const open::SweepAxis& axis = sweep.axes[sweep.rangeAxis];
+    checkAt(axis, sweep.legacyKept, "legacy-kept " + sweep.legacyKept + " for " + axis.path);
   }
+  return used;
 }
 
 }  // namespace ves::plugin

@@ -136,7 +136,7 @@ class ForagingWorld final : public plugin::WorldPlugin, public Site {
         carrying_[i] = -1;
         ++delivered_[i];
         ++collected_;
-        energy_ += parts_.food.energyPerItem;
+        energy_ = addEnergy(energy_, parts_.food.energyPerItem);
       } else if (!parts_.nest.contains(p)) {
         const int item = food_->itemAt(p);
         if (item < 0) continue;
@@ -144,7 +144,7 @@ class ForagingWorld final : public plugin::WorldPlugin, public Site {
         carrying_[i] = item;
       }
     }
-    energy_ -= static_cast<std::int64_t>(walking_) * parts_.food.energyPerWalkingRobot;
+    energy_ = addEnergy(energy_, -static_cast<std::int64_t>(walking_) * parts_.food.energyPerWalkingRobot);
     heard_.swap(outgoing_);
     for (auto& m : outgoing_) m.clear();
   }

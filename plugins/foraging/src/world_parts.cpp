@@ -21,6 +21,14 @@ double number(const open::Element& e, std::string_view name, double fallback) {
   return *d;
 }
 
+// A value of a bounded count or amount, refused with the reason beyond it.
+double bounded(const open::Element& e, std::string_view name, double fallback, double most, const std::string& why) {
+  const double v = number(e, name, fallback);
+  if (v < 0 || v > most)
+    fail(e, std::string(name) + " is " + open::formatDouble(v) + "; it takes 0 to " + open::formatDouble(most) + " (" + why + ")");
+  return v;
+}
+
 Region region(const open::Element& e, const Region& arena) {
   const std::string* v = e.attribute("region");
   if (!v) fail(e, "needs region=\"x0 y0 x1 y1\"");
@@ -60,11 +68,15 @@ WorldParts readParts(const open::Scenario& s, const Region& arena) {
   out.nestGrey = number(nest, "grey", out.nestGrey);
   const open::Element& food = *foods[0];
   out.food.region = region(food, arena);
-  out.food.items = static_cast<int>(number(food, "items", 15));
+  out.food.items = static_cast<int>(bounded(food, "items", 15, kMostItems, "every item is drawn in pictures and kept in checkpoints"));
   out.food.radius = number(food, "radius", 0.1);
-  out.food.energyPerItem = static_cast<std::int64_t>(number(food, "energy-per-item", 1000));
-  out.food.energyPerWalkingRobot = static_cast<std::int64_t>(number(food, "energy-per-walking-robot", 1));
-  for (const open::Element* l : s.parts("light")) {
+  const std::string energyWhy = "the energy stays exact in 64 bits over any run";
+  out.food.energyPerItem = static_cast<std::int64_t>(bounded(food, "energy-per-item", 1000, kMostEnergy, energyWhy));
+  out.food.energyPerWalkingRobot = static_cast<std::int64_t>(bounded(food, "energy-per-walking-robot", 1, kMostEnergy, energyWhy));
+  const auto lights = s.parts("light");
+  if (lights.size() > kMostLights)
+    fail(*lights[kMostLights], "a world has at most " + std::to_string(kMostLights) + " lights (every light sensor sums each one every frame)");
+  for (const open::Element* l : lights) {
     Light light{number(*l, "x", 0), number(*l, "y", 0), number(*l, "z", 1), number(*l, "intensity", 3), colour(*l)};
     out.lights.push_back(light);
   }

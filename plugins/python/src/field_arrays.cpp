@@ -70,7 +70,7 @@ void addDevices(std::span<plugin::Agent* const> agents, bool actuator, const py:
       FieldArray& f = out.fields[k];
       std::vector<py::ssize_t> dims;
       for (std::size_t s : f.shape()) dims.push_back(static_cast<py::ssize_t>(s));
-      f.array = py::array_t<double>(dims);
+      f.array = ownedArray<double>(dims);
       f.data = f.array.mutable_data();
       std::fill(f.data, f.data + f.devices.size() * f.width, f.spec.idle.value_or(0.0));
       if (f.spec.access == plugin::DeviceField::Access::read) f.array.attr("setflags")(py::arg("write") = false);

@@ -13,6 +13,19 @@
 
 namespace ves::plugins::python {
 
+// An array over memory VES keeps (a capsule owns it, not the array): a
+// script writes into it but can neither resize nor free it (ndarray.resize
+// refuses an array that does not own its data), nor make a read-only one
+// writeable again (setflags(write=True) refuses such a base).
+template <class T>
+pybind11::array_t<T> ownedArray(const std::vector<pybind11::ssize_t>& dims) {
+  std::size_t n = 1;
+  for (pybind11::ssize_t d : dims) n *= static_cast<std::size_t>(d);
+  T* buffer = new T[n > 0 ? n : 1]();
+  pybind11::capsule owner(buffer, [](void* p) { delete[] static_cast<T*>(p); });
+  return pybind11::array_t<T>(dims, buffer, owner);
+}
+
 struct FieldArray {
   std::string label;          // the device's label
   bool actuator = false;      // in actuators[label], else sensors[label]

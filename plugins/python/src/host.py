@@ -4,6 +4,7 @@
 # state into text for checkpoints. The C++ half (python_controller.cpp) keeps
 # the arrays and copies devices to and from them.
 import base64
+import contextlib
 import inspect
 import json
 import os
@@ -16,6 +17,88 @@ import numpy as np
 
 class HostError(Exception):
     """A problem already worded for the user (file:line: what)."""
+
+
+class Interrupted(Exception):
+    """Raised in a control() that ran on when its server was asked to stop it."""
+
+
+interrupted_because = ""
+
+
+class ProcessCallRefused(Exception):
+    """A controller called what would end or split the process running the world."""
+
+
+class _ToStderr:
+    """A controller's standard output. VES's own (--json, a server's answers)
+    is not the script's to write: print() goes to standard error, and a
+    closed one (a server's) swallows it instead of failing the frame."""
+
+    def write(self, text):
+        err = sys.__stderr__
+        try:
+            if err is not None:
+                err.write(text)
+        except (OSError, ValueError):
+            pass
+        return len(text)
+
+    def flush(self):
+        try:
+            if sys.__stderr__ is not None:
+                sys.__stderr__.flush()
+        except (OSError, ValueError):
+            pass
+
+    def isatty(self):
+        return False
+
+
+_TO_STDERR = _ToStderr()
+_inside = 0  # controller calls under way (with the guards below in force)
+
+
+def _guarded(name, original):
+    def refuse(*args, **kwargs):
+        if _inside:
+            raise ProcessCallRefused(f"{name}() would end or split the process that runs the world; a controller may not call it")
+        return original(*args, **kwargs)
+    refuse.__name__ = getattr(original, "__name__", name)
+    return refuse
+
+
+def _install_guards():
+    import posix
+    import signal
+    for module, prefix in ((os, "os"), (posix, "posix")):
+        for name in ("_exit", "abort", "fork", "forkpty", "kill", "killpg", "execv", "execve", "register_at_fork"):
+            original = getattr(module, name, None)
+            if original is not None and not getattr(original, "_ves_guarded", False):
+                g = _guarded(f"{prefix}.{name}", original)
+                g._ves_guarded = True
+                setattr(module, name, g)
+    for name in ("raise_signal", "pthread_kill", "alarm", "setitimer"):
+        original = getattr(signal, name, None)
+        if original is not None and not getattr(original, "_ves_guarded", False):
+            g = _guarded(f"signal.{name}", original)
+            g._ves_guarded = True
+            setattr(signal, name, g)
+
+
+_install_guards()
+
+
+def call(fn, *args):
+    """fn(*args) as a controller's call: its print() on standard error, and
+    the process's end and forks refused."""
+    global _inside
+    _inside += 1
+    try:
+        with contextlib.redirect_stdout(_TO_STDERR):
+            return fn(*args)
+    finally:
+        _inside -= 1
 
 
 def _where(path, line):
@@ -32,6 +115,8 @@ def describe(exc, path, trace=None):
         if tb.tb_frame.f_code.co_filename == path:
             line = tb.tb_lineno
         tb = tb.tb_next
+    if isinstance(exc, Interrupted):
+        return f"{_where(path, line)}: interrupted: the call ran on when {interrupted_because or 'it was stopped'}"
     message = exc.msg if isinstance(exc, SyntaxError) else str(exc)
     text = " ".join(str(message).split()) or "(no message)"
     if isinstance(exc, HostError):
@@ -39,17 +124,19 @@ def describe(exc, path, trace=None):
     return f"{_where(path, line)}: {type(exc).__name__}: {text}"
 
 
-def load(path, class_name):
-    """The script's class named class_name (or its only class)."""
-    with open(path, "rb") as f:
-        source = f.read()
+def load(path, source, class_name, execute):
+    """The script's class named class_name (or its only class); None when the
+    script is only to be compiled (ves validate runs nothing)."""
+    code = compile(source, path, "exec")
+    if not execute:
+        return None
     folder = os.path.dirname(os.path.abspath(path))
     if folder not in sys.path:
         sys.path.insert(0, folder)  # so a script can import its neighbours
     name = "ves_controller_" + os.path.splitext(os.path.basename(path))[0]
     module = types.ModuleType(name)
     module.__file__ = path
-    exec(compile(source, path, "exec"), module.__dict__)
+    call(exec, code, module.__dict__)
     classes = {k: v for k, v in vars(module).items() if inspect.isclass(v) and v.__module__ == name}
     if not class_name:
         if len(classes) != 1:
@@ -142,6 +229,8 @@ def written(actuators, label, field, single, expected, where):
     holder = actuators.get(label)
     value = holder if single else getattr(holder, field, None)
     name = f"actuators['{label}']" + ("" if single else f".{field}")
+    if np.iscomplexobj(value):
+        raise HostError(f"{where}: {name} holds complex numbers; write real ones")
     try:
         a = np.asarray(value, dtype=np.float64)
     except (TypeError, ValueError):
@@ -149,6 +238,28 @@ def written(actuators, label, field, single, expected, where):
     if a.shape != expected:
         raise HostError(f"{where}: {name} has shape {a.shape}; expected {expected} (write into it: [:] = ...)")
     return np.ascontiguousarray(a)
+
+
+def measured(values, names, size, where):
+    """measure()'s dict as one float64 array of `size` values a declared metric."""
+    if not isinstance(values, dict):
+        raise HostError(f"{where}: measure() returned {type(values).__name__}; return a dict of name: {size} numbers (one an agent)")
+    out = []
+    for name in names:
+        if name not in values:
+            raise HostError(f"{where}: measure() gave no '{name}' (declared in metrics)")
+        value = values[name]
+        text = f"measure()['{name}']"
+        if isinstance(value, (str, bytes)) or np.iscomplexobj(value):
+            raise HostError(f"{where}: {text} is {type(value).__name__}; give {size} real numbers, one an agent")
+        try:
+            a = np.asarray(value, dtype=np.float64)
+        except (TypeError, ValueError):
+            raise HostError(f"{where}: {text} is {type(value).__name__}, not numbers")
+        if a.shape != (size,):
+            raise HostError(f"{where}: {text} has shape {a.shape}; expected ({size},), one value an agent")
+        out.append(np.ascontiguousarray(a))
+    return out
 
 
 def encode(saved):

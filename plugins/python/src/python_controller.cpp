@@ -6,6 +6,7 @@
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
+#include <atomic>
 #include <cmath>
 #include <filesystem>
 #include <memory>
@@ -26,6 +27,7 @@ namespace {
 // Everything that is a Python object (taken and let go with the GIL held).
 struct Live {
   py::module_ host;
+  py::object call;  // host.call: a controller's call, its print() on stderr
   py::object instance, control, measure, save, load;
   py::object group;  // what __init__ was given (its rng is checkpointed)
   GroupArrays arrays;
@@ -70,17 +72,18 @@ class PythonController final : public plugin::GroupController {
   }
 
   void bind(plugin::GroupContext& ctx) override {
-    std::filesystem::path file(script_);
-    if (file.is_relative() && !ctx.directory.empty()) file = ctx.directory / file;
-    path_ = file.lexically_normal().string();
-    if (!std::filesystem::is_regular_file(file))
-      throw std::runtime_error("script '" + script_ + "' not found (looked for " + std::filesystem::absolute(file).lexically_normal().string() + ")");
+    // The framework decides whether this run may read the script, and run it.
+    plugin::ScriptPolicy::Script script = ctx.scripts->read(script_, ctx.directory, ".py");
+    path_ = script.path.string();
     ensureInterpreter();
     py::gil_scoped_acquire gil;
     auto live = std::make_unique<Live>();
     live->host = host();
+    live->call = live->host.attr("call");
     pythonCall(path_, {}, [&] {
-      py::tuple loaded = live->host.attr("load")(path_, className_);
+      py::object got = live->host.attr("load")(path_, py::bytes(script.source), className_, ctx.scripts->executes());
+      if (got.is_none()) return;  // compiled, not run (ves validate)
+      py::tuple loaded = got;
       py::object cls = loaded[0];
       className_ = loaded[1].cast<std::string>();
       modeNames_ = loaded[2].cast<std::vector<std::string>>();
@@ -94,15 +97,18 @@ class PythonController final : public plugin::GroupController {
       const std::uint64_t seed = ctx.seeds.stream("python." + ctx.group).next();
       live->group = live->host.attr("make_group")(ctx.group, ctx.agents.size(), params, seed, ctx.timestep, indices,
                                                   live->arrays.sensorInfo, live->arrays.actuatorInfo);
-      live->modes = py::array_t<std::int64_t>(static_cast<py::ssize_t>(ctx.agents.size()));
+      live->modes = ownedArray<std::int64_t>({static_cast<py::ssize_t>(ctx.agents.size())});
       std::fill(live->modes.mutable_data(), live->modes.mutable_data() + ctx.agents.size(), 0);
-      live->instance = live->host.attr("make_instance")(cls, live->group);
+      live->instance = live->call(live->host.attr("make_instance"), cls, live->group);
       live->control = live->instance.attr("control");
       for (const char* name : {"measure", "save", "load"})
         if (py::hasattr(live->instance, name)) (name[0] == 'm' ? live->measure : name[0] == 's' ? live->save : live->load) = live->instance.attr(name);
       live->measured.resize(metrics_.size());
     });
+    if (!ctx.scripts->executes()) return;
     controlLine_ = pythonCall(path_, {}, [&] { return live->host.attr("_line_of")(live->control).cast<int>(); });
+    if (live->measure)
+      measureLine_ = pythonCall(path_, {}, [&] { return live->host.attr("_line_of")(live->measure).cast<int>(); });
     live_ = std::move(live);
   }
 
@@ -112,7 +118,11 @@ class PythonController final : public plugin::GroupController {
     for (FieldArray& f : l.arrays.fields)
       if (f.spec.access == plugin::DeviceField::Access::read) f.gather();
     frame_ = ctx.frame;
-    pythonCall(path_, ctx.frame, [&] { l.control(ctx.frame, l.arrays.sensors, l.arrays.actuators, l.modes); });
+    {
+      // While control() runs another thread may interrupt it (interrupt()).
+      Running running(*this);
+      pythonCall(path_, ctx.frame, [&] { l.call(l.control, ctx.frame, l.arrays.sensors, l.arrays.actuators, l.modes); });
+    }
     const std::string where = path_ + ":" + std::to_string(controlLine_);
     const std::string when = " (frame " + std::to_string(ctx.frame) + ")";
     // The arrays are VES's buffers: one resized in place (ndarray.resize)
@@ -145,6 +155,17 @@ class PythonController final : public plugin::GroupController {
     applyModes(ctx);
   }
 
+  // An exception raised in the thread running control(): Python checks for
+  // one between bytecodes, so an endless loop in the script ends with it.
+  void interrupt(const std::string& why) override {
+    if (!running_.load()) return;
+    py::gil_scoped_acquire gil;  // the looping thread lets go of it every few ms
+    if (!running_.load()) return;
+    py::module_ h = live_->host;
+    h.attr("interrupted_because") = why;
+    PyThreadState_SetAsyncExc(runningThread_, h.attr("Interrupted").ptr());
+  }
+
   std::vector<plugin::MetricSpec> metrics() const override { return metrics_; }
   // measure() is called once a frame, when the first value is asked for;
   // the values are copied out, so the other agents' are read without the GIL.
@@ -152,12 +173,17 @@ class PythonController final : public plugin::GroupController {
     Live& l = *live_;
     if (l.measuredFrame != frame_) {
       py::gil_scoped_acquire gil;
-      py::dict values = pythonCall(path_, frame_, [&] { return py::dict(l.measure()); });
+      // Every declared measure, one real number an agent: anything else is
+      // refused in one line, never read as NaN or cut short.
+      const std::string where = path_ + ":" + std::to_string(measureLine_);
+      py::list names;
+      for (const plugin::MetricSpec& m : metrics_) names.append(m.name);
+      py::list values = pythonCall(path_, frame_, [&] {
+        return py::list(l.host.attr("measured")(l.call(l.measure), names, live_->modes.size(), where));
+      });
       for (std::size_t m = 0; m < metrics_.size(); ++m) {
-        l.measured[m].clear();
-        if (!values.contains(metrics_[m].name)) continue;
-        auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(values[py::str(metrics_[m].name)]);
-        if (a) l.measured[m].assign(a.data(), a.data() + a.size());
+        auto a = values[m].cast<py::array_t<double>>();
+        l.measured[m].assign(a.data(), a.data() + a.size());
       }
       l.measuredFrame = frame_;
     }
@@ -173,7 +199,7 @@ class PythonController final : public plugin::GroupController {
     py::gil_scoped_acquire gil;
     Live& l = *live_;
     pythonCall(path_, {}, [&] {
-      for (const auto& [k, v] : l.host.attr("encode")(l.save()).cast<std::vector<std::pair<std::string, std::string>>>())
+      for (const auto& [k, v] : l.host.attr("encode")(l.call(l.save)).cast<std::vector<std::pair<std::string, std::string>>>())
         s.put("saved." + k, v);
       s.put("rng", l.host.attr("rng_state")(l.group.attr("rng")).cast<std::string>());
     });
@@ -189,7 +215,7 @@ class PythonController final : public plugin::GroupController {
     for (const auto& [k, v] : s.entries())
       if (k.rfind("saved.", 0) == 0) saved.emplace_back(k.substr(6), v);
     pythonCall(path_, {}, [&] {
-      l.load(l.host.attr("decode")(saved));
+      l.call(l.load, l.host.attr("decode")(saved));
       l.host.attr("set_rng_state")(l.group.attr("rng"), s.text("rng"));
     });
     for (FieldArray& f : l.arrays.fields)
@@ -218,10 +244,26 @@ class PythonController final : public plugin::GroupController {
     }
   }
 
+  // Marks control() running, with the GIL held, on this thread; after it no
+  // interruption is left pending for a later call.
+  struct Running {
+    explicit Running(PythonController& c) : c(c) {
+      c.runningThread_ = PyThread_get_thread_ident();
+      c.running_ = true;
+    }
+    ~Running() {
+      c.running_ = false;
+      PyThreadState_SetAsyncExc(c.runningThread_, nullptr);
+    }
+    PythonController& c;
+  };
+  std::atomic<bool> running_{false};
+  unsigned long runningThread_ = 0;
+
   std::string script_, className_;
   std::vector<std::pair<std::string, std::string>> params_;
   std::string path_;
-  int controlLine_ = 0;
+  int controlLine_ = 0, measureLine_ = 0;
   std::vector<std::string> modeNames_;
   std::vector<plugin::MetricSpec> metrics_;
   std::uint64_t frame_ = 0;
@@ -233,7 +275,7 @@ class PythonController final : public plugin::GroupController {
 VES_PLUGIN(controller, PythonController, "python",
            "A Python class decides for its whole group once a frame on NumPy arrays of the sensors' readings and the "
            "actuators' commands (share/doc/python-controllers.md).",
-           ves::param::text("script", "", "the Python file, relative to the scenario's folder"),
+           ves::param::script("script", "the Python file, relative to the scenario's folder (a program: servers run it only from their --scripts folders)"),
            ves::param::text("class", "", "the class in it that controls the group (empty: its only class)"),
            ves::param::others("handed to the class as group.params (text)"))
 

@@ -13,6 +13,7 @@ enum class ErrorCode : int {
   unavailable = 4,  // a server this one needs is not answering
   internal = 5,
   leaving = 6,      // a unit that is leaving (time limit, SIGTERM): run it elsewhere; not the run's fault
+  timedOut = 7,     // a run that passed its sweep's run-timeout: failed, not tried again
 };
 
 }  // namespace ves::corba

@@ -21,6 +21,7 @@
 #include "ves/plugin/agent.h"
 #include "ves/plugin/metric.h"
 #include "ves/plugin/plugin.h"
+#include "ves/plugin/script_policy.h"
 
 namespace ves::plugin {
 
@@ -34,6 +35,10 @@ struct GroupContext {
   // By position: 1 for an agent failed or paused this frame (its commands
   // are dropped after control()); empty when the scenario has no faults.
   std::span<const std::uint8_t> down;
+  // The only way to a script a parameter names (param::script): it says
+  // whether this run may read it, and whether it may run it (ves validate
+  // only compiles). Valid at bind.
+  ScriptPolicy* scripts = nullptr;
 };
 
 class GroupController : public Plugin {
@@ -48,6 +53,11 @@ class GroupController : public Plugin {
   // Why this controller cannot be checkpointed now ("" when it can); asked
   // only when savesState() is false.
   virtual std::string checkpointProblem() const { return ""; }
+  // From another thread, while control() may be running: a server was asked
+  // to pause, reset, load or stop and the frame has not ended for a while.
+  // A controller whose call can run on (a script's endless loop) makes it
+  // fail soon; the frame then fails as for any error. Nothing by default.
+  virtual void interrupt(const std::string& why) { (void)why; }
 };
 
 }  // namespace ves::plugin

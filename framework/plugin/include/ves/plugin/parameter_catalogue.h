@@ -3,6 +3,7 @@
 // parameter of every plugin the scenario names (at its --set path, with its
 // current value and limits) and the few run and agent settings researchers
 // vary. The web view builds its form from it; `ves ctl parameters` prints it.
+// A code parameter (param::script) is never in it: no client chooses a script.
 #include <vector>
 
 #include "ves/open/element.h"

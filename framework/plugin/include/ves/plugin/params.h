@@ -30,6 +30,9 @@ struct ParamSpec {
   std::string doc;
   std::optional<double> min, max;
   std::vector<std::string> choices;  // for text parameters, when closed
+  // A program file to run (param::script): only the scenario's file names
+  // one; a client's set(), the web form and sweep axes never may.
+  bool code = false;
 };
 
 class Params {
@@ -73,4 +76,7 @@ plugin::ParamSpec text(std::string name, std::string def, std::string doc, std::
 // (Params::others()): for a plugin whose parameters are its user's (a
 // script's class). A plugin with it checks those values itself.
 plugin::ParamSpec others(std::string doc);
+// A file of code the plugin runs (a script), relative to the scenario's
+// folder: read through GroupContext::scripts, never settable by a client.
+plugin::ParamSpec script(std::string name, std::string doc);
 }  // namespace ves::param

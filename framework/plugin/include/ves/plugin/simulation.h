@@ -15,6 +15,7 @@
 #include "ves/plugin/agent.h"
 #include "ves/plugin/group_controller.h"
 #include "ves/plugin/registry.h"
+#include "ves/plugin/script_policy.h"
 #include "ves/plugin/world_plugin.h"
 
 namespace ves::plugin {
@@ -23,12 +24,17 @@ class FaultSchedule;
 
 class Simulation {
  public:
-  Simulation(const open::Scenario& scenario, const Registry& registry);  // throws open::DocumentError
+  // scripts: which program files the scenario may run (script_policy.h);
+  // the user's own runs pass anywhere(), servers their folders.
+  Simulation(const open::Scenario& scenario, const Registry& registry, ScriptPolicy scripts = ScriptPolicy::anywhere());  // throws open::DocumentError
   ~Simulation();
   Simulation(const Simulation&) = delete;
   Simulation& operator=(const Simulation&) = delete;
 
   void step();
+  // From another thread while step() runs: asks every group controller to
+  // end a call that runs on (GroupController::interrupt); the frame fails.
+  void interrupt(const std::string& why);
   std::uint64_t frame() const { return world_->frame(); }
   bool completed() const { return worldPlugin_->completed(); }
   // Why the run can no longer complete (every agent failed, the world says
@@ -42,6 +48,8 @@ class Simulation {
   WorldPlugin& worldPlugin() { return *worldPlugin_; }
   const WorldPlugin& worldPlugin() const { return *worldPlugin_; }
   const open::Scenario& scenario() const { return scenario_; }
+  // The scripts this run read, for its checkpoints.
+  const std::vector<ScriptUse>& scriptsUsed() const { return scripts_.used(); }
 
   open::State state(bool running = false) const;
   int threads() const;  // threads the sense and control phases run on
@@ -58,6 +66,7 @@ class Simulation {
 
  private:
   open::Scenario scenario_;
+  ScriptPolicy scripts_;
   std::unique_ptr<WorldPlugin> worldPlugin_;
   std::unique_ptr<core::World> world_;
   std::vector<Agent> agents_;

@@ -1,0 +1,20 @@
+# Calls what would end or split the process (group.params["call"] says what).
+import os
+import signal
+
+
+class Process:
+    def __init__(self, group):
+        self.call = group.params.get("call", "exit")
+
+    def control(self, frame, sensors, actuators, modes):
+        if frame < 3:
+            return
+        if self.call == "exit":
+            os._exit(0)
+        elif self.call == "fork":
+            os.fork()
+        elif self.call == "kill":
+            os.kill(os.getpid(), signal.SIGKILL)
+        elif self.call == "alarm":
+            signal.alarm(1)
