@@ -68,7 +68,6 @@ class ConductorServant final : public POA_ves::Conductor {
     scenario_ = xml;
     source_ = source;
     sets_.clear();
-    reloaded_ = false;
   }
   void start() override {
     cache_.setRunning(true);  // first, so no answer from here on is kept
@@ -220,25 +219,16 @@ class ConductorServant final : public POA_ves::Conductor {
   // A restarted explorer knows nothing: give it the scenario, the changes made
   // since, and our relay before anything else.
   void catchUp(::ves::Explorer_ptr e) {
-    std::string scenario, source, why;
+    std::string scenario, source;
     std::vector<std::pair<std::string, std::string>> sets;
     double rate = 0;
     {
       std::lock_guard<std::mutex> l(m_);
       if (!stale_) return;
-      // A world that ended the explorer again once it was given back would
-      // end it for ever: the explorer comes back without it.
-      if (lost_ && reloaded_ && !scenario_.empty()) {
-        why = "the loaded world ended the explorer twice; it was not loaded again (load a scenario to go on)";
-        scenario_.clear();
-        source_.clear();
-        sets_.clear();
-      }
       scenario = scenario_;
       source = source_;
       sets = sets_;
       rate = rate_;
-      if (lost_ && !scenario.empty()) reloaded_ = true;
     }
     Changing c(cache_);  // a restarted explorer is back at frame 0
     e->subscribe(relayRef_);
@@ -252,11 +242,7 @@ class ConductorServant final : public POA_ves::Conductor {
       wasLost = std::exchange(lost_, false);
     }
     // Clients learn that the world is a new one, back at frame 0.
-    if (wasLost) {
-      std::vector<std::pair<std::string, std::string>> said{{"scenario-reloaded", scenario.empty() ? "false" : "true"}};
-      if (!why.empty()) said.emplace_back("reason", why);
-      clients_.publish(open::eventXml("explorer-restarted", 0, said));
-    }
+    if (wasLost) clients_.publish(open::eventXml("explorer-restarted", 0, {{"scenario-reloaded", scenario.empty() ? "false" : "true"}}));
   }
 
   // Retries after a broken connection: a restarted explorer is then reached
@@ -306,7 +292,6 @@ class ConductorServant final : public POA_ves::Conductor {
   bool stale_ = true;  // the explorer has not heard from us yet
   bool lost_ = false;  // ... because the one we knew went away
   std::string scenario_, source_;
-  bool reloaded_ = false;  // the world was given back to a restarted explorer once
   std::vector<std::pair<std::string, std::string>> sets_;
   double rate_ = 0;
   // Last: its thread calls back into the members above, so it is made after

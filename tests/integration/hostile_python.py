@@ -233,6 +233,23 @@ for attr, old in (('energy-per-item="4000000000000000000"', 'energy-per-item="10
     r = run(a.ves, "run", path, "--frames-max", "5")
     checks.check(r.returncode == 2 and one_line(r) and name in r.stderr, f"{attr}: refused: {r.stderr.strip()}")
 
+path = os.path.join(tmp, "rab-huge.xml")
+with open(path, "w") as f:
+    f.write(fx.replace('    <place region=', '    <sensor label="rab" plugin="range-and-bearing" max-packets="4096" message-size="1024"/>\n    <place region=', 1))
+r = run(a.ves, "run", path, "--frames-max", "5")
+checks.check(r.returncode == 2 and one_line(r) and "max-packets x message-size" in r.stderr, f"a 33 MB-a-robot message array: refused: {r.stderr.strip()}")
+lights = "".join(f'  <light x="-2" y="{(i % 300) / 100 - 1.5}" z="1" intensity="3" colour="yellow"/>\n' for i in range(1001))
+path = os.path.join(tmp, "lights.xml")
+with open(path, "w") as f:
+    f.write(fx.replace("  <agents ", lights + "  <agents ", 1))
+r = run(a.ves, "run", path, "--frames-max", "5")
+checks.check(r.returncode == 2 and one_line(r) and "at most 1000 lights" in r.stderr, f"1,001 lights: refused: {r.stderr.strip()}")
+path = os.path.join(tmp, "items.xml")
+with open(path, "w") as f:
+    f.write(fx.replace('items="15"', 'items="1000000"'))
+r = run(a.ves, "run", path, "--frames-max", "5")
+checks.check(r.returncode == 2 and one_line(r) and "items" in r.stderr, f"a million food items: refused: {r.stderr.strip()}")
+
 # Outputs: a user's CSV is not VES's series; two outputs never share a path.
 users = os.path.join(tmp, "users.csv")
 with open(users, "w") as f:

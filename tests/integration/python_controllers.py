@@ -168,10 +168,10 @@ cases = [
                                    "        modes[:] = 2\n"), "C", 1, ["mode.py:3:", "modes[0] is 2"]),
     ("resized", script("resize.py", "class C:\n    def control(self, frame, sensors, actuators, modes):\n"
                                     "        actuators['wheels'].resize((5, 2), refcheck=False)\n"), "C", 1,
-     ["resize.py:2:", "was resized", "frame 1"]),
+     ["resize.py:3:", "cannot resize this array", "frame 1"]),
     ("modes resized", script("resizemodes.py", "class C:\n    def control(self, frame, sensors, actuators, modes):\n"
                                                "        modes.resize((3,), refcheck=False)\n"), "C", 1,
-     ["resizemodes.py:2:", "modes was resized"]),
+     ["resizemodes.py:3:", "cannot resize this array"]),
     ("sensors written", script("readonly.py", "class C:\n    def control(self, frame, sensors, actuators, modes):\n"
                                               "        sensors['proximity'][0, 0] = 1\n"), "C", 1,
      ["readonly.py:3:", "ValueError", "read-only"]),
@@ -224,7 +224,7 @@ env.pop("DISPLAY", None)
 base = free_port_base(3)
 env["VES_CONDUCTOR"] = f"corbaloc::127.0.0.1:{base}/Conductor"
 raising = scenario_with("raise.py", "C", "session-raise")
-proc, info = start_session(a.ves, raising, env, base)
+proc, info = start_session(a.ves, raising, env, base, extra=("--scripts", examples))
 pids = [int(info[k]) for k in ("conductor-pid", "explorer-pid", "engine-pid", "unit-pid")]
 ctl = lambda *argv: subprocess.run([a.ves, "ctl", *argv], capture_output=True, text=True, timeout=60, env=env)
 s = ctl("step", "10")

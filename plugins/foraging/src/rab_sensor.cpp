@@ -4,6 +4,8 @@
 // cm and bearing in the body frame, in robot order.
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
+#include <string>
 
 #include "site_of.h"
 #include "ves/foraging/devices.h"
@@ -19,7 +21,14 @@ class RangeAndBearingReceiver final : public ves::foraging::RangeAndBearingSenso
   explicit RangeAndBearingReceiver(const plugin::Params& p)
       : range_(p.real("range")), height_(p.real("height")), drop_(p.real("packet-drop")),
         size_(static_cast<std::size_t>(p.integer("message-size"))), rows_(static_cast<std::size_t>(p.integer("max-packets"))),
-        noise_(p.real("noise")), dropRng_(0) {}
+        noise_(p.real("noise")), dropRng_(0) {
+    // A group controller's arrays hold max-packets x message-size numbers a
+    // robot: 4096 x 1024 would be 33.5 MB a robot.
+    if (size_ * rows_ > kMostNumbers)
+      throw std::runtime_error("max-packets x message-size is " + std::to_string(size_ * rows_) + "; at most " +
+                               std::to_string(kMostNumbers) + " (a group controller's arrays hold that many numbers a robot)");
+  }
+  static constexpr std::size_t kMostNumbers = 16384;
   void bind(const plugin::BindContext& ctx) override {
     site_ = &siteOf(ctx);
     me_ = ctx.agent.index();
