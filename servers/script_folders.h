@@ -31,11 +31,10 @@ inline plugin::ScriptPolicy scriptPolicy(const std::vector<std::string>& named) 
   return plugin::ScriptPolicy::within(scriptFolders(named));
 }
 
-// The options that pass the same folders on to another server.
-inline std::vector<std::string> scriptsArgs(const std::vector<std::string>& named) {
-  std::vector<std::string> a;
-  for (const std::string& f : named) a.insert(a.end(), {"--scripts", std::filesystem::absolute(f).lexically_normal().string()});
-  return a;
+// A server's arguments with the options that pass the same folders on to it.
+inline std::vector<std::string> withScripts(std::vector<std::string> args, const std::vector<std::string>& named) {
+  for (const std::string& f : named) args.insert(args.end(), {"--scripts", std::filesystem::absolute(f).lexically_normal().string()});
+  return args;
 }
 
 }  // namespace ves::servers

@@ -24,8 +24,7 @@ struct UnitOptions {
     std::vector<std::string> a = {"--ce", engine, "--listen", listen};
     if (!name.empty()) a.insert(a.end(), {"--name", name});
     if (timeLimitSeconds > 0) a.insert(a.end(), {"--time-limit", std::to_string(timeLimitSeconds)});
-    for (const std::string& s : scriptsArgs(scripts)) a.push_back(s);
-    return a;
+    return withScripts(std::move(a), scripts);
   }
 };
 

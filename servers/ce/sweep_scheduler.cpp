@@ -265,15 +265,8 @@ void SweepScheduler::failNow(Task task, const std::string& failure) {
 }
 
 void SweepScheduler::retryOrFail(Task task, const std::string& failure) {
+  if (task.attempts + 1 >= kMaxAttempts) return failNow(task, failure);
   ++task.attempts;
-  if (task.attempts >= kMaxAttempts) {
-    results::RunRecord rec;
-    rec.run = &task.sweep->runs[task.run];
-    rec.failure = failure;
-    rec.attempts = task.attempts;
-    finish(task, std::move(rec));
-    return;
-  }
   std::lock_guard<std::mutex> l(m_);
   --task.sweep->running;
   ++task.sweep->retried;

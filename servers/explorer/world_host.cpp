@@ -264,8 +264,7 @@ void WorldHost::set(const std::string& path, const std::string& value) {
     open::Element tree = tree_;
     open::applyAssignment(reader_, tree, path + "=" + value);
     // A script is a program: only the scenario's file names one.
-    if (plugin::codeParameterValues(open::Scenario::fromElement(tree), registry_) !=
-        plugin::codeParameterValues(open::Scenario::fromElement(tree_), registry_))
+    if (plugin::codeParameterValues(open::Scenario::fromElement(tree), registry_) != plugin::codeParameterValues(sim_->scenario(), registry_))
       throw std::invalid_argument(path + " names a script to run; a client may not set it (the scenario's file does)");
     build(tree, {}, std::optional<Restored>(restored_));  // checks plugins and parameters; on failure the old world stays
   }, true);
@@ -298,7 +297,7 @@ void WorldHost::restore(const std::string& xml) {
     // scenario's were, and only inside this server's folders.
     plugin::checkCheckpoint(doc);
     tree = plugin::checkpointScenario(doc);
-    restored.directory = plugin::checkpointDirectory(doc, open::Scenario::fromElement(tree).directory);
+    restored.directory = plugin::checkpointDirectory(doc, {});
     restored.scripts.only(plugin::checkpointScripts(doc));
   } catch (const std::runtime_error& e) {
     throw std::invalid_argument(e.what());

@@ -28,9 +28,6 @@ inline open::OwnFileTest ownTrace() {
   };
 }
 
-// A series' header is "frame" and each measure's name: the run that writes
-// one knows it exactly (run_command.cpp), so only that header is its own.
-
 inline open::OwnFileTest ownPng() {
   // The text chunk encodePng puts right after IHDR.
   return open::startsWithin(std::string("tEXt") + render::kPngSoftwareKey + '\0' + render::kPngSoftwareValue, 64);

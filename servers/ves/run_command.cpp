@@ -181,6 +181,9 @@ int run(CliContext& ctx, const RunArgs& a) {
   if (a.threads) sets.push_back("run.threads=" + std::to_string(*a.threads));
   if (a.scenario.empty() && a.restore.empty())
     throw open::DocumentError("ves run", "give a scenario document, or --restore CHECKPOINT to continue a saved run");
+  refuseSharedOutputs({{"--placements", a.placements}, {"--trace", a.trace}, {"--series", a.series}, {"--snapshot", a.snapshot},
+                       {"--record", a.record}, {"--frames", a.framesDir}, {"--checkpoint", a.checkpointDir}, {"--restore", a.restore},
+                       {"scenario", a.scenario}});
   // A checkpoint to start from: schema-checked, of this VES, of this very scenario.
   std::optional<open::Element> restoreFrom;
   if (!a.restore.empty()) {
@@ -234,14 +237,11 @@ int run(CliContext& ctx, const RunArgs& a) {
     throw open::DocumentError("--camera " + a.camera.value_or("(the scenario's)"), "there are only " + std::to_string(sim.agents().size()) + " agents");
 
   // Every output is checked before the run, so a mistake costs no simulation.
-  refuseSharedOutputs({{"--placements", a.placements}, {"--trace", a.trace}, {"--series", a.series}, {"--snapshot", a.snapshot},
-                       {"--record", a.record}, {"--frames", a.framesDir}, {"--checkpoint", a.checkpointDir}, {"--restore", a.restore},
-                       {"scenario", a.scenario}});
   const open::OutputRules rules{a.overwrite, false};
   // A series VES wrote has exactly the header this run writes.
-  const std::vector<plugin::MetricSpec> seriesSpecs = a.series.empty() ? std::vector<plugin::MetricSpec>{} : plugin::metricSpecs(sim);
   std::string seriesHeader = "frame";
-  for (const plugin::MetricSpec& m : seriesSpecs) seriesHeader += "," + m.name;
+  if (!a.series.empty())
+    for (const plugin::MetricSpec& m : plugin::metricSpecs(sim)) seriesHeader += "," + m.name;
   std::optional<open::OutputStream> placements, trace, series;
   std::optional<open::OutputTarget> snapshot, record;
   if (!a.placements.empty()) placements.emplace("--placements", a.placements, open::firstLineIs(kPlacementsHeader), rules);
@@ -295,7 +295,6 @@ int run(CliContext& ctx, const RunArgs& a) {
   if (series) {
     // Every measure's run value a frame, as ARGoS's loop functions write
     // their figures (an agent measure: its run value, combined over agents).
-    const std::vector<plugin::MetricSpec>& specs = seriesSpecs;
     series->stream() << seriesHeader << '\n' << std::setprecision(12);
     auto before = opt.afterFrame;
     opt.afterFrame = [&series, before, every = a.seriesEvery](const plugin::Simulation& s) {

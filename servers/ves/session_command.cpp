@@ -33,11 +33,11 @@ std::string exitText(int status) {
   return "exit " + std::to_string(WEXITSTATUS(status));
 }
 
-// A dead explorer is always restarted (one client's world never ends the
-// session; the conductor brings it back without a world that ended it
-// twice), but one that dies again and again waits longer each time, up to
-// half a minute, so a world that crashes it at once cannot spin the machine.
-class ExplorerRestarts {
+// How often a server ended lately: one that ends again and again waits
+// longer each time before it is restarted, up to half a minute, so a world
+// that crashes the explorer at once cannot spin the machine (one client's
+// world never ends the session).
+class Restarts {
  public:
   static constexpr int kFreePerMinute = 5;
   std::chrono::seconds delay(std::chrono::steady_clock::time_point now) {
@@ -51,6 +51,69 @@ class ExplorerRestarts {
  private:
   std::deque<std::chrono::steady_clock::time_point> times_;
 };
+
+// A server the session starts again when it ends (the explorer, the unit).
+struct Restartable {
+  Restartable(std::string name, std::string program) : name(std::move(name)), program(std::move(program)) {}
+  std::string name, program;
+  std::vector<std::string> args;
+  Child child;
+  Restarts restarts;
+  void start() { child = spawn(program, args, 20000); }
+  bool ended(int& status) {
+    if (child.pid <= 0 || waitpid(child.pid, &status, WNOHANG) != child.pid) return false;
+    child.pid = -1;
+    return true;
+  }
+  // Again, after its delay; false when a stop came while waiting. Throws
+  // what spawn throws.
+  bool restart() {
+    if (const std::chrono::seconds wait = restarts.delay(std::chrono::steady_clock::now()); wait.count() > 0) {
+      sigset_t stops;
+      sigemptyset(&stops);
+      sigaddset(&stops, SIGINT);
+      sigaddset(&stops, SIGTERM);
+      const timespec t{static_cast<time_t>(wait.count()), 0};
+      if (sigtimedwait(&stops, nullptr, &t) > 0) return false;
+    }
+    start();
+    std::cout << name << "-restarted-pid " << child.pid << std::endl;
+    return true;
+  }
+};
+
+// Until a stop signal or the conductor's end: servers that end are started
+// again. Returns why the session ended by itself ("" for a stop).
+std::string supervise(const sigset_t& signals, Child& conductor, Child& engine, Restartable& explorer, Restartable& unit) {
+  int sig = 0;
+  while (sigwait(&signals, &sig) == 0) {
+    if (sig != SIGCHLD) return "";
+    int status = 0;
+    if (waitpid(conductor.pid, &status, WNOHANG) == conductor.pid) {
+      conductor.pid = -1;
+      return "";
+    }
+    if (engine.pid > 0 && waitpid(engine.pid, &status, WNOHANG) == engine.pid) engine.pid = -1;
+    // A unit that ended itself (a run it could not stop) is replaced while
+    // the engine is there to take it.
+    if (unit.ended(status) && engine.pid > 0) try {
+        if (!unit.restart()) return "";
+      } catch (const std::exception& e) {
+        std::cerr << "ves: session: a unit ended and another could not be started: " << e.what() << "\n";
+      }
+    if (explorer.ended(status)) {
+      // The world's server comes back on its port; the conductor gives it
+      // the scenario and the values set since, and tells its clients.
+      std::cerr << "ves: session: the explorer ended (" << exitText(status) << "); restarting it\n";
+      try {
+        if (!explorer.restart()) return "";
+      } catch (const std::exception& e) {
+        return std::string("the explorer died and could not be restarted: ") + e.what();
+      }
+    }
+  }
+  return "";
+}
 
 }  // namespace
 
@@ -79,7 +142,6 @@ void addSessionCommand(CLI::App& app, CliContext& ctx, int& result) {
       // or sweep naming another is refused.
       std::vector<std::string> folders = *scripts;
       folders.push_back(std::filesystem::absolute(*scenario).parent_path().lexically_normal().string());
-      const std::vector<std::string> scriptsArgs = servers::scriptsArgs(folders);
       // A bad scenario fails before anything starts: the schema, the plugins and
       // the world's rules, as ves run checks them (its scripts compiled, not run).
       plugin::Simulation check(open::loadScenario(ctx.reader(), *scenario, {}), ctx.registry(),
@@ -95,17 +157,17 @@ void addSessionCommand(CLI::App& app, CliContext& ctx, int& result) {
       sigaddset(&set, SIGCHLD);
       pthread_sigmask(SIG_BLOCK, &set, nullptr);
       const std::string bin = binDir();
-      Child explorer, conductor, engine, unit;
+      Child conductor, engine;
+      Restartable explorer("explorer", bin + "/ves-explorer"), unit("unit", bin + "/ves-unit");
       std::optional<NameServer> names;
       auto stopAll = [&] {
         stop(conductor);
-        stop(unit);
+        stop(unit.child);
         stop(engine);
-        stop(explorer);
+        stop(explorer.child);
         names.reset();
       };
       std::vector<std::string> registry;  // servers also register here, when asked
-      std::vector<std::string> explorerArgs, unitArgs;
       try {
         if (*namingStart) {
           if (naming->empty()) *naming = "corbaname::" + *listen + ":" + std::to_string(*base + 3);
@@ -116,17 +178,14 @@ void addSessionCommand(CLI::App& app, CliContext& ctx, int& result) {
           args.insert(args.end(), registry.begin(), registry.end());
           return args;
         };
-        auto withScripts = [&](std::vector<std::string> args) {
-          args.insert(args.end(), scriptsArgs.begin(), scriptsArgs.end());
-          return args;
-        };
-        explorerArgs = withScripts(with({"--port", std::to_string(*base + 1), "--listen", *listen}));
-        explorer = spawn(bin + "/ves-explorer", explorerArgs, 20000);
-        engine = spawn(bin + "/ves-ce", withScripts(with({"--port", std::to_string(*base + 2), "--listen", *listen, "--db", *db})), 20000);
-        unitArgs = withScripts({"--ce", engine.address, "--listen", *listen});
-        unit = spawn(bin + "/ves-unit", unitArgs, 20000);
+        explorer.args = servers::withScripts(with({"--port", std::to_string(*base + 1), "--listen", *listen}), folders);
+        explorer.start();
+        engine = spawn(bin + "/ves-ce", servers::withScripts(with({"--port", std::to_string(*base + 2), "--listen", *listen, "--db", *db}), folders),
+                       20000);
+        unit.args = servers::withScripts({"--ce", engine.address, "--listen", *listen}, folders);
+        unit.start();
         conductor = spawn(bin + "/ves-conductor", with({"--port", std::to_string(*base), "--listen", *listen, "--explorer",
-                                                        explorer.address, "--engine", engine.address}),
+                                                        explorer.child.address, "--engine", engine.address}),
                           20000);
         corba::Orb orb(corba::OrbOptions{});
         CORBA::Object_var obj = orb.resolve(conductor.address);
@@ -140,54 +199,10 @@ void addSessionCommand(CLI::App& app, CliContext& ctx, int& result) {
         throw;
       }
       if (names) std::cout << "naming " << *naming << "\nnaming-pid " << names->pid() << "\n";
-      std::cout << "conductor " << conductor.address << "\nexplorer " << explorer.address << "\nengine "
-                << engine.address << "\nconductor-pid " << conductor.pid << "\nexplorer-pid " << explorer.pid
-                << "\nengine-pid " << engine.pid << "\nunit-pid " << unit.pid << "\nsession ready" << std::endl;
-      int sig = 0;
-      std::string ended;  // why the session ended by itself
-      ExplorerRestarts restarts;
-      while (ended.empty() && sigwait(&set, &sig) == 0) {
-        if (sig != SIGCHLD) break;
-        // A server died: the session goes on (the conductor reports it), unless it was the conductor.
-        int status = 0;
-        if (waitpid(conductor.pid, &status, WNOHANG) == conductor.pid) {
-          conductor.pid = -1;
-          break;
-        }
-        if (engine.pid > 0 && waitpid(engine.pid, &status, WNOHANG) == engine.pid) engine.pid = -1;
-        if (unit.pid > 0 && waitpid(unit.pid, &status, WNOHANG) == unit.pid) {
-          // A unit that ended itself (a run it could not stop) is replaced
-          // while the engine is there to take it.
-          unit.pid = -1;
-          if (engine.pid > 0 && restarts.delay(std::chrono::steady_clock::now()).count() == 0) try {
-              unit = spawn(bin + "/ves-unit", unitArgs, 20000);
-              std::cout << "unit-restarted-pid " << unit.pid << std::endl;
-            } catch (const std::exception& e) {
-              std::cerr << "ves: session: a unit ended and another could not be started: " << e.what() << "\n";
-            }
-        }
-        if (explorer.pid > 0 && waitpid(explorer.pid, &status, WNOHANG) == explorer.pid) {
-          // The world's server comes back on its port; the conductor gives it
-          // the scenario and the values set since, and tells its clients.
-          explorer.pid = -1;
-          std::cerr << "ves: session: the explorer ended (" << exitText(status) << "); restarting it\n";
-          if (const std::chrono::seconds wait = restarts.delay(std::chrono::steady_clock::now()); wait.count() > 0) {
-            // Waiting, a stop still stops the session at once.
-            sigset_t stops;
-            sigemptyset(&stops);
-            sigaddset(&stops, SIGINT);
-            sigaddset(&stops, SIGTERM);
-            const timespec t{static_cast<time_t>(wait.count()), 0};
-            if (sigtimedwait(&stops, nullptr, &t) > 0) break;
-          }
-          try {
-            explorer = spawn(bin + "/ves-explorer", explorerArgs, 20000);
-            std::cout << "explorer-restarted-pid " << explorer.pid << std::endl;
-          } catch (const std::exception& e) {
-            ended = std::string("the explorer died and could not be restarted: ") + e.what();
-          }
-        }
-      }
+      std::cout << "conductor " << conductor.address << "\nexplorer " << explorer.child.address << "\nengine "
+                << engine.address << "\nconductor-pid " << conductor.pid << "\nexplorer-pid " << explorer.child.pid
+                << "\nengine-pid " << engine.pid << "\nunit-pid " << unit.child.pid << "\nsession ready" << std::endl;
+      const std::string ended = supervise(set, conductor, engine, explorer, unit);
       stopAll();
       if (!ended.empty()) {
         std::cerr << "ves: session ended: " << ended << "\n";

@@ -115,11 +115,7 @@ int sweep(CliContext& ctx, const SweepArgs& a) {
   std::vector<std::string> scriptFolders;
   for (const plugin::ScriptUse& u : plugin::checkSweep(spec, ctx.reader(), ctx.registry()))
     scriptFolders.push_back(std::filesystem::path(u.path).parent_path().string());
-  const std::vector<std::string> scriptsArgs = servers::scriptsArgs(scriptFolders);
-  auto withScripts = [&](std::vector<std::string> args) {
-    args.insert(args.end(), scriptsArgs.begin(), scriptsArgs.end());
-    return args;
-  };
+  auto withScripts = [&](std::vector<std::string> args) { return servers::withScripts(std::move(args), scriptFolders); };
   if (a.resume && a.ce.empty() && !std::filesystem::exists(db))
     throw open::DocumentError("--resume", "there is nothing to resume: " + db + " does not exist");
   // A database VES may not write (a missing folder, a foreign or damaged file,

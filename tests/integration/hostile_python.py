@@ -51,6 +51,11 @@ def ran(where, script="marker.py"):
     return os.path.exists(os.path.join(where, "RAN-" + script))
 
 
+def forget_run(where, script="marker.py"):
+    if ran(where, script):
+        os.remove(os.path.join(where, "RAN-" + script))
+
+
 def one_line(r):
     lines = r.stderr.strip().splitlines()
     return len(lines) == 1 and lines[0].startswith("ves: ")
@@ -69,10 +74,10 @@ checks.check(v.returncode == 2 and "broken.py:2" in v.stderr, f"ves validate: a 
 
 # A checkpoint edited to point at another folder: refused before its script runs.
 ok = scenario(outside, "own.xml", "marker.py", "Marker")
-os.remove(os.path.join(outside, "RAN-marker.py")) if ran(outside) else None
+forget_run(outside)
 ckdir = os.path.join(tmp, "ck")
 r = run(a.ves, "run", ok, "--frames-max", "20", "--checkpoint-every", "10", "--checkpoint", ckdir)
-os.remove(os.path.join(outside, "RAN-marker.py")) if ran(outside) else None
+forget_run(outside)
 cks = sorted(os.listdir(ckdir)) if os.path.isdir(ckdir) else []
 checks.check(r.returncode == 0 and cks, f"ves run on the user's own files writes checkpoints: {r.stderr.strip()[-200:]}")
 forged = os.path.join(tmp, "forged.xml")
@@ -85,7 +90,7 @@ if cks:
                  f"ves run --restore of a checkpoint pointed at another folder: refused, its script not run: {r.returncode} {r.stderr.strip()}")
     r = run(a.ves, "run", "--restore", os.path.join(ckdir, cks[-1]))
     checks.check(r.returncode == 0, f"ves run --restore of the intact checkpoint runs: {r.stderr.strip()[-200:]}")
-    os.remove(os.path.join(outside, "RAN-marker.py")) if ran(outside) else None
+    forget_run(outside)
 
 # A session: scripts only from its scenario's folder, --scripts and the examples.
 env = dict(os.environ)
@@ -137,7 +142,7 @@ checks.check(s.returncode == 0 and r.returncode != 0 and not ran(outside),
              f"ctl restore of a checkpoint pointed at another folder: refused: {s.stderr.strip()} {r.stderr.strip()}")
 with open(saved_file, "w") as f:
     f.write(saved)
-os.remove(os.path.join(allowed, "RAN-marker.py"))
+forget_run(allowed)
 r = ctl("restore", saved_file)
 checks.check(r.returncode == 0 and ran(allowed), f"ctl restore of the session's own checkpoint reads its script from the checkpoint's folder: {r.stderr.strip()}")
 r = ctl("load", scenario(extra_dir, "extra.xml", "marker.py", "Marker"))

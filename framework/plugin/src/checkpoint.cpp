@@ -192,23 +192,27 @@ std::filesystem::path checkpointDirectory(const open::Element& checkpoint, const
   return dir.empty() ? otherwise : std::filesystem::path(dir);
 }
 
-void checkCheckpoint(const open::Element& doc) {
-  checkpointScenario(doc);
+namespace {
+// The kernel's saved bytes, refused when missing or damaged.
+std::string kernelState(const open::Element& doc) {
   const open::Element* core = doc.child("core");
   if (!core) throw std::runtime_error("the checkpoint holds no kernel state");
-  if (std::to_string(core::hashString(unbase64(core->text))) != core->attributeOr("digest", ""))
+  std::string bytes = unbase64(core->text);
+  if (std::to_string(core::hashString(bytes)) != core->attributeOr("digest", ""))
     throw std::runtime_error("the kernel state is damaged (its digest does not match)");
+  return bytes;
+}
+}  // namespace
+
+void checkCheckpoint(const open::Element& doc) {
+  checkpointScenario(doc);
+  kernelState(doc);
 }
 
 void restoreCheckpoint(Simulation& sim, const open::Element& doc) {
   checkpointScenario(doc);
   if (std::string why = checkpointProblem(sim); !why.empty()) throw std::runtime_error(why);
-  const open::Element* core = doc.child("core");
-  if (!core) throw std::runtime_error("the checkpoint holds no kernel state");
-  const std::string bytes = unbase64(core->text);
-  if (std::to_string(core::hashString(bytes)) != core->attributeOr("digest", ""))
-    throw std::runtime_error("the kernel state is damaged (its digest does not match)");
-  sim.world().loadState(bytes);
+  sim.world().loadState(kernelState(doc));
   if (std::to_string(sim.frame()) != doc.attributeOr("frame", ""))
     throw std::runtime_error("the checkpoint's frame does not match its kernel state");
   if (sim.frame() > sim.scenario().run.framesMax)

@@ -35,9 +35,7 @@ ScriptPolicy& ScriptPolicy::only(std::vector<ScriptUse> uses) {
   return *this;
 }
 
-std::string ScriptPolicy::describe() const {
-  if (!folders_) return "anywhere";
-  if (folders_->empty()) return "no folder";
+std::string ScriptPolicy::folderList() const {
   std::string s;
   for (const fs::path& f : *folders_) s += (s.empty() ? "" : ", ") + f.string();
   return s;
@@ -74,7 +72,7 @@ ScriptPolicy::Script ScriptPolicy::read(const std::string& named, const fs::path
     for (const fs::path& f : *folders_) allowed = allowed || inside(real, f);
     if (!allowed)
       throw std::runtime_error("script '" + named + "' (" + real.string() + ") is not in a folder this server runs scripts from (" +
-                               describe() + "); start it with --scripts DIR to allow one");
+                               folderList() + "); start it with --scripts DIR to allow one");
   }
   if (real.extension() != ext)
     throw std::runtime_error("script '" + named + "' leads to " + real.string() + ", not a " + ext + " file");
@@ -82,20 +80,18 @@ ScriptPolicy::Script ScriptPolicy::read(const std::string& named, const fs::path
   if (const std::uintmax_t size = fs::file_size(real, ec); !ec && size > kLargestScript)
     throw std::runtime_error("script '" + named + "' is " + std::to_string(size) + " bytes; scripts may have at most " +
                              std::to_string(kLargestScript));
+  const ScriptUse* saved = nullptr;
   if (only_) {
-    bool listed = false;
-    for (const ScriptUse& u : *only_) listed = listed || u.path == real.string();
-    if (!listed) throw std::runtime_error("script '" + named + "' (" + real.string() + ") is not one the checkpoint was saved with");
+    for (const ScriptUse& u : *only_)
+      if (u.path == real.string()) saved = &u;
+    if (!saved) throw std::runtime_error("script '" + named + "' (" + real.string() + ") is not one the checkpoint was saved with");
   }
   std::ifstream in(real, std::ios::binary);
   std::ostringstream text;
   text << in.rdbuf();
   if (!in) throw std::runtime_error("script '" + named + "' could not be read");
   ScriptUse use{real.string(), std::to_string(core::hashString(text.str()))};
-  if (only_)
-    for (const ScriptUse& u : *only_)
-      if (u.path == use.path && u.digest != use.digest)
-        throw std::runtime_error("script " + use.path + " has changed since the checkpoint was saved");
+  if (saved && saved->digest != use.digest) throw std::runtime_error("script " + use.path + " has changed since the checkpoint was saved");
   bool seen = false;
   for (const ScriptUse& u : used_) seen = seen || u == use;
   if (!seen) used_.push_back(use);
@@ -119,26 +115,22 @@ std::vector<std::string> codeParameterValues(const open::Scenario& scenario, con
   addCode(out, "world", scenario.world, registry);
   for (std::size_t g = 0; g < scenario.groups.size(); ++g) {
     const open::AgentSettings& a = scenario.groups[g];
-    const std::string where = "agents " + std::to_string(g);
-    addCode(out, where + " controller", a.controller, registry);
-    if (a.avoidance) addCode(out, where + " avoidance", *a.avoidance, registry);
-    for (const open::PluginUse& s : a.sensors) addCode(out, where + " sensor " + s.label, s, registry);
-    for (const open::PluginUse& s : a.actuators) addCode(out, where + " actuator " + s.label, s, registry);
+    const std::string where = "agents " + std::to_string(g) + " ";
+    std::vector<const open::PluginUse*> uses{&a.controller};
+    if (a.avoidance) uses.push_back(&*a.avoidance);
+    for (const auto* list : {&a.sensors, &a.actuators})
+      for (const open::PluginUse& u : *list) uses.push_back(&u);
+    for (const open::PluginUse* u : uses) addCode(out, where + u->element + " " + u->label, *u, registry);
     // A <vary> may name another script for some agents.
-    for (const open::AgentVariation& v : a.variations) {
-      const open::PluginUse* target = v.element == "controller" ? &a.controller
-                                      : v.element == "avoidance" && a.avoidance ? &*a.avoidance
-                                                                                : nullptr;
-      for (const auto* list : {&a.sensors, &a.actuators})
-        for (const open::PluginUse& u : *list)
-          if (u.element == v.element && u.label == v.label) target = &u;
-      const PluginInfo* info = target ? registry.forElement(target->element, target->plugin) : nullptr;
-      if (!info) continue;
-      for (const ParamSpec& spec : info->params)
-        if (spec.code && spec.name == v.parameter)
-          out.push_back(where + " vary " + std::to_string(v.first) + "-" + std::to_string(v.last) + " " + v.element + " " + v.label + "." +
-                        v.parameter + ": " + v.value);
-    }
+    for (const open::AgentVariation& v : a.variations)
+      for (const open::PluginUse* u : uses) {
+        const PluginInfo* info = v.targets(*u) ? registry.forElement(u->element, u->plugin) : nullptr;
+        if (!info) continue;
+        for (const ParamSpec& spec : info->params)
+          if (spec.code && spec.name == v.parameter)
+            out.push_back(where + "vary " + std::to_string(v.first) + "-" + std::to_string(v.last) + " " + v.element + " " + v.label +
+                          "." + v.parameter + ": " + v.value);
+      }
   }
   return out;
 }

@@ -127,10 +127,6 @@ open::PluginUse varied(open::PluginUse use, const open::AgentVariation& v) {
 
 bool labelled(std::string_view element) { return element == "sensor" || element == "actuator"; }
 
-bool targets(const open::AgentVariation& v, const open::PluginUse& use) {
-  return v.element == use.element && (!labelled(v.element) || v.label == use.label);
-}
-
 template <class F>
 void bindAt(const open::PluginUse& use, F&& bind) {
   try {
@@ -192,9 +188,9 @@ void Simulation::planGroup(const open::AgentSettings& group, int first, const st
     if (v.last >= group.count)
       fail("agent " + std::to_string(v.last) + " does not exist (" + group.title() + " has " + std::to_string(group.count) +
            " agents, numbered from 0)");
-    bool found = targets(v, group.controller) || (group.avoidance && targets(v, *group.avoidance));
+    bool found = v.targets(group.controller) || (group.avoidance && v.targets(*group.avoidance));
     for (const auto* uses : {&devices.sensors, &devices.actuators})
-      for (const open::PluginUse* u : *uses) found = found || targets(v, *u);
+      for (const open::PluginUse* u : *uses) found = found || v.targets(*u);
     if (!found)
       fail(labelled(v.element) ? group.title() + " have no " + v.element + " labelled '" + v.label + "'" : group.title() + " have no <" + v.element + ">");
   }
@@ -216,7 +212,7 @@ void Simulation::planGroup(const open::AgentSettings& group, int first, const st
           open::PluginUse u = use;
           bool changed = false;
           for (std::size_t k : key)
-            if (targets(vars[k], use)) u = varied(std::move(u), vars[k]), changed = true;
+            if (vars[k].targets(use)) u = varied(std::move(u), vars[k]), changed = true;
           if (!changed) return use;
           variedUses_.push_back(std::move(u));
           return variedUses_.back();

@@ -71,19 +71,15 @@ def _guarded(name, original):
 def _install_guards():
     import posix
     import signal
-    for module, prefix in ((os, "os"), (posix, "posix")):
-        for name in ("_exit", "abort", "fork", "forkpty", "kill", "killpg", "execv", "execve", "register_at_fork"):
+    process = ("_exit", "abort", "fork", "forkpty", "kill", "killpg", "execv", "execve", "register_at_fork")
+    signals = ("raise_signal", "pthread_kill", "alarm", "setitimer")
+    for module, names in ((os, process), (posix, process), (signal, signals)):
+        for name in names:
             original = getattr(module, name, None)
             if original is not None and not getattr(original, "_ves_guarded", False):
-                g = _guarded(f"{prefix}.{name}", original)
+                g = _guarded(f"{module.__name__}.{name}", original)
                 g._ves_guarded = True
                 setattr(module, name, g)
-    for name in ("raise_signal", "pthread_kill", "alarm", "setitimer"):
-        original = getattr(signal, name, None)
-        if original is not None and not getattr(original, "_ves_guarded", False):
-            g = _guarded(f"signal.{name}", original)
-            g._ves_guarded = True
-            setattr(signal, name, g)
 
 
 _install_guards()

@@ -30,6 +30,7 @@ struct Live {
   py::object call;  // host.call: a controller's call, its print() on stderr
   py::object instance, control, measure, save, load;
   py::object group;  // what __init__ was given (its rng is checkpointed)
+  py::list metricNames;  // the class's declared measures, for host.measured
   GroupArrays arrays;
   py::array_t<std::int64_t> modes;
   std::vector<std::vector<double>> measured;  // by metric, by position: this frame's values
@@ -87,8 +88,10 @@ class PythonController final : public plugin::GroupController {
       py::object cls = loaded[0];
       className_ = loaded[1].cast<std::string>();
       modeNames_ = loaded[2].cast<std::vector<std::string>>();
-      for (const auto& [name, doc] : loaded[3].cast<std::vector<std::pair<std::string, std::string>>>())
+      for (const auto& [name, doc] : loaded[3].cast<std::vector<std::pair<std::string, std::string>>>()) {
         metrics_.push_back({name, "", doc, plugin::MetricSpec::Scope::agent, true, true});
+        live->metricNames.append(name);
+      }
       live->arrays = GroupArrays::make(ctx.agents, live->host);
       std::vector<std::int64_t> indices;
       for (const plugin::Agent* a : ctx.agents) indices.push_back(a->index());
@@ -176,10 +179,8 @@ class PythonController final : public plugin::GroupController {
       // Every declared measure, one real number an agent: anything else is
       // refused in one line, never read as NaN or cut short.
       const std::string where = path_ + ":" + std::to_string(measureLine_);
-      py::list names;
-      for (const plugin::MetricSpec& m : metrics_) names.append(m.name);
       py::list values = pythonCall(path_, frame_, [&] {
-        return py::list(l.host.attr("measured")(l.call(l.measure), names, live_->modes.size(), where));
+        return py::list(l.host.attr("measured")(l.call(l.measure), l.metricNames, l.modes.size(), where));
       });
       for (std::size_t m = 0; m < metrics_.size(); ++m) {
         auto a = values[m].cast<py::array_t<double>>();

@@ -58,6 +58,11 @@ struct AgentVariation {
   std::string value;
   Origin origin;
   bool operator==(const AgentVariation&) const = default;
+  // Whether this variation changes `use` (its element, and for a sensor or
+  // an actuator its label).
+  bool targets(const PluginUse& use) const {
+    return element == use.element && ((element != "sensor" && element != "actuator") || label == use.label);
+  }
 };
 
 // Where a group's agents start: uniformly inside a region (the world's rules

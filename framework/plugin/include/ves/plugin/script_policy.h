@@ -47,12 +47,11 @@ class ScriptPolicy {
 
   bool executes() const { return executes_; }
   const std::vector<ScriptUse>& used() const { return used_; }
-  // "anywhere" or the folders, for messages and ves session's output.
-  std::string describe() const;
 
   static constexpr std::uintmax_t kLargestScript = 4u << 20;
 
  private:
+  std::string folderList() const;  // for refusals
   std::optional<std::vector<std::filesystem::path>> folders_;  // none: anywhere
   std::optional<std::vector<ScriptUse>> only_;
   bool executes_ = true;
