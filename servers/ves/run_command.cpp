@@ -174,6 +174,19 @@ void refuseSharedOutputs(const std::vector<std::pair<std::string, std::string>>&
   }
 }
 
+// --restore's checkpoint, schema-checked; a damaged one (or one of another
+// VES) is refused before any script of it is read.
+std::optional<open::Element> checkpointToRestore(CliContext& ctx, const RunArgs& a) {
+  if (a.restore.empty()) return std::nullopt;
+  open::Element doc = ctx.reader().readFile(a.restore, "checkpoint");
+  try {
+    plugin::checkCheckpoint(doc);
+  } catch (const std::runtime_error& e) {
+    throw open::DocumentError(a.restore, e.what());
+  }
+  return doc;
+}
+
 int run(CliContext& ctx, const RunArgs& a) {
   std::vector<std::string> sets = a.sets;
   if (a.seed) sets.push_back("run.seed=" + std::to_string(*a.seed));
@@ -185,16 +198,7 @@ int run(CliContext& ctx, const RunArgs& a) {
                        {"--record", a.record}, {"--frames", a.framesDir}, {"--checkpoint", a.checkpointDir}, {"--restore", a.restore},
                        {"scenario", a.scenario}});
   // A checkpoint to start from: schema-checked, of this VES, of this very scenario.
-  std::optional<open::Element> restoreFrom;
-  if (!a.restore.empty()) {
-    restoreFrom = ctx.reader().readFile(a.restore, "checkpoint");
-    // A damaged checkpoint is refused before any script of it is read.
-    try {
-      plugin::checkCheckpoint(*restoreFrom);
-    } catch (const std::runtime_error& e) {
-      throw open::DocumentError(a.restore, e.what());
-    }
-  }
+  const std::optional<open::Element> restoreFrom = checkpointToRestore(ctx, a);
   open::Scenario scenario = restoreFrom ? restoredScenario(ctx, a, *restoreFrom, sets) : open::loadScenario(ctx.reader(), a.scenario, sets);
   std::optional<render::RenderOptions> look;
   std::uint64_t every = 1;
