@@ -12,7 +12,7 @@ function(ves_unit_test name)
 endfunction()
 
 ves_unit_test(open_test unit/open_test.cpp)
-ves_unit_test(core_test unit/core_test.cpp)
+ves_unit_test(core_test unit/core_test.cpp unit/point_index_test.cpp)
 target_include_directories(core_test PRIVATE ${BULLET_INCLUDE_DIRS})
 ves_unit_test(physics_regions_test unit/physics_regions_test.cpp)
 ves_unit_test(plugin_test unit/plugin_test.cpp)

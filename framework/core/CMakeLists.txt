@@ -1,5 +1,5 @@
 add_library(ves_core SHARED
-  src/rng.cpp src/entity.cpp src/ray_grid.cpp src/ray_fan.cpp src/physics.cpp src/physics_regions.cpp src/physics_checkpoint.cpp src/world.cpp)
+  src/rng.cpp src/entity.cpp src/ray_grid.cpp src/ray_fan.cpp src/physics.cpp src/physics_regions.cpp src/physics_checkpoint.cpp src/world.cpp src/point_index.cpp)
 target_include_directories(ves_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
 target_include_directories(ves_core PRIVATE ${BULLET_INCLUDE_DIRS})

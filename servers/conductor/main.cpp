@@ -8,9 +8,12 @@
 #include <atomic>
 #include <type_traits>
 #include <mutex>
+#include <chrono>
+#include <thread>
 #include <utility>
 
 #include "explorer_watch.h"
+#include "restart_rule.h"
 #include "state_cache.h"
 #include "ves/corba/notifier.h"
 #include "ves/corba/orb.h"
@@ -61,13 +64,15 @@ class ConductorServant final : public POA_ves::Conductor {
     guarded([&] { reader_.readString(xml, *source ? source : "load request", "scenario"); });
     {
       Changing c(cache_);
-      forward([&](::ves::Explorer_ptr e) { e->load(xml, source); });
+      forward([&](::ves::Explorer_ptr e) { e->load(xml, source); }, true);
     }
     cache_.setRunning(false);
     std::lock_guard<std::mutex> l(m_);
     scenario_ = xml;
     source_ = source;
     sets_.clear();
+    dropped_.clear();
+    restarts_.cleared();
   }
   void start() override {
     cache_.setRunning(true);  // first, so no answer from here on is kept
@@ -115,7 +120,7 @@ class ConductorServant final : public POA_ves::Conductor {
     guarded([&] { reader_.readString(xml, "restore request", "checkpoint"); });
     {
       Changing c(cache_);
-      forward([&](::ves::Explorer_ptr e) { e->restore(xml); });
+      forward([&](::ves::Explorer_ptr e) { e->restore(xml); }, true);
     }
     cache_.setRunning(false);
     // A restarted explorer gets the checkpoint's scenario back, from frame 0.
@@ -124,6 +129,8 @@ class ConductorServant final : public POA_ves::Conductor {
     if (const open::Element* s = doc.child("scenario")) scenario_ = open::toXml(*s);
     source_.clear();
     sets_.clear();
+    dropped_.clear();
+    restarts_.cleared();
   }
   char* parameters() override {
     return forward([](::ves::Explorer_ptr e) { return e->parameters(); });
@@ -218,13 +225,30 @@ class ConductorServant final : public POA_ves::Conductor {
 
   // A restarted explorer knows nothing: give it the scenario, the changes made
   // since, and our relay before anything else.
-  void catchUp(::ves::Explorer_ptr e) {
-    std::string scenario, source;
+  // Answers whether e is an explorer not met before. blame: see RestartRule::met.
+  bool catchUp(::ves::Explorer_ptr e, bool blame) {
+    {
+      std::lock_guard<std::mutex> l(m_);
+      if (!stale_) return false;
+    }
+    const std::uint64_t instance = e->instance();
+    std::string scenario, source, dropped;
     std::vector<std::pair<std::string, std::string>> sets;
     double rate = 0;
     {
       std::lock_guard<std::mutex> l(m_);
-      if (!stale_) return;
+      const RestartRule::Verdict v = restarts_.met(instance, !scenario_.empty(), blame);
+      if (v == RestartRule::Verdict::same) {
+        stale_ = lost_ = false;  // a stale connection to the explorer that has everything
+        return false;
+      }
+      if (v == RestartRule::Verdict::drop) {
+        dropped_ = "the world '" + scenarioName(scenario_) + "' was not loaded again: the explorer died " +
+                   std::to_string(RestartRule::kMostDeaths) + " times in a row with it loaded (load a world to go on)";
+        dropped = dropped_;
+        scenario_.clear();
+        sets_.clear();
+      }
       scenario = scenario_;
       source = source_;
       sets = sets_;
@@ -241,19 +265,38 @@ class ConductorServant final : public POA_ves::Conductor {
       stale_ = false;
       wasLost = std::exchange(lost_, false);
     }
-    // Clients learn that the world is a new one, back at frame 0.
-    if (wasLost) clients_.publish(open::eventXml("explorer-restarted", 0, {{"scenario-reloaded", scenario.empty() ? "false" : "true"}}));
+    // Clients learn that the world is a new one, back at frame 0, or gone and why.
+    if (wasLost || !dropped.empty()) {
+      std::vector<std::pair<std::string, std::string>> about{{"scenario-reloaded", scenario.empty() ? "false" : "true"}};
+      if (!dropped.empty()) about.emplace_back("reason", dropped);
+      clients_.publish(open::eventXml("explorer-restarted", 0, about));
+    }
+    return true;
+  }
+
+  static std::string scenarioName(const std::string& xml) {
+    const auto at = xml.find("name=\"");
+    if (at == std::string::npos) return "?";
+    const auto end = xml.find('"', at + 6);
+    return end == std::string::npos ? "?" : xml.substr(at + 6, end - at - 6);
   }
 
   // Retries after a broken connection: a restarted explorer is then reached
   // afresh (and brought up to date) instead of failing on the old one.
+  // replacing: the request gives the session a new world (load, restore), so
+  // an explorer dying under it says nothing against the old one. A request
+  // that two new explorers died under is not sent to a third.
   template <class F>
-  auto forward(F f) -> decltype(f(::ves::Explorer_ptr{})) {
+  auto forward(F f, bool replacing = false) -> decltype(f(::ves::Explorer_ptr{})) {
+    int restarted = 0;
+    const auto began = std::chrono::steady_clock::now();
     for (int attempt = 0;; ++attempt) {
       try {
         ::ves::Explorer_var held = explorer();
         ::ves::Explorer_ptr e = held.in();
-        catchUp(e);
+        if (catchUp(e, !replacing) && attempt > 0 && ++restarted >= RestartRule::kMostDeaths)
+          corba::raise(ErrorCode::unavailable, "the explorer died " + std::to_string(restarted) +
+                                                   " times while serving this request; it is not sent again");
         if constexpr (std::is_void_v<decltype(f(e))>) {
           f(e);
           watch_.answered();
@@ -263,20 +306,33 @@ class ConductorServant final : public POA_ves::Conductor {
           watch_.answered();
           return answer;
         }
-      } catch (const ::ves::Error&) {
+      } catch (const ::ves::Error& x) {
+        std::string dropped;
+        {
+          std::lock_guard<std::mutex> l(m_);
+          dropped = dropped_;
+        }
+        if (x.code == static_cast<CORBA::Long>(ErrorCode::notLoaded) && !dropped.empty()) corba::raise(ErrorCode::notLoaded, dropped);
         throw;
       } catch (const CORBA::SystemException& x) {
         explorerLost();
-        const bool broken = dynamic_cast<const CORBA::COMM_FAILURE*>(&x) || dynamic_cast<const CORBA::TRANSIENT*>(&x);
-        // Each pooled connection to a dead explorer fails once, fast; after a
-        // restart the retries reach the new one.
-        if (broken && attempt < 40) continue;
+        // OBJECT_NOT_EXIST: a restarted explorer on its port, its servant not yet there.
+        const bool broken = dynamic_cast<const CORBA::COMM_FAILURE*>(&x) || dynamic_cast<const CORBA::TRANSIENT*>(&x) ||
+                            dynamic_cast<const CORBA::OBJECT_NOT_EXIST*>(&x);
+        // Each pooled connection to a dead explorer fails once, fast; then the
+        // retries wait for the session to have started a new one (it does
+        // within a second or two, unless the explorer keeps dying).
+        if (broken && std::chrono::steady_clock::now() - began < kRestartPatience) {
+          if (attempt >= 8) std::this_thread::sleep_for(std::chrono::milliseconds(100));  // polling for the new explorer
+          continue;
+        }
         corba::raise(ErrorCode::unavailable,
                      "the explorer at " + explorerAddress_ + " is not answering (" + corba::describe(x) + ")");
       }
     }
   }
 
+  static constexpr std::chrono::seconds kRestartPatience{8};
   corba::Orb& orb_;
   std::string explorerAddress_;
   std::string engineAddress_;
@@ -291,6 +347,8 @@ class ConductorServant final : public POA_ves::Conductor {
   std::atomic<bool> engineSubscribed_{false};
   bool stale_ = true;  // the explorer has not heard from us yet
   bool lost_ = false;  // ... because the one we knew went away
+  RestartRule restarts_;
+  std::string dropped_;  // why the world is gone, until a client loads one
   std::string scenario_, source_;
   std::vector<std::pair<std::string, std::string>> sets_;
   double rate_ = 0;

@@ -5,6 +5,8 @@
 #include <cstring>
 #include <mutex>
 #include <iostream>
+#include <random>
+#include <unistd.h>
 
 #include "world_host.h"
 #include "ves/corba/notifier.h"
@@ -61,6 +63,7 @@ class ExplorerServant final : public POA_ves::Explorer {
     std::unique_lock<std::mutex> l(holdM_);
     return !holdCv_.wait_for(l, std::chrono::milliseconds(std::min<CORBA::ULong>(ms, 60000)), [&] { return closing_; });
   }
+  CORBA::ULongLong instance() override { return instance_; }
   void shutdown() override {
     release();
     orb_.shutdown();
@@ -82,6 +85,11 @@ class ExplorerServant final : public POA_ves::Explorer {
   std::mutex holdM_;
   std::condition_variable holdCv_;
   bool closing_ = false;
+  const std::uint64_t instance_ = [] {
+    std::random_device r;
+    const std::uint64_t v = (static_cast<std::uint64_t>(r()) << 32) ^ r() ^ static_cast<std::uint64_t>(::getpid());
+    return v ? v : 1;
+  }();
 };
 
 }  // namespace ves::servers

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "ves/corba/errors.h"
 #include "ves/open/document_error.h"
 #include "ves/open/event.h"
 #include "ves/open/scenario.h"
@@ -57,6 +58,11 @@ auto WorldHost::onWorld(F f, bool interrupting) -> decltype(f()) {
 void WorldHost::interruptFrame(const std::string& why) {
   std::lock_guard<std::mutex> l(steppingM_);
   if (stepping_) stepping_->interrupt(why);
+}
+
+std::chrono::steady_clock::duration WorldHost::frameRunning() {
+  std::lock_guard<std::mutex> l(steppingM_);
+  return stepping_ ? std::chrono::steady_clock::now() - frameStart_ : std::chrono::steady_clock::duration::zero();
 }
 
 void WorldHost::loop() {
@@ -127,6 +133,7 @@ void WorldHost::advance() {
     {
       std::lock_guard<std::mutex> l(steppingM_);
       stepping_ = sim_.get();
+      frameStart_ = std::chrono::steady_clock::now();
     }
     struct Stepped {
       WorldHost& h;
@@ -186,7 +193,7 @@ void WorldHost::build(const open::Element& tree, const std::function<void(plugin
 }
 
 plugin::Simulation& WorldHost::loaded() {
-  if (!sim_) throw std::invalid_argument("no scenario is loaded (load one first)");
+  if (!sim_) throw corba::NotLoaded("no scenario is loaded (load one first)");
   return *sim_;
 }
 
@@ -244,6 +251,10 @@ std::uint64_t WorldHost::step(std::uint64_t frames) {
   }, true);
   cv_.notify_all();
   try {
+    while (done.wait_for(std::chrono::seconds(1)) == std::future_status::timeout)
+      if (frameRunning() > kStepPatience)
+        interruptFrame("a frame of a step ran for more than " + std::to_string(kStepPatience.count()) +
+                       " s, longer than a step's client waits for it");
     return done.get();
   } catch (const std::future_error&) {
     throw std::invalid_argument("the explorer is shutting down");

@@ -48,6 +48,12 @@ class WorldHost {
   static constexpr double kSlowestRate = 1e-3;  // a frame of 1/60 s every 17 s
   void pause();
   std::uint64_t step(std::uint64_t frames);
+  // A frame of a step that runs longer than this has no one waiting for it (a
+  // conductor waits 10 s for each chunk of a step, its call timeout, and a
+  // client that went away waits for nothing): it is interrupted, as a pause
+  // would, so a script's endless loop cannot hold the world once its step's
+  // client is gone.
+  static constexpr std::chrono::seconds kStepPatience{8};
   void reset();
   void set(const std::string& path, const std::string& value);
   open::State state();
@@ -66,6 +72,9 @@ class WorldHost {
   void interruptFrame(const std::string& why);
   std::mutex steppingM_;
   plugin::Simulation* stepping_ = nullptr;  // the world in step(), under steppingM_
+  std::chrono::steady_clock::time_point frameStart_;  // when stepping_'s frame began, under steppingM_
+  // How long the frame under way has run; zero between frames.
+  std::chrono::steady_clock::duration frameRunning();
   void loop();
   // World thread. prepare (e.g. a checkpoint's restore) runs on the new world
   // before it replaces the old one; if it throws, the old world stays. A

@@ -267,6 +267,7 @@ void addBenchCommand(CLI::App& app, CliContext& ctx, int& result) {
   addBenchCtl(*cmd, result);
   addBenchSoak(*cmd, ctx, result);
   addBenchScale(*cmd, ctx, result);
+  addBenchCosts(*cmd, ctx, result);
   auto* ck = cmd->add_subcommand("checkpoint", "milliseconds to save and to restore the thesis world");
   ck->add_option("--scenario", *file, "scenario (default: thesis-testcase)");
   ck->callback([&ctx, &result, file] {

@@ -1,6 +1,7 @@
 // ves bench soak --minutes M: a session under load for M minutes. Eight
 // clients make mixed calls through the conductor (state, step, set, frame, raw
-// command, submit of a small sweep), one more connects and drops mid-call, and
+// command, submit of a small sweep: every other one of robots controlled from
+// Python), one more connects and drops mid-call, and
 // every second each server's resident memory and open descriptors are sampled.
 // Reports calls, errors, and memory and descriptor growth per server.
 #include <arpa/inet.h>
@@ -142,7 +143,7 @@ int soak(CliContext& ctx, const std::string& scenario, double minutes) {
     fs::path d;
     ~RemoveDir() {
       std::error_code ec;
-      for (const char* f : {"soak.sqlite", "soak.sqlite-wal", "soak.sqlite-shm", "sweep.xml"}) fs::remove(d / f, ec);
+      for (const char* f : {"soak.sqlite", "soak.sqlite-wal", "soak.sqlite-shm", "sweep.xml", "sweep-python.xml"}) fs::remove(d / f, ec);
       fs::remove(d, ec);
     }
   } removeDir{dir};
@@ -159,6 +160,13 @@ int soak(CliContext& ctx, const std::string& scenario, double minutes) {
                                    << "\" repetitions=\"2\" database=\"" << (dir / "soak.sqlite").string()
                                    << "\"><axis path=\"agents.count\"><value>2</value><value>3</value></axis></sweep>";
   const std::string sweep = open::toXml(open::Sweep::resolve(ctx.reader(), dir / "sweep.xml"));
+  // Every other submit: robots controlled from Python (the shipped example, whose folder every server allows).
+  std::ofstream(dir / "sweep-python.xml") << "<sweep name=\"soak-python\" scenario=\""
+                                          << (open::shareDir() / "examples/python-controllers/diffusion-100.xml").string()
+                                          << "\" repetitions=\"2\" database=\"" << (dir / "soak.sqlite").string()
+                                          << "\"><axis path=\"run.frames-max\"><value>100</value></axis>"
+                                             "<axis path=\"agents.count\"><value>10</value><value>20</value></axis></sweep>";
+  const std::string pythonSweep = open::toXml(open::Sweep::resolve(ctx.reader(), dir / "sweep-python.xml"));
 
   corba::Orb orb(corba::OrbOptions{});
   CORBA::Object_var obj = orb.resolve(address);
@@ -225,7 +233,7 @@ int soak(CliContext& ctx, const std::string& scenario, double minutes) {
           } else if (kind < 16) {
             CORBA::String_var s = c->command("<command name=\"step\"><data name=\"frames\"><integer>2</integer></data></command>");
           } else if (kind == 16 && i % 25 == 0) {
-            CORBA::String_var id = c->submit(sweep.c_str());
+            CORBA::String_var id = c->submit((i / 25 + t) % 2 ? pythonSweep.c_str() : sweep.c_str());
           } else {
             CORBA::String_var s = c->command("<command name=\"state\"/>");
           }

@@ -16,6 +16,7 @@ void addSessionCommand(CLI::App& app, CliContext& ctx, int& result);
 void addBenchCtl(CLI::App& bench, int& result);
 void addBenchSoak(CLI::App& bench, CliContext& ctx, int& result);
 void addBenchScale(CLI::App& bench, CliContext& ctx, int& result);
+void addBenchCosts(CLI::App& bench, CliContext& ctx, int& result);
 void addSweepCommand(CLI::App& app, CliContext& ctx, int& result);
 void addReportCommand(CLI::App& app, CliContext& ctx, int& result);
 void addWebCommand(CLI::App& app, CliContext& ctx, int& result);

@@ -40,3 +40,13 @@ target_link_libraries(fuzz_world_state PRIVATE fuzz_open ${BULLET_LIBRARIES})
 add_executable(fuzz_checkpoint_core fuzz_checkpoint_core.cpp ${core_sources})
 target_include_directories(fuzz_checkpoint_core PRIVATE ${top}/framework/core/include ${top}/framework/core/src ${BULLET_INCLUDE_DIRS})
 target_link_libraries(fuzz_checkpoint_core PRIVATE fuzz_open ${BULLET_LIBRARIES})
+
+# A Python controller's saved state, read back by its host code (host.py) in
+# an embedded interpreter, as a restore does.
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3)  # Debian's, which python3-numpy is for (as the main build)
+endif()
+find_package(Python3 REQUIRED COMPONENTS Interpreter Development.Embed)
+add_executable(fuzz_python_state fuzz_python_state.cpp)
+target_link_libraries(fuzz_python_state PRIVATE Python3::Python)
+target_compile_definitions(fuzz_python_state PRIVATE VES_FUZZ_HOST="${top}/plugins/python/src/host.py")

@@ -167,6 +167,15 @@ if heard == [2, 2, 2]:
 got, _ = probe("rab-blocked", poses=[(0, 0, 0), (1, 0, 0), (0.5, 0, 0)], probe_params='at="2"')
 heard = got.get("2", {}).get("rab", {}).get("heard", [])
 checks.check(heard == [1, 1, 2], f"a robot between two blocks their messages (each end hears only the middle one, robot 2): {heard}")
+# At most max-packets messages, the nearest in sight: five robots round robot 0
+# at 0.5, 0.8, .. 1.7 m, a sixth at 1 m hidden behind the nearest.
+ring = [(0, 0, 0)] + [(r * math.cos(math.radians(72 * k)), r * math.sin(math.radians(72 * k)), 0) for k, r in enumerate((0.5, 0.8, 1.1, 1.4, 1.7))]
+got, _ = probe("rab-nearest", poses=ring + [(1.0, 0, 0)], probe_params='at="2"',
+               extra_agents='<sensor label="rab" plugin="range-and-bearing" max-packets="3"/>')
+rab = got.get("2", {}).get("rab", {})
+checks.check(rab.get("heard", [None])[0] == 3 and [row[0] for row in rab.get("data", [[]])[0]] == [2, 3, 4]
+             and all(near(x, y, 1e-4) for x, y in zip(rab.get("range", [[]])[0], (50, 80, 110))),
+             f"max-packets 3: robot 0 hears the three nearest in sight (robots 1, 2, 3; robot 6 at 1 m is hidden): {rab}")
 got, _ = probe("rab-range", poses=[(0, 0, 0), (6.5, 0, 0)], probe_params='at="2"')
 checks.check(got.get("2", {}).get("rab", {}).get("heard", []) == [0, 0], "6.5 m apart: out of the 6 m range")
 got, _ = probe("rab-first", poses=[(0, 0, 0), (1, 0, 0)], probe_params='at="1"')
@@ -267,6 +276,11 @@ env = dict(os.environ, PYTHONPATH=os.path.join(os.path.dirname(a.ves), "..", "py
 env.pop("DISPLAY", None)
 r = subprocess.run(["/usr/bin/python3", "-c", code], capture_output=True, text=True, timeout=300, env=env)
 checks.check(r.returncode == 0 and r.stdout.split() == ["1000", "20", "True"], f"ves.Simulation of foraging.xml: {r.stdout} {r.stderr[-300:]}")
+# ves bench costs runs each case at n and 2n (its figures are for the note; here: it runs and says each).
+r = run(a.ves, "bench", "costs", "--robots", "40", "--frames", "2")
+rows = [l for l in r.stdout.splitlines() if "ms" in l and " x" in l]
+checks.check(r.returncode == 0 and len(rows) == 7, f"ves bench costs prints its seven figures: {r.stdout[-600:]} {r.stderr.strip()[-300:]}")
+
 from common import free_port_base, start_session, wait_gone
 base = free_port_base(3)
 env = dict(os.environ, VES_CONDUCTOR=f"corbaloc::127.0.0.1:{base}/Conductor")

@@ -190,6 +190,35 @@ CASES = [
     (["ctl", "save", "results.csv"], r"save results.csv: exists and was not written by VES"),
     (["ctl", "frame", "results.csv"], r"frame results.csv: exists and was not written by VES"),
 ]
+# Hardening III's values and outputs (its scripts: hostile_python).
+foraging = open(os.path.join(a.source, "xml/scenarios/foraging.xml")).read()
+
+
+def forage(name, old, new):
+    assert old in foraging, old
+    return doc(name, foraging.replace(old, new, 1))
+
+
+lights = "".join(f'  <light x="-2" y="{(i % 300) / 100 - 1.5}" z="1" intensity="3" colour="yellow"/>\n' for i in range(1001))
+HARDENING_III = [
+    (variant("count-wraps.xml", '<agents count="24"', '<agents count="4294967297"'), r"count"),
+    (forage("energy-item.xml", 'energy-per-item="1000"', 'energy-per-item="4000000000000000000"'), r"energy-per-item"),
+    (forage("energy-walk.xml", 'energy-per-walking-robot="1"', 'energy-per-walking-robot="10000000000000000000"'), r"energy-per-walking-robot"),
+    (forage("rab-huge.xml", "    <place region=", '    <sensor label="rab" plugin="range-and-bearing" max-packets="4096" message-size="1024"/>\n    <place region='),
+     r"max-packets x message-size"),
+    (forage("lights-1001.xml", "  <agents ", lights + "  <agents "), r"at most 1000 lights"),
+    (forage("items-million.xml", 'items="15"', 'items="1000000"'), r"items"),
+]
+for path, pattern in HARDENING_III:
+    CASES.append((["run", path, "--frames-max", "3"], pattern))
+    CASES.append((["validate", path], pattern))
+CASES += [
+    (["run", good, "--set", "agents.count=4294967297"], r"count"),
+    (["run", good, "--frames-max", "3", "--series", "x.csv", "--trace", "x.csv"], r"x.csv"),
+    (["run", good, "--frames-max", "3", "--trace", "x.csv", "--placements", "x.csv"], r"x.csv"),
+    (["run", good, "--frames-max", "3", "--series", "results.csv"], r"results.csv: exists and was not written by VES"),
+    (["ctl", "rate", "1e-12"], r"rate"),
+]
 for path, pattern in DOCUMENTS:
     CASES.append((["validate", path], pattern))
 for path in [big_name, os.path.join(docs, "deep-nesting.xml"), os.path.join(docs, "agents-billion.xml"),
@@ -237,6 +266,15 @@ for argv, pattern in CASES:
     checks.check(after == before, f"ves {shown}: files changed: "
                  f"{sorted(set(after.items()) ^ set(before.items()))[:5]}")
     before = after
+
+# A document near the size limit (3 MB of '>' that VES writes back as 12 MB of
+# '&gt;') still takes --threads and --frames-max: an edit is not held to the
+# limit on what comes in.
+near_limit = re.sub(r"<description>.*?</description>", "<description>" + ">" * 3_000_000 + "</description>",
+                    open(os.path.join(a.source, "xml/scenarios/diffusion-100.xml")).read(), flags=re.S)
+path = doc("near-limit.xml", near_limit)
+r = subprocess.run([a.ves, "run", path, "--threads", "1", "--frames-max", "3"], cwd=work, capture_output=True, text=True, env=env)
+checks.check(r.returncode == 0 and "3 frames" in r.stdout, f"a document near the limit takes --threads and --frames-max: {r.stdout.strip()} {r.stderr.strip()[:300]}")
 
 # What a new user types first.
 r = subprocess.run([a.ves, "--version"], capture_output=True, text=True, env=env)

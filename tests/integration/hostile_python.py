@@ -163,11 +163,42 @@ checks.check(st.returncode == 0 and not process_gone(pids[1]), "the explorer ans
 again = ctl("step", "1")
 checks.check(again.returncode != 0 and "load or reset" in again.stderr, f"the interrupted world steps no further: {again.stderr.strip()}")
 
+# An endless control() whose step's client goes away: the frame is interrupted
+# once it outlasts what a step's client waits (8 s), and the world answers again.
+r = ctl("load", scenario(allowed, "forever2.xml", "forever.py", "Forever"))
+stepping = subprocess.Popen([a.ves, "ctl", "step", "5"], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env)
+time.sleep(1)  # the step's frame has to be under way before its client goes (nothing to wait on from outside)
+stepping.kill()
+stepping.communicate(timeout=30)
+t0 = time.monotonic()
+answered = None
+while time.monotonic() - t0 < 60:  # parameters waits for the world thread, and interrupts nothing
+    if ctl("parameters", timeout=60).returncode == 0:
+        answered = time.monotonic() - t0
+        break
+st = ctl("step", "1")
+checks.check(r.returncode == 0 and answered is not None and "load or reset" in st.stderr and "longer than a step's client waits" in st.stderr,
+             f"a step's client gone: its endless frame is interrupted and the world answers ({answered} s): {st.stderr.strip()}")
+checks.check(not process_gone(pids[1]), "the explorer lives on after the abandoned step")
+
 # os._exit and os.fork from a controller in a session: refused, the explorer lives.
 ctl("load", scenario(allowed, "exit.xml", "process.py", "Process", 'call="exit"'))
 r = ctl("step", "10")
 checks.check(r.returncode != 0 and "os._exit()" in r.stderr and not process_gone(pids[1]),
              f"session: os._exit() in control() fails the frame, the explorer lives: {r.stderr.strip()}")
+# A world that crashes the explorer (SIGSEGV through ctypes, which no guard
+# stops): the explorer is restarted and given the world again once; after the
+# second death it comes back without it, says why, and the session serves on.
+r = ctl("load", scenario(allowed, "crash.xml", "process.py", "Process", 'call="crash"'))
+r1 = ctl("step", "10", timeout=120)
+r2 = ctl("step", "10", timeout=120)
+checks.check(r.returncode == 0 and r1.returncode != 0 and r2.returncode != 0 and "was not loaded again" in r1.stderr + r2.stderr
+             and "died 2 times" in r1.stderr + r2.stderr,
+             f"a world that crashes the explorer twice is dropped, and the client told why: {r1.stderr.strip()} / {r2.stderr.strip()}")
+checks.check(process_gone(pids[1]) and not process_gone(pids[0]), "the first explorer died; the conductor lives")
+r3 = ctl("load", scenario(allowed, "prints2.xml", "prints.py", "Prints"))
+r4 = ctl("step", "5", timeout=120)
+checks.check(r3.returncode == 0 and r4.returncode == 0, f"the session serves a new world after the crashing one: {r3.stderr.strip()} {r4.stderr.strip()}")
 ctl("load", scenario(allowed, "prints.xml", "prints.py", "Prints"))
 r = ctl("step", "10")
 checks.check(r.returncode == 0, f"session: a controller that prints steps (its output goes to stderr): {r.stderr.strip()}")

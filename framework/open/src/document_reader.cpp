@@ -1,5 +1,7 @@
 #include "ves/open/document_reader.h"
 
+#include "ves/open/xml_writer.h"
+
 #include <set>
 
 #include <xercesc/framework/MemBufInputSource.hpp>
@@ -353,9 +355,13 @@ std::vector<DocumentError> DocumentReader::allErrors(std::string_view text, std:
   return found;
 }
 
+void DocumentReader::recheck(const Element& tree, std::string_view sourceName) const {
+  parse(toXml(tree), std::string(sourceName), tree.name, 1, nullptr, false);
+}
+
 Element DocumentReader::parse(std::string_view text, const std::string& source, std::string_view expectedRoot,
-                              std::size_t collectLimit, std::vector<DocumentError>* collected) const {
-  if (text.size() > sizeLimitFor(expectedRoot))
+                              std::size_t collectLimit, std::vector<DocumentError>* collected, bool bounded) const {
+  if (bounded && text.size() > sizeLimitFor(expectedRoot))
     throw DocumentError(source, "document is " + std::to_string(text.size()) + " bytes, over the limit of " +
                                     std::to_string(sizeLimitFor(expectedRoot)) + " bytes; refused before parsing");
   if (text.find_first_not_of(" \t\r\n") == std::string_view::npos)

@@ -66,7 +66,7 @@ void applyAssignment(const DocumentReader& reader, Element& root, const std::str
   Element changed = root;
   findElement(changed, path)->setAttribute(path.attribute, value);
   try {
-    reader.readString(toXml(changed), where, root.name);
+    reader.recheck(changed, where);
   } catch (const DocumentError& e) {
     throw DocumentError(where, e.message());
   }

@@ -33,29 +33,30 @@ double parseExactReal(std::string_view what, const std::string& s) {
   return v;
 }
 
-void PluginState::put(std::string_view key, double v) { entries_.emplace_back(key, exactReal(v)); }
-void PluginState::put(std::string_view key, std::int64_t v) { entries_.emplace_back(key, std::to_string(v)); }
-void PluginState::put(std::string_view key, std::uint64_t v) { entries_.emplace_back(key, std::to_string(v)); }
-void PluginState::put(std::string_view key, bool v) { entries_.emplace_back(key, v ? "true" : "false"); }
-void PluginState::put(std::string_view key, const std::string& v) { entries_.emplace_back(key, v); }
-void PluginState::put(std::string_view key, core::Vec2 v) { entries_.emplace_back(key, exactReal(v.x) + " " + exactReal(v.y)); }
+void PluginState::put(std::string_view key, double v) { add(key, exactReal(v)); }
+void PluginState::put(std::string_view key, std::int64_t v) { add(key, std::to_string(v)); }
+void PluginState::put(std::string_view key, std::uint64_t v) { add(key, std::to_string(v)); }
+void PluginState::put(std::string_view key, bool v) { add(key, v ? "true" : "false"); }
+void PluginState::put(std::string_view key, const std::string& v) { add(key, v); }
+void PluginState::put(std::string_view key, core::Vec2 v) { add(key, exactReal(v.x) + " " + exactReal(v.y)); }
 void PluginState::put(std::string_view key, const core::Rng& r) {
   std::string s;
   for (std::uint64_t w : r.state()) s += (s.empty() ? "" : " ") + std::to_string(w);
-  entries_.emplace_back(key, s);
+  add(key, s);
+}
+
+void PluginState::add(std::string_view key, std::string value) {
+  // The first of two equal keys is the one read, as before the index.
+  byKey_.try_emplace(std::string(key), entries_.size());
+  entries_.emplace_back(key, std::move(value));
 }
 
 const std::string& PluginState::raw(std::string_view key) const {
-  for (const auto& [k, v] : entries_)
-    if (k == key) return v;
+  if (const auto at = byKey_.find(key); at != byKey_.end()) return entries_[at->second].second;
   throw std::runtime_error("state value '" + std::string(key) + "' is missing");
 }
 
-bool PluginState::has(std::string_view key) const {
-  for (const auto& [k, v] : entries_)
-    if (k == key) return true;
-  return false;
-}
+bool PluginState::has(std::string_view key) const { return byKey_.find(key) != byKey_.end(); }
 
 double PluginState::real(std::string_view key) const { return parseExactReal(key, raw(key)); }
 

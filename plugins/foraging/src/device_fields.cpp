@@ -25,7 +25,7 @@ void GroundSensor::readField(std::size_t, std::span<double> out) const { std::co
 
 std::vector<F> RangeAndBearingSensor::fields() const {
   const std::size_t n = maxPackets(), bytes = messageSize();
-  return {F::reading("heard", {}, "", "messages heard this frame (all of them, even beyond the rows below)"),
+  return {F::reading("heard", {}, "", "messages heard this frame (at most max-packets, the nearest first)"),
           F::reading("range", {n}, "cm", "each message's distance (0 in unused rows)"),
           F::reading("bearing", {n}, "rad", "each message's bearing, body frame"),
           F::reading("data", {n, bytes}, "", "each message's bytes")};

@@ -88,8 +88,7 @@ class ForagingWorld final : public plugin::WorldPlugin, public Site {
     carrying_.assign(n, -1);
     delivered_.assign(n, 0);
     leds_.assign(n, core::Colour{1, 0, 0, 1});  // ARGoS's controller starts them red
-    outgoing_.assign(n, {});
-    heard_.assign(n, {});
+    medium_.resize(n);
     rng_.emplace(w.seeds().stream("foraging.food"));
     food_.emplace(parts_.food.radius, width_, depth_);
     for (int i = 0; i < parts_.food.items; ++i) food_->add(drawFoodSpot());
@@ -110,10 +109,8 @@ class ForagingWorld final : public plugin::WorldPlugin, public Site {
   std::span<const Light> lights() const override { return parts_.lights; }
   bool carrying(int robot) const override { return carrying_[static_cast<std::size_t>(robot)] >= 0; }
   void setLed(int robot, core::Colour c) override { leds_[static_cast<std::size_t>(robot)] = c; }
-  void send(int robot, std::span<const std::uint8_t> data) override {
-    outgoing_[static_cast<std::size_t>(robot)].assign(data.begin(), data.end());
-  }
-  std::span<const std::uint8_t> delivered(int robot) const override { return heard_[static_cast<std::size_t>(robot)]; }
+  void send(int robot, std::span<const std::uint8_t> data) override { medium_.send(static_cast<std::size_t>(robot), data); }
+  const MessageMedium& medium() const override { return medium_; }
   std::span<const EntityId> robotBodies() const override { return robots_; }
 
   // The loop functions' step, in robot order, after physics: drop food in
@@ -145,8 +142,7 @@ class ForagingWorld final : public plugin::WorldPlugin, public Site {
       }
     }
     energy_ = addEnergy(energy_, -static_cast<std::int64_t>(walking_) * parts_.food.energyPerWalkingRobot);
-    heard_.swap(outgoing_);
-    for (auto& m : outgoing_) m.clear();
+    medium_.deliver(*world_, robots_);
   }
 
   std::vector<plugin::MetricSpec> metrics() const override {
@@ -196,7 +192,7 @@ class ForagingWorld final : public plugin::WorldPlugin, public Site {
       s.put("led-green" + k, static_cast<double>(leds_[i].g));
       s.put("led-blue" + k, static_cast<double>(leds_[i].b));
       std::string bytes;
-      for (std::uint8_t v : heard_[i]) bytes += std::to_string(v) + " ";
+      for (std::uint8_t v : medium_.heard(i)) bytes += std::to_string(v) + " ";
       s.put("heard" + k, bytes);
     }
   }
@@ -223,7 +219,7 @@ class ForagingWorld final : public plugin::WorldPlugin, public Site {
   std::vector<int> carrying_;            // by robot: the item it carries, -1 for none
   std::vector<std::int64_t> delivered_;  // by robot
   std::vector<core::Colour> leds_;
-  std::vector<std::vector<std::uint8_t>> outgoing_, heard_;  // sent this frame; sent last frame
+  MessageMedium medium_;
   std::int64_t collected_ = 0, energy_ = 0;
   std::size_t walking_ = 0;
 };
@@ -241,10 +237,12 @@ void ForagingWorld::loadState(const plugin::PluginState& s) {
     delivered_[i] = s.integer("delivered" + k);
     leds_[i] = {static_cast<float>(s.real("led-red" + k)), static_cast<float>(s.real("led-green" + k)),
                 static_cast<float>(s.real("led-blue" + k)), 1};
-    heard_[i].clear();
+    std::vector<std::uint8_t> heard;
     std::istringstream bytes(s.text("heard" + k));
-    for (int v; bytes >> v;) heard_[i].push_back(static_cast<std::uint8_t>(v));
+    for (int v; bytes >> v;) heard.push_back(static_cast<std::uint8_t>(v));
+    medium_.setHeard(i, std::move(heard));
   }
+  medium_.place(*world_, robots_);
 }
 
 // A light floor, the nest grey, the food as black discs, the lights as

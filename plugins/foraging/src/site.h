@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "message_medium.h"
 #include "ves/core/entity.h"
 #include "ves/core/vec2.h"
 
@@ -29,8 +30,8 @@ class Site {
   virtual void setLed(int robot, core::Colour c) = 0;
   // This frame's outgoing message (delivered to listeners next frame).
   virtual void send(int robot, std::span<const std::uint8_t> data) = 0;
-  // What each robot sent last frame; the robots' bodies, by robot.
-  virtual std::span<const std::uint8_t> delivered(int robot) const = 0;
+  // What robots sent last frame, and where they were; the robots' bodies, by robot.
+  virtual const MessageMedium& medium() const = 0;
   virtual std::span<const core::EntityId> robotBodies() const = 0;
 };
 

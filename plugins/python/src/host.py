@@ -292,26 +292,44 @@ def _encode_value(key, value):
 
 
 def decode(pairs):
+    """encode()'s pairs back into save()'s dict. They come from a checkpoint,
+    which anyone may have written: anything encode() could not have made is
+    refused in one line naming the value."""
     out = {}
     for key, text in pairs:
-        kind, _, rest = text.partition(":")
-        if kind == "array":
-            dtype, shape, data = rest.split(":", 2)
-            dims = tuple(int(d) for d in shape.split(",") if d)
-            out[key] = np.frombuffer(base64.b64decode(data), dtype=np.dtype(dtype)).reshape(dims).copy()
-        elif kind == "bool":
-            out[key] = rest == "1"
-        elif kind == "int":
-            out[key] = int(rest)
-        elif kind == "float":
-            out[key] = float.fromhex(rest)
-        elif kind == "str":
-            out[key] = rest
-        elif kind == "json":
-            out[key] = json.loads(rest)
-        else:
-            raise HostError(f"the checkpoint's value '{key}' is not one a python controller saved")
+        try:
+            out[key] = _decode_value(text)
+        except HostError:
+            raise
+        except Exception as e:  # numpy's dtype parser alone raises SyntaxError, ValueError, TypeError..
+            raise HostError(f"the checkpoint's value '{key}' cannot be read back: {type(e).__name__}: {e}") from None
     return out
+
+
+def _decode_value(text):
+    kind, _, rest = text.partition(":")
+    if kind == "array":
+        dtype, shape, data = rest.split(":", 2)
+        dt = np.dtype(dtype)
+        # encode() writes plain numbers, booleans and strings only.
+        if dt.kind not in "biufcSU" or dt.fields is not None or dt.subdtype is not None:
+            raise ValueError(f"an array of {dtype!r} is not one save() could have written")
+        dims = tuple(int(d) for d in shape.split(",") if d)
+        raw = base64.b64decode(data, validate=True)
+        if any(d < 0 for d in dims) or len(raw) != dt.itemsize * int(np.prod(dims, dtype=object)):
+            raise ValueError(f"shape {shape} does not hold {len(raw)} bytes of {dtype}")
+        return np.frombuffer(raw, dtype=dt).reshape(dims).copy()
+    if kind == "bool":
+        return rest == "1"
+    if kind == "int":
+        return int(rest)
+    if kind == "float":
+        return float.fromhex(rest)
+    if kind == "str":
+        return rest
+    if kind == "json":
+        return json.loads(rest)
+    raise HostError("the checkpoint's value is not one a python controller saved")
 
 
 def rng_state(rng):
@@ -319,4 +337,10 @@ def rng_state(rng):
 
 
 def set_rng_state(rng, text):
-    rng.bit_generator.state = json.loads(text)
+    try:
+        state = json.loads(text)
+        if not isinstance(state, dict):
+            raise ValueError("not a generator's state")
+        rng.bit_generator.state = state
+    except Exception as e:
+        raise HostError(f"the checkpoint's random generator state cannot be read back: {type(e).__name__}: {e}") from None

@@ -1,4 +1,5 @@
 # Calls what would end or split the process (group.params["call"] says what).
+import ctypes
 import os
 import signal
 
@@ -18,3 +19,5 @@ class Process:
             os.kill(os.getpid(), signal.SIGKILL)
         elif self.call == "alarm":
             signal.alarm(1)
+        elif self.call == "crash":
+            ctypes.string_at(0)  # reads address 0: the process dies of SIGSEGV, no guard can stop it

@@ -20,6 +20,8 @@ auto guarded(F&& f) -> decltype(f()) {
     throw;
   } catch (const open::DocumentError& e) {
     raise(e.line() ? ErrorCode::badDocument : ErrorCode::badRequest, e.what(), e.line(), e.column());
+  } catch (const NotLoaded& e) {
+    raise(ErrorCode::notLoaded, e.what());
   } catch (const std::invalid_argument& e) {
     raise(ErrorCode::badRequest, e.what());
   } catch (const std::exception& e) {

@@ -32,6 +32,10 @@ class DocumentReader {
   Element readFile(const std::filesystem::path& file, std::string_view expectedRoot = {}) const;
   Element readString(std::string_view text, std::string_view sourceName,
                      std::string_view expectedRoot = {}) const;
+  // A tree this reader gave, edited (a --set), checked against the schema
+  // again. Not held to the size limit: the limit bounds what comes in, and
+  // VES's own writing of a document may be longer than the file it came from.
+  void recheck(const Element& tree, std::string_view sourceName) const;
 
   // Every fault found, in file order, up to `limit` (a schema error lets the
   // parse go on to the next; a fault of form ends it). Empty when the document
@@ -52,7 +56,7 @@ class DocumentReader {
   // A file's whole text, after readFile's checks (folder, readable, size).
   std::string fileText(const std::filesystem::path& file, std::string_view expectedRoot) const;
   Element parse(std::string_view text, const std::string& source, std::string_view expectedRoot, std::size_t collectLimit,
-                std::vector<DocumentError>* collected) const;
+                std::vector<DocumentError>* collected, bool bounded = true) const;
   struct Impl;
   std::unique_ptr<Impl> impl_;
   std::size_t sizeLimit_;

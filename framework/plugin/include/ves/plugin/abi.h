@@ -4,8 +4,8 @@
 // plugin interface or a type plugins exchange changes layout (2: castRing takes
 // a core::RayRing; the grid's per-view arrays changed; 3: Sensor::bind; 6: open::AgentSettings
 // carries its origin; 7: actuators, and controllers see only their agent's
-// devices: ControlContext without World or WorldPlugin, Sensor::bind(BindContext); 8: group controllers, devices as fields; 9: code parameters, GroupContext::scripts). The line below is read
+// devices: ControlContext without World or WorldPlugin, Sensor::bind(BindContext); 8: group controllers, devices as fields; 9: code parameters, GroupContext::scripts; 10: PluginState indexed by key). The line below is read
 // by the install step: keep it a bare number.
 #ifndef VES_PLUGIN_ABI
-#define VES_PLUGIN_ABI 9
+#define VES_PLUGIN_ABI 10
 #endif

@@ -9,6 +9,7 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -50,11 +51,18 @@ class PluginState {
 
   // As stored in a checkpoint document.
   const std::vector<std::pair<std::string, std::string>>& entries() const { return entries_; }
-  void setEntry(std::string key, std::string value) { entries_.emplace_back(std::move(key), std::move(value)); }
+  void setEntry(std::string key, std::string value) { add(key, std::move(value)); }
 
  private:
+  struct KeyHash {
+    using is_transparent = void;
+    std::size_t operator()(std::string_view k) const { return std::hash<std::string_view>{}(k); }
+  };
+  void add(std::string_view key, std::string value);
   const std::string& raw(std::string_view key) const;
   std::vector<std::pair<std::string, std::string>> entries_;
+  // Key to entry: a checkpoint of 200,000 food items was read in 125 s by scanning for each key.
+  std::unordered_map<std::string, std::size_t, KeyHash, std::equal_to<>> byKey_;
   std::uint32_t entities_ = 0;
 };
 

@@ -46,8 +46,8 @@ struct Packet {
 class RangeAndBearingSensor : public plugin::Sensor {
  public:
   virtual std::span<const Packet> packets() const = 0;
-  // Fields: heard (how many messages), and the first `max-packets` of them:
-  // range, bearing and their bytes (unused rows 0; see the sensor's doc).
+  // At most maxPackets(), nearest first. Fields: heard (how many), and for
+  // each row range, bearing and the bytes (unused rows 0; see the sensor's doc).
   std::vector<plugin::DeviceField> fields() const override;
   void readField(std::size_t k, std::span<double> out) const override;
   virtual std::size_t messageSize() const = 0;
