@@ -174,7 +174,7 @@ int soak(CliContext& ctx, const std::string& scenario, double minutes) {
   const auto start = Clock::now();
   const auto end = start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(minutes * 60));
   std::atomic<bool> stop{false};
-  std::atomic<long> calls{0}, drops{0};
+  std::atomic<long> calls{0}, drops{0}, submits{0};
   std::mutex errorsM;
   std::map<std::string, long> errors;
 
@@ -233,7 +233,7 @@ int soak(CliContext& ctx, const std::string& scenario, double minutes) {
           } else if (kind < 16) {
             CORBA::String_var s = c->command("<command name=\"step\"><data name=\"frames\"><integer>2</integer></data></command>");
           } else if (kind == 16 && i % 25 == 0) {
-            CORBA::String_var id = c->submit((i / 25 + t) % 2 ? pythonSweep.c_str() : sweep.c_str());
+            CORBA::String_var id = c->submit(submits++ % 2 ? pythonSweep.c_str() : sweep.c_str());
           } else {
             CORBA::String_var s = c->command("<command name=\"state\"/>");
           }
@@ -280,7 +280,8 @@ int soak(CliContext& ctx, const std::string& scenario, double minutes) {
   std::cout << std::fixed << std::setprecision(1) << "soak: " << seconds << " s, 8 clients of mixed calls + 1 dropping "
             << "mid-call, through " << address << "\n"
             << "  calls " << calls.load() << " (" << std::setprecision(0) << calls.load() / seconds << "/s), errors "
-            << errorCount << ", dropped connections " << drops.load() << "\n";
+            << errorCount << ", dropped connections " << drops.load() << ", sweeps submitted " << submits.load()
+            << " (every other one of Python-controlled robots)\n";
   for (const auto& [what, n] : errors) std::cout << "  error x" << n << ": " << what << "\n";
   for (const auto& [name, pid] : servers) {
     const auto& ss = samples[name];
