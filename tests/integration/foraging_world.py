@@ -149,7 +149,7 @@ g = ground_at(got)
 checks.check(len(g) == 4 and near(g[0], 0) and near(g[3], 0) and near(g[1], 1) and near(g[2], 1), f"over the item's edge: front black, back white: {g}")
 
 # Range and bearing: messages from last frame, range in cm, bearing in the body frame, line of sight.
-got, _ = probe("rab", poses=[(0, 0, 0), (1, 0, 90), (0, -3, 45)], probe_params='at="2"')
+got, _ = probe("rab", poses=[(0, 0, 0), (1, 0, 90), (0, -2, 45)], probe_params='at="2"')
 rab = got.get("2", {}).get("rab", {})
 heard = rab.get("heard", [])
 checks.check(heard == [2, 2, 2], f"each of three robots in range hears the other two: {heard}")
@@ -157,13 +157,13 @@ if heard == [2, 2, 2]:
     # Robot 0 hears 1 (100 cm, bearing 0) and 2 (300 cm, bearing -90 deg), in robot order.
     checks.check(near(rab["range"][0][0], 100, 1e-4) and near(rab["bearing"][0][0], 0, 1e-6) and rab["data"][0][0][0] == 2,
                  f"robot 0 hears robot 1 at 100 cm, bearing 0, saying 2: {rab['range'][0][:2]} {rab['bearing'][0][:2]}")
-    checks.check(near(rab["range"][0][1], 300, 1e-4) and near(rab["bearing"][0][1], -math.pi / 2, 1e-6) and rab["data"][0][1][0] == 3,
-                 "robot 0 hears robot 2 at 300 cm, bearing -90 degrees")
+    checks.check(near(rab["range"][0][1], 200, 1e-4) and near(rab["bearing"][0][1], -math.pi / 2, 1e-6) and rab["data"][0][1][0] == 3,
+                 "robot 0 hears robot 2 at 200 cm, bearing -90 degrees")
     # Robot 1, facing +y, hears robot 0 at (-1, 0): in its frame straight to the left (+90 degrees).
     checks.check(near(rab["bearing"][1][0], math.pi / 2, 1e-6) and rab["data"][1][0][0] == 1, f"robot 1 (facing +y) hears robot 0 at +90 degrees: {rab['bearing'][1][:2]}")
-    # Robot 2 at (0, -3) facing 45 deg hears robot 0 at (0, 3) from it: bearing 45 deg; robot 1 at (1, 3): atan2(3, 1) - 45 deg.
-    checks.check(near(rab["bearing"][2][0], math.pi / 4, 1e-6) and near(rab["bearing"][2][1], math.atan2(3, 1) - math.pi / 4, 1e-6)
-                 and near(rab["range"][2][1], 100 * math.sqrt(10), 1e-4), f"robot 2 hears both at their bearings: {rab['bearing'][2][:2]}")
+    # Robot 2 at (0, -2) facing 45 deg hears robot 0 at (0, 2) from it: bearing 45 deg; robot 1 at (1, 2): atan2(2, 1) - 45 deg.
+    checks.check(near(rab["bearing"][2][0], math.pi / 4, 1e-6) and near(rab["bearing"][2][1], math.atan2(2, 1) - math.pi / 4, 1e-6)
+                 and near(rab["range"][2][1], 100 * math.sqrt(5), 1e-4), f"robot 2 hears both at their bearings: {rab['bearing'][2][:2]}")
 got, _ = probe("rab-blocked", poses=[(0, 0, 0), (1, 0, 0), (0.5, 0, 0)], probe_params='at="2"')
 heard = got.get("2", {}).get("rab", {}).get("heard", [])
 checks.check(heard == [1, 1, 2], f"a robot between two blocks their messages (each end hears only the middle one, robot 2): {heard}")
@@ -176,8 +176,10 @@ rab = got.get("2", {}).get("rab", {})
 checks.check(rab.get("heard", [None])[0] == 3 and [row[0] for row in rab.get("data", [[]])[0]] == [2, 3, 4]
              and all(near(x, y, 1e-4) for x, y in zip(rab.get("range", [[]])[0], (50, 80, 110))),
              f"max-packets 3: robot 0 hears the three nearest in sight (robots 1, 2, 3; robot 6 at 1 m is hidden): {rab}")
-got, _ = probe("rab-range", poses=[(0, 0, 0), (6.5, 0, 0)], probe_params='at="2"')
-checks.check(got.get("2", {}).get("rab", {}).get("heard", []) == [0, 0], "6.5 m apart: out of the 6 m range")
+# ARGoS's foot-bot rab_range: 3 m (footbot_entity.cpp).
+got, _ = probe("rab-range", poses=[(0, 0, 0), (3.05, 0, 0), (0, 2.95, 0)], probe_params='at="2"')
+checks.check(got.get("2", {}).get("rab", {}).get("heard", []) == [1, 0, 1],
+             f"3.05 m apart: out of the 3 m range; 2.95 m: in it: {got.get('2', {}).get('rab', {}).get('heard')}")
 got, _ = probe("rab-first", poses=[(0, 0, 0), (1, 0, 0)], probe_params='at="1"')
 checks.check(got.get("1", {}).get("rab", {}).get("heard", []) == [0, 0], "nothing is heard in frame 1: messages arrive the frame after they are sent")
 

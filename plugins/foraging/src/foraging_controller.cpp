@@ -7,6 +7,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "wheel_turning.h"
 #include "ves/foraging/devices.h"
 #include "ves/plugin/agent.h"
 #include "ves/plugin/plugin_state.h"
@@ -20,13 +21,7 @@ constexpr double kCmPerM = 100;
 
 enum State : int { resting = 0, exploring = 1, returning = 2 };
 enum Exploration : std::uint8_t { none = 0, successful = 1, unsuccessful = 2 };
-enum Turning : int { noTurn = 0, softTurn = 1, hardTurn = 2 };
 
-double signedNormalize(double a) {
-  a = std::fmod(a + kPi, 2 * kPi);
-  if (a < 0) a += 2 * kPi;
-  return a - kPi;
-}
 double clamp01(double v) { return std::clamp(v, 0.0, 1.0); }
 Vec2 polar(double length, double angle) { return {length * std::cos(angle), length * std::sin(angle)}; }
 }  // namespace
@@ -35,8 +30,10 @@ class FootBotForaging final : public plugin::Controller {
  public:
   explicit FootBotForaging(const plugin::Params& p)
       : straightMin_(p.real("go-straight-min") * kPi / 180), straightMax_(p.real("go-straight-max") * kPi / 180),
-        delta_(p.real("delta")), hardTurn_(p.real("hard-turn-angle") * kPi / 180), softTurn_(p.real("soft-turn-angle") * kPi / 180),
-        noTurn_(p.real("no-turn-angle") * kPi / 180), maxSpeed_(p.real("max-speed")),
+        delta_(p.real("delta")),
+        turning_(p.real("hard-turn-angle") * kPi / 180, p.real("soft-turn-angle") * kPi / 180, p.real("no-turn-angle") * kPi / 180,
+                 p.real("max-speed")),
+        maxSpeed_(p.real("max-speed")),
         initialRestToExplore_(p.real("rest-to-explore")), initialExploreToRest_(p.real("explore-to-rest")),
         foodExploreToRest_(p.real("food-explore-to-rest")), foodRestToExplore_(p.real("food-rest-to-explore")),
         collisionExploreToRest_(p.real("collision-explore-to-rest")), socialExploreToRest_(p.real("social-explore-to-rest")),
@@ -81,7 +78,7 @@ class FootBotForaging final : public plugin::Controller {
   bool savesState() const override { return true; }
   void saveState(plugin::PluginState& s) const override {
     s.put("state", static_cast<std::int64_t>(state_));
-    s.put("turning", static_cast<std::int64_t>(turning_));
+    s.put("turning", static_cast<std::int64_t>(turning_.mechanism()));
     s.put("last", static_cast<std::int64_t>(last_));
     s.put("rest-to-explore", restToExplore_);
     s.put("explore-to-rest", exploreToRest_);
@@ -93,7 +90,8 @@ class FootBotForaging final : public plugin::Controller {
   void loadState(const plugin::PluginState& s) override {
     const std::int64_t st = s.integer("state"), tu = s.integer("turning"), la = s.integer("last");
     if (st < 0 || st > 2 || tu < 0 || tu > 2 || la < 0 || la > 2) throw std::runtime_error("a foraging state out of range");
-    state_ = static_cast<State>(st), turning_ = static_cast<Turning>(tu), last_ = static_cast<Exploration>(la);
+    state_ = static_cast<State>(st), last_ = static_cast<Exploration>(la);
+    turning_.setMechanism(static_cast<WheelTurning::Mechanism>(tu));
     restToExplore_ = s.real("rest-to-explore");
     exploreToRest_ = s.real("explore-to-rest");
     timeRested_ = s.integer("rested");
@@ -135,24 +133,8 @@ class FootBotForaging final : public plugin::Controller {
   }
 
   void setWheelSpeedsFromVector(Vec2 heading) {
-    const double angle = signedNormalize(std::atan2(heading.y, heading.x));
-    const double base = std::min(heading.length(), maxSpeed_);
-    if (std::fabs(angle) <= noTurn_) turning_ = noTurn;
-    else if (std::fabs(angle) > hardTurn_) turning_ = hardTurn;
-    else if (turning_ == noTurn && std::fabs(angle) > softTurn_) turning_ = softTurn;
-    double speed1 = 0, speed2 = 0;
-    switch (turning_) {
-      case noTurn: speed1 = speed2 = base; break;
-      case softTurn: {
-        const double factor = (hardTurn_ - std::fabs(angle)) / hardTurn_;
-        speed1 = base - base * (1 - factor);
-        speed2 = base + base * (1 - factor);
-        break;
-      }
-      case hardTurn: speed1 = -maxSpeed_, speed2 = maxSpeed_; break;
-    }
-    const bool left = angle > 0;
-    wheels_->setWheelSpeeds((left ? speed1 : speed2) / kCmPerM, (left ? speed2 : speed1) / kCmPerM);
+    const auto [left, right] = turning_.speeds(heading);
+    wheels_->setWheelSpeeds(left / kCmPerM, right / kCmPerM);
   }
 
   void rest() {
@@ -233,7 +215,9 @@ class FootBotForaging final : public plugin::Controller {
     setWheelSpeedsFromVector(diffusionVector(collision) * maxSpeed_ + vectorToLight() * maxSpeed_);
   }
 
-  double straightMin_, straightMax_, delta_, hardTurn_, softTurn_, noTurn_, maxSpeed_;
+  double straightMin_, straightMax_, delta_;
+  WheelTurning turning_;
+  double maxSpeed_;
   double initialRestToExplore_, initialExploreToRest_, foodExploreToRest_, foodRestToExplore_, collisionExploreToRest_,
       socialExploreToRest_, socialRestToExplore_;
   std::int64_t minimumResting_, minimumUnsuccessful_, minimumSearch_;
@@ -250,7 +234,6 @@ class FootBotForaging final : public plugin::Controller {
   core::Rng rng_{0};
 
   State state_ = resting;
-  Turning turning_ = noTurn;
   Exploration last_ = none;
   double restToExplore_ = 0, exploreToRest_ = 0;
   std::int64_t timeRested_ = 0, timeUnsuccessful_ = 0, timeSearching_ = 0;

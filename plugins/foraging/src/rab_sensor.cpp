@@ -112,7 +112,7 @@ class RangeAndBearingReceiver final : public ves::foraging::RangeAndBearingSenso
 VES_PLUGIN(sensor, RangeAndBearingReceiver, "range-and-bearing",
            "The range-and-bearing sensor (ARGoS range_and_bearing medium): last frame's messages from the nearest max-packets "
            "robots within range and in line of sight, with range (cm) and bearing.",
-           ves::param::real("range", 6, "m", "how far messages carry (the foot-bot's 6 m)", 0.0),
+           ves::param::real("range", 3, "m", "how far messages carry (the foot-bot's rab_range, 3 m in ARGoS's footbot_entity.cpp)", 0.0),
            ves::param::real("height", 0.07, "m", "height of the line of sight above the floor", 0.0),
            ves::param::integer("message-size", 10, "bytes a message (the foot-bot's 10)", 1, 1024),
            ves::param::integer("max-packets", 64, "messages heard a frame at most, the nearest (ARGoS: all in range)", 1, 4096),
