@@ -225,13 +225,7 @@ int benchCheckpoint(CliContext& ctx, const std::string& file) {
     auto t0 = Clock::now();
     text = open::toXml(plugin::saveCheckpoint(sim, tree));
     saves.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
-    t0 = Clock::now();
-    const open::Element doc = ctx.reader().readString(text, "checkpoint", "checkpoint");
-    open::Scenario again = open::Scenario::fromElement(plugin::checkpointScenario(doc));
-    again.directory = s.directory;
-    plugin::Simulation back(again, ctx.registry());
-    plugin::restoreCheckpoint(back, doc);
-    restores.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+    restores.push_back(restoreMs(ctx, text, s.directory));
   }
   std::sort(saves.begin(), saves.end());
   std::sort(restores.begin(), restores.end());
@@ -242,6 +236,16 @@ int benchCheckpoint(CliContext& ctx, const std::string& file) {
 }
 
 }  // namespace
+
+double restoreMs(CliContext& ctx, const std::string& text, const std::filesystem::path& directory) {
+  const auto t0 = Clock::now();
+  const open::Element doc = ctx.reader().readString(text, "checkpoint", "checkpoint");
+  open::Scenario again = open::Scenario::fromElement(plugin::checkpointScenario(doc));
+  again.directory = directory;
+  plugin::Simulation back(again, ctx.registry());
+  plugin::restoreCheckpoint(back, doc);
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
 
 void addBenchCommand(CLI::App& app, CliContext& ctx, int& result) {
   auto* cmd = app.add_subcommand("bench", "Print performance figures (build Release to measure)");

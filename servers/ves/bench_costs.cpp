@@ -87,19 +87,25 @@ void line(const std::string& what, double a, double b, const std::string& unit) 
             << "\n";
 }
 
-void benchRab(CliContext& ctx, int robots, int frames) {
-  Foragers f;
-  f.side = 100;
-  f.devices = R"(<sensor label="rab" plugin="range-and-bearing" range="1e6" max-packets="16" message-size="1024"/>)"
-              R"(<actuator label="rab" plugin="range-and-bearing" message-size="1024"/>)";
+// Ms a frame of f with grow(f, n) and then grow(f, 2n), printed as one line.
+template <class Grow>
+void atTwoSizes(CliContext& ctx, Foragers f, int n, int frames, Grow grow, const std::string& what, const std::string& of) {
   std::vector<double> t;
-  for (int n : {robots, 2 * robots}) {
-    f.robots = n;
+  for (int k : {n, 2 * n}) {
+    grow(f, k);
     plugin::Simulation sim(scenarioOf(ctx, f), ctx.registry());
     t.push_back(frameMs(sim, frames));
   }
-  line("rab, range 1e6, 1,024 bytes: " + std::to_string(robots) + " / " + std::to_string(2 * robots) + " robots", t[0], t[1],
-       "ms/frame");
+  line(what + ": " + std::to_string(n) + " / " + std::to_string(2 * n) + " " + of, t[0], t[1], "ms/frame");
+}
+
+const std::string kWideSensor = R"(<sensor label="rab" plugin="range-and-bearing" range="1e6" max-packets="16" message-size="1024"/>)";
+
+void benchRab(CliContext& ctx, int robots, int frames) {
+  Foragers f;
+  f.side = 100;
+  f.devices = kWideSensor + R"(<actuator label="rab" plugin="range-and-bearing" message-size="1024"/>)";
+  atTwoSizes(ctx, f, robots, frames, [](Foragers& g, int k) { g.robots = k; }, "rab, range 1e6, 1,024 bytes", "robots");
 }
 
 void benchRabPython(CliContext& ctx, int robots, int frames) {
@@ -107,28 +113,15 @@ void benchRabPython(CliContext& ctx, int robots, int frames) {
   f.side = 60;
   f.controller = R"(<controller plugin="python" script=")" +
                  (open::shareDir() / "examples/python-controllers/foraging.py").string() + R"("/>)";
-  f.devices = R"(<sensor label="rab" plugin="range-and-bearing" range="1e6" max-packets="16" message-size="1024"/>)";
-  std::vector<double> t;
-  for (int n : {robots, 2 * robots}) {
-    f.robots = n;
-    plugin::Simulation sim(scenarioOf(ctx, f), ctx.registry());
-    t.push_back(frameMs(sim, frames));
-  }
-  line("rab read from Python: " + std::to_string(robots) + " / " + std::to_string(2 * robots) + " robots", t[0], t[1],
-       "ms/frame");
+  f.devices = kWideSensor;
+  atTwoSizes(ctx, f, robots, frames, [](Foragers& g, int k) { g.robots = k; }, "rab read from Python", "robots");
 }
 
 void benchLights(CliContext& ctx, int lights, int frames) {
   Foragers f;
   f.robots = 100;
   f.side = 20;
-  std::vector<double> t;
-  for (int n : {lights, 2 * lights}) {
-    f.lights = n;
-    plugin::Simulation sim(scenarioOf(ctx, f), ctx.registry());
-    t.push_back(frameMs(sim, frames));
-  }
-  line("lights, 100 robots: " + std::to_string(lights) + " / " + std::to_string(2 * lights) + " lights", t[0], t[1], "ms/frame");
+  atTwoSizes(ctx, f, lights, frames, [](Foragers& g, int k) { g.lights = k; }, "lights, 100 robots", "lights");
 }
 
 void benchItems(CliContext& ctx, int items, int frames) {
@@ -149,13 +142,7 @@ void benchItems(CliContext& ctx, int items, int frames) {
     const std::string text = open::toXml(plugin::saveCheckpoint(sim, s.toElement()));
     save.push_back(ms(t0));
     bytes = text.size();
-    t0 = Clock::now();
-    const open::Element doc = ctx.reader().readString(text, "checkpoint", "checkpoint");
-    open::Scenario again = open::Scenario::fromElement(plugin::checkpointScenario(doc));
-    again.directory = s.directory;
-    plugin::Simulation back(again, ctx.registry());
-    plugin::restoreCheckpoint(back, doc);
-    restore.push_back(ms(t0));
+    restore.push_back(restoreMs(ctx, text, s.directory));
   }
   const std::string of = std::to_string(items) + " / " + std::to_string(2 * items) + " items";
   line("items, a frame: " + of, frame[0], frame[1], "ms/frame");

@@ -1,5 +1,6 @@
 #pragma once
 #include <CLI/CLI.hpp>
+#include <filesystem>
 #include <functional>
 
 #include "cli_context.h"
@@ -17,6 +18,8 @@ void addBenchCtl(CLI::App& bench, int& result);
 void addBenchSoak(CLI::App& bench, CliContext& ctx, int& result);
 void addBenchScale(CLI::App& bench, CliContext& ctx, int& result);
 void addBenchCosts(CLI::App& bench, CliContext& ctx, int& result);
+// Ms to read a checkpoint's text (with validation), build its world and restore it.
+double restoreMs(CliContext& ctx, const std::string& text, const std::filesystem::path& directory);
 void addSweepCommand(CLI::App& app, CliContext& ctx, int& result);
 void addReportCommand(CLI::App& app, CliContext& ctx, int& result);
 void addWebCommand(CLI::App& app, CliContext& ctx, int& result);
