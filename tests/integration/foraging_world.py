@@ -11,7 +11,7 @@ import os
 import subprocess
 import tempfile
 
-from common import Checks, args, run
+from common import Checks, args, run, with_preload
 
 a = args()
 a.ves = os.path.abspath(a.ves)
@@ -274,7 +274,7 @@ s.step(1000)
 m = s.state()["metrics"]
 print(s.frame, m["walking"] + m["resting"], m["food_collected"] >= 0)
 """
-env = dict(os.environ, PYTHONPATH=os.path.join(os.path.dirname(a.ves), "..", "python"))
+env = with_preload(dict(os.environ, PYTHONPATH=os.path.join(os.path.dirname(a.ves), "..", "python")))
 env.pop("DISPLAY", None)
 r = subprocess.run(["/usr/bin/python3", "-c", code], capture_output=True, text=True, timeout=300, env=env)
 checks.check(r.returncode == 0 and r.stdout.split() == ["1000", "20", "True"], f"ves.Simulation of foraging.xml: {r.stdout} {r.stderr[-300:]}")

@@ -16,7 +16,7 @@ import subprocess
 import tempfile
 import time
 
-from common import Checks, args, free_port_base, process_gone, run, start_session, wait_gone
+from common import Checks, args, free_port_base, process_gone, run, start_session, wait_gone, with_preload
 
 a = args()
 a.ves = os.path.abspath(a.ves)
@@ -252,7 +252,7 @@ except ves.Error as e:
     print("ves.Error", e)
 """
 r = subprocess.run(["/usr/bin/python3", "-c", code], capture_output=True, text=True, timeout=120,
-                   env=dict(os.environ, PYTHONPATH=os.path.join(os.path.dirname(a.ves), "..", "python")))
+                   env=with_preload(dict(os.environ, PYTHONPATH=os.path.join(os.path.dirname(a.ves), "..", "python"))))
 checks.check("ves.Error" in r.stdout and "os._exit()" in r.stdout, f"the ves module raises ves.Error for a failed frame: {r.stdout.strip()} {r.stderr.strip()[-200:]}")
 
 # Values past their range.

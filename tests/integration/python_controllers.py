@@ -13,7 +13,7 @@ import sqlite3
 import subprocess
 import tempfile
 
-from common import Checks, args, free_port_base, process_gone, run, start_session, wait_gone
+from common import Checks, args, free_port_base, process_gone, run, start_session, wait_gone, with_preload
 
 a = args()
 a.ves = os.path.abspath(a.ves)
@@ -252,7 +252,7 @@ p = ves.Simulation({python_diffusion!r}); p.step(200)
 c = ves.Simulation({cpp_diffusion!r}); c.step(200)
 print(p.frame, bool((p.poses == c.poses).all()), p.modes[0] in ("straight", "turn"))
 """
-env_py = dict(os.environ, PYTHONPATH=os.path.join(os.path.dirname(a.ves), "..", "python"))
+env_py = with_preload(dict(os.environ, PYTHONPATH=os.path.join(os.path.dirname(a.ves), "..", "python")))
 env_py.pop("DISPLAY", None)
 r = subprocess.run(["/usr/bin/python3", "-c", code], capture_output=True, text=True, timeout=300, env=env_py)
 checks.check(r.returncode == 0 and r.stdout.split() == ["200", "True", "True"],
