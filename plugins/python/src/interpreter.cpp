@@ -37,6 +37,10 @@ void ensureInterpreter() {
     PyConfig_InitPythonConfig(&config);
     config.install_signal_handlers = 0;
     config.parse_argv = 0;
+    // The host's C stdio is the host's: Python would set stdout's buffering
+    // (setvbuf) under a server's threads that write to it (TSan saw it free
+    // the buffer of the explorer's announce line).
+    config.configure_c_stdio = 0;
     PyStatus status = PyConfig_SetBytesString(&config, &config.program_name, VES_PYTHON_EXECUTABLE);
     if (!PyStatus_Exception(status)) status = Py_InitializeFromConfig(&config);
     PyConfig_Clear(&config);
