@@ -87,19 +87,29 @@ def mean_sd(xs):
 
 
 print(f"foraging, {a.robots} robots, {a.seeds} seeds each; ARGoS {a.argos}, VES {a.ves} ({os.path.basename(a.scenario)})")
-print(f"{'t (s)':>6} | {'ARGoS food (SD)':>16} | {'VES food (SD)':>16} | {'VES/ARGoS':>9} | {'ARGoS walking':>13} | {'VES walking':>11} | VES/ARGoS")
+print("food: mean collected at t, within 10 % of ARGoS's at 100, 300 and 500 s; walking: mean over the 100 s up to t,")
+print("within 15 % of ARGoS's or within the standard error of ARGoS's mean, whichever is larger")
+print(f"{'t (s)':>6} | {'ARGoS food (SD)':>16} | {'VES food (SD)':>16} | {'VES/ARGoS':>9} | {'ARGoS walking (SE)':>18} | "
+      f"{'VES walking':>11} | VES/ARGoS | meets")
 curves = {}
 for side, rs in sides.items():
     curves[side] = {"food": [statistics.mean(at(r, t, 1) for r in rs) for t in range(1, a.ticks + 1)],
                     "walking": [statistics.mean(at(r, t, 0) for r in rs) for t in range(1, a.ticks + 1)]}
+missed = 0
 for t in range(1000, a.ticks + 1, 1000):
     fa, sa = mean_sd([at(r, t, 1) for r in sides["ARGoS"]])
     fv, sv = mean_sd([at(r, t, 1) for r in sides["VES"]])
     window = range(t - 999, t + 1)  # the 100 s up to t
-    wa = statistics.mean(statistics.mean(at(r, k, 0) for k in window) for r in sides["ARGoS"])
+    wa, wsd = mean_sd([statistics.mean(at(r, k, 0) for k in window) for r in sides["ARGoS"]])
+    wse = wsd / len(sides["ARGoS"]) ** 0.5
     wv = statistics.mean(statistics.mean(at(r, k, 0) for k in window) for r in sides["VES"])
+    food_ok = t // 10 not in (100, 300, 500) or abs(fv - fa) <= 0.1 * fa
+    walk_ok = abs(wv - wa) <= max(0.15 * wa, wse)
+    missed += not (food_ok and walk_ok)
     print(f"{t // 10:>6} | {fa:9.1f} ({sa:4.1f}) | {fv:9.1f} ({sv:4.1f}) | {fv / fa if fa else float('nan'):9.2f} | "
-          f"{wa:13.1f} | {wv:11.1f} | {wv / wa if wa else float('nan'):.2f}")
+          f"{wa:11.1f} ({wse:4.2f}) | {wv:11.1f} | {wv / wa if wa else float('nan'):9.2f} | "
+          f"{'yes' if food_ok and walk_ok else 'no: ' + ('food' if not food_ok else 'walking')}")
+print(f"{'all windows meet the bounds' if not missed else f'{missed} of {a.ticks // 1000} windows miss'}")
 if a.json:
     with open(a.json, "w") as f:
         json.dump({"robots": a.robots, "seeds": a.seeds, "curves": curves}, f)

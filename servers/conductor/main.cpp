@@ -61,7 +61,7 @@ class ConductorServant final : public POA_ves::Conductor {
 
   void load(const char* xml, const char* source) override {
     // Checked here too, so a bad document is refused without bothering the explorer.
-    guarded([&] { reader_.readString(xml, *source ? source : "load request", "scenario"); });
+    const open::Element doc = guarded([&] { return reader_.readString(xml, *source ? source : "load request", "scenario"); });
     {
       Changing c(cache_);
       forward([&](::ves::Explorer_ptr e) { e->load(xml, source); }, true);
@@ -69,6 +69,7 @@ class ConductorServant final : public POA_ves::Conductor {
     cache_.setRunning(false);
     std::lock_guard<std::mutex> l(m_);
     scenario_ = xml;
+    scenarioName_ = nameOf(doc);
     source_ = source;
     sets_.clear();
     dropped_.clear();
@@ -117,16 +118,18 @@ class ConductorServant final : public POA_ves::Conductor {
     return forward([](::ves::Explorer_ptr e) { return e->save(); });
   }
   void restore(const char* xml) override {
-    guarded([&] { reader_.readString(xml, "restore request", "checkpoint"); });
+    const open::Element doc = guarded([&] { return reader_.readString(xml, "restore request", "checkpoint"); });
     {
       Changing c(cache_);
       forward([&](::ves::Explorer_ptr e) { e->restore(xml); }, true);
     }
     cache_.setRunning(false);
     // A restarted explorer gets the checkpoint's scenario back, from frame 0.
-    const open::Element doc = reader_.readString(xml, "restore request", "checkpoint");
     std::lock_guard<std::mutex> l(m_);
-    if (const open::Element* s = doc.child("scenario")) scenario_ = open::toXml(*s);
+    if (const open::Element* s = doc.child("scenario")) {
+      scenario_ = open::toXml(*s);
+      scenarioName_ = nameOf(*s);
+    }
     source_.clear();
     sets_.clear();
     dropped_.clear();
@@ -243,7 +246,7 @@ class ConductorServant final : public POA_ves::Conductor {
         return false;
       }
       if (v == RestartRule::Verdict::drop) {
-        dropped_ = "the world '" + scenarioName(scenario_) + "' was not loaded again: the explorer died " +
+        dropped_ = "the world '" + scenarioName_ + "' was not loaded again: the explorer died " +
                    std::to_string(RestartRule::kMostDeaths) + " times in a row with it loaded (load a world to go on)";
         dropped = dropped_;
         scenario_.clear();
@@ -274,11 +277,9 @@ class ConductorServant final : public POA_ves::Conductor {
     return true;
   }
 
-  static std::string scenarioName(const std::string& xml) {
-    const auto at = xml.find("name=\"");
-    if (at == std::string::npos) return "?";
-    const auto end = xml.find('"', at + 6);
-    return end == std::string::npos ? "?" : xml.substr(at + 6, end - at - 6);
+  static std::string nameOf(const open::Element& scenario) {
+    const std::string* name = scenario.attribute("name");
+    return name ? *name : "unnamed";
   }
 
   // Retries after a broken connection: a restarted explorer is then reached
@@ -349,7 +350,7 @@ class ConductorServant final : public POA_ves::Conductor {
   bool lost_ = false;  // ... because the one we knew went away
   RestartRule restarts_;
   std::string dropped_;  // why the world is gone, until a client loads one
-  std::string scenario_, source_;
+  std::string scenario_, scenarioName_, source_;
   std::vector<std::pair<std::string, std::string>> sets_;
   double rate_ = 0;
   // Last: its thread calls back into the members above, so it is made after

@@ -124,6 +124,18 @@ checks.check(first(got, "1", "light") == [0.0] * 24, "a light 3.04 (scaled) away
 two, _ = probe("light-two", poses=[(0, 0, 0)], lights='<light x="1" y="0" z="0.5" intensity="1"/><light x="-1" y="0" z="0.5" intensity="1"/>')
 want = light_readings((0, 0), 0, [(1, 0, 0.5, 1), (-1, 0, 0.5, 1)])
 checks.check(all(near(x, y) for x, y in zip(first(two, "1", "light"), want)), "two lights add up")
+# A body across the line from the robot's bottom point to the light shades it,
+# as ARGoS's occlusion check: the line rises 1 m over the 1 m to the light, so
+# a foot-bot (0.1469 m tall, radius 0.085) whose edge it meets lower than that
+# blocks it. Centre 0.2 m towards the light: met 0.115 m out, at 0.115 m high
+# (below its top); centre 0.3 m: met at 0.215 m high (above); beside the line: not met.
+lit = light_readings((0, 0), 0, [(1.0, 0.0, 1.0, 2.0)])
+for name, other, shaded in (("shade-near", (0.2, 0.0), True), ("shade-far", (0.3, 0.0), False), ("shade-beside", (0.2, 0.3), False)):
+    got, _ = probe(name, poses=[(0, 0, 0), (*other, 0)], lights='<light x="1" y="0" z="1" intensity="2"/>')
+    reading = first(got, "1", "light")
+    want = [0.0] * 24 if shaded else lit
+    checks.check(len(reading) == 24 and all(near(x, y) for x, y in zip(reading, want)),
+                 f"a robot at {other}, light at (1, 0, 1): {'shaded, reads 0' if shaded else 'lit as with nothing between'}: {reading[:3]}..")
 
 # Ground: grey in the nest, white outside, black on a food item; four points turning with the body.
 ground_at = lambda got: first(got, "1", "ground")
@@ -278,6 +290,16 @@ env = with_preload(dict(os.environ, PYTHONPATH=os.path.join(os.path.dirname(a.ve
 env.pop("DISPLAY", None)
 r = subprocess.run(["/usr/bin/python3", "-c", code], capture_output=True, text=True, timeout=300, env=env)
 checks.check(r.returncode == 0 and r.stdout.split() == ["1000", "20", "True"], f"ves.Simulation of foraging.xml: {r.stdout} {r.stderr[-300:]}")
+# Friction as ARGoS's dynamics2d sets it (foot-bot bodies 0.7, fixed boxes 0.1;
+# two touching bodies get the product, in chipmunk as in Bullet): robot on
+# robot 0.49, robot on wall 0.07.
+r = run(a.ves, "plugins")
+block = r.stdout[r.stdout.find("ARGoS's foot-bot foraging world"):]
+default = lambda name: next((float(l.split("default ")[1].split(",")[0].split()[0]) for l in block.splitlines()
+                             if l.strip().startswith(name + " (")), None)
+fr, wf = default("friction"), default("wall-friction")
+checks.check(fr is not None and wf is not None and near(fr * fr, 0.49, 1e-12) and near(fr * wf, 0.07, 1e-12),
+             f"the foraging world's frictions give ARGoS's robot-robot 0.49 and robot-wall 0.07: {fr} {wf}")
 # ves bench costs runs each case at n and 2n (its figures are for the note; here: it runs and says each).
 r = run(a.ves, "bench", "costs", "--robots", "40", "--frames", "2")
 rows = [l for l in r.stdout.splitlines() if "ms" in l and " x" in l]

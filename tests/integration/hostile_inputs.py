@@ -218,6 +218,10 @@ CASES += [
     (["run", good, "--frames-max", "3", "--trace", "x.csv", "--placements", "x.csv"], r"x.csv"),
     (["run", good, "--frames-max", "3", "--series", "results.csv"], r"results.csv: exists and was not written by VES"),
     (["ctl", "rate", "1e-12"], r"rate"),
+    # Numbers as written, groups by their names (issue: Hardening III, point 15).
+    (["run", forage("arena-4000.xml", 'arena-width="3.9" arena-depth="3.9"', 'arena-width="4000" arena-depth="4000"')],
+     r"an arena of 4000 x 4000 m with grid-cell 0\.25 needs 256032001 ray-grid cells; at most 16777216 \(raise grid-cell\)"),
+    (["run", good, "--set", "agents[x].count=3"], r'no <agents name="x">'),
 ]
 for path, pattern in DOCUMENTS:
     CASES.append((["validate", path], pattern))

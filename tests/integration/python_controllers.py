@@ -116,7 +116,8 @@ class Still:
         actuators["wheels"][:] = 0.02
 """)
 r = run(a.ves, "run", scenario_with(stateless, "Still", "stateless"), "--checkpoint-every", "10", "--checkpoint", out("ck2"))
-checks.check(r.returncode != 0 and "class 'Still'" in r.stderr and "save()" in r.stderr and len(r.stderr.strip().splitlines()) == 1,
+checks.check(r.returncode != 0 and "class 'Still'" in r.stderr and "save()" in r.stderr and len(r.stderr.strip().splitlines()) == 1
+             and "the agents' controller cannot" in r.stderr,
              f"a class without save() cannot be checkpointed, said in one line: {r.returncode} {r.stderr.strip()}")
 
 # 4. <vary>: agents 0-49 get their own instance with their own parameters.

@@ -37,7 +37,7 @@ class ForagingWorld final : public plugin::WorldPlugin, public Site {
  public:
   explicit ForagingWorld(const plugin::Params& p)
       : width_(p.real("arena-width")), depth_(p.real("arena-depth")), wallHeight_(p.real("wall-height")),
-        wallThickness_(p.real("wall-thickness")), robotHeight_(p.real("robot-height")), friction_(p.real("friction")),
+        wallThickness_(p.real("wall-thickness")), robotHeight_(p.real("robot-height")), friction_(p.real("friction")), wallFriction_(p.real("wall-friction")),
         trials_(static_cast<int>(p.integer("placement-trials"))), cellSize_(p.real("grid-cell")) {}
 
   std::vector<std::string> partNames() const override { return {"nest", "food", "light"}; }
@@ -199,14 +199,14 @@ class ForagingWorld final : public plugin::WorldPlugin, public Site {
   void loadState(const plugin::PluginState& s) override;
 
  private:
-  plugin::Arena arena() const { return {width_, depth_, wallHeight_, wallThickness_, friction_, kWall, "m"}; }
+  plugin::Arena arena() const { return {width_, depth_, wallHeight_, wallThickness_, wallFriction_, kWall, "m"}; }
   Vec2 drawFoodSpot() {
     const Region& r = parts_.food.region;
     const double x = rng_->uniform(r.x0, r.x1);
     return {x, rng_->uniform(r.y0, r.y1)};
   }
 
-  double width_, depth_, wallHeight_, wallThickness_, robotHeight_, friction_;
+  double width_, depth_, wallHeight_, wallThickness_, robotHeight_, friction_, wallFriction_;
   int trials_;
   double cellSize_;
   WorldParts parts_;
@@ -278,7 +278,10 @@ VES_PLUGIN(world, ForagingWorld, "foraging",
            ves::param::real("wall-height", 0.5, "m", "height of the walls", 0.01),
            ves::param::real("wall-thickness", 0.1, "m", "thickness of the walls", 0.01, 10.0),
            ves::param::real("robot-height", 0.146899733, "m", "height of a foot-bot's body", 0.01),
-           ves::param::real("friction", 0.5, "", "friction of every body", 0.0),
+           ves::param::real("friction", 0.7, "", "friction of a robot's body (two bodies touching: the product, as in ARGoS's dynamics2d, "
+                            "whose foot-bots have 0.7)", 0.0),
+           ves::param::real("wall-friction", 0.1, "", "friction of the walls (ARGoS's dynamics2d gives fixed boxes 0.1, so a robot "
+                            "slides along them)", 0.0),
            ves::param::integer("placement-trials", 100, "random draws per robot before placement fails (ARGoS max_trials)", 1, 100000),
            ves::param::real("grid-cell", 0.25, "m", "cell size of the ray grid", 0.05, 8.0))
 

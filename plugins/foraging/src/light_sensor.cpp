@@ -2,9 +2,12 @@
 // ring turning with the body. Each light adds to the 13 sensors facing it:
 // exp(-2 d) for d = distance to the light / its intensity (0 beyond 2.5),
 // scaled down linearly with the sensor's angle from the light (0 at 90
-// degrees); readings add up over lights and are kept within 0..1. Nothing
-// blocks a light here (ARGoS's checks bodies between; in foraging.argos the
-// lights stand above the walls).
+// degrees); readings add up over lights and are kept within 0..1. A light is
+// not seen when a body stands across the straight line from the robot's
+// bottom point to it, as ARGoS checks: in a crowded nest the robots next to
+// one shade its lights, which is what frees a robot that the light and a
+// neighbour pull in opposite directions.
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -26,6 +29,33 @@ double signedNormalize(double a) {
   if (a < 0) a += 2 * kPi;
   return a - kPi;
 }
+
+// Whether a body other than `self` stands across the line rising from the
+// ground at `from` to a light `reach` away horizontally and `height` up: the
+// line is at height t * height / reach where it enters a footprint t away, so
+// a body blocks it when its top is at least that high. Only bodies within
+// `tallest` of the ground can, so the search ends where the line passes
+// above them all.
+bool shaded(const core::World& w, core::Vec2 from, core::Vec2 to, double height, double tallest, core::EntityId self) {
+  const core::Vec2 d = to - from;
+  const double reach = d.length();
+  if (reach <= 0 || height <= 0) return false;
+  const core::Vec2 dir = d * (1 / reach);
+  const double slope = height / reach, end = std::min(reach, tallest / slope);
+  constexpr double kFloor = 1e-6;  // rays at the ground's height meet every standing body
+  core::EntityId passed = self;
+  double at = 0;
+  // Each body passed over moves the search on; a handful at most lie within reach.
+  for (int k = 0; k < 64 && at < end; ++k) {
+    const core::RayHit h = w.cast(from + dir * at, dir, end - at, kFloor, self, passed);
+    if (!h) return false;
+    const double t = at + h.distance;
+    if (w.entities()[h.entity].box.z1 >= t * slope) return true;
+    passed = h.entity;
+    at = t;
+  }
+  return false;
+}
 }  // namespace
 
 class RingLightSensor final : public ves::foraging::LightSensor {
@@ -36,12 +66,16 @@ class RingLightSensor final : public ves::foraging::LightSensor {
   void bind(const plugin::BindContext& ctx) override {
     site_ = &siteOf(ctx);
     noise_.bind(ctx);
+    // The foraging world's bodies keep their heights: the tallest bounds how far a light can be shaded.
+    tallest_ = 0;
+    for (const core::Entity& e : ctx.world.entities()) tallest_ = std::max(tallest_, e.box.z1);
   }
   void sense(const plugin::SenseContext& ctx) override {
     readings_.fill(0);
     const auto& b = ctx.world.entities()[ctx.agent.body()].box;
     for (const Light& l : site_->lights()) {
       if (l.intensity <= 0) continue;
+      if (shaded(ctx.world, {b.x, b.y}, {l.x, l.y}, l.z, tallest_, ctx.agent.body())) continue;
       // From the robot's bottom point to the light, scaled by its intensity.
       const double dx = (l.x - b.x) / l.intensity, dy = (l.y - b.y) / l.intensity, dz = l.z / l.intensity;
       const double angle = std::atan2(dy, dx) - b.yaw;
@@ -66,6 +100,7 @@ class RingLightSensor final : public ves::foraging::LightSensor {
  private:
   Site* site_ = nullptr;
   plugin::ReadingNoise noise_;
+  double tallest_ = 0;
   std::array<double, kSensors> readings_{}, angles_{};
 };
 

@@ -21,14 +21,14 @@ void MessageMedium::deliver(const core::World& w, std::span<const core::EntityId
 
 void MessageMedium::place(const core::World& w, std::span<const core::EntityId> bodies) {
   senders_.clear();
-  std::vector<core::Vec2> at;
+  at_.clear();
   for (std::size_t r = 0; r < heard_.size(); ++r) {
     if (heard_[r].empty()) continue;  // sent nothing
     const auto& b = w.entities()[bodies[r]].box;
     senders_.push_back(r);
-    at.push_back({b.x, b.y});
+    at_.push_back({b.x, b.y});
   }
-  index_.rebuild(at);
+  index_.rebuild(at_);
 }
 
 void MessageMedium::nearestSenders(core::Vec2 p, double range, std::size_t most, std::vector<core::Neighbour>& out) const {

@@ -38,6 +38,7 @@ class MessageMedium {
  private:
   std::vector<std::vector<std::uint8_t>> outgoing_, heard_;  // by robot: sent this frame; sent last frame
   std::vector<std::size_t> senders_;                        // by point of the index: the robot
+  std::vector<core::Vec2> at_;                              // by point: where; kept so a frame allocates nothing
   core::PointIndex index_;
 };
 
