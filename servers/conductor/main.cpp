@@ -12,6 +12,9 @@
 #include <thread>
 #include <utility>
 
+#include <signal.h>
+#include <sys/types.h>
+
 #include "explorer_watch.h"
 #include "restart_rule.h"
 #include "state_cache.h"
@@ -42,8 +45,9 @@ class Relay final : public POA_ves::Listener {
 class ConductorServant final : public POA_ves::Conductor {
  public:
   ConductorServant(corba::Orb& orb, std::string explorer, std::string engine, corba::Notifier& clients,
-                   const open::DocumentReader& reader)
+                   const open::DocumentReader& reader, pid_t supervisor)
       : orb_(orb),
+        supervisor_(supervisor),
         explorerAddress_(std::move(explorer)),
         engineAddress_(std::move(engine)),
         clients_(clients),
@@ -157,6 +161,9 @@ class ConductorServant final : public POA_ves::Conductor {
   // Stops the whole session: the explorer, the engine (which stops its units)
   // and this conductor. A server already gone is no reason to stay up.
   void shutdown() override {
+    // A session's supervisor first learns that the servers are asked to end,
+    // so it does not take their ends for deaths and start them again.
+    if (supervisor_ > 0) ::kill(supervisor_, SIGUSR1);
     watch_.stop();
     try {
       explorer()->shutdown();
@@ -335,6 +342,7 @@ class ConductorServant final : public POA_ves::Conductor {
 
   static constexpr std::chrono::seconds kRestartPatience{8};
   corba::Orb& orb_;
+  pid_t supervisor_;  // 0: none to tell
   std::string explorerAddress_;
   std::string engineAddress_;
   corba::Notifier& clients_;
@@ -369,11 +377,14 @@ int main(int argc, char** argv) {
   servers::addServerOptions(app, o, "Conductor", 17400);
   app.add_option("--explorer", explorer, "the explorer's address");
   app.add_option("--engine", engine, "the computational engine's address");
+  pid_t supervisor = 0;
+  app.add_option("--supervisor", supervisor, "process told (SIGUSR1) when a client shuts the session down (ves session's own)")
+      ->check(CLI::PositiveNumber);
   CLI11_PARSE(app, argc, argv);
-  return corba::serve("conductor", o, [&explorer, &engine](corba::Orb& orb, const corba::Announce& announce) {
+  return corba::serve("conductor", o, [&explorer, &engine, supervisor](corba::Orb& orb, const corba::Announce& announce) {
     open::DocumentReader reader(open::defaultSchemaFile());
     corba::Notifier clients;
-    servers::ConductorServant servant(orb, explorer, engine, clients, reader);
+    servers::ConductorServant servant(orb, explorer, engine, clients, reader, supervisor);
     servant.activate();
     announce("Conductor");
     orb.run();

@@ -4,6 +4,8 @@
 #include <charconv>
 #include <vector>
 
+#include "ves/open/nearest_name.h"
+
 namespace ves::cli {
 namespace {
 
@@ -13,24 +15,6 @@ bool parseWhole(const std::string& s, long long& v) {
   if (b != e && *b == '+') ++b;
   auto [p, ec] = std::from_chars(b, e, v);
   return b != e && ec == std::errc() && p == e;
-}
-
-// Edit distance of short words (names are capped: this runs on user input).
-std::size_t distance(std::string_view a, std::string_view b) {
-  a = a.substr(0, 32);
-  b = b.substr(0, 32);
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diag = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t up = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      diag = up;
-    }
-  }
-  return row[b.size()];
 }
 
 std::string shown(const std::string& s) { return s.size() > 40 ? s.substr(0, 40) + "..." : s; }
@@ -89,12 +73,9 @@ std::string unknownCommand(const CLI::App& app, int argc, const char* const* arg
       continue;
     }
     if (at->get_require_subcommand_min() == 0) return {};
-    std::string best;
-    std::size_t bestDistance = 3;  // suggest only near misses
-    for (const CLI::App* s : at->get_subcommands([](const CLI::App*) { return true; })) {
-      const std::size_t d = distance(tok, s->get_name());
-      if (d < bestDistance) bestDistance = d, best = s->get_name();
-    }
+    std::vector<std::string> names;
+    for (const CLI::App* s : at->get_subcommands([](const CLI::App*) { return true; })) names.push_back(s->get_name());
+    const std::string best = open::nearestName(tok, names, 2);  // suggest only near misses
     return "unknown command '" + shown(tok) + "' for " + path +
            (best.empty() ? "" : "; did you mean '" + best + "'?") + " (" + path + " --help lists them)";
   }

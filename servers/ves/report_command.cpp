@@ -102,11 +102,15 @@ int report(const ReportArgs& a, CliContext& ctx) {
        << "Rows: " << xName << (yName.empty() ? "" : "; columns: " + yName) << ". "
        << (loaded.metric.empty() ? "Completed runs only; a cell with incomplete runs shows how many completed, e.g. [4/5].\n\n"
                                  : "Runs with a value only; a cell where some runs have none shows how many have one, e.g. [4/5].\n\n");
+    std::vector<double> means;
+    for (const ReportCell& c : cells)
+      if (c.completed) means.push_back(c.mean);
+    const int places = decimalsFor(means);  // whole frames; 0.23 for a measure between 0 and 1
     writeMarkdownGrid(md, xName, yName, xs, ys, [&](double xv, double yv) -> std::optional<std::string> {
       auto it = at.find({xv, yv});
       if (it == at.end() || !it->second->completed) return std::nullopt;
       const ReportCell& c = *it->second;
-      std::string text = num(std::round(c.mean), 10) + " (" + num(std::round(c.sd), 10) + ")";
+      std::string text = fixedNumber(c.mean, places) + " (" + fixedNumber(c.sd, places) + ")";
       if (c.completed < c.runs) text += " [" + std::to_string(c.completed) + '/' + std::to_string(c.runs) + ']';
       return text;
     }, column);

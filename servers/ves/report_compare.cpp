@@ -89,14 +89,18 @@ int compareReport(const CompareArgs& args, const open::DocumentReader& reader, c
        << "mean of B, and B - A with its 95 % confidence interval (Welch); **bold** where the interval excludes 0. "
        << "Completed runs only; [c/n] where some runs did not complete.\n\nRows: " << a.xName
        << (a.yName.empty() ? "" : "; columns: " + a.yName) << ".\n\n";
+    std::vector<double> means;
+    for (const auto& [k, p] : at)
+      if (p.both()) means.push_back(p.a->mean), means.push_back(p.b->mean);
+    const int places = decimalsFor(means);
     writeMarkdownGrid(md, a.xName, a.yName, xs, ys, [&](double xv, double yv) -> std::optional<std::string> {
       auto it = at.find({xv, yv});
       if (it == at.end() || !it->second.both()) return std::nullopt;
       const Pair& p = it->second;
       const double d = p.diff(), ci = p.ci();
       const bool sure = ci > 0 && std::fabs(d) > ci;
-      std::string text = num(std::round(p.a->mean), 10) + " / " + num(std::round(p.b->mean), 10) + ": " + (sure ? "**" : "") +
-                         (d >= 0 ? "+" : "") + num(std::round(d), 10) + " ± " + num(std::round(ci), 10) + (sure ? "**" : "");
+      std::string text = fixedNumber(p.a->mean, places) + " / " + fixedNumber(p.b->mean, places) + ": " + (sure ? "**" : "") +
+                         (d >= 0 ? "+" : "") + fixedNumber(d, places) + " ± " + fixedNumber(ci, places) + (sure ? "**" : "");
       for (const ReportCell* c : {p.a, p.b})
         if (c->completed < c->runs) text += " [" + std::to_string(c->completed) + '/' + std::to_string(c->runs) + ']';
       return text;

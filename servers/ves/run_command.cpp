@@ -417,7 +417,7 @@ int run(CliContext& ctx, const RunArgs& a) {
               << r.wallSeconds << " s wall, " << std::setprecision(0) << fps << " frames/s\n";
     if (!r.completed)
       std::cout << "reason: " << r.reason << (a.requireComplete ? " (--require-complete: exit 1)" : "") << "\n";
-    if (r.stuckAgents) std::cout << "stuck agents at the end (asking to move, but moved less than their own size in the last 600 frames): " << r.stuckAgents << "\n";
+    if (r.stuckAgents) std::cout << "stuck agents at the end (asked to move over the last 600 frames, but covered less than a tenth of that path): " << r.stuckAgents << "\n";
   }
   // The run did what was asked once it reached its end, complete or not; a
   // script that needs completion says so.

@@ -86,13 +86,19 @@ struct Restartable {
 // again. Returns why the session ended by itself ("" for a stop).
 std::string supervise(const sigset_t& signals, Child& conductor, Child& engine, Restartable& explorer, Restartable& unit) {
   int sig = 0;
+  bool stopping = false;  // a client shut the session down: servers now end by request
   while (sigwait(&signals, &sig) == 0) {
+    if (sig == SIGUSR1) {
+      stopping = true;
+      continue;
+    }
     if (sig != SIGCHLD) return "";
     int status = 0;
     if (waitpid(conductor.pid, &status, WNOHANG) == conductor.pid) {
       conductor.pid = -1;
       return "";
     }
+    if (stopping) continue;  // the conductor's end, still to come, ends the session
     if (engine.pid > 0 && waitpid(engine.pid, &status, WNOHANG) == engine.pid) engine.pid = -1;
     // A unit that ended itself (a run it could not stop) is replaced while
     // the engine is there to take it.
@@ -155,6 +161,7 @@ void addSessionCommand(CLI::App& app, CliContext& ctx, int& result) {
       sigaddset(&set, SIGINT);
       sigaddset(&set, SIGTERM);
       sigaddset(&set, SIGCHLD);
+      sigaddset(&set, SIGUSR1);  // the conductor: a client asked the session to shut down
       pthread_sigmask(SIG_BLOCK, &set, nullptr);
       const std::string bin = binDir();
       Child conductor, engine;
@@ -185,7 +192,8 @@ void addSessionCommand(CLI::App& app, CliContext& ctx, int& result) {
         unit.args = servers::withScripts({"--ce", engine.address, "--listen", *listen}, folders);
         unit.start();
         conductor = spawn(bin + "/ves-conductor", with({"--port", std::to_string(*base), "--listen", *listen, "--explorer",
-                                                        explorer.child.address, "--engine", engine.address}),
+                                                        explorer.child.address, "--engine", engine.address,
+                                                        "--supervisor", std::to_string(getpid())}),
                           20000);
         corba::Orb orb(corba::OrbOptions{});
         CORBA::Object_var obj = orb.resolve(conductor.address);

@@ -40,6 +40,22 @@ def ci95(sd, n):
 COARSE = 8  # fewer values than this on an axis: a heat map, not a contour
 
 
+def decimals_for(values):
+    """Decimal places that show how values differ: one significant digit of their
+    spread (of their size when all are equal), 0 to 6 (as ves report's tables)."""
+    finite = [v for v in values if math.isfinite(v)]
+    if not finite:
+        return 0
+    scale = (max(finite) - min(finite)) or max(abs(v) for v in finite)
+    return 0 if scale == 0 else min(6, max(0, 1 - math.floor(math.log10(scale))))
+
+
+def number_format(values):
+    """25,000 for frames, 0.23 for a measure between 0 and 1."""
+    places = decimals_for(values)
+    return lambda v, _=None: f"{v:,.{places}f}"
+
+
 THOUSANDS = FuncFormatter(lambda v, _: f"{v:,.0f}")  # frames as 25,000, not 25000
 
 
@@ -69,13 +85,15 @@ def round_levels(lo, hi, count=14):
 def side_view(ax, along, lines, cell, along_label, line_label, time_label):
     """Mean frames against one axis, one line per value of the other, with 95 % CIs."""
     shown = lines if len(lines) <= 12 else lines[:: max(1, len(lines) // 10)]
+    plotted = []
     for i, line in enumerate(shown):
         pts = [(a, cell(a, line)) for a in along if cell(a, line)]
+        plotted += [p[1][0] for p in pts]
         ax.errorbar([p[0] for p in pts], [p[1][0] for p in pts], yerr=[ci95(p[1][1], p[1][2]) for p in pts],
                     fmt="o-", ms=3, capsize=2, lw=1, color=line_colour(i, len(shown)), label=f"{line:g}")
     ax.set_xlabel(along_label)
     ax.set_ylabel(time_label)
-    ax.yaxis.set_major_formatter(THOUSANDS)
+    ax.yaxis.set_major_formatter(FuncFormatter(number_format(plotted)))
     ax.set_title(f"one line per {line_label}" + ("" if len(shown) == len(lines) else " (every few shown)"))
     ax.grid(alpha=0.3)
     ax.legend(fontsize="small", title=line_label, title_fontsize="small")
@@ -101,20 +119,22 @@ def main():
         ax.set_xticks(range(len(xs)), [f"{x:g}" for x in xs])
         ax.set_yticks(range(len(ys)), [f"{y:g}" for y in ys])
         top = max(values) if values else 1
+        shown_as = number_format(list(mean.values()))
         for j, y in enumerate(ys):
             for i, x in enumerate(xs):
                 v = mean.get((x, y))
                 if v is not None:
-                    ax.text(i, j, f"{v:,.0f}", ha="center", va="center", fontsize=8,
+                    ax.text(i, j, shown_as(v), ha="center", va="center", fontsize=8,
                             color="white" if v < 0.6 * top else "black")
-        fig.colorbar(im, ax=ax, label=tlabel, format=THOUSANDS)
+        fig.colorbar(im, ax=ax, label=tlabel, format=FuncFormatter(number_format(list(mean.values()))))
     elif len(xs) >= 2 and len(ys) >= 2 and levels:
         grid = [[mean.get((x, y), math.nan) for x in xs] for y in ys]
         cs = ax.contourf(xs, ys, grid, levels=levels, cmap="viridis")
         lines = ax.contour(xs, ys, grid, levels=levels, colors="k", linewidths=0.4)
-        ax.clabel(lines, fmt=lambda v: f"{v:,.0f}", fontsize=7)  # levels are round, not evenly spaced: each is labelled
+        level_text = number_format(levels)
+        ax.clabel(lines, fmt=level_text, fontsize=7)  # levels are round, not evenly spaced: each is labelled
         bar = fig.colorbar(cs, ax=ax, label=tlabel, ticks=levels)
-        bar.ax.set_yticklabels([f"{v:,.0f}" for v in levels])
+        bar.ax.set_yticklabels([level_text(v) for v in levels])
     else:
         sc = ax.scatter([c[0] for c in mean], [c[1] for c in mean], c=list(mean.values()), cmap="viridis", s=80)
         fig.colorbar(sc, ax=ax, label=tlabel)

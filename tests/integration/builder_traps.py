@@ -5,7 +5,10 @@ against the structure cut every perimeter tour short. These runs, found by the
 full thesis sweep and a search with the escapes off, never complete without
 the builder's escape for each: with it each completes and builds the shape
 correctly; with just that escape switched off (trap-frames=0 / dock-tries=0)
-each reaches the frame limit, so the test exercises the escape and not luck."""
+each reaches the frame limit, so the test exercises the escape and not luck.
+They were found under the plugins' own rules (uniform start, slow zone at
+blocks too, targets kept across trips), which the thesis case overrides with
+the 2008 code's three; the runs are kept under those rules, set here."""
 import concurrent.futures
 import json
 import os
@@ -18,6 +21,9 @@ scenario = os.path.join(a.source, "xml/scenarios/thesis-testcase.xml")
 shape = read_shape(os.path.join(a.source, "share/shapes/diamond-3.shape"))
 checks = Checks("builder_traps")
 tmp = tempfile.mkdtemp(prefix="ves-traps-")
+PLUGIN_RULES = ["--set", "world.placement=uniform", "--set", "agents.controller.slow-zone=site-and-blocks",
+                "--set", "agents.controller.slow-radius=3", "--set", "agents.sensor[block].target-rule=track",
+                "--set", "agents.sensor[site].target-rule=track"]
 # (agents, block-sensor range, seed, the escape that frees it)
 cases = [(1, 48, 2855393171732734008, "trap-frames"), (1, 54, 1792796935943427684, "trap-frames"),
          (1, 30, 17, "trap-frames"), (1, 48, 5363461478919573378, "dock-tries")]
@@ -26,7 +32,7 @@ cases = [(1, 48, 2855393171732734008, "trap-frames"), (1, 54, 179279693594342768
 def both(case):
     agents, rng, seed, escape = case
     common = ["run", scenario, "--json", "--seed", str(seed), "--set", f"agents.count={agents}",
-              "--set", f"agents.sensor[block].range={rng}"]
+              "--set", f"agents.sensor[block].range={rng}", *PLUGIN_RULES]
     out = os.path.join(tmp, f"p-{seed}.csv")
     with_it = run(a.ves, *common, "--placements", out)
     without = run(a.ves, *common, "--set", f"agents.controller.{escape}=0", "--frames-max", "120000")

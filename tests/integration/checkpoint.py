@@ -29,11 +29,11 @@ for name, seed in (("thesis-testcase.xml", "3"), ("cross-41.xml", "5")):
     d = os.path.join(tmp, name)
     os.makedirs(d)
     full_p, full_t, ck = os.path.join(d, "full.csv"), os.path.join(d, "full-trace.csv"), os.path.join(d, "ck")
-    r = run(a.ves, "run", scen(name), "--seed", seed, "--checkpoint-every", "700", "--checkpoint", ck,
+    r = run(a.ves, "run", scen(name), "--seed", seed, "--checkpoint-every", "500", "--checkpoint", ck,
             "--placements", full_p, "--trace", full_t, "--trace-every", "7")
     checks.check(r.returncode == 0 and os.path.isdir(ck), f"{name}: the run with checkpoints: {r.stderr}")
     files = sorted(os.listdir(ck)) if os.path.isdir(ck) else []
-    checks.check(len(files) >= 3 and files[0] == "checkpoint-000000700.xml", f"{name}: checkpoints written: {files}")
+    checks.check(len(files) >= 3 and files[0] == "checkpoint-000000500.xml", f"{name}: checkpoints written: {files}")
     for f in files[:3]:
         frame = int(f[len("checkpoint-"):-len(".xml")])
         p, t = os.path.join(d, f"p{frame}.csv"), os.path.join(d, f"t{frame}.csv")
@@ -43,20 +43,20 @@ for name, seed in (("thesis-testcase.xml", "3"), ("cross-41.xml", "5")):
         same_t = r.returncode == 0 and open(t).read().splitlines(keepends=True) == trace_after(full_t, frame)
         checks.check(same_p and same_t, f"{name} restored at frame {frame}: placements {same_p}, trace {same_t} {r.stderr}")
 
-ck = os.path.join(tmp, "thesis-testcase.xml", "ck", "checkpoint-000001400.xml")
+ck = os.path.join(tmp, "thesis-testcase.xml", "ck", "checkpoint-000001500.xml")
 text = open(ck).read()
 
 # The same run on two threads writes the same checkpoints (but for the scenario's
 # threads attribute), and either restores on any thread count.
 ck2 = os.path.join(tmp, "ck-threads")
 r = run(a.ves, "run", scen("thesis-testcase.xml"), "--seed", "3", "--threads", "2",
-        "--checkpoint-every", "1400", "--checkpoint", ck2)
-other = open(os.path.join(ck2, "checkpoint-000001400.xml")).read() if r.returncode in (0, 1) else ""
+        "--checkpoint-every", "1500", "--checkpoint", ck2)
+other = open(os.path.join(ck2, "checkpoint-000001500.xml")).read() if r.returncode in (0, 1) else ""
 strip = lambda t: "\n".join(l for l in t.splitlines() if "<run " not in l)
 checks.check(other and strip(other) == strip(text), "two threads: the same checkpoint, byte for byte")
 p2 = os.path.join(tmp, "p-threads.csv")
 r = run(a.ves, "run", scen("thesis-testcase.xml"), "--seed", "3", "--threads", "1", "--restore",
-        os.path.join(ck2, "checkpoint-000001400.xml"), "--placements", p2)
+        os.path.join(ck2, "checkpoint-000001500.xml"), "--placements", p2)
 checks.check(r.returncode == 0 and open(p2).read() == open(os.path.join(tmp, "thesis-testcase.xml", "full.csv")).read(),
              f"a two-thread checkpoint restored on one thread: the same placements {r.stderr}")
 

@@ -90,11 +90,13 @@ refused("command.xml", re.sub(r'(<state of="agent" agent="0" part="actuator" lab
                               saved, count=1), "agent 0's actuator 'drive': state value 'vx' is an impossible command")
 
 # A world whose checkpoint is larger than the old 8 MiB limit: saved and restored.
-r = ves("run", scenario, "--set", "agents.count=700", "--frames-max", "20", "--checkpoint-every", "10", "--checkpoint", "big")
+# (700 agents need the uniform placement: the 2008 grid within 20.5 ft of the seed holds fewer.)
+r = ves("run", scenario, "--set", "world.placement=uniform", "--set", "agents.count=700", "--frames-max", "20",
+        "--checkpoint-every", "10", "--checkpoint", "big")
 big = os.path.join(work, "big", "checkpoint-000000010.xml")
 size = os.path.getsize(big) if os.path.exists(big) else 0
 checks.check(size > (8 << 20), f"a 700-agent checkpoint is over 8 MiB ({size} bytes): {r.stderr[-200:]!r}")
-r = ves("run", scenario, "--set", "agents.count=700", "--restore", big, "--frames-max", "20")
+r = ves("run", scenario, "--set", "world.placement=uniform", "--set", "agents.count=700", "--restore", big, "--frames-max", "20")
 checks.check(r.returncode == 0 and "20 frames" in r.stdout, f"and it restores: {r.returncode} {r.stdout!r} {r.stderr[-300:]!r}")
 subprocess.run(["rm", "-rf", work])
 checks.done()

@@ -42,11 +42,13 @@ for bad, pattern in [
     ("agents.sensor[blok].range=5", r"--set agents.sensor\[blok\].range=5: no <sensor label=\"blok\"> .*sensor\[block\]"),
     ("agents.count=zero", r"--set agents.count=zero: .*'zero'"),
     ("agents.count=0", r"--set agents.count=0: "),
-    ("agents.sensor[block].rnage=5", r"sensor 'block' \(colour-detector\) has no parameter 'rnage'; its parameters are: colour, "),
+    ("agents.sensor[block].rnage=5", r"^ves: --set agents.sensor\[block\].rnage=5: sensor 'block' \(colour-detector\) has no parameter 'rnage' \(did you mean 'range'\?\); its parameters are: colour, "),
     # A value from the command line is blamed on the assignment, not on the file.
     ("agents.sensor[block].range=-1", r"^ves: --set agents.sensor\[block\].range=-1: .*parameter 'range' must be >= 0, got -1"),
     ("agents.controller.speed=-4", r"^ves: --set agents.controller.speed=-4: controller \(builder\): parameter 'speed' must be >= 0"),
     ("agents.controller.speed=400", r"^ves: --set agents.controller.speed=400: .*more than half its size"),
+    # A name misspelt on the command line: the --set is blamed, and the name it meant offered.
+    ("agents.controller.sped=4", r"^ves: --set agents.controller.sped=4: controller \(builder\) has no parameter 'sped' \(did you mean 'speed'\?\)"),
     ("count=3", r"a path names an element and an attribute"),
 ]:
     r = run(a.ves, "run", scenario, "--set", bad, "--placements", out)

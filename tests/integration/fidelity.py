@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Issue 12's behaviour: one agent with a 10 ft block sensor completes (the
-builder's wander breaks the orbit that held it; without the wander the same
-seeds circle for ever); <vary> gives some agents other parameters and is
+builder's wander breaks the orbit that held it under the plugins' own rules;
+without the wander those seeds circle for ever, while the thesis case's 2008
+rules never enter that orbit); <vary> gives some agents other parameters and is
 refused clearly when wrong; a legacy-range sweep gives, at its first range,
 exactly the runs of a scenario whose older agents keep the kept range, and
 elsewhere the same runs as the plain sweep."""
@@ -27,17 +28,26 @@ def one_agent(seed, *extra):
     return seed, r
 
 
-# Seeds 2, 7 and 9 orbited for ever before the wander (found over seeds 1..20;
-# all 20 are in share/doc/fidelity.md); 14 is an ordinary run.
+# Under the plugins' own rules (uniform start, slow zone at blocks too, targets
+# kept across trips) seeds 2, 7 and 9 orbited for ever before the wander
+# (found over seeds 1..20; share/doc/fidelity.md); 14 is an ordinary run. The
+# thesis case's 2008 rules finish all 20 even without the wander.
+PLUGIN_DEFAULTS = ["--set", "world.placement=uniform", "--set", "agents.controller.slow-zone=site-and-blocks",
+                   "--set", "agents.controller.slow-radius=3", "--set", "agents.sensor[block].target-rule=track",
+                   "--set", "agents.sensor[site].target-rule=track"]
 with concurrent.futures.ThreadPoolExecutor(max_workers=2) as pool:
-    for seed, r in pool.map(lambda s: one_agent(s), (2, 7, 9, 14)):
+    for seed, r in pool.map(lambda s: one_agent(s, *PLUGIN_DEFAULTS), (2, 7, 9, 14)):
         j = json.loads(r.stdout) if r.returncode == 0 else {}
         checks.check(j.get("completed") and j.get("blocks_placed") == 24,
-                     f"one agent at 10 ft, seed {seed}: completes ({r.returncode} {r.stdout.strip()[:160]})")
-    seed, r = one_agent(2, "--set", "agents.controller.search-frames=0", "--frames-max", "150000")
+                     f"one agent at 10 ft, the plugins' rules, seed {seed}: completes ({r.returncode} {r.stdout.strip()[:160]})")
+    seed, r = one_agent(2, *PLUGIN_DEFAULTS, "--set", "agents.controller.search-frames=0", "--frames-max", "150000")
     j = json.loads(r.stdout) if r.stdout.strip() else {}
     checks.check(r.returncode == 0 and not j.get("completed", True) and j.get("blocks_placed") == 23,
                  f"seed 2 without the wander circles with 23 of 24 blocks placed: {r.returncode} {r.stdout.strip()[:160]}")
+    for seed, r in pool.map(lambda s: one_agent(s, "--set", "agents.controller.search-frames=0"), (2, 7, 9)):
+        j = json.loads(r.stdout) if r.returncode == 0 else {}
+        checks.check(j.get("completed") and j.get("blocks_placed") == 24,
+                     f"the thesis case's 2008 rules, seed {seed}, no wander: completes ({r.returncode} {r.stdout.strip()[:160]})")
 
 # The two vff modes are both there and differ.
 outs = {}

@@ -223,6 +223,18 @@ with open(os.path.join(tmp, "push.xml"), "w") as f:
     f.write(pushing)
 r = ves("run", os.path.join(tmp, "push.xml"), "--frames-max", "700", "--json")
 checks.check(r.returncode == 0 and json.loads(r.stdout)["stuck_agents"] == 3, f"robots driving into a wall are stuck: {r.stdout[:200]} {r.stderr[-200:]}")
+# Robots circling on the spot (as flockers hover round a light) end where they began but
+# cover the path they ask for: not stuck. Wheels 0.05 and -0.03 m/s: 1 cm/s ahead, turning
+# at 0.57 rad/s, a circle 3.5 cm across, so 600 frames move each less than its own size.
+with open(os.path.join(tmp, "circle.py"), "w") as f:
+    f.write("class Circle:\n    def control(self, frame, sensors, actuators, modes):\n        actuators['wheels'][:] = [0.05, -0.03]\n")
+circling = pushing.replace(os.path.join(tmp, "push.py"), os.path.join(tmp, "circle.py"))
+circling = circling.replace('<pose x="4.9" y="-2" heading="0"/><pose x="4.9" y="0" heading="0"/><pose x="4.9" y="2" heading="0"/>',
+                            '<pose x="0" y="-2" heading="0"/><pose x="0" y="0" heading="0"/><pose x="0" y="2" heading="0"/>')
+with open(os.path.join(tmp, "circle.xml"), "w") as f:
+    f.write(circling)
+r = ves("run", os.path.join(tmp, "circle.xml"), "--frames-max", "700", "--json")
+checks.check(r.returncode == 0 and json.loads(r.stdout)["stuck_agents"] == 0, f"robots circling on the spot are not stuck: {r.stdout[:200]} {r.stderr[-200:]}")
 
 shutil.rmtree(tmp, ignore_errors=True)
 checks.done()

@@ -88,7 +88,9 @@ DOCUMENTS = [
     (variant("unknown-param.xml", 'repulsion="1"', 'repulsion="1" warp="9"'), r"no parameter 'warp'"),
     (variant("frames-max-zero.xml", 'frames-max="200000"', 'frames-max="0"'), r"frames-max"),
     (variant("phase-huge.xml", 'rays="18" range="72.12"', 'rays="18" range="72.12" phase="1e16"'), r"parameter 'phase' must be <= 360"),
-    (variant("agents-vast.xml", '<agents count="24" size="1"', '<agents count="24" size="100"'), r"agents of size 100 do not fit"),
+    # (On the uniform placement: the 2008 grid refuses a 100 ft agent first, for the arena it needs.)
+    (doc("agents-vast.xml", thesis.replace('<agents count="24" size="1"', '<agents count="24" size="100"')
+         .replace('placement="2008"', 'placement="uniform"')), r"agents of size 100 do not fit"),
     (variant("speed-absurd.xml", 'speed="4"', 'speed="1e308"'), r"parameter 'speed' must be <="),
     (variant("timestep-huge.xml", 'timestep="0.016666666666666666"', 'timestep="1e6"'), r"timestep.*at most 0.25"),
     (doc("empty-sweep.xml", f"<sweep name='s' scenario='{scenario}' database='s.sqlite'><axis path='agents.count'/></sweep>"), r": "),
@@ -176,7 +178,8 @@ CASES = [
     (["run", good, "--set", "run.timestep=1e6"], r"timestep.*at most 0.25"),
     (["run", good, "--set", "run.timestep=1e-9"], r"timestep.*at least 0.0001"),
     (["run", good, "--set", "agents.size=1e20"], r"attribute 'size' of <agents> must be at most 1000"),
-    (["run", good, "--set", "agents.size=100"], r"agents of size 100 do not fit this world"),
+    (["run", good, "--set", "world.placement=uniform", "--set", "agents.size=100"], r"agents of size 100 do not fit this world"),
+    (["run", good, "--set", "agents.size=100"], r"placement=\"2008\" places within \+-20\.5 ft of the seed: the arena must be at least"),
     (["run", good, "--set", "agents.mass=1e300"], r"mass"),
     (["run", good, "--set", "agents.controller.speed=1e308"], r"parameter 'speed' must be <="),
     (["run", good, "--set", "agents.controller.speed=1e6"], r"parameter 'speed' 1e\+06 ft/s moves an agent .* more than half its size"),

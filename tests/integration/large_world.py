@@ -11,7 +11,8 @@ checks = Checks("large_world")
 scenario = os.path.join(a.source, "xml/scenarios/thesis-testcase.xml")
 
 for agents, blocks, side in [(1100, 600, 201), (14000, 6000, 801)]:
-    r = run(a.ves, "run", scenario, "--set", f"agents.count={agents}", "--set", f"blocks.count={blocks}",
+    # The 2008 grid holds a few hundred starts within 20.5 ft of the seed; the uniform placement grows with the arena.
+    r = run(a.ves, "run", scenario, "--set", "world.placement=uniform", "--set", f"agents.count={agents}", "--set", f"blocks.count={blocks}",
             "--set", f"world.arena-width={side}", "--set", f"world.arena-depth={side}", "--frames-max", "3", "--json",
             timeout=600)
     out = json.loads(r.stdout) if r.returncode in (0, 1) and r.stdout.strip() else {}

@@ -159,4 +159,26 @@ contour = open(os.path.join(tmp, "fine", "contour.svg")).read() if r.returncode 
 labels = [t for t in ("4,000", "5,000", "6,000", "8,000", "10,000", "15,000") if contour.count(f">{t}<") >= 2]
 checks.check(r.returncode == 0 and "<image" not in contour and len(labels) >= 3,
              f"an 8 x 8 grid: contours labelled with their levels ({labels}), not a heat map: {r.stderr[-200:]}")
+
+# A measure below 1 keeps its digits: the diffusion robots' mean displacement after 10 s
+# (2 x 2 cells of metres, 0.1-0.5) in table.md and on the heat map, not "0 (0)".
+sweep = os.path.join(tmp, "small.xml")
+with open(sweep, "w") as f:
+    f.write(f'<?xml version="1.0"?>\n<sweep name="small" scenario="{os.path.join(a.source, "xml/scenarios/diffusion-100.xml")}" '
+            f'repetitions="2" base-seed="1" database="small.sqlite">\n'
+            '  <axis path="agents.count"><value>10</value><value>20</value></axis>\n'
+            '  <axis path="agents.controller.velocity"><value>0.01</value><value>0.05</value></axis>\n'
+            '  <axis path="run.frames-max"><value>100</value></axis>\n</sweep>\n')
+small = os.path.join(tmp, "small.sqlite")
+r = run(a.ves, "sweep", sweep, "--units", "1", "--db", small)
+checks.check(r.returncode == 0, f"a small diffusion sweep runs: {r.stderr[-300:]}")
+r = run(a.ves, "report", small, "--metric", "mean_displacement", "--out", os.path.join(tmp, "small"), "--format", "svg")
+md = open(os.path.join(tmp, "small", "table.md")).read() if r.returncode == 0 else ""
+rows = [l for l in md.splitlines() if l.startswith("| 10 ") or l.startswith("| 20 ")]
+cells = [c.strip() for l in rows for c in l.strip("|").split("|")[1:]]
+import re
+checks.check(len(cells) == 4 and all(re.fullmatch(r"0\.\d\d \(0\.\d\d\)", c) for c in cells),
+             f"table.md shows metres to two places: {cells} {r.stderr[-300:]}")
+svg = open(os.path.join(tmp, "small", "contour.svg")).read() if r.returncode == 0 else ""
+checks.check(any(svg.count(f">{c.split()[0]}<") for c in cells), f"the heat map writes the cells' values to two places too: {cells}")
 checks.done()

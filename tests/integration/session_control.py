@@ -140,8 +140,8 @@ try:
     ctl("reset")
     t0 = time.monotonic()
     for _ in range(3):
-        checks.check(ctl("step", "600").returncode == 0, "stepping past progress events with a dead listener")
-    checks.check(state_frame() == 1800, "frame 1800 after three steps of 600")
+        checks.check(ctl("step", "400").returncode == 0, "stepping past progress events with a dead listener")
+    checks.check(state_frame() == 1200, "frame 1200 after three steps of 400 (the case completes at 1,745)")
     checks.check(time.monotonic() - t0 < 60, "no stall")
 
     # Hostile requests are refused; the servers keep serving.
@@ -159,7 +159,7 @@ try:
             f.write(text)
         r = ctl("load", "--no-check", bad)
         checks.check(r.returncode == 2 and re.search(pattern, r.stderr) is not None, f"{what} refused: {r.returncode} {r.stderr[:200]}")
-        checks.check(state_frame() == 1800, f"{what}: the world is untouched and the servers serve")
+        checks.check(state_frame() == 1200, f"{what}: the world is untouched and the servers serve")
     cmd = os.path.join(tmp, "cmd.xml")
     with open(cmd, "w") as f:
         f.write('<command name="teleport"/>')
@@ -168,7 +168,7 @@ try:
     with open(cmd, "w") as f:
         f.write('<command name="step"><data name="frames"><integer>5</integer></data></command>')
     r = ctl("raw", cmd)
-    checks.check(r.returncode == 0 and 'frame="1805"' in r.stdout, "a valid raw command answers a state document")
+    checks.check(r.returncode == 0 and 'frame="1205"' in r.stdout, "a valid raw command answers a state document")
     with open(cmd, "w") as f:
         f.write('<command name="step"><data name="frames"><integer>five</integer></data></command>')
     r = ctl("raw", cmd)
@@ -219,6 +219,8 @@ try:
     checks.check(ctl("shutdown").returncode == 0, "shutdown")
     out = session.communicate(timeout=60)[0]
     checks.check(session.returncode == 0 and "session stopped" in out, f"the session stops: {session.returncode} {out}")
+    # Servers ended by the shutdown are not taken for deaths: nothing is started again.
+    checks.check("restarted-pid" not in out, f"no server is restarted while the session shuts down: {out}")
     checks.check(not wait_gone([new_pid]), "the restarted explorer was shut down too")
 finally:
     for p in [session] + [x for x in [locals().get("explorer"), locals().get("watcher")] if x]:

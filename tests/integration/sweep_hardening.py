@@ -107,7 +107,8 @@ checks.check(f"{rows} of 20 runs are committed" in err, f"the interrupted sweep 
 
 # Runs that crash their unit: recorded as failed with the reason, and the sweep ends.
 write("crash-scenario.xml", thesis.replace('frames-max="200000"', 'frames-max="40"')
-      .replace('<controller plugin="builder" speed="4" follow-speed="2" slow-speed="1"/>', '<controller plugin="crashing" crash-at="0"/>'))
+      .replace('<controller plugin="builder" speed="4" follow-speed="2" slow-speed="1" slow-zone="site" slow-radius="1.614"/>',
+               '<controller plugin="crashing" crash-at="0"/>'))
 crash = write("crash.xml", '<sweep name="crash" scenario="crash-scenario.xml" repetitions="1" base-seed="1" database="crash.sqlite">'
                            '<axis path="agents.controller.crash-at"><value>0</value><value>5</value></axis></sweep>')
 r = sweep(crash, "--units", "1", timeout=300)

@@ -151,7 +151,10 @@ TEST(Params, DefaultsTypesAndLimits) {
   };
   EXPECT_EQ(error({{"range", "-1"}}), "s.xml:9:3: sensor 'obstacle' (sonar-ring): parameter 'range' must be >= 0, got -1");
   EXPECT_NE(error({{"rays", "2.5"}}).find("parameter 'rays' must be an integer"), std::string::npos);
-  EXPECT_NE(error({{"rayz", "3"}}).find("has no parameter 'rayz'; its parameters are: rays, range"), std::string::npos);
+  EXPECT_NE(error({{"rayz", "3"}}).find("has no parameter 'rayz' (did you mean 'rays'?); its parameters are: rays, range"),
+            std::string::npos);
+  EXPECT_NE(error({{"zzzzzzz", "3"}}).find("has no parameter 'zzzzzzz'; its parameters are: rays, range"), std::string::npos)
+      << "a name far from every parameter gets no suggestion";
 }
 
 // A controller reaches its agent's devices only: the context it is given has

@@ -16,12 +16,14 @@ namespace {
 
 const plugin::Registry& registry() { return tests::installedPlugins(); }
 
+// The pictures' cases (an agent carrying by frame N, none yet at frame 30)
+// were worked out under the plugins' own rules.
 open::Scenario thesisScenario(int agents = 2) {
-  return tests::scenario("thesis-testcase.xml", {"agents.count=" + std::to_string(agents)});
+  return tests::scenario("thesis-testcase.xml", tests::withPluginRules({"agents.count=" + std::to_string(agents)}));
 }
 
 std::unique_ptr<plugin::Simulation> thesis(int agents) {
-  return tests::world("thesis-testcase.xml", {"agents.count=" + std::to_string(agents)});
+  return tests::world("thesis-testcase.xml", tests::withPluginRules({"agents.count=" + std::to_string(agents)}));
 }
 
 struct Rgb {

@@ -38,8 +38,8 @@ TEST(Rules2008, PlacementOnTheHalfFootGridOutsideTheKeepOutApart) {
         EXPECT_FALSE(std::fabs(p[i].x - p[j].x) < 1.1 && std::fabs(p[i].y - p[j].y) < 1.1) << "bodies " << i << " and " << j;
     }
   }
-  // The default, uniform placement is not on that grid (so the test above can fail).
-  auto uniform = tests::world("thesis-testcase.xml", {});
+  // The plugin's default, uniform placement is not on that grid (so the test above can fail).
+  auto uniform = tests::world("thesis-testcase.xml", {"world.placement=uniform"});
   int offGrid = 0;
   for (core::Vec2 q : startPositions(*uniform)) offGrid += std::fabs(2 * q.x - std::round(2 * q.x)) > 1e-6;
   EXPECT_GT(offGrid, 40);

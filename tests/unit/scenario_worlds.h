@@ -22,6 +22,16 @@ inline const plugin::Registry& installedPlugins() {
   return r;
 }
 
+// The construction plugins' own rules for start positions, the slow zone and
+// detector targets, which the thesis case overrides with the 2008 code's: for
+// tests whose cases were worked out under them (`--set` values, in order).
+inline std::vector<std::string> withPluginRules(std::vector<std::string> sets) {
+  sets.insert(sets.end(), {"world.placement=uniform", "agents.controller.slow-zone=site-and-blocks",
+                           "agents.controller.slow-radius=3", "agents.sensor[block].target-rule=track",
+                           "agents.sensor[site].target-rule=track"});
+  return sets;
+}
+
 inline open::Scenario scenario(const std::string& file, const std::vector<std::string>& sets) {
   static open::DocumentReader reader(open::defaultSchemaFile());
   return open::loadScenario(reader, std::string(VES_SOURCE_DIR) + "/xml/scenarios/" + file, sets);

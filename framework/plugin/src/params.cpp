@@ -1,8 +1,11 @@
 #include "ves/plugin/params.h"
 
+#include <algorithm>
 #include <stdexcept>
+#include <vector>
 
 #include "ves/open/document_error.h"
+#include "ves/open/nearest_name.h"
 #include "ves/open/value_text.h"
 #include "ves/open/xml_writer.h"
 
@@ -27,6 +30,15 @@ std::string known(const std::vector<ParamSpec>& specs) {
   for (const ParamSpec& p : specs)
     if (p.name != kOtherParameters) s += (s.empty() ? "" : ", ") + p.name;
   return s.empty() ? "none" : s;
+}
+
+// The declared name a misspelt one most likely meant: a third of its length
+// away, at least 2 edits.
+std::string nearestName(const std::vector<ParamSpec>& specs, std::string_view given) {
+  std::vector<std::string> names;
+  for (const ParamSpec& p : specs)
+    if (p.name != kOtherParameters) names.push_back(p.name);
+  return open::nearestName(given, names, std::max<std::size_t>(2, given.size() / 3));
 }
 
 Params::Value convert(const ParamSpec& spec, const std::string& text, const std::string& what,
@@ -85,9 +97,14 @@ Params Params::resolve(const std::vector<ParamSpec>& specs, const open::PluginUs
     bool declared = false;
     for (const ParamSpec& s : specs) declared = declared || s.name == k;
     if (declared) continue;
-    if (!open)
-      throw open::DocumentError(use.origin.source, use.origin.line, use.origin.column,
-                                what + " has no parameter '" + k + "'; its parameters are: " + known(specs));
+    if (!open) {
+      const std::string near = nearestName(specs, k);
+      const std::string message = what + " has no parameter '" + k + "'" + (near.empty() ? "" : " (did you mean '" + near + "'?)") +
+                                  "; its parameters are: " + known(specs);
+      // A name given on the command line is the command line's mistake, not the file's.
+      if (const std::string* assignment = use.assignment(k)) throw open::DocumentError(*assignment, message);
+      throw open::DocumentError(use.origin.source, use.origin.line, use.origin.column, message);
+    }
     p.others_.emplace_back(k, v);
   }
   for (const ParamSpec& s : specs) {

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- share/doc/fidelity.md, base: the defaults: the 2008 rules and VES's escapes.
+<!-- share/doc/fidelity.md, base: the defaults: the 2008 rules (sensing, VFF, placement, slow zone, one-trip targets) and VES's escapes.
      Agents x block-sensor range x 20 runs: the baseline every other sweep
      here is compared with: ves report fidelity-base.sqlite fidelity-NAME.sqlite -->
 <sweep name="fidelity-base" scenario="../../scenarios/thesis-testcase.xml" repetitions="20" base-seed="12"

@@ -11,13 +11,14 @@ namespace ves::plugin {
 
 struct RunOptions {
   std::uint64_t framesMax = 200000;
-  // An agent that moved less than stuckBodyLengths of its own size over the
-  // last stuckWindow frames of the run, though its drive was still asking to
-  // move in the last frame, counts as stuck (in body lengths, so a
-  // metre-scale world's healthy robots are not counted as stuck; one standing
-  // still by choice, as a resting forager, is not stuck).
+  // An agent whose drive asked it to move over the last complete window of
+  // stuckWindow frames, but that covered less than stuckShare of the path it
+  // asked for (its path frame by frame, not its net displacement: a robot
+  // circling or hovering round a light covers its path), counts as stuck. One
+  // standing still by choice (a resting forager, a builder told speed 0) asked
+  // for no path and is not stuck.
   std::uint64_t stuckWindow = 600;
-  double stuckBodyLengths = 1.0;
+  double stuckShare = 0.1;
   std::function<void(const Simulation&)> afterFrame;  // observers: traces, renderers
 };
 
