@@ -83,12 +83,40 @@ int categoryReport(const CategoryReportArgs& a, CliContext& ctx) {
   const std::optional<Axes> axes = axesOf(db, a.sweep);
   if (!axes) throw open::DocumentError(a.db, "the sweep has no axis of names beside an axis of numbers");
   const std::string n = results::quoteIdentifier(axes->names), v = results::quoteIdentifier(axes->numbers);
-  // Names in the order the sweep lists them (its first run of each).
-  auto rows = db.query("SELECT " + n + ", " + v +
-                           ", COUNT(*), SUM(completed), AVG(CASE WHEN completed=1 THEN frames END),"
-                           " SUM(CASE WHEN completed=1 THEN frames*1.0*frames END), MIN(run)"
-                           " FROM runs WHERE sweep_id = ? GROUP BY 1, 2 ORDER BY 7",
-                       {axes->id});
+  const MetricChoice& metric = a.metric;
+  std::string measure = "frames to completion", unit;
+  if (!metric.name.empty()) {
+    const bool measured = !db.query("SELECT name FROM sqlite_master WHERE type='table' AND name='metrics'").empty();
+    std::vector<std::string> known;
+    if (measured)
+      for (const auto& r : db.query("SELECT name FROM metrics WHERE sweep_id = ? GROUP BY name ORDER BY MIN(position)", {axes->id}))
+        known.push_back(asText(r[0]));
+    if (std::find(known.begin(), known.end(), metric.name) == known.end()) {
+      std::string list;
+      for (const std::string& k : known) list += (list.empty() ? "" : ", ") + k;
+      throw open::DocumentError("--metric " + metric.name,
+                                "sweep " + axes->name + " has no measure '" + metric.name + "'; it has: " + (list.empty() ? "none" : list));
+    }
+    const auto u = db.query("SELECT unit FROM metrics WHERE sweep_id = ? AND name = ? LIMIT 1", {axes->id, metric.name});
+    unit = u.empty() ? "" : asText(u[0][0]);
+    measure = metric.name;
+    std::replace(measure.begin(), measure.end(), '_', ' ');
+    if (!unit.empty()) measure += " (" + unit + ")";
+    if (!metric.group.empty()) measure += ", group " + metric.group;
+  }
+  // Names in the order the sweep lists them (its first run of each). A measure:
+  // its mean over the runs with a value; else frames over the completed runs.
+  auto rows = metric.name.empty()
+                  ? db.query("SELECT " + n + ", " + v +
+                                 ", COUNT(*), SUM(completed), AVG(CASE WHEN completed=1 THEN frames END),"
+                                 " SUM(CASE WHEN completed=1 THEN frames*1.0*frames END), MIN(run)"
+                                 " FROM runs WHERE sweep_id = ? GROUP BY 1, 2 ORDER BY 7",
+                             {axes->id})
+                  : db.query("SELECT " + n + ", " + v +
+                                 ", COUNT(*), COUNT(m.value), AVG(m.value), SUM(m.value*m.value), MIN(runs.run)"
+                                 " FROM runs LEFT JOIN metrics m ON m.sweep_id = runs.sweep_id AND m.run = runs.run"
+                                 " AND m.grp = ? AND m.name = ? WHERE runs.sweep_id = ? GROUP BY 1, 2 ORDER BY 7",
+                             {metric.group, metric.name, axes->id});
   if (rows.empty()) throw open::DocumentError(a.db, "sweep " + axes->name + " has no runs yet");
   std::vector<std::string> names;
   std::set<double> values;
@@ -111,14 +139,21 @@ int categoryReport(const CategoryReportArgs& a, CliContext& ctx) {
     cells[{name, x}] = c;
   }
   std::map<std::pair<std::string, std::string>, std::int64_t> why;  // (name, reason) -> runs
-  for (const auto& r : db.query("SELECT " + n + ", reason FROM runs WHERE sweep_id = ? AND completed = 0", {axes->id}))
-    ++why[{asText(r[0]), reasonKind(asText(r[1]))}];
+  if (metric.name.empty())
+    for (const auto& r : db.query("SELECT " + n + ", reason FROM runs WHERE sweep_id = ? AND completed = 0", {axes->id}))
+      ++why[{asText(r[0]), reasonKind(asText(r[1]))}];
+  std::vector<double> means;
+  for (const auto& [key, c] : cells)
+    if (c.completed) means.push_back(c.mean);
+  const int places = decimalsFor(means);
 
   const ReportFolder folder(a.out, "report");
   const std::filesystem::path& tmp = folder.staging();
   {
     std::ofstream csv(tmp / "table.csv");
-    csv << axes->names << ',' << axes->numbers << ",runs,completed,completed_share,mean_frames,sd_frames\n";
+    const std::string column = metric.name.empty() ? "frames" : metric.name;
+    csv << axes->names << ',' << axes->numbers << ",runs," << (metric.name.empty() ? "completed,completed_share" : "with_value,with_value_share")
+        << ",mean_" << column << ",sd_" << column << "\n";
     for (const std::string& name : names)
       for (double x : values) {
         auto it = cells.find({name, x});
@@ -131,9 +166,10 @@ int categoryReport(const CategoryReportArgs& a, CliContext& ctx) {
   }
   {
     std::ofstream md(tmp / "table.md");
-    md << "# " << axes->name << ": mean frames to completion (standard deviation)\n\n"
+    md << "# " << axes->name << ": mean " << measure << " (standard deviation)\n\n"
        << "Rows: " << axes->names << "; columns: " << axes->numbers
-       << ". Completed runs only; a cell with incomplete runs shows how many completed, e.g. [4/5].\n\n";
+       << (metric.name.empty() ? ". Completed runs only; a cell with incomplete runs shows how many completed, e.g. [4/5].\n\n"
+                               : ". Runs with a value only; a cell where some runs have none shows how many have one, e.g. [4/5].\n\n");
     md << "| " << axes->names << " |";
     for (double x : values) md << ' ' << reportNumber(x) << " |";
     md << "\n|---|";
@@ -146,7 +182,7 @@ int categoryReport(const CategoryReportArgs& a, CliContext& ctx) {
         std::string text = "-";
         if (it != cells.end() && it->second.completed) {
           const Cell& c = it->second;
-          text = reportNumber(std::round(c.mean), 10) + " (" + reportNumber(std::round(c.sd), 10) + ")";
+          text = fixedNumber(c.mean, places) + " (" + fixedNumber(c.sd, places) + ")";
           if (c.completed < c.runs) text += " [" + std::to_string(c.completed) + '/' + std::to_string(c.runs) + ']';
         } else if (it != cells.end()) {
           text = "[0/" + std::to_string(it->second.runs) + "]";
@@ -165,9 +201,11 @@ int categoryReport(const CategoryReportArgs& a, CliContext& ctx) {
   if (a.plots) {
     const ReportLabels labels = reportLabels(axes->numbers, axes->names, axes->document, ctx.reader(), ctx.registry());
     std::filesystem::copy_file(std::filesystem::path(a.out) / "table.csv", tmp / "table.csv");
-    if (runAnalysisScript("categories.py", tmp, {labels.x, labels.y, labels.time}) != 0)
-      throw std::runtime_error("the plotting script failed, so there are no plots (" + pythonInterpreter() +
-                               ", needs python3-matplotlib); the tables are written");
+    const std::vector<std::string> plotArgs = metric.name.empty() ? std::vector<std::string>{labels.x, labels.y, labels.time}
+                                                                   : std::vector<std::string>{labels.x, labels.y, measure, "measure"};
+    if (const int rc = runAnalysisScript("categories.py", tmp, plotArgs); rc != 0)
+      throw std::runtime_error("the plotting script categories.py failed (" + pythonInterpreter() + ", exit " + std::to_string(rc) +
+                               "; its error is above), so there are no plots; the tables are written");
     std::filesystem::remove(tmp / "table.csv");
     if (std::filesystem::exists(tmp / "lines.png")) written += " lines.png";
     folder.moveOut();

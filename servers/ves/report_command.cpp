@@ -65,8 +65,8 @@ namespace {
 
 int report(const ReportArgs& a, CliContext& ctx) {
   ReportFolder::check(a.out);
-  if (hasCategoryAxis(a.db, a.sweep)) return categoryReport({a.db, a.out, a.sweep, a.plots}, ctx);
   if (!a.metric.group.empty() && a.metric.name.empty()) throw open::DocumentError("--group", "needs --metric: which measure of the group");
+  if (hasCategoryAxis(a.db, a.sweep)) return categoryReport({a.db, a.out, a.sweep, a.plots, a.metric}, ctx);
   const SweepCells loaded = loadSweepCells(a.db, a.sweep, a.metric);
   // "time to completion (frames)", "blocks placed (blocks), group builders"
   std::string words = loaded.metric;
@@ -121,10 +121,10 @@ int report(const ReportArgs& a, CliContext& ctx) {
   // The fits of T(N) = A + T1 exp(-K N) are scipy's (fits.py); one that fails
   // or finds too few values leaves the tables.
   fs::copy_file(fs::path(a.out) / "table.csv", tmp / "table.csv");
-  if (runAnalysisScript("fits.py", tmp, {}) != 0) {
+  if (const int rc = runAnalysisScript("fits.py", tmp, {}); rc != 0) {
     std::cout << listing() << written << "\n";
-    throw std::runtime_error("the fitting script failed (" + pythonInterpreter() +
-                             ", needs python3-scipy), so there are no fits or plots; the tables are written");
+    throw std::runtime_error("the fitting script fits.py failed (" + pythonInterpreter() + ", exit " + std::to_string(rc) +
+                             "; its error is above), so there are no fits or plots; the tables are written");
   }
   const bool fitted = fs::exists(tmp / "fits.csv");
   if (fitted) {
@@ -137,10 +137,10 @@ int report(const ReportArgs& a, CliContext& ctx) {
     std::string valueLabel = loaded.metric.empty() ? labels.time : measure;
     if (!loaded.metric.empty() && loaded.unit == "frames")
       valueLabel.replace(valueLabel.find("(frames)"), 8, "(frames; " + labels.frames + ")");
-    if (runAnalysisScript("plots.py", tmp, {labels.x, labels.y, valueLabel, a.format}) != 0) {
+    if (const int rc = runAnalysisScript("plots.py", tmp, {labels.x, labels.y, valueLabel, a.format}); rc != 0) {
       std::cout << listing() << written << "\n";
-      throw std::runtime_error("the plotting script failed, so there are no plots (" + pythonInterpreter() +
-                               ", needs python3-matplotlib); the tables are written");
+      throw std::runtime_error("the plotting script plots.py failed (" + pythonInterpreter() + ", exit " + std::to_string(rc) +
+                               "; its error is above), so there are no plots; the tables are written");
     }
   }
   fs::remove(tmp / "table.csv");

@@ -117,7 +117,7 @@ env = dict(os.environ, VES_PYTHON="/bin/false")
 broken = os.path.join(tmp, "broken-plots")
 r = subprocess.run([a.ves, "report", db, "--out", broken], capture_output=True, text=True, env=env, timeout=120)
 lines = r.stderr.strip().splitlines()
-checks.check(r.returncode == 1 and len(lines) == 1 and "fitting script failed" in lines[0] and "tables are written" in lines[0],
+checks.check(r.returncode == 1 and len(lines) == 1 and "fitting script fits.py failed (/bin/false, exit 1" in lines[0] and "tables are written" in lines[0],
              f"a failing fit step (no Python) is reported in one line: {r.returncode} {lines}")
 left = sorted(os.listdir(broken)) if os.path.isdir(broken) else []
 checks.check(left == ["table.csv", "table.md"], f"the tables survive a failing fit step, nothing else is left: {left}")
@@ -181,4 +181,26 @@ checks.check(len(cells) == 4 and all(re.fullmatch(r"0\.\d\d \(0\.\d\d\)", c) for
              f"table.md shows metres to two places: {cells} {r.stderr[-300:]}")
 svg = open(os.path.join(tmp, "small", "contour.svg")).read() if r.returncode == 0 else ""
 checks.check(any(svg.count(f">{c.split()[0]}<") for c in cells), f"the heat map writes the cells' values to two places too: {cells}")
+
+# An axis of true/false beside one of numbers, reported by a measure: the measure is
+# tabulated (not frames), and every run of a cell having a value (4 of 4, where
+# Wilson's bound falls a hair below 1) draws its figure.
+sweep = os.path.join(tmp, "rule.xml")
+with open(sweep, "w") as f:
+    f.write(f'<?xml version="1.0"?>\n<sweep name="rule" scenario="{os.path.join(a.source, "xml/scenarios/foraging.xml")}" '
+            f'repetitions="4" base-seed="1" database="rule.sqlite">\n'
+            '  <axis path="agents.controller.food-rule"><value>true</value><value>false</value></axis>\n'
+            '  <axis path="agents.count"><value>5</value><value>10</value></axis>\n'
+            '  <axis path="run.frames-max"><value>300</value></axis>\n</sweep>\n')
+rule = os.path.join(tmp, "rule.sqlite")
+r = run(a.ves, "sweep", sweep, "--units", "1", "--db", rule)
+checks.check(r.returncode == 0, f"a foraging sweep over the food rule runs: {r.stderr[-300:]}")
+r = run(a.ves, "report", rule, "--metric", "food_collected", "--out", os.path.join(tmp, "rule"))
+md = open(os.path.join(tmp, "rule", "table.md")).read() if os.path.exists(os.path.join(tmp, "rule", "table.md")) else ""
+checks.check(r.returncode == 0 and "mean food collected (items)" in md and "frames to completion" not in md
+             and os.path.exists(os.path.join(tmp, "rule", "lines.png")),
+             f"--metric on a true/false axis: the measure's table and its figure: {r.returncode} {md[:200]!r} {r.stderr[-300:]}")
+r = run(a.ves, "report", rule, "--metric", "food_colected", "--out", os.path.join(tmp, "rule2"))
+checks.check(r.returncode == 2 and "has no measure 'food_colected'; it has: food_collected" in r.stderr,
+             f"an unknown measure on such a sweep is named: {r.stderr.strip()}")
 checks.done()
