@@ -466,3 +466,23 @@ TEST(ModePalette, EveryModeOfAScenarioGetsItsOwnColour) {
   // The shipped modes' colours are fixed, whatever came first.
   EXPECT_EQ(palette.colour("carry").g, render::modeColour("carry").g);
 }
+
+// A legend names only what the picture holds (issue: a researcher's second experiment).
+namespace {
+std::vector<std::string> legendOf(const plugin::Simulation& sim) {
+  plugin::Visuals v;
+  sim.worldPlugin().visuals(plugin::VisualRequest{}, v);
+  std::vector<std::string> names;
+  for (const plugin::VisualLegendEntry& e : v.legend) names.push_back(e.name);
+  return names;
+}
+}  // namespace
+
+TEST(WorldLegends, OnlyWhatThePictureHolds) {
+  using V = std::vector<std::string>;
+  EXPECT_EQ(legendOf(*tests::world("diffusion-100.xml", {})), (V{"box obstacle", "cylinder obstacle"}));
+  EXPECT_EQ(legendOf(*tests::world("diffusion-100.xml", {"world.boxes=0"})), (V{"cylinder obstacle"}));
+  EXPECT_EQ(legendOf(*tests::world("diffusion-100.xml", {"world.boxes=0", "world.cylinders=0"})), V{});
+  EXPECT_EQ(legendOf(*tests::world("foraging.xml", {})), (V{"nest", "food item", "light"}));
+  EXPECT_EQ(legendOf(*tests::world("foraging.xml", {"food.items=0"})), (V{"nest", "light"}));
+}

@@ -133,8 +133,10 @@ class DiffusionWorld final : public plugin::WorldPlugin {
   // A light floor, so dark obstacles and blue robots stand out in pictures.
   void visuals(const plugin::VisualRequest&, plugin::Visuals& out) const override {
     out.quads.push_back({{0, 0}, {width_ / 2, depth_ / 2}, 0.001, {0.9f, 0.89f, 0.85f, 1}});
-    out.unit = "m";
-    out.legend = {{"box obstacle", kBox}, {"cylinder obstacle", kCylinder}};
+    out.unit = std::string("m");  // moved in: assigning the literal here trips a false -Wrestrict in GCC 12
+    // Only what the picture holds.
+    if (boxes_ > 0) out.legend.push_back({"box obstacle", kBox});
+    if (cylinders_ > 0) out.legend.push_back({"cylinder obstacle", kCylinder});
   }
 
   bool hasGoal() const override { return false; }

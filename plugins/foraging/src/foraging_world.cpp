@@ -253,7 +253,9 @@ void ForagingWorld::visuals(const plugin::VisualRequest&, plugin::Visuals& out) 
   const float g = static_cast<float>(parts_.nestGrey);
   out.quads.push_back({{(n.x0 + n.x1) / 2, (n.y0 + n.y1) / 2}, {(n.x1 - n.x0) / 2, (n.y1 - n.y0) / 2}, 0.002, {g, g, g, 1}});
   const double r = parts_.food.radius;
+  bool anyFood = false;
   food_->forEachShown([&](Vec2 c) {
+    anyFood = true;
     // A disc as horizontal strips.
     constexpr int kStrips = 7;
     for (int k = 0; k < kStrips; ++k) {
@@ -263,11 +265,16 @@ void ForagingWorld::visuals(const plugin::VisualRequest&, plugin::Visuals& out) 
   });
   for (const Light& l : parts_.lights) out.quads.push_back({{l.x, l.y}, {0.06, 0.06}, wallHeight_ + 0.01, l.colour});
   for (std::size_t i = 0; i < robots_.size(); ++i) {
+    const core::Colour& led = leds_[i];
+    if (led.r == 0 && led.g == 0 && led.b == 0) continue;  // off: nothing lit (black would read as a food item)
     const auto& b = world_->entities()[robots_[i]].box;
-    out.quads.push_back({{b.x, b.y}, {b.hx * 0.45, b.hx * 0.45}, robotHeight_ + 0.01, leds_[i]});
+    out.quads.push_back({{b.x, b.y}, {b.hx * 0.45, b.hx * 0.45}, robotHeight_ + 0.01, led});
   }
   out.unit = "m";
-  out.legend = {{"nest", {g, g, g, 1}}, {"food item", kFood}, {"light", parts_.lights.empty() ? core::Colour{1, 0.85f, 0.1f, 1} : parts_.lights[0].colour}};
+  // Only what the picture holds.
+  out.legend = {{"nest", {g, g, g, 1}}};
+  if (anyFood) out.legend.push_back({"food item", kFood});
+  if (!parts_.lights.empty()) out.legend.push_back({"light", parts_.lights[0].colour});
 }
 
 VES_PLUGIN(world, ForagingWorld, "foraging",
