@@ -197,6 +197,16 @@ PYBIND11_MODULE(ves, m) {
   // pictures come out black.
   dlopen(VES_OSMESA_LIBRARY_PATH, RTLD_NOW | RTLD_NOLOAD | RTLD_GLOBAL);
   m.doc() = "VES in Python: load a scenario, step it, read its agents and placements as NumPy arrays.";
+  // Its arrays are NumPy's: a Python without NumPy (a pyenv one first on PATH)
+  // is told so at import, in one line, not at the first array it reads.
+  try {
+    py::module_::import("numpy");
+  } catch (py::error_already_set&) {
+    const std::string python = py::str(py::module_::import("sys").attr("executable"));
+    throw py::import_error("ves: this Python (" + python +
+                           ") has no NumPy, which the ves module's arrays need: run the Python VES was built with "
+                           "(/usr/bin/python3, with Debian's python3-numpy) or install numpy into this one");
+  }
   // Bad scenarios, paths and values, and a session's refusals: ves.Error with
   // the one-line message and code, line and column attributes (0 when none).
   static py::exception<ves::python::VesError> error(m, "Error");

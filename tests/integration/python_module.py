@@ -227,4 +227,30 @@ r = py("import ves, sys; s = ves.Simulation(sys.argv[1], seed=3); print(s.run(),
 cli = run(a.ves, "run", scenario, "--json", "--seed", "3")
 checks.check(r.returncode == 0 and r.stdout.split() == ["True", str(json.loads(cli.stdout)["frames"])],
              f"the installed module runs the thesis case as ves run does: {r.stdout} {r.stderr[-300:]}")
+
+# The README's Python session, as written there: each >>> line gives the output shown.
+readme = open(os.path.join(a.source, "README.md")).read()
+block = readme[readme.index("## Python"):]
+block = block[block.index("```\n") + 4:]
+block = block[:block.index("```")]
+session = "\n".join(block.splitlines()[1:])  # after the PYTHONPATH line
+code = f"""
+import doctest, os, sys
+os.chdir({a.source!r})
+test = doctest.DocTestParser().get_doctest({session!r}, {{}}, "README", "README.md", 0)
+runner = doctest.DocTestRunner(optionflags=doctest.NORMALIZE_WHITESPACE)
+runner.run(test, out=sys.stdout.write)
+print("README:", runner.failures, "of", runner.tries, "failed")
+"""
+r = py(code, os.path.join(build, "python"))
+checks.check(r.returncode == 0 and "README: 0 of " in r.stdout and " 0 of 0 " not in r.stdout,
+             f"the README's Python session gives what it shows: {r.stdout[-800:]} {r.stderr[-300:]}")
+
+# A Python without NumPy (here: Debian's, with its site packages left out) is told so
+# at import, in one line naming itself and the way out.
+env = with_preload(dict(os.environ, PYTHONPATH=os.path.join(build, "python")))
+r = subprocess.run(["/usr/bin/python3", "-S", "-c", "import ves"], capture_output=True, text=True, env=env, timeout=60)
+last = r.stderr.strip().splitlines()[-1] if r.stderr.strip() else ""
+checks.check(r.returncode == 1 and last.startswith("ImportError: ves: this Python (") and "has no NumPy" in last and "/usr/bin/python3" in last,
+             f"importing ves without NumPy says so: {last}")
 checks.done()
