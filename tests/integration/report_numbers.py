@@ -162,16 +162,21 @@ checks.check(r.returncode == 0 and "<image" not in contour and len(labels) >= 3,
 
 # A measure below 1 keeps its digits: the diffusion robots' mean displacement after 10 s
 # (2 x 2 cells of metres, 0.1-0.5) in table.md and on the heat map, not "0 (0)".
-sweep = os.path.join(tmp, "small.xml")
-with open(sweep, "w") as f:
-    f.write(f'<?xml version="1.0"?>\n<sweep name="small" scenario="{os.path.join(a.source, "xml/scenarios/diffusion-100.xml")}" '
-            f'repetitions="2" base-seed="1" database="small.sqlite">\n'
-            '  <axis path="agents.count"><value>10</value><value>20</value></axis>\n'
-            '  <axis path="agents.controller.velocity"><value>0.01</value><value>0.05</value></axis>\n'
-            '  <axis path="run.frames-max"><value>100</value></axis>\n</sweep>\n')
-small = os.path.join(tmp, "small.sqlite")
-r = run(a.ves, "sweep", sweep, "--units", "1", "--db", small)
-checks.check(r.returncode == 0, f"a small diffusion sweep runs: {r.stderr[-300:]}")
+def small_sweep(name, scenario_file, repetitions, axes, frames):
+    """A sweep of the shipped scenario over axes {path: [values]}, run on one unit; its database."""
+    path = os.path.join(tmp, f"{name}.xml")
+    lines = "".join(f'  <axis path="{p}">' + "".join(f"<value>{v}</value>" for v in vs) + "</axis>\n" for p, vs in axes.items())
+    with open(path, "w") as f:
+        f.write(f'<?xml version="1.0"?>\n<sweep name="{name}" scenario="{os.path.join(a.source, "xml/scenarios", scenario_file)}" '
+                f'repetitions="{repetitions}" base-seed="1" database="{name}.sqlite">\n{lines}'
+                f'  <axis path="run.frames-max"><value>{frames}</value></axis>\n</sweep>\n')
+    db = os.path.join(tmp, f"{name}.sqlite")
+    r = run(a.ves, "sweep", path, "--units", "1", "--db", db)
+    checks.check(r.returncode == 0, f"sweep {name} runs: {r.stderr[-300:]}")
+    return db
+
+
+small = small_sweep("small", "diffusion-100.xml", 2, {"agents.count": [10, 20], "agents.controller.velocity": [0.01, 0.05]}, 100)
 r = run(a.ves, "report", small, "--metric", "mean_displacement", "--out", os.path.join(tmp, "small"), "--format", "svg")
 md = open(os.path.join(tmp, "small", "table.md")).read() if r.returncode == 0 else ""
 rows = [l for l in md.splitlines() if l.startswith("| 10 ") or l.startswith("| 20 ")]
@@ -185,16 +190,7 @@ checks.check(any(svg.count(f">{c.split()[0]}<") for c in cells), f"the heat map 
 # An axis of true/false beside one of numbers, reported by a measure: the measure is
 # tabulated (not frames), and every run of a cell having a value (4 of 4, where
 # Wilson's bound falls a hair below 1) draws its figure.
-sweep = os.path.join(tmp, "rule.xml")
-with open(sweep, "w") as f:
-    f.write(f'<?xml version="1.0"?>\n<sweep name="rule" scenario="{os.path.join(a.source, "xml/scenarios/foraging.xml")}" '
-            f'repetitions="4" base-seed="1" database="rule.sqlite">\n'
-            '  <axis path="agents.controller.food-rule"><value>true</value><value>false</value></axis>\n'
-            '  <axis path="agents.count"><value>5</value><value>10</value></axis>\n'
-            '  <axis path="run.frames-max"><value>300</value></axis>\n</sweep>\n')
-rule = os.path.join(tmp, "rule.sqlite")
-r = run(a.ves, "sweep", sweep, "--units", "1", "--db", rule)
-checks.check(r.returncode == 0, f"a foraging sweep over the food rule runs: {r.stderr[-300:]}")
+rule = small_sweep("rule", "foraging.xml", 4, {"agents.controller.food-rule": ["true", "false"], "agents.count": [5, 10]}, 300)
 r = run(a.ves, "report", rule, "--metric", "food_collected", "--out", os.path.join(tmp, "rule"))
 md = open(os.path.join(tmp, "rule", "table.md")).read() if os.path.exists(os.path.join(tmp, "rule", "table.md")) else ""
 checks.check(r.returncode == 0 and "mean food collected (items)" in md and "frames to completion" not in md
