@@ -82,7 +82,7 @@ with SlurmCluster() as cluster:
     out, err = p.communicate(timeout=900)
     rows = sweep_rows(db)
     checks.check(p.returncode == 0 and comparable(db) == reference,
-                 f"with task 1 cancelled: 105 rows, each run once, equal to the local sweep ({p.returncode}, {len(rows)} rows)")
+                 f"with task 1 cancelled: 105 rows, each run once, equal to the local sweep ({p.returncode}, {len(rows)} rows): {err[-600:]}")
     checks.check(len({r["run"] for r in rows}) == len(rows) == 105, "no run lost or doubled")
     # Its run is handed back uncounted when the signal finds it running; one sent
     # to it just as the signal came can still cost an attempt (never more).
