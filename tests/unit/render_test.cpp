@@ -485,4 +485,9 @@ TEST(WorldLegends, OnlyWhatThePictureHolds) {
   EXPECT_EQ(legendOf(*tests::world("diffusion-100.xml", {"world.boxes=0", "world.cylinders=0"})), V{});
   EXPECT_EQ(legendOf(*tests::world("foraging.xml", {})), (V{"nest", "food item", "light"}));
   EXPECT_EQ(legendOf(*tests::world("foraging.xml", {"food.items=0"})), (V{"nest", "light"}));
+  auto built = tests::world("thesis-testcase.xml", {});
+  EXPECT_EQ(legendOf(*built), (V{"free block", "structure"}));
+  while (!built->completed() && built->frame() < 20000) built->step();
+  ASSERT_TRUE(built->completed());
+  EXPECT_EQ(legendOf(*built), V{"structure"}) << "every block placed: no free block to name";
 }

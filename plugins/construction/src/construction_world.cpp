@@ -240,7 +240,10 @@ class ConstructionWorld final : public plugin::WorldPlugin, public vc::Site {
   // side state (Figure 10) along its top edges.
   void visuals(const plugin::VisualRequest& request, plugin::Visuals& out) const override {
     out.unit = "ft";
-    out.legend = {{"free block", kFree}, {"structure", kAttached}};
+    // Only what the picture holds: once every block is placed no free (or carried) block is left.
+    if (std::any_of(roles_.begin(), roles_.end(), [](Role r) { return r == Role::freeBlock || r == Role::carried; }))
+      out.legend.push_back({"free block", kFree});
+    out.legend.push_back({"structure", kAttached});
     const bool dataline = request.wants("dataline");
     if (dataline)
       out.legend.insert(out.legend.end(), {{"side: attachable", {0.1f, 0.85f, 0.1f, 1}}, {"side: forbidden", {0.9f, 0.1f, 0.1f, 1}}});
