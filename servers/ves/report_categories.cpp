@@ -77,125 +77,131 @@ bool hasCategoryAxis(const std::string& dbPath, const std::string& sweep) {
   }
 }
 
-int categoryReport(const CategoryReportArgs& a, CliContext& ctx) {
-  ReportFolder::check(a.out);
-  results::Database db(a.db, results::Database::Mode::readOnly);
-  const std::optional<Axes> axes = axesOf(db, a.sweep);
-  if (!axes) throw open::DocumentError(a.db, "the sweep has no axis of names beside an axis of numbers");
-  const std::string n = results::quoteIdentifier(axes->names), v = results::quoteIdentifier(axes->numbers);
-  const MetricChoice& metric = a.metric;
-  std::string measure = "frames to completion", unit;
-  if (!metric.name.empty()) {
-    const bool measured = !db.query("SELECT name FROM sqlite_master WHERE type='table' AND name='metrics'").empty();
-    std::vector<std::string> known;
-    if (measured)
-      for (const auto& r : db.query("SELECT name FROM metrics WHERE sweep_id = ? GROUP BY name ORDER BY MIN(position)", {axes->id}))
-        known.push_back(asText(r[0]));
-    if (std::find(known.begin(), known.end(), metric.name) == known.end()) {
-      std::string list;
-      for (const std::string& k : known) list += (list.empty() ? "" : ", ") + k;
-      throw open::DocumentError("--metric " + metric.name,
-                                "sweep " + axes->name + " has no measure '" + metric.name + "'; it has: " + (list.empty() ? "none" : list));
-    }
-    const auto u = db.query("SELECT unit FROM metrics WHERE sweep_id = ? AND name = ? LIMIT 1", {axes->id, metric.name});
-    unit = u.empty() ? "" : asText(u[0][0]);
-    measure = metric.name;
-    std::replace(measure.begin(), measure.end(), '_', ' ');
-    if (!unit.empty()) measure += " (" + unit + ")";
-    if (!metric.group.empty()) measure += ", group " + metric.group;
-  }
-  // Names in the order the sweep lists them (its first run of each). A measure:
-  // its mean over the runs with a value; else frames over the completed runs.
-  auto rows = metric.name.empty()
-                  ? db.query("SELECT " + n + ", " + v +
-                                 ", COUNT(*), SUM(completed), AVG(CASE WHEN completed=1 THEN frames END),"
-                                 " SUM(CASE WHEN completed=1 THEN frames*1.0*frames END), MIN(run)"
-                                 " FROM runs WHERE sweep_id = ? GROUP BY 1, 2 ORDER BY 7",
-                             {axes->id})
-                  : db.query("SELECT " + n + ", " + v +
-                                 ", COUNT(*), COUNT(m.value), AVG(m.value), SUM(m.value*m.value), MIN(runs.run)"
-                                 " FROM runs LEFT JOIN metrics m ON m.sweep_id = runs.sweep_id AND m.run = runs.run"
-                                 " AND m.grp = ? AND m.name = ? WHERE runs.sweep_id = ? GROUP BY 1, 2 ORDER BY 7",
-                             {metric.group, metric.name, axes->id});
-  if (rows.empty()) throw open::DocumentError(a.db, "sweep " + axes->name + " has no runs yet");
+namespace {
+
+struct Cell {
+  std::int64_t runs = 0, completed = 0;  // completed: runs with a value, when a measure is asked for
+  double mean = 0, sd = 0;
+};
+
+// Per (name, number): runs and the mean and deviation of frames to completion
+// over completed runs, or of the measure over runs with a value; the names in
+// the order the sweep lists them (its first run of each).
+struct CategoryCells {
   std::vector<std::string> names;
   std::set<double> values;
-  struct Cell {
-    std::int64_t runs = 0, completed = 0;
-    double mean = 0, sd = 0;
-  };
   std::map<std::pair<std::string, double>, Cell> cells;
+  std::map<std::pair<std::string, std::string>, std::int64_t> why;  // (name, reason) -> runs that did not complete
+};
+
+CategoryCells loadCategoryCells(results::Database& db, const Axes& axes, const MetricChoice& metric) {
+  const std::string n = results::quoteIdentifier(axes.names), v = results::quoteIdentifier(axes.numbers);
+  const auto rows = metric.name.empty()
+                        ? db.query("SELECT " + n + ", " + v +
+                                       ", COUNT(*), SUM(completed), AVG(CASE WHEN completed=1 THEN frames END),"
+                                       " SUM(CASE WHEN completed=1 THEN frames*1.0*frames END), MIN(run)"
+                                       " FROM runs WHERE sweep_id = ? GROUP BY 1, 2 ORDER BY 7",
+                                   {axes.id})
+                        : db.query("SELECT " + n + ", " + v +
+                                       ", COUNT(*), COUNT(m.value), AVG(m.value), SUM(m.value*m.value), MIN(runs.run)"
+                                       " FROM runs LEFT JOIN metrics m ON m.sweep_id = runs.sweep_id AND m.run = runs.run"
+                                       " AND m.grp = ? AND m.name = ? WHERE runs.sweep_id = ? GROUP BY 1, 2 ORDER BY 7",
+                                   {metric.group, metric.name, axes.id});
+  CategoryCells out;
   for (const auto& r : rows) {
     const std::string name = asText(r[0]);
-    if (std::find(names.begin(), names.end(), name) == names.end()) names.push_back(name);
+    if (std::find(out.names.begin(), out.names.end(), name) == out.names.end()) out.names.push_back(name);
     const double x = asDouble(r[1]);
-    values.insert(x);
+    out.values.insert(x);
     Cell c{std::get<std::int64_t>(r[2]), std::get<std::int64_t>(r[3])};
     if (c.completed > 0) {
       c.mean = asDouble(r[4]);
       const double k = static_cast<double>(c.completed);
       c.sd = c.completed > 1 ? std::sqrt(std::max(0.0, (asDouble(r[5]) - k * c.mean * c.mean) / (k - 1))) : 0;
     }
-    cells[{name, x}] = c;
+    out.cells[{name, x}] = c;
   }
-  std::map<std::pair<std::string, std::string>, std::int64_t> why;  // (name, reason) -> runs
   if (metric.name.empty())
-    for (const auto& r : db.query("SELECT " + n + ", reason FROM runs WHERE sweep_id = ? AND completed = 0", {axes->id}))
-      ++why[{asText(r[0]), reasonKind(asText(r[1]))}];
+    for (const auto& r : db.query("SELECT " + n + ", reason FROM runs WHERE sweep_id = ? AND completed = 0", {axes.id}))
+      ++out.why[{asText(r[0]), reasonKind(asText(r[1]))}];
+  return out;
+}
+
+void writeCategoryCsv(const std::filesystem::path& file, const Axes& axes, const CategoryCells& t, const std::string& metric) {
+  std::ofstream csv(file);
+  const std::string column = metric.empty() ? "frames" : metric;
+  csv << axes.names << ',' << axes.numbers << ",runs," << (metric.empty() ? "completed,completed_share" : "with_value,with_value_share")
+      << ",mean_" << column << ",sd_" << column << "\n";
+  for (const std::string& name : t.names)
+    for (double x : t.values) {
+      auto it = t.cells.find({name, x});
+      if (it == t.cells.end()) continue;
+      const Cell& c = it->second;
+      csv << name << ',' << reportNumber(x, 12) << ',' << c.runs << ',' << c.completed << ','
+          << reportNumber(static_cast<double>(c.completed) / static_cast<double>(c.runs), 6) << ','
+          << (c.completed ? reportNumber(c.mean, 10) : "") << ',' << (c.completed ? reportNumber(c.sd, 10) : "") << '\n';
+    }
+}
+
+void writeCategoryMarkdown(const std::filesystem::path& file, const Axes& axes, const CategoryCells& t, const std::string& measure,
+                           bool byMetric) {
   std::vector<double> means;
-  for (const auto& [key, c] : cells)
+  for (const auto& [key, c] : t.cells)
     if (c.completed) means.push_back(c.mean);
   const int places = decimalsFor(means);
+  std::ofstream md(file);
+  md << "# " << axes.name << ": mean " << measure << " (standard deviation)\n\n"
+     << "Rows: " << axes.names << "; columns: " << axes.numbers
+     << (byMetric ? ". Runs with a value only; a cell where some runs have none shows how many have one, e.g. [4/5].\n\n"
+                  : ". Completed runs only; a cell with incomplete runs shows how many completed, e.g. [4/5].\n\n");
+  md << "| " << axes.names << " |";
+  for (double x : t.values) md << ' ' << reportNumber(x) << " |";
+  md << "\n|---|";
+  for (std::size_t i = 0; i < t.values.size(); ++i) md << "---|";
+  md << '\n';
+  for (const std::string& name : t.names) {
+    md << "| " << name << " |";
+    for (double x : t.values) {
+      auto it = t.cells.find({name, x});
+      std::string text = "-";
+      if (it != t.cells.end() && it->second.completed) {
+        const Cell& c = it->second;
+        text = fixedNumber(c.mean, places) + " (" + fixedNumber(c.sd, places) + ")";
+        if (c.completed < c.runs) text += " [" + std::to_string(c.completed) + '/' + std::to_string(c.runs) + ']';
+      } else if (it != t.cells.end()) {
+        text = "[0/" + std::to_string(it->second.runs) + "]";
+      }
+      md << ' ' << text << " |";
+    }
+    md << '\n';
+  }
+  if (!t.why.empty()) {
+    md << "\n## Why runs did not complete\n\n| " << axes.names << " | reason | runs |\n|---|---|---|\n";
+    for (const auto& [key, count] : t.why) md << "| " << key.first << " | " << key.second << " | " << count << " |\n";
+  }
+}
+
+}  // namespace
+
+int categoryReport(const CategoryReportArgs& a, CliContext& ctx) {
+  ReportFolder::check(a.out);
+  results::Database db(a.db, results::Database::Mode::readOnly);
+  const std::optional<Axes> axes = axesOf(db, a.sweep);
+  if (!axes) throw open::DocumentError(a.db, "the sweep has no axis of names beside an axis of numbers");
+  const MetricChoice& metric = a.metric;
+  std::string measure = "frames to completion";
+  if (!metric.name.empty()) {
+    requireMetric(metric.name, axes->name, recordedMetrics(db, axes->id));
+    const auto u = db.query("SELECT unit FROM metrics WHERE sweep_id = ? AND name = ? LIMIT 1", {axes->id, metric.name});
+    measure = measureWords(metric.name, u.empty() ? "" : asText(u[0][0]), metric.group);
+  }
+  const CategoryCells table = loadCategoryCells(db, *axes, metric);
+  if (table.cells.empty()) throw open::DocumentError(a.db, "sweep " + axes->name + " has no runs yet");
 
   const ReportFolder folder(a.out, "report");
   const std::filesystem::path& tmp = folder.staging();
-  {
-    std::ofstream csv(tmp / "table.csv");
-    const std::string column = metric.name.empty() ? "frames" : metric.name;
-    csv << axes->names << ',' << axes->numbers << ",runs," << (metric.name.empty() ? "completed,completed_share" : "with_value,with_value_share")
-        << ",mean_" << column << ",sd_" << column << "\n";
-    for (const std::string& name : names)
-      for (double x : values) {
-        auto it = cells.find({name, x});
-        if (it == cells.end()) continue;
-        const Cell& c = it->second;
-        csv << name << ',' << reportNumber(x, 12) << ',' << c.runs << ',' << c.completed << ','
-            << reportNumber(static_cast<double>(c.completed) / static_cast<double>(c.runs), 6) << ','
-            << (c.completed ? reportNumber(c.mean, 10) : "") << ',' << (c.completed ? reportNumber(c.sd, 10) : "") << '\n';
-      }
-  }
-  {
-    std::ofstream md(tmp / "table.md");
-    md << "# " << axes->name << ": mean " << measure << " (standard deviation)\n\n"
-       << "Rows: " << axes->names << "; columns: " << axes->numbers
-       << (metric.name.empty() ? ". Completed runs only; a cell with incomplete runs shows how many completed, e.g. [4/5].\n\n"
-                               : ". Runs with a value only; a cell where some runs have none shows how many have one, e.g. [4/5].\n\n");
-    md << "| " << axes->names << " |";
-    for (double x : values) md << ' ' << reportNumber(x) << " |";
-    md << "\n|---|";
-    for (std::size_t i = 0; i < values.size(); ++i) md << "---|";
-    md << '\n';
-    for (const std::string& name : names) {
-      md << "| " << name << " |";
-      for (double x : values) {
-        auto it = cells.find({name, x});
-        std::string text = "-";
-        if (it != cells.end() && it->second.completed) {
-          const Cell& c = it->second;
-          text = fixedNumber(c.mean, places) + " (" + fixedNumber(c.sd, places) + ")";
-          if (c.completed < c.runs) text += " [" + std::to_string(c.completed) + '/' + std::to_string(c.runs) + ']';
-        } else if (it != cells.end()) {
-          text = "[0/" + std::to_string(it->second.runs) + "]";
-        }
-        md << ' ' << text << " |";
-      }
-      md << '\n';
-    }
-    if (!why.empty()) {
-      md << "\n## Why runs did not complete\n\n| " << axes->names << " | reason | runs |\n|---|---|---|\n";
-      for (const auto& [key, count] : why) md << "| " << key.first << " | " << key.second << " | " << count << " |\n";
-    }
-  }
+  writeCategoryCsv(tmp / "table.csv", *axes, table, metric.name);
+  writeCategoryMarkdown(tmp / "table.md", *axes, table, measure, !metric.name.empty());
   folder.moveOut();
   std::string written = "table.csv table.md";
   if (a.plots) {
@@ -210,7 +216,7 @@ int categoryReport(const CategoryReportArgs& a, CliContext& ctx) {
     if (std::filesystem::exists(tmp / "lines.png")) written += " lines.png";
     folder.moveOut();
   }
-  std::cout << "report of " << axes->name << " (" << axes->id << "): " << cells.size() << " cells from " << a.db << " in "
+  std::cout << "report of " << axes->name << " (" << axes->id << "): " << table.cells.size() << " cells from " << a.db << " in "
             << a.out << ": " << written << "\n";
   return kOk;
 }

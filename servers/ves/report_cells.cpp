@@ -23,6 +23,24 @@ std::string listOf(const std::vector<std::string>& names) {
 
 }  // namespace
 
+std::vector<std::string> recordedMetrics(results::Database& db, const std::string& sweepId) {
+  std::vector<std::string> names;
+  if (db.query("SELECT name FROM sqlite_master WHERE type='table' AND name='metrics'").empty()) return names;
+  for (const auto& r : db.query("SELECT name FROM metrics WHERE sweep_id = ? GROUP BY name ORDER BY MIN(position)", {sweepId}))
+    names.push_back(asText(r[0]));
+  return names;
+}
+
+void requireMetric(const std::string& name, const std::string& sweepName, const std::vector<std::string>& known) {
+  if (std::find(known.begin(), known.end(), name) == known.end())
+    throw open::DocumentError("--metric " + name, "sweep " + sweepName + " has no measure '" + name + "'; it has: " + listOf(known));
+}
+
+std::string measureWords(std::string name, const std::string& unit, const std::string& group) {
+  std::replace(name.begin(), name.end(), '_', ' ');
+  return name + (unit.empty() ? "" : " (" + unit + ")") + (group.empty() ? "" : ", group " + group);
+}
+
 SweepCells loadSweepCells(const std::string& dbPath, const std::string& sweep, const MetricChoice& choice) {
   // Missing, not VES's, or damaged (SQLite's integrity check): named as such
   // instead of surfacing SQLite's words.
@@ -48,20 +66,16 @@ SweepCells loadSweepCells(const std::string& dbPath, const std::string& sweep, c
   // Which measure: the one asked for, else the world's first; a database of
   // a VES before measures has only frames to completion.
   const bool measured = !db.query("SELECT name FROM sqlite_master WHERE type='table' AND name='metrics'").empty();
-  std::vector<std::string> metrics, groups;
-  if (measured) {
-    for (const auto& r : db.query("SELECT name FROM metrics WHERE sweep_id = ? GROUP BY name ORDER BY MIN(position)", {id}))
-      metrics.push_back(asText(r[0]));
+  std::vector<std::string> metrics = recordedMetrics(db, id), groups;
+  if (measured)
     for (const auto& r : db.query("SELECT DISTINCT grp FROM metrics WHERE sweep_id = ? AND grp != '' ORDER BY grp", {id}))
       groups.push_back(asText(r[0]));
-  }
   SweepCells out;
   if (!choice.name.empty() && metrics.empty())
     throw open::DocumentError("--metric " + choice.name, "sweep " + name + " in " + dbPath +
                                                              " has no measures recorded (made by a VES before measures); "
                                                              "leave out --metric for its frames to completion");
-  if (!choice.name.empty() && std::find(metrics.begin(), metrics.end(), choice.name) == metrics.end())
-    throw open::DocumentError("--metric " + choice.name, "sweep " + name + " has no measure '" + choice.name + "'; it has: " + listOf(metrics));
+  if (!choice.name.empty()) requireMetric(choice.name, name, metrics);
   if (!choice.group.empty() && std::find(groups.begin(), groups.end(), choice.group) == groups.end())
     throw open::DocumentError("--group " + choice.group, "sweep " + name + " has no group '" + choice.group + "' with values of its own; it has: " + listOf(groups));
   // A sweep begun by a VES before measures and resumed by this one has them

@@ -7,6 +7,10 @@
 #include <string>
 #include <vector>
 
+namespace ves::results {
+class Database;
+}
+
 namespace ves::cli {
 
 struct ReportCell {
@@ -34,5 +38,13 @@ struct SweepCells {
 // A measure that is not the sweep's, or a group it has not, is refused naming
 // what it has.
 SweepCells loadSweepCells(const std::string& db, const std::string& sweep, const MetricChoice& metric = {});
+
+// The measures recorded for a sweep, in its world's order (none in a database
+// made before measures were recorded).
+std::vector<std::string> recordedMetrics(results::Database& db, const std::string& sweepId);
+// Refuses `--metric name` in one line, naming what the sweep has, unless `known` holds it.
+void requireMetric(const std::string& name, const std::string& sweepName, const std::vector<std::string>& known);
+// A measure in words: "food collected (items)", "blocks placed (blocks), group builders".
+std::string measureWords(std::string name, const std::string& unit, const std::string& group);
 
 }  // namespace ves::cli

@@ -63,17 +63,48 @@ int runAnalysisScript(const std::string& name, const fs::path& dir, const std::v
 
 namespace {
 
+// table.csv (every cell, full precision) and table.md (the grid, digits by the values' spread).
+void writeTables(const fs::path& tmp, const SweepCells& loaded, const std::string& measure, const std::string& column) {
+  const std::vector<ReportCell>& cells = loaded.cells;
+  const std::string &xName = loaded.xName, &yName = loaded.yName, &name = loaded.name;
+  std::ofstream csv(tmp / "table.csv");
+  csv << xName << ',' << (yName.empty() ? "(none)" : yName) << ",runs," << (loaded.metric.empty() ? "completed" : "with_value")
+      << ",mean_" << column << ",sd_" << column << '\n';
+  for (const ReportCell& c : cells)
+    csv << num(c.x, 12) << ',' << num(c.y, 12) << ',' << c.runs << ',' << c.completed << ','
+        << (c.completed ? num(c.mean, 10) : "") << ',' << (c.completed ? num(c.sd, 10) : "") << '\n';
+  std::set<double> xs, ys;
+  for (const ReportCell& c : cells) {
+    xs.insert(c.x);
+    ys.insert(c.y);
+  }
+  std::map<std::pair<double, double>, const ReportCell*> at;
+  for (const ReportCell& c : cells) at[{c.x, c.y}] = &c;
+  std::ofstream md(tmp / "table.md");
+  md << "# " << name << ": mean " << measure << " (standard deviation)\n\n"
+     << "Rows: " << xName << (yName.empty() ? "" : "; columns: " + yName) << ". "
+     << (loaded.metric.empty() ? "Completed runs only; a cell with incomplete runs shows how many completed, e.g. [4/5].\n\n"
+                               : "Runs with a value only; a cell where some runs have none shows how many have one, e.g. [4/5].\n\n");
+  std::vector<double> means;
+  for (const ReportCell& c : cells)
+    if (c.completed) means.push_back(c.mean);
+  const int places = decimalsFor(means);  // whole frames; 0.23 for a measure between 0 and 1
+  writeMarkdownGrid(md, xName, yName, xs, ys, [&](double xv, double yv) -> std::optional<std::string> {
+    auto it = at.find({xv, yv});
+    if (it == at.end() || !it->second->completed) return std::nullopt;
+    const ReportCell& c = *it->second;
+    std::string text = fixedNumber(c.mean, places) + " (" + fixedNumber(c.sd, places) + ")";
+    if (c.completed < c.runs) text += " [" + std::to_string(c.completed) + '/' + std::to_string(c.runs) + ']';
+    return text;
+  }, column);
+}
+
 int report(const ReportArgs& a, CliContext& ctx) {
   ReportFolder::check(a.out);
   if (!a.metric.group.empty() && a.metric.name.empty()) throw open::DocumentError("--group", "needs --metric: which measure of the group");
   if (hasCategoryAxis(a.db, a.sweep)) return categoryReport({a.db, a.out, a.sweep, a.plots, a.metric}, ctx);
   const SweepCells loaded = loadSweepCells(a.db, a.sweep, a.metric);
-  // "time to completion (frames)", "blocks placed (blocks), group builders"
-  std::string words = loaded.metric;
-  std::replace(words.begin(), words.end(), '_', ' ');
-  const std::string measure = loaded.metric.empty() ? "frames to completion"
-                                                    : words + (loaded.unit.empty() ? "" : " (" + loaded.unit + ")") +
-                                                          (loaded.group.empty() ? "" : ", group " + loaded.group);
+  const std::string measure = loaded.metric.empty() ? "frames to completion" : measureWords(loaded.metric, loaded.unit, loaded.group);
   const std::string column = loaded.metric.empty() ? "frames" : loaded.metric;
   const std::vector<ReportCell>& cells = loaded.cells;
   const std::string &id = loaded.id, &name = loaded.name;
@@ -83,38 +114,7 @@ int report(const ReportArgs& a, CliContext& ctx) {
   const fs::path& tmp = folder.staging();
   auto moveOut = [&] { folder.moveOut(); };
   const std::string &xName = loaded.xName, &yName = loaded.yName;
-  {
-    std::ofstream csv(tmp / "table.csv");
-    csv << xName << ',' << (yName.empty() ? "(none)" : yName) << ",runs," << (loaded.metric.empty() ? "completed" : "with_value")
-        << ",mean_" << column << ",sd_" << column << '\n';
-    for (const ReportCell& c : cells)
-      csv << num(c.x, 12) << ',' << num(c.y, 12) << ',' << c.runs << ',' << c.completed << ','
-          << (c.completed ? num(c.mean, 10) : "") << ',' << (c.completed ? num(c.sd, 10) : "") << '\n';
-    std::set<double> xs, ys;
-    for (const ReportCell& c : cells) {
-      xs.insert(c.x);
-      ys.insert(c.y);
-    }
-    std::map<std::pair<double, double>, const ReportCell*> at;
-    for (const ReportCell& c : cells) at[{c.x, c.y}] = &c;
-    std::ofstream md(tmp / "table.md");
-    md << "# " << name << ": mean " << measure << " (standard deviation)\n\n"
-       << "Rows: " << xName << (yName.empty() ? "" : "; columns: " + yName) << ". "
-       << (loaded.metric.empty() ? "Completed runs only; a cell with incomplete runs shows how many completed, e.g. [4/5].\n\n"
-                                 : "Runs with a value only; a cell where some runs have none shows how many have one, e.g. [4/5].\n\n");
-    std::vector<double> means;
-    for (const ReportCell& c : cells)
-      if (c.completed) means.push_back(c.mean);
-    const int places = decimalsFor(means);  // whole frames; 0.23 for a measure between 0 and 1
-    writeMarkdownGrid(md, xName, yName, xs, ys, [&](double xv, double yv) -> std::optional<std::string> {
-      auto it = at.find({xv, yv});
-      if (it == at.end() || !it->second->completed) return std::nullopt;
-      const ReportCell& c = *it->second;
-      std::string text = fixedNumber(c.mean, places) + " (" + fixedNumber(c.sd, places) + ")";
-      if (c.completed < c.runs) text += " [" + std::to_string(c.completed) + '/' + std::to_string(c.runs) + ']';
-      return text;
-    }, column);
-  }
+  writeTables(tmp, loaded, measure, column);
   moveOut();
   std::string written = "table.csv table.md";
   auto listing = [&] { return "report of " + name + " (" + id + "): " + std::to_string(cells.size()) + " cells from " + a.db + " in " + a.out + ": "; };
